@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.25)
+project(illum VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Classic local illumination models: a renderer and teaching lab")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ILLUM_WERROR "Treat compiler warnings as errors" OFF)
+option(ILLUM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ILLUM_BUILD_TESTS "Build the unit and CLI tests" ON)
+
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Debian packages only, found through their CMake packages.
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Compile settings live on INTERFACE targets, never on global flags (pbrt's pbrt_warnings/pbrt_opt).
+add_library(illum_options INTERFACE)
+target_compile_features(illum_options INTERFACE cxx_std_20)
+# -ffp-contract=off keeps references bit-stable across machines (no FMA contraction); no -march.
+target_compile_options(illum_options INTERFACE -ffp-contract=off)
+if(ILLUM_SANITIZE)
+    target_compile_options(illum_options INTERFACE
+        -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    target_link_options(illum_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_library(illum_warnings INTERFACE)
+target_compile_options(illum_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+    -Wno-sign-conversion)
+if(ILLUM_WERROR)
+    target_compile_options(illum_warnings INTERFACE -Werror)
+endif()
+
+add_subdirectory(src)
+
+if(ILLUM_BUILD_TESTS)
+    enable_testing()
+    find_package(GTest REQUIRED)
+    include(GoogleTest)
+    add_subdirectory(tests)
+endif()
+
+# Formatting and lint targets over the project's own sources.
+file(GLOB_RECURSE ILLUM_ALL_SOURCES CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/*.h
+    ${PROJECT_SOURCE_DIR}/include/*.h)
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+    add_custom_target(format COMMAND ${CLANG_FORMAT} -i ${ILLUM_ALL_SOURCES}
+        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} COMMENT "clang-format -i")
+    add_custom_target(format-check COMMAND ${CLANG_FORMAT} --dry-run -Werror ${ILLUM_ALL_SOURCES}
+        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} COMMENT "clang-format --dry-run")
+endif()
+find_program(CLANG_TIDY clang-tidy)
+if(CLANG_TIDY)
+    add_custom_target(tidy
+        COMMAND ${PROJECT_SOURCE_DIR}/scripts/tidy.sh ${PROJECT_BINARY_DIR}
+        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} COMMENT "clang-tidy")
+endif()

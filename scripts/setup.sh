@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# One-stop set-up for a fresh Debian 12 machine: installs the project's Debian packages (only
+# those missing), configures and builds, then runs the main job or the whole test suite.
+#
+#   scripts/setup.sh run    # build (release) and render the lecture's main figure
+#   scripts/setup.sh test   # build (ci preset, warnings as errors) and run every test
+#
+# Idempotent: a second run installs nothing and rebuilds only what changed.
+set -euo pipefail
+
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$here"
+mode=${1:-run}
+
+# The project's Debian packages (DESIGN.md, "Dependencies").
+packages=(
+    g++ cmake ninja-build pkg-config
+    libgtest-dev libgmock-dev libbenchmark-dev
+    libembree-dev libtbb-dev libyaml-cpp-dev libtinyobjloader-dev libglm-dev
+    libspng-dev libopenexr-dev libstb-dev libcli11-dev libfmt-dev nlohmann-json3-dev
+    libcpp-httplib-dev
+    clang-format clang-tidy
+)
+
+missing=()
+for p in "${packages[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+        missing+=("$p")
+    fi
+done
+if [ ${#missing[@]} -gt 0 ]; then
+    echo "setup: installing ${missing[*]}" >&2
+    sudo=()
+    [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+    "${sudo[@]}" apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends \
+        "${missing[@]}"
+fi
+
+case "$mode" in
+    run)
+        cmake --preset release >/dev/null
+        cmake --build --preset release
+        shift || true
+        exec "$here/scripts/main-job.sh" "$here/build/release/illum" "$@"
+        ;;
+    test)
+        cmake --preset ci
+        cmake --build --preset ci
+        ctest --preset ci
+        ;;
+    *)
+        echo "usage: scripts/setup.sh run|test" >&2
+        exit 2
+        ;;
+esac

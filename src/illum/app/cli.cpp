@@ -1,0 +1,35 @@
+#include "illum/app/cli.h"
+
+#include <cstdio>
+
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
+
+#include "illum/app/eval_command.h"
+#include "illum/app/exit_codes.h"
+#include "illum/version.h"
+
+namespace illum::app {
+
+int run(int argc, char** argv) {
+    CLI::App app{
+        "illum: classic local illumination (ambient, Lambert, Phong, Blinn-Phong, "
+        "attenuation, depth cueing, refraction)"};
+    app.set_version_flag("--version", std::string(kVersion));
+    app.require_subcommand(1);
+
+    EvalFlags evalFlags;
+    CLI::App* eval = addEvalCommand(app, evalFlags);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        if (e.get_exit_code() == 0) return app.exit(e);
+        fmt::print(stderr, "illum: error: {}\n", e.what());
+        return kExitUsage;
+    }
+    if (eval->parsed()) return runEval(evalFlags);
+    return kExitUsage;
+}
+
+}  // namespace illum::app

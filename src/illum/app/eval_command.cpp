@@ -1,0 +1,349 @@
+#include "illum/app/eval_command.h"
+
+#include <cstdio>
+#include <iostream>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "illum/app/exit_codes.h"
+#include "illum/app/flag_values.h"
+#include "illum/io/breakdown_json.h"
+#include "illum/io/model_yaml.h"
+#include "illum/io/probe_yaml.h"
+#include "illum/shading/validate.h"
+#include "illum/util/error.h"
+
+namespace illum::app {
+
+CLI::App* addEvalCommand(CLI::App& app, EvalFlags& f) {
+    CLI::App* cmd = app.add_subcommand(
+        "eval",
+        "Evaluate the illumination model at points given by hand (the lecture's exercise).\n"
+        "Example:\n"
+        "  illum eval --point 0,0,0 --normal 0,1,0 --viewer 0,5,5 --light 0,5,0 \\\n"
+        "             --ka 0.1 --kd 0.45 --ks 0.5 --n 27 --ia 1 --ip 1 --json");
+    cmd->add_option("probe", f.probeFile, "A probe file (YAML); flags given as well override it");
+    cmd->add_option("--point", f.points, "Surface point X,Y,Z (repeatable)");
+    cmd->add_option("--normal", f.normals,
+                    "Surface normal X,Y,Z: once for every point, or once per point");
+    cmd->add_option("--viewer", f.viewer, "Viewer position X,Y,Z (local viewer)");
+    cmd->add_option("--viewer-direction", f.viewerDirection,
+                    "Direction X,Y,Z an infinite viewer looks along (V = -direction)");
+    cmd->add_option("--light", f.lights, "Point light position X,Y,Z (repeatable)");
+    cmd->add_option("--light-direction", f.lightDirections,
+                    "Direction X,Y,Z a directional light's light travels (repeatable)");
+    cmd->add_option("--ka", f.ka, "Ambient coefficient ka: S or R,G,B (default: kd)");
+    cmd->add_option("--kd", f.kd, "Diffuse coefficient kd: S or R,G,B (default 0.5)");
+    cmd->add_option("--ks", f.ks, "Specular coefficient ks: S or R,G,B (default 0)");
+    cmd->add_option("--n", f.n, "Specular exponent n: S or R,G,B (default 1)");
+    cmd->add_option("--od", f.od, "Diffuse colour Od: S or R,G,B (default 1)");
+    cmd->add_option("--os", f.os, "Specular colour Os: S or R,G,B (default 1)");
+    cmd->add_option("--ia", f.ia, "Ambient intensity Ia: S or R,G,B (default 1)");
+    cmd->add_option("--ip", f.ip,
+                    "Light intensity Ip: S or R,G,B, once for every light or once per light "
+                    "(default 1)");
+    cmd->add_option("--specular", f.specular, "Specular model: phong (R.V)^n or blinn (N.H)^n")
+        ->check(CLI::IsMember({"phong", "blinn"}));
+    cmd->add_option("--attenuation", f.attenuation,
+                    "Distance attenuation of positional lights: none|linear|quadratic|polynomial")
+        ->check(CLI::IsMember({"none", "linear", "quadratic", "polynomial"}));
+    cmd->add_option("--kc", f.kc, "Polynomial attenuation constant kc (default 1)");
+    cmd->add_option("--kl", f.kl, "Polynomial attenuation linear kl (default 0)");
+    cmd->add_option("--kq", f.kq, "Polynomial attenuation quadratic kq (default 0)");
+    cmd->add_option("--sweep-light", f.sweepLight,
+                    "Move a point light X0,Y0,Z0:X1,Y1,Z1 (becomes light 1)");
+    cmd->add_option("--sweep-viewer", f.sweepViewer,
+                    "Move the viewer X0,Y0,Z0:X1,Y1,Z1, at the same speed as the light");
+    cmd->add_option("--samples", f.samples, "Samples along a sweep, t = 0..1 (default 11)")
+        ->check(CLI::Range(2, 1000000));
+    cmd->add_flag("--json", f.json, "Print JSON instead of a table");
+    return cmd;
+}
+
+namespace {
+
+// Maps a model field to the flag that sets it, for usage errors.
+const std::map<std::string, std::string>& fieldFlags() {
+    static const std::map<std::string, std::string> flags = {{"ka", "--ka"},
+                                                             {"kd", "--kd"},
+                                                             {"ks", "--ks"},
+                                                             {"n", "--n"},
+                                                             {"color", "--od"},
+                                                             {"specular_color", "--os"},
+                                                             {"intensity", "--ip"},
+                                                             {"kc", "--kc"},
+                                                             {"kl", "--kl"},
+                                                             {"kq", "--kq"},
+                                                             {"direction", "--light-direction"},
+                                                             {"position", "--light"},
+                                                             {"points", "--point"},
+                                                             {"normal", "--normal"},
+                                                             {"lights", "--light"},
+                                                             {"viewer", "--viewer"},
+                                                             {"ambient", "--ia"},
+                                                             {"samples", "--samples"},
+                                                             {"sweep", "--sweep-light"}};
+    return flags;
+}
+
+std::string flagFor(const std::string& field) {
+    const auto it = fieldFlags().find(field);
+    return it == fieldFlags().end() ? field : it->second;
+}
+
+Vec3 unitFlag(const std::string& text, const std::string& flag) {
+    const Vec3 v = parseVec3(text, flag);
+    if (!(glm::length(v) > 0.0)) throw FlagError{flag, "must not be the zero vector"};
+    return glm::normalize(v);
+}
+
+// Applies the flags on top of `probe` (default or read from a file).
+void applyFlags(const EvalFlags& f, Probe& probe) {
+    const bool fromFile = !f.probeFile.empty();
+    if (!f.points.empty()) {
+        probe.points.clear();
+        for (const std::string& p : f.points)
+            probe.points.push_back({"", {parseVec3(p, "--point"), Vec3(0.0, 1.0, 0.0)}});
+    } else if (!fromFile) {
+        throw FlagError{"--point", "at least one --point is required"};
+    }
+    if (!f.normals.empty()) {
+        if (f.normals.size() != 1 && f.normals.size() != probe.points.size())
+            throw FlagError{"--normal", fmt::format("give one normal, or one per point ({})",
+                                                    probe.points.size())};
+        for (std::size_t i = 0; i < probe.points.size(); ++i)
+            probe.points[i].surface.normal =
+                unitFlag(f.normals[f.normals.size() == 1 ? 0 : i], "--normal");
+    } else if (!fromFile) {
+        throw FlagError{"--normal", "--normal is required"};
+    }
+
+    if (!f.viewer.empty() && !f.viewerDirection.empty())
+        throw FlagError{"--viewer", "give --viewer or --viewer-direction, not both"};
+    if (!f.viewer.empty()) {
+        probe.viewer = {false, parseVec3(f.viewer, "--viewer"), Vec3(0.0, 0.0, -1.0)};
+    } else if (!f.viewerDirection.empty()) {
+        probe.viewer = {true, Vec3(0.0), unitFlag(f.viewerDirection, "--viewer-direction")};
+    } else if (!fromFile && f.sweepViewer.empty()) {
+        throw FlagError{"--viewer", "--viewer or --viewer-direction is required"};
+    }
+
+    Sweep sweep = probe.sweep.value_or(Sweep{});
+    const bool sweeping = probe.sweep || !f.sweepLight.empty() || !f.sweepViewer.empty();
+    if (!f.sweepViewer.empty()) {
+        const auto [from, to] = parseVec3Range(f.sweepViewer, "--sweep-viewer");
+        sweep.viewer = Segment{from, to};
+        probe.viewer = {false, from, Vec3(0.0, 0.0, -1.0)};
+    }
+
+    const bool newLights = !f.lights.empty() || !f.lightDirections.empty() || !f.sweepLight.empty();
+    if (newLights) {
+        probe.lights.clear();
+        if (!f.sweepLight.empty()) {
+            const auto [from, to] = parseVec3Range(f.sweepLight, "--sweep-light");
+            sweep.light = Segment{from, to};
+            Light light;
+            light.position = from;
+            probe.lights.push_back(light);
+        }
+        for (const std::string& p : f.lights) {
+            Light light;
+            light.position = parseVec3(p, "--light");
+            probe.lights.push_back(light);
+        }
+        for (const std::string& d : f.lightDirections) {
+            Light light;
+            light.type = LightType::directional;
+            light.direction = unitFlag(d, "--light-direction");
+            probe.lights.push_back(light);
+        }
+    } else if (!fromFile) {
+        throw FlagError{"--light",
+                        "at least one --light, --light-direction or --sweep-light is "
+                        "required"};
+    }
+    if (!f.ip.empty()) {
+        if (f.ip.size() != 1 && f.ip.size() != probe.lights.size())
+            throw FlagError{
+                "--ip", fmt::format("give one --ip, or one per light ({})", probe.lights.size())};
+        for (std::size_t i = 0; i < probe.lights.size(); ++i)
+            probe.lights[i].intensity = parseRgb(f.ip[f.ip.size() == 1 ? 0 : i], "--ip");
+    }
+    const bool polynomialFlags = !f.kc.empty() || !f.kl.empty() || !f.kq.empty();
+    if (polynomialFlags && f.attenuation != "polynomial")
+        throw FlagError{!f.kc.empty()   ? "--kc"
+                        : !f.kl.empty() ? "--kl"
+                                        : "--kq",
+                        "only applies with --attenuation polynomial"};
+    for (Light& light : probe.lights) {
+        if (light.type == LightType::directional) continue;
+        if (!f.attenuation.empty()) light.attenuation = yaml::parseAttenuation(f.attenuation);
+        if (!f.kc.empty()) light.constant = parseNumber(f.kc, "--kc");
+        if (!f.kl.empty()) light.linear = parseNumber(f.kl, "--kl");
+        if (!f.kq.empty()) light.quadratic = parseNumber(f.kq, "--kq");
+    }
+
+    Material& m = probe.material;
+    if (!f.kd.empty()) m.diffuse = parseRgb(f.kd, "--kd");
+    if (!f.ka.empty()) {
+        m.ambient = parseRgb(f.ka, "--ka");
+    } else if (!fromFile) {
+        m.ambient = m.diffuse;  // "Ka e Kd são vulgarmente iguais"
+    }
+    if (!f.ks.empty()) m.specular = parseRgb(f.ks, "--ks");
+    if (!f.n.empty()) m.shininess = parseRgb(f.n, "--n");
+    if (!f.od.empty()) m.diffuseColor = parseRgb(f.od, "--od");
+    if (!f.os.empty()) m.specularColor = parseRgb(f.os, "--os");
+    if (!f.ia.empty()) {
+        probe.ambientIntensity = parseRgb(f.ia, "--ia");
+        const Rgb& ia = probe.ambientIntensity;
+        if (ia.r < 0.0 || ia.g < 0.0 || ia.b < 0.0) throw FlagError{"--ia", "Ia must be >= 0"};
+    }
+    if (!f.specular.empty()) probe.options.specularModel = yaml::parseSpecularModel(f.specular);
+
+    if (sweeping) {
+        if (f.samples != 0) sweep.samples = f.samples;
+        probe.sweep = sweep;
+    } else if (f.samples != 0) {
+        throw FlagError{"--samples", "only applies with --sweep-light or --sweep-viewer"};
+    }
+}
+
+std::string num(double v) { return fmt::format("{:.6g}", v); }
+
+std::string vec(const Vec3& v) { return fmt::format("({}, {}, {})", num(v.x), num(v.y), num(v.z)); }
+
+std::string channels(const Rgb& c) {
+    return fmt::format("{:>12.6g}{:>12.6g}{:>12.6g}", c.r, c.g, c.b);
+}
+
+std::string intensity(const Rgb& c) {
+    if (c.r == c.g && c.g == c.b) return num(c.r);
+    return vec(c);
+}
+
+const char* attenuationFormula(const Light& light) {
+    if (light.type == LightType::directional) return "1 (directional)";
+    switch (light.attenuation) {
+        case AttenuationMode::none:
+            return "1 (none)";
+        case AttenuationMode::linear:
+            return "1/d (linear)";
+        case AttenuationMode::quadratic:
+            return "1/d^2 (quadratic)";
+        case AttenuationMode::polynomial:
+            return "min(1, 1/(kc + kl d + kq d^2)) (polynomial)";
+    }
+    return "";
+}
+
+std::string pointTitle(const ProbePoint& p, std::size_t index) {
+    return p.name.empty() ? fmt::format("point {}", index + 1) : fmt::format("point {}", p.name);
+}
+
+void printTable(const Probe& probe, const std::vector<PointResult>& results) {
+    const bool blinn = probe.options.specularModel == SpecularModel::blinn;
+    for (std::size_t i = 0; i < results.size(); ++i) {
+        const PointResult& r = results[i];
+        fmt::print("{} {}   N = {}   V = {}\n", pointTitle(r.point, i),
+                   vec(r.point.surface.position), vec(r.point.surface.normal),
+                   vec(r.breakdown.toViewer));
+        fmt::print("  {:<40}{:>12}{:>12}{:>12}\n", "", "R", "G", "B");
+        fmt::print("  {:<40}{}\n", "ambient   ka*Ia*Od", channels(r.breakdown.ambient));
+        for (std::size_t j = 0; j < r.lights.size(); ++j) {
+            const Light& light = probe.lights[j];
+            const LightTerms& t = r.lights[j];
+            if (light.type == LightType::directional) {
+                fmt::print("  light {}: directional, travelling along {}\n", j + 1,
+                           vec(light.direction));
+            } else {
+                fmt::print("  light {}: {} at {}\n", j + 1,
+                           light.type == LightType::spot ? "spot" : "point", vec(light.position));
+            }
+            fmt::print("    d = {}   f_att = {} = {}\n",
+                       std::isfinite(t.distance) ? num(t.distance) : std::string("inf"),
+                       attenuationFormula(light), num(t.attenuation));
+            fmt::print("    L = {}   R = {}   H = {}\n", vec(t.toLight), vec(t.reflected),
+                       vec(t.halfway));
+            fmt::print("    N.L = {}   R.V = {}   N.H = {}\n", num(t.nDotL), num(t.rDotV),
+                       num(t.nDotH));
+            fmt::print("    {:<38}{}\n", "diffuse  f_att*Ip*kd*Od*(N.L)", channels(t.diffuse));
+            fmt::print(
+                "    {:<38}{}\n",
+                blinn ? "specular f_att*Ip*ks*Os*(N.H)^n" : "specular f_att*Ip*ks*Os*(R.V)^n",
+                channels(t.specular));
+        }
+        fmt::print("  {:<40}{}\n\n", "I = ambient + sum(diffuse + specular)",
+                   channels(r.breakdown.total));
+    }
+}
+
+void printSweepTable(const Probe& probe, const SweepResult& result) {
+    const Sweep& sweep = *probe.sweep;
+    fmt::print("sweep: {} samples, t from 0 to 1", sweep.samples);
+    if (sweep.light) fmt::print("; light {} -> {}", vec(sweep.light->from), vec(sweep.light->to));
+    if (sweep.viewer)
+        fmt::print("; viewer {} -> {}", vec(sweep.viewer->from), vec(sweep.viewer->to));
+    fmt::print("\n\n{:>6}  {:<28}{:<28}", "t", "light", "viewer");
+    for (std::size_t i = 0; i < probe.points.size(); ++i)
+        fmt::print(
+            "{:>14}",
+            "I(" + (probe.points[i].name.empty() ? std::to_string(i + 1) : probe.points[i].name) +
+                ")");
+    fmt::print("\n");
+    for (const SweepSample& s : result.samples) {
+        fmt::print("{:>6.3f}  {:<28}{:<28}", s.t, vec(s.light), vec(s.viewer));
+        for (const PointResult& r : s.points) fmt::print("{:>14}", intensity(r.breakdown.total));
+        fmt::print("\n");
+    }
+    fmt::print("\ngreatest intensity (by the sum of R, G, B):\n");
+    for (const SweepMaximum& m : result.maxima) {
+        const SweepSample& s = result.samples[m.sample];
+        fmt::print("  {}: I = {} at t = {} (light {}, viewer {})\n",
+                   pointTitle(probe.points[m.point], m.point), intensity(m.intensity), num(m.t),
+                   vec(s.light), vec(s.viewer));
+    }
+}
+
+}  // namespace
+
+int runEval(const EvalFlags& f) {
+    Probe probe;
+    try {
+        if (!f.probeFile.empty()) probe = loadProbeFile(f.probeFile);
+    } catch (const Error& e) {
+        fmt::print(stderr, "{}\n", e.what());
+        return kExitBadInput;
+    }
+    try {
+        applyFlags(f, probe);
+        // The file itself was checked when loaded: what fails now comes from the flags.
+        if (auto bad = check(probe)) throw FlagError{flagFor(bad->field), bad->message};
+    } catch (const FlagError& e) {
+        fmt::print(stderr, "illum eval: error: {}: {}\n", e.flag, e.what);
+        return kExitUsage;
+    } catch (const Error& e) {
+        fmt::print(stderr, "illum eval: error: {}\n", e.message());
+        return f.probeFile.empty() ? kExitUsage : kExitBadInput;
+    }
+
+    if (probe.sweep) {
+        const SweepResult result = evaluateSweep(probe);
+        if (f.json) {
+            fmt::print("{}\n", sweepJson(result).dump(2));
+        } else {
+            printSweepTable(probe, result);
+        }
+    } else {
+        const std::vector<PointResult> results = evaluate(probe);
+        if (f.json) {
+            fmt::print("{}\n", evaluationJson(results).dump(2));
+        } else {
+            printTable(probe, results);
+        }
+    }
+    return kExitOk;
+}
+
+}  // namespace illum::app

@@ -1,0 +1,3 @@
+#include "illum/app/cli.h"
+
+int main(int argc, char** argv) { return illum::app::run(argc, argv); }

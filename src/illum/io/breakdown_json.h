@@ -1,0 +1,23 @@
+#pragma once
+
+// The shading breakdown as JSON, the one shape shared by `illum eval --json`, `illum explain
+// --json` and the viewer's API (docs/model.md, "JSON output").
+
+#include <nlohmann/json.hpp>
+
+#include "illum/shading/probe.h"
+
+namespace illum {
+
+nlohmann::json toJson(const Vec3& v);
+/// {"d", "f_att", "spot", "N.L", "R.V", "N.H", "L", "R", "H", "diffuse", "specular"};
+/// "d" is null for a directional light.
+nlohmann::json toJson(const LightTerms& terms);
+/// {"point", "name"?, "normal", "V", "I", "ambient", "diffuse", "specular", "lights"}.
+nlohmann::json toJson(const PointResult& result);
+/// {"points": [...]}.
+nlohmann::json evaluationJson(const std::vector<PointResult>& results);
+/// {"samples": [{"t", "light", "viewer", "points"}], "max": [{"point", "name"?, "t", "I"}]}.
+nlohmann::json sweepJson(const SweepResult& result);
+
+}  // namespace illum

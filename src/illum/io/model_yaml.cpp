@@ -1,0 +1,131 @@
+#include "illum/io/model_yaml.h"
+
+#include <fmt/format.h>
+
+#include "illum/io/yaml_reader.h"
+#include "illum/shading/validate.h"
+
+namespace illum::yaml {
+
+namespace {
+
+// Throws the first range error of `value` at the position of its key in `map`.
+template <typename T>
+void checkAt(const MapReader& map, const T& value) {
+    if (auto bad = check(value)) {
+        const char* key = bad->field.c_str();
+        const YAML::Node at = map.has(key) ? map.get(key) : map.node();
+        fail(at, map.file(), bad->message);
+    }
+}
+
+}  // namespace
+
+AttenuationMode parseAttenuation(const std::string& name) {
+    if (name == "none") return AttenuationMode::none;
+    if (name == "linear") return AttenuationMode::linear;
+    if (name == "quadratic") return AttenuationMode::quadratic;
+    if (name == "polynomial") return AttenuationMode::polynomial;
+    throw Error(
+        fmt::format("unknown attenuation '{}' (expected none, linear, quadratic or "
+                    "polynomial)",
+                    name));
+}
+
+SpecularModel parseSpecularModel(const std::string& name) {
+    if (name == "phong") return SpecularModel::phong;
+    if (name == "blinn") return SpecularModel::blinn;
+    throw Error(fmt::format("unknown specular model '{}' (expected phong or blinn)", name));
+}
+
+Material readMaterial(const YAML::Node& node, const std::string& file) {
+    const MapReader map(node, file, "material", {"ka", "kd", "ks", "n", "color", "specular_color"});
+    Material m;
+    if (map.has("kd")) m.diffuse = readRgb(map.get("kd"), file);
+    // "Ka e Kd são vulgarmente iguais": without ka, ka = kd.
+    m.ambient = map.has("ka") ? readRgb(map.get("ka"), file) : m.diffuse;
+    if (map.has("ks")) m.specular = readRgb(map.get("ks"), file);
+    if (map.has("n")) m.shininess = readRgb(map.get("n"), file);
+    if (map.has("color")) m.diffuseColor = readRgb(map.get("color"), file);
+    if (map.has("specular_color")) m.specularColor = readRgb(map.get("specular_color"), file);
+    checkAt(map, m);
+    return m;
+}
+
+Light readLight(const YAML::Node& node, const std::string& file) {
+    if (!node.IsMap()) fail(node, file, "a light must be a mapping");
+    Light light;
+    const YAML::Node typeNode = node["type"];
+    const std::string type = typeNode ? readChoice(typeNode, file, {"point", "directional", "spot"})
+                                      : std::string("point");
+    std::vector<std::string> allowed = {"type", "intensity"};
+    const char* what = "point light";
+    if (type == "point") {
+        light.type = LightType::point;
+        allowed.insert(allowed.end(), {"position", "attenuation", "kc", "kl", "kq"});
+    } else if (type == "directional") {
+        light.type = LightType::directional;
+        what = "directional light";
+        allowed.insert(allowed.end(), {"direction"});
+    } else {
+        light.type = LightType::spot;
+        what = "spot light";
+        allowed.insert(allowed.end(), {"position", "direction", "attenuation", "kc", "kl", "kq",
+                                       "cutoff", "exponent"});
+    }
+    const MapReader map(node, file, what, allowed);
+    if (light.type != LightType::directional)
+        light.position = readVec3(map.require("position"), file);
+    if (light.type != LightType::point) light.direction = readVec3(map.require("direction"), file);
+    if (map.has("intensity")) light.intensity = readRgb(map.get("intensity"), file);
+    if (map.has("attenuation")) {
+        const YAML::Node at = map.get("attenuation");
+        light.attenuation =
+            parseAttenuation(readChoice(at, file, {"none", "linear", "quadratic", "polynomial"}));
+    }
+    if (map.has("kc")) light.constant = readNumber(map.get("kc"), file);
+    if (map.has("kl")) light.linear = readNumber(map.get("kl"), file);
+    if (map.has("kq")) light.quadratic = readNumber(map.get("kq"), file);
+    if ((map.has("kc") || map.has("kl") || map.has("kq")) &&
+        light.attenuation != AttenuationMode::polynomial) {
+        const char* key = map.has("kc") ? "kc" : map.has("kl") ? "kl" : "kq";
+        fail(map.get(key), file, fmt::format("'{}' only applies to attenuation: polynomial", key));
+    }
+    if (map.has("cutoff")) light.cutoffDegrees = readNumber(map.get("cutoff"), file);
+    if (map.has("exponent")) light.spotExponent = readNumber(map.get("exponent"), file);
+    if (light.type == LightType::spot && !map.has("cutoff"))
+        fail(node, file, "a spot light needs 'cutoff' (degrees)");
+    checkAt(map, light);
+    if (light.type != LightType::point) light.direction = glm::normalize(light.direction);
+    return light;
+}
+
+void readModelOptions(const YAML::Node& node, const std::string& file, ModelOptions& options) {
+    if (node["specular"])
+        options.specularModel =
+            parseSpecularModel(readChoice(node["specular"], file, {"phong", "blinn"}));
+    if (const YAML::Node terms = node["terms"]) {
+        if (!terms.IsSequence()) fail(terms, file, "terms must be a list, e.g. [ambient, diffuse]");
+        options.ambient = options.diffuse = options.specular = false;
+        for (const YAML::Node& t : terms) {
+            const std::string name = readChoice(t, file, {"ambient", "diffuse", "specular"});
+            if (name == "ambient") options.ambient = true;
+            if (name == "diffuse") options.diffuse = true;
+            if (name == "specular") options.specular = true;
+        }
+    }
+}
+
+DepthCue readDepthCue(const YAML::Node& node, const std::string& file) {
+    const MapReader map(node, file, "depth_cue", {"front", "back", "sf", "sb", "color"});
+    DepthCue cue;
+    cue.front = readNumber(map.require("front"), file);
+    cue.back = readNumber(map.require("back"), file);
+    if (map.has("sf")) cue.frontScale = readNumber(map.get("sf"), file);
+    if (map.has("sb")) cue.backScale = readNumber(map.get("sb"), file);
+    if (map.has("color")) cue.color = readRgb(map.get("color"), file);
+    checkAt(map, cue);
+    return cue;
+}
+
+}  // namespace illum::yaml

@@ -1,0 +1,33 @@
+#pragma once
+
+// The lecture's model in YAML: materials, lights, model options and depth cueing, shared by
+// scene files and `illum eval` probe files. Every range error names file:line:col.
+
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include "illum/shading/depth_cue.h"
+#include "illum/shading/terms.h"
+
+namespace illum::yaml {
+
+/// {ka, kd, ks, n, color, specular_color}; ka defaults to kd.
+Material readMaterial(const YAML::Node& node, const std::string& file);
+
+/// {type: point|directional|spot, position, direction, intensity, attenuation, kc, kl, kq,
+///  cutoff, exponent}.
+Light readLight(const YAML::Node& node, const std::string& file);
+
+/// The `specular: phong|blinn` and `terms: [ambient, diffuse, specular]` keys of a model
+/// mapping into `options`; the caller's MapReader decides which other keys are allowed.
+void readModelOptions(const YAML::Node& node, const std::string& file, ModelOptions& options);
+
+/// {front, back, sf, sb, color}.
+DepthCue readDepthCue(const YAML::Node& node, const std::string& file);
+
+/// A light's attenuation mode by its name in files and flags.
+AttenuationMode parseAttenuation(const std::string& name);
+SpecularModel parseSpecularModel(const std::string& name);
+
+}  // namespace illum::yaml

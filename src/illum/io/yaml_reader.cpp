@@ -1,0 +1,181 @@
+#include "illum/io/yaml_reader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+namespace illum::yaml {
+
+namespace {
+
+std::size_t editDistance(std::string_view a, std::string_view b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t above = row[j];
+            const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + cost});
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+
+std::string describe(const YAML::Node& node) {
+    switch (node.Type()) {
+        case YAML::NodeType::Null:
+            return "nothing";
+        case YAML::NodeType::Scalar:
+            return fmt::format("'{}'", node.Scalar());
+        case YAML::NodeType::Sequence:
+            return "a list";
+        case YAML::NodeType::Map:
+            return "a mapping";
+        default:
+            return "nothing";
+    }
+}
+
+SourceLocation fromMark(const YAML::Mark& mark, const std::string& file) {
+    if (mark.line < 0) return {file, 0, 0};
+    return {file, mark.line + 1, mark.column + 1};
+}
+
+}  // namespace
+
+YAML::Node loadString(const std::string& text, const std::string& name) {
+    try {
+        return YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+        throw Error(fromMark(e.mark, name), e.msg);
+    }
+}
+
+YAML::Node loadFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(SourceLocation{path, 0, 0}, "cannot open file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return loadString(text.str(), path);
+}
+
+SourceLocation locate(const YAML::Node& node, const std::string& file) {
+    return fromMark(node.Mark(), file);
+}
+
+void fail(const YAML::Node& node, const std::string& file, const std::string& message) {
+    throw Error(locate(node, file), message);
+}
+
+std::string closestMatch(std::string_view word, const std::vector<std::string>& candidates) {
+    std::string best;
+    std::size_t bestDistance = std::max<std::size_t>(2, word.size() / 3) + 1;
+    for (const std::string& c : candidates) {
+        const std::size_t d = editDistance(word, c);
+        if (d < bestDistance) {
+            bestDistance = d;
+            best = c;
+        }
+    }
+    return best;
+}
+
+MapReader::MapReader(const YAML::Node& node, std::string file, std::string_view what,
+                     std::vector<std::string> names)
+    : node_(node), file_(std::move(file)), what_(what) {
+    if (!node_.IsMap()) fail(node_, file_, fmt::format("{} must be a mapping", what_));
+    for (const auto& entry : node_) {
+        if (!entry.first.IsScalar()) fail(entry.first, file_, "keys must be plain names");
+        const std::string key = entry.first.Scalar();
+        if (std::find(names.begin(), names.end(), key) != names.end()) continue;
+        const std::string suggestion = closestMatch(key, names);
+        if (!suggestion.empty())
+            fail(
+                entry.first, file_,
+                fmt::format("unknown key '{}' in {} (did you mean '{}'?)", key, what_, suggestion));
+        fail(entry.first, file_,
+             fmt::format("unknown key '{}' in {} (expected one of: {})", key, what_,
+                         fmt::join(names, ", ")));
+    }
+}
+
+bool MapReader::has(const char* key) const { return static_cast<bool>(node_[key]); }
+
+YAML::Node MapReader::get(const char* key) const { return node_[key]; }
+
+YAML::Node MapReader::require(const char* key) const {
+    YAML::Node value = node_[key];
+    if (!value) fail(node_, file_, fmt::format("{} needs '{}'", what_, key));
+    return value;
+}
+
+SourceLocation MapReader::keyLocation(const char* key) const {
+    for (const auto& entry : node_) {
+        if (entry.first.IsScalar() && entry.first.Scalar() == key)
+            return locate(entry.first, file_);
+    }
+    return locate(node_, file_);
+}
+
+double readNumber(const YAML::Node& node, const std::string& file) {
+    if (!node.IsScalar())
+        fail(node, file, fmt::format("expected a number, got {}", describe(node)));
+    const std::string& text = node.Scalar();
+    double value = 0.0;
+    if (!YAML::convert<double>::decode(node, value))
+        fail(node, file, fmt::format("expected a number, got '{}'", text));
+    if (!std::isfinite(value)) fail(node, file, fmt::format("'{}' is not a finite number", text));
+    return value;
+}
+
+int readInt(const YAML::Node& node, const std::string& file) {
+    const double value = readNumber(node, file);
+    if (value != std::floor(value) || std::fabs(value) > 2147483647.0)
+        fail(node, file, fmt::format("expected an integer, got '{}'", node.Scalar()));
+    return static_cast<int>(value);
+}
+
+bool readBool(const YAML::Node& node, const std::string& file) {
+    bool value = false;
+    if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value))
+        fail(node, file, fmt::format("expected true or false, got {}", describe(node)));
+    return value;
+}
+
+std::string readString(const YAML::Node& node, const std::string& file) {
+    if (!node.IsScalar()) fail(node, file, fmt::format("expected a name, got {}", describe(node)));
+    return node.Scalar();
+}
+
+Vec3 readVec3(const YAML::Node& node, const std::string& file) {
+    if (!node.IsSequence() || node.size() != 3)
+        fail(node, file, fmt::format("expected [x, y, z], got {}", describe(node)));
+    return {readNumber(node[0], file), readNumber(node[1], file), readNumber(node[2], file)};
+}
+
+Rgb readRgb(const YAML::Node& node, const std::string& file) {
+    if (node.IsScalar()) return Rgb(readNumber(node, file));
+    if (!node.IsSequence() || node.size() != 3)
+        fail(node, file, fmt::format("expected a number or [r, g, b], got {}", describe(node)));
+    return {readNumber(node[0], file), readNumber(node[1], file), readNumber(node[2], file)};
+}
+
+std::string readChoice(const YAML::Node& node, const std::string& file,
+                       const std::vector<std::string>& choices) {
+    const std::string value = readString(node, file);
+    if (std::find(choices.begin(), choices.end(), value) != choices.end()) return value;
+    const std::string suggestion = closestMatch(value, choices);
+    if (!suggestion.empty())
+        fail(node, file, fmt::format("unknown value '{}' (did you mean '{}'?)", value, suggestion));
+    fail(node, file,
+         fmt::format("unknown value '{}' (expected one of: {})", value, fmt::join(choices, ", ")));
+}
+
+}  // namespace illum::yaml

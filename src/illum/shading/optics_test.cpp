@@ -1,0 +1,61 @@
+#include "illum/shading/optics.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+namespace illum {
+namespace {
+
+constexpr double kTol = 1e-12;
+
+TEST(Reflect, MirrorsAboutTheNormal) {
+    const Vec3 r = reflect(glm::normalize(Vec3(1, -1, 0)), Vec3(0, 1, 0));
+    EXPECT_NEAR(r.x, 1.0 / std::sqrt(2.0), kTol);
+    EXPECT_NEAR(r.y, 1.0 / std::sqrt(2.0), kTol);
+    EXPECT_NEAR(r.z, 0.0, kTol);
+}
+
+TEST(Reflect, OfMinusLIsTheLecturesR) {
+    // R = 2N(N·L) − L with N = +y, L = (0.6, 0.8, 0): R = (−0.6, 0.8, 0).
+    const Vec3 r = reflect(-Vec3(0.6, 0.8, 0.0), Vec3(0, 1, 0));
+    EXPECT_NEAR(r.x, -0.6, kTol);
+    EXPECT_NEAR(r.y, 0.8, kTol);
+}
+
+TEST(Refract, NormalIncidenceGoesStraightThrough) {
+    const auto t = refract(Vec3(0, -1, 0), Vec3(0, 1, 0), 1.0 / 1.5);
+    ASSERT_TRUE(t);
+    EXPECT_NEAR(t->x, 0.0, kTol);
+    EXPECT_NEAR(t->y, -1.0, kTol);
+}
+
+TEST(Refract, ThirtyDegreesIntoGlass) {
+    // Snell: sin θr = sin 30° / 1.5 = 1/3, so T = (1/3, −√(8/9), 0), unit length.
+    const Vec3 d(std::sin(M_PI / 6.0), -std::cos(M_PI / 6.0), 0.0);
+    const auto t = refract(d, Vec3(0, 1, 0), 1.0 / 1.5);
+    ASSERT_TRUE(t);
+    EXPECT_NEAR(t->x, 1.0 / 3.0, kTol);
+    EXPECT_NEAR(t->y, -std::sqrt(8.0 / 9.0), kTol);
+    EXPECT_NEAR(glm::length(*t), 1.0, kTol);
+}
+
+TEST(Refract, CriticalAngleLeavingGlass) {
+    // From glass (1.5) into air: sin θc = 1/1.5, θc ≈ 41.81°. Just below it the ray leaves
+    // almost along the surface; just beyond, total internal reflection.
+    const double critical = std::asin(1.0 / 1.5);
+    const Vec3 n(0, 1, 0);  // the normal on the incident (inside) side
+    const auto refractAt = [&](double theta) {
+        return refract(Vec3(std::sin(theta), -std::cos(theta), 0.0), n, 1.5);
+    };
+    const auto below = refractAt(critical - 1e-4);
+    ASSERT_TRUE(below);
+    // sin θr = 1.5 sin θi, so the exit angle is close to 90°.
+    EXPECT_NEAR(below->x, 1.5 * std::sin(critical - 1e-4), 1e-12);
+    EXPECT_GT(below->x, 0.999);
+    EXPECT_FALSE(refractAt(critical + 1e-4));
+    EXPECT_FALSE(refractAt(60.0 * M_PI / 180.0));
+}
+
+}  // namespace
+}  // namespace illum

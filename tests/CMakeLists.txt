@@ -1,0 +1,16 @@
+# Unit tests sit beside the code as *_test.cpp and link only into this binary.
+add_executable(illum_tests
+    ${PROJECT_SOURCE_DIR}/src/illum/shading/terms_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/shading/optics_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/shading/depth_cue_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/shading/probe_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/io/probe_yaml_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/app/eval_cli_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/testing/run_command.cpp
+)
+target_link_libraries(illum_tests PRIVATE illum GTest::gtest_main illum_warnings)
+target_compile_definitions(illum_tests PRIVATE
+    ILLUM_CLI_PATH="$<TARGET_FILE:illum_cli>"
+    ILLUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(illum_tests illum_cli)
+gtest_discover_tests(illum_tests DISCOVERY_TIMEOUT 60)
