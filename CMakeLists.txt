@@ -9,6 +9,7 @@ endif()
 option(ILLUM_WERROR "Treat compiler warnings as errors" OFF)
 option(ILLUM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ILLUM_BUILD_TESTS "Build the unit and CLI tests" ON)
+option(ILLUM_LINT_TESTS "Add clang-format and clang-tidy checks to the test suite" ON)
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
@@ -39,13 +40,6 @@ endif()
 
 add_subdirectory(src)
 
-if(ILLUM_BUILD_TESTS)
-    enable_testing()
-    find_package(GTest REQUIRED)
-    include(GoogleTest)
-    add_subdirectory(tests)
-endif()
-
 # Formatting and lint targets over the project's own sources.
 file(GLOB_RECURSE ILLUM_ALL_SOURCES CONFIGURE_DEPENDS
     ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/*.h
@@ -63,3 +57,11 @@ if(CLANG_TIDY)
         COMMAND ${PROJECT_SOURCE_DIR}/scripts/tidy.sh ${PROJECT_BINARY_DIR}
         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} COMMENT "clang-tidy")
 endif()
+
+if(ILLUM_BUILD_TESTS)
+    enable_testing()
+    find_package(GTest REQUIRED)
+    include(GoogleTest)
+    add_subdirectory(tests)
+endif()
+

@@ -14,3 +14,16 @@ target_compile_definitions(illum_tests PRIVATE
     ILLUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(illum_tests illum_cli)
 gtest_discover_tests(illum_tests DISCOVERY_TIMEOUT 60)
+
+# Lint: the sources are clang-format clean and clang-tidy clean (naming, bugprone, performance).
+if(CLANG_FORMAT AND ILLUM_LINT_TESTS)
+    add_test(NAME lint.clang-format
+        COMMAND ${CLANG_FORMAT} --dry-run -Werror ${ILLUM_ALL_SOURCES}
+        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
+if(CLANG_TIDY AND ILLUM_LINT_TESTS)
+    add_test(NAME lint.clang-tidy
+        COMMAND ${PROJECT_SOURCE_DIR}/scripts/tidy.sh ${PROJECT_BINARY_DIR}
+        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(lint.clang-tidy PROPERTIES TIMEOUT 900)
+endif()

@@ -170,3 +170,21 @@ TEST(EvalCli, BadProbeFileExitsOneWithPosition) {
 
 }  // namespace
 }  // namespace illum
+
+namespace illum {
+namespace {
+
+TEST(EvalCli, ExerciseProbeExample) {
+    const auto r = testing::runIllum(std::string("eval ") + ILLUM_SOURCE_DIR +
+                                     "/examples/lecture/exercise-probe.yaml --json");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j["max"].size(), 3u);
+    EXPECT_EQ(j["max"][1]["name"], "P");
+    // The light is overhead P at t = 0.5: I = ka·Ia + kd·Ip·1 = 1.
+    EXPECT_DOUBLE_EQ(j["max"][1]["t"].get<double>(), 0.5);
+    EXPECT_NEAR(j["max"][1]["I"][0].get<double>(), 1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace illum

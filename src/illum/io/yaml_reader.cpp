@@ -169,7 +169,7 @@ Rgb readRgb(const YAML::Node& node, const std::string& file) {
 
 std::string readChoice(const YAML::Node& node, const std::string& file,
                        const std::vector<std::string>& choices) {
-    const std::string value = readString(node, file);
+    std::string value = readString(node, file);
     if (std::find(choices.begin(), choices.end(), value) != choices.end()) return value;
     const std::string suggestion = closestMatch(value, choices);
     if (!suggestion.empty())

@@ -1,0 +1,17 @@
+# The lecture's exercise as an `illum eval` probe: a horizontal surface (Ka = Kd = 0.5, Ks = 0,
+# n = 1) with points A, P and B; the light moves from PL0 to PL1 while the viewer moves from PV0
+# to PV1 at the same speed.  illum eval examples/lecture/exercise-probe.yaml
+points:
+  - {name: A, position: [-3, 0, 0]}
+  - {name: P, position: [0, 0, 0]}
+  - {name: B, position: [3, 0, 0]}
+normal: [0, 1, 0]
+material: {ka: 0.5, kd: 0.5, ks: 0, n: 1}
+ambient: 1
+lights:
+  - {type: point, position: [-6, 4, 0], intensity: 1}
+viewer: {position: [6, 4, 0]}
+sweep:
+  light: {from: [-6, 4, 0], to: [6, 4, 0]}    # PL0 -> PL1
+  viewer: {from: [6, 4, 0], to: [-6, 4, 0]}   # PV0 -> PV1
+  samples: 13

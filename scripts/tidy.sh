@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# clang-tidy over the project's own sources, using the compile database of build dir $1.
+# Exits non-zero on any finding (.clang-tidy sets WarningsAsErrors).
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${1:?usage: scripts/tidy.sh BUILD_DIR}
+cd "$root"
+mapfile -t files < <(git ls-files 'src/*.cpp' 2>/dev/null || find src -name '*.cpp')
+jobs=$(nproc 2>/dev/null || echo 2)
+printf '%s\n' "${files[@]}" |
+    xargs -P "$jobs" -n 4 clang-tidy -p "$build" --quiet 2>&1 |
+    grep -v -E '^[0-9]+ warnings? (and [0-9]+ errors? )?generated|^Suppressed|^Use -header-filter|^Error while processing' |
+    tee "$build/tidy.log" || true
+! grep -q -E 'warning:|error:' "$build/tidy.log"
