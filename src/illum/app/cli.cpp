@@ -7,6 +7,7 @@
 
 #include "illum/app/eval_command.h"
 #include "illum/app/exit_codes.h"
+#include "illum/app/render_command.h"
 #include "illum/version.h"
 
 namespace illum::app {
@@ -20,6 +21,8 @@ int run(int argc, char** argv) {
 
     EvalFlags evalFlags;
     CLI::App* eval = addEvalCommand(app, evalFlags);
+    RenderFlags renderFlags;
+    CLI::App* renderCmd = addRenderCommand(app, renderFlags);
 
     try {
         app.parse(argc, argv);
@@ -29,6 +32,7 @@ int run(int argc, char** argv) {
         return kExitUsage;
     }
     if (eval->parsed()) return runEval(evalFlags);
+    if (renderCmd->parsed()) return runRender(renderFlags);
     return kExitUsage;
 }
 

@@ -38,7 +38,7 @@ SpecularModel parseSpecularModel(const std::string& name) {
     throw Error(fmt::format("unknown specular model '{}' (expected phong or blinn)", name));
 }
 
-Material readMaterial(const YAML::Node& node, const std::string& file) {
+Material readMaterial(const YAML::Node& node, const Source& file) {
     const MapReader map(node, file, "material", {"ka", "kd", "ks", "n", "color", "specular_color"});
     Material m;
     if (map.has("kd")) m.diffuse = readRgb(map.get("kd"), file);
@@ -52,7 +52,7 @@ Material readMaterial(const YAML::Node& node, const std::string& file) {
     return m;
 }
 
-Light readLight(const YAML::Node& node, const std::string& file) {
+Light readLight(const YAML::Node& node, const Source& file) {
     if (!node.IsMap()) fail(node, file, "a light must be a mapping");
     Light light;
     const YAML::Node typeNode = node["type"];
@@ -100,7 +100,7 @@ Light readLight(const YAML::Node& node, const std::string& file) {
     return light;
 }
 
-void readModelOptions(const YAML::Node& node, const std::string& file, ModelOptions& options) {
+void readModelOptions(const YAML::Node& node, const Source& file, ModelOptions& options) {
     if (node["specular"])
         options.specularModel =
             parseSpecularModel(readChoice(node["specular"], file, {"phong", "blinn"}));
@@ -116,14 +116,15 @@ void readModelOptions(const YAML::Node& node, const std::string& file, ModelOpti
     }
 }
 
-DepthCue readDepthCue(const YAML::Node& node, const std::string& file) {
-    const MapReader map(node, file, "depth_cue", {"front", "back", "sf", "sb", "color"});
+DepthCue readDepthCue(const YAML::Node& node, const Source& file) {
+    const MapReader map(node, file, "depth_cue", {"front", "back", "sf", "sb", "color", "radial"});
     DepthCue cue;
     cue.front = readNumber(map.require("front"), file);
     cue.back = readNumber(map.require("back"), file);
     if (map.has("sf")) cue.frontScale = readNumber(map.get("sf"), file);
     if (map.has("sb")) cue.backScale = readNumber(map.get("sb"), file);
     if (map.has("color")) cue.color = readRgb(map.get("color"), file);
+    if (map.has("radial")) cue.radial = readBool(map.get("radial"), file);
     checkAt(map, cue);
     return cue;
 }

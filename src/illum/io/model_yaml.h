@@ -7,24 +7,25 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "illum/io/yaml_reader.h"
 #include "illum/shading/depth_cue.h"
 #include "illum/shading/terms.h"
 
 namespace illum::yaml {
 
 /// {ka, kd, ks, n, color, specular_color}; ka defaults to kd.
-Material readMaterial(const YAML::Node& node, const std::string& file);
+Material readMaterial(const YAML::Node& node, const Source& file);
 
 /// {type: point|directional|spot, position, direction, intensity, attenuation, kc, kl, kq,
 ///  cutoff, exponent}.
-Light readLight(const YAML::Node& node, const std::string& file);
+Light readLight(const YAML::Node& node, const Source& file);
 
 /// The `specular: phong|blinn` and `terms: [ambient, diffuse, specular]` keys of a model
 /// mapping into `options`; the caller's MapReader decides which other keys are allowed.
-void readModelOptions(const YAML::Node& node, const std::string& file, ModelOptions& options);
+void readModelOptions(const YAML::Node& node, const Source& file, ModelOptions& options);
 
-/// {front, back, sf, sb, color}.
-DepthCue readDepthCue(const YAML::Node& node, const std::string& file);
+/// {front, back, sf, sb, color, radial}.
+DepthCue readDepthCue(const YAML::Node& node, const Source& file);
 
 /// A light's attenuation mode by its name in files and flags.
 AttenuationMode parseAttenuation(const std::string& name);

@@ -9,12 +9,12 @@ namespace {
 
 using namespace illum::yaml;
 
-Segment readSegment(const YAML::Node& node, const std::string& file) {
+Segment readSegment(const YAML::Node& node, const Source& file) {
     const MapReader map(node, file, "sweep path", {"from", "to"});
     return {readVec3(map.require("from"), file), readVec3(map.require("to"), file)};
 }
 
-Viewer readViewer(const YAML::Node& node, const std::string& file) {
+Viewer readViewer(const YAML::Node& node, const Source& file) {
     const MapReader map(node, file, "viewer", {"position", "direction"});
     Viewer viewer;
     if (map.has("position") == map.has("direction"))
@@ -31,13 +31,13 @@ Viewer readViewer(const YAML::Node& node, const std::string& file) {
     return viewer;
 }
 
-Vec3 readNormal(const YAML::Node& node, const std::string& file) {
+Vec3 readNormal(const YAML::Node& node, const Source& file) {
     const Vec3 n = readVec3(node, file);
     if (!(glm::length(n) > 0.0)) fail(node, file, "the normal must not be the zero vector");
     return glm::normalize(n);
 }
 
-Probe readProbe(const YAML::Node& root, const std::string& file) {
+Probe readProbe(const YAML::Node& root, const Source& file) {
     const MapReader map(
         root, file, "probe file",
         {"points", "normal", "material", "ambient", "lights", "viewer", "model", "sweep"});

@@ -43,9 +43,13 @@ std::string describe(const YAML::Node& node) {
     }
 }
 
-SourceLocation fromMark(const YAML::Mark& mark, const std::string& file) {
-    if (mark.line < 0) return {file, 0, 0};
-    return {file, mark.line + 1, mark.column + 1};
+SourceLocation fromMark(const YAML::Mark& mark, const Source& source) {
+    if (mark.line < 0) return {source.file, 0, 0};
+    const int override = mark.line - source.lineCount;
+    if (!source.overrides.empty() && override >= 0 &&
+        override < static_cast<int>(source.overrides.size()))
+        return {"--set " + source.overrides[override], 1, mark.column + 1};
+    return {source.file, mark.line + 1, mark.column + 1};
 }
 
 }  // namespace
@@ -54,7 +58,16 @@ YAML::Node loadString(const std::string& text, const std::string& name) {
     try {
         return YAML::Load(text);
     } catch (const YAML::Exception& e) {
-        throw Error(fromMark(e.mark, name), e.msg);
+        throw Error(fromMark(e.mark, Source(name)), e.msg);
+    }
+}
+
+YAML::Node loadOverride(const std::string& value, const Source& source, int index) {
+    const std::string text = std::string(source.lineCount + index, '\n') + value;
+    try {
+        return YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+        throw Error(fromMark(e.mark, source), e.msg);
     }
 }
 
@@ -66,11 +79,11 @@ YAML::Node loadFile(const std::string& path) {
     return loadString(text.str(), path);
 }
 
-SourceLocation locate(const YAML::Node& node, const std::string& file) {
+SourceLocation locate(const YAML::Node& node, const Source& file) {
     return fromMark(node.Mark(), file);
 }
 
-void fail(const YAML::Node& node, const std::string& file, const std::string& message) {
+void fail(const YAML::Node& node, const Source& file, const std::string& message) {
     throw Error(locate(node, file), message);
 }
 
@@ -87,7 +100,7 @@ std::string closestMatch(std::string_view word, const std::vector<std::string>& 
     return best;
 }
 
-MapReader::MapReader(const YAML::Node& node, std::string file, std::string_view what,
+MapReader::MapReader(const YAML::Node& node, Source file, std::string_view what,
                      std::vector<std::string> names)
     : node_(node), file_(std::move(file)), what_(what) {
     if (!node_.IsMap()) fail(node_, file_, fmt::format("{} must be a mapping", what_));
@@ -124,7 +137,7 @@ SourceLocation MapReader::keyLocation(const char* key) const {
     return locate(node_, file_);
 }
 
-double readNumber(const YAML::Node& node, const std::string& file) {
+double readNumber(const YAML::Node& node, const Source& file) {
     if (!node.IsScalar())
         fail(node, file, fmt::format("expected a number, got {}", describe(node)));
     const std::string& text = node.Scalar();
@@ -135,39 +148,39 @@ double readNumber(const YAML::Node& node, const std::string& file) {
     return value;
 }
 
-int readInt(const YAML::Node& node, const std::string& file) {
+int readInt(const YAML::Node& node, const Source& file) {
     const double value = readNumber(node, file);
     if (value != std::floor(value) || std::fabs(value) > 2147483647.0)
         fail(node, file, fmt::format("expected an integer, got '{}'", node.Scalar()));
     return static_cast<int>(value);
 }
 
-bool readBool(const YAML::Node& node, const std::string& file) {
+bool readBool(const YAML::Node& node, const Source& file) {
     bool value = false;
     if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value))
         fail(node, file, fmt::format("expected true or false, got {}", describe(node)));
     return value;
 }
 
-std::string readString(const YAML::Node& node, const std::string& file) {
+std::string readString(const YAML::Node& node, const Source& file) {
     if (!node.IsScalar()) fail(node, file, fmt::format("expected a name, got {}", describe(node)));
     return node.Scalar();
 }
 
-Vec3 readVec3(const YAML::Node& node, const std::string& file) {
+Vec3 readVec3(const YAML::Node& node, const Source& file) {
     if (!node.IsSequence() || node.size() != 3)
         fail(node, file, fmt::format("expected [x, y, z], got {}", describe(node)));
     return {readNumber(node[0], file), readNumber(node[1], file), readNumber(node[2], file)};
 }
 
-Rgb readRgb(const YAML::Node& node, const std::string& file) {
+Rgb readRgb(const YAML::Node& node, const Source& file) {
     if (node.IsScalar()) return Rgb(readNumber(node, file));
     if (!node.IsSequence() || node.size() != 3)
         fail(node, file, fmt::format("expected a number or [r, g, b], got {}", describe(node)));
     return {readNumber(node[0], file), readNumber(node[1], file), readNumber(node[2], file)};
 }
 
-std::string readChoice(const YAML::Node& node, const std::string& file,
+std::string readChoice(const YAML::Node& node, const Source& file,
                        const std::vector<std::string>& choices) {
     std::string value = readString(node, file);
     if (std::find(choices.begin(), choices.end(), value) != choices.end()) return value;

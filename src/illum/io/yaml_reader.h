@@ -14,16 +14,32 @@
 
 namespace illum::yaml {
 
+/// Where YAML text came from, for diagnostics: a file, plus the `--set key=value` overrides
+/// grafted onto its tree. An override's value is parsed as a document that starts after
+/// `lineCount` + k blank lines, so its marks say which override it is (see locate()).
+struct Source {
+    Source(std::string fileName) : file(std::move(fileName)) {}  // NOLINT: implicit on purpose
+    Source(const char* fileName) : file(fileName) {}             // NOLINT: implicit on purpose
+
+    std::string file;
+    int lineCount = 0;                   ///< lines in the file; marks past it are overrides
+    std::vector<std::string> overrides;  ///< "path=value", in order
+};
+
 /// Parses a whole YAML file; syntax errors become Error with the position.
 YAML::Node loadFile(const std::string& path);
 /// Parses YAML text; `name` stands for the file in diagnostics.
 YAML::Node loadString(const std::string& text, const std::string& name);
 
-/// A value's position in `file` (yaml-cpp marks are 0-based; ours are 1-based).
-SourceLocation locate(const YAML::Node& node, const std::string& file);
+/// Parses the value of override `index` of `source` so that its marks point back at it.
+YAML::Node loadOverride(const std::string& value, const Source& source, int index);
+
+/// A value's position in `file` (yaml-cpp marks are 0-based; ours are 1-based); a value from
+/// an override reports "--set path=value" with the column within the value.
+SourceLocation locate(const YAML::Node& node, const Source& file);
 
 /// An Error at `node`'s position.
-[[noreturn]] void fail(const YAML::Node& node, const std::string& file, const std::string& message);
+[[noreturn]] void fail(const YAML::Node& node, const Source& file, const std::string& message);
 
 /// The closest of `candidates` to `word` by edit distance, or "" if none is close.
 std::string closestMatch(std::string_view word, const std::vector<std::string>& candidates);
@@ -31,7 +47,7 @@ std::string closestMatch(std::string_view word, const std::vector<std::string>& 
 /// A mapping whose keys must all be in the allowed list ("did you mean" for near misses).
 class MapReader {
   public:
-    MapReader(const YAML::Node& node, std::string file, std::string_view what,
+    MapReader(const YAML::Node& node, Source file, std::string_view what,
               std::vector<std::string> allowed);
 
     bool has(const char* key) const;
@@ -43,24 +59,24 @@ class MapReader {
     SourceLocation keyLocation(const char* key) const;
 
     const YAML::Node& node() const { return node_; }
-    const std::string& file() const { return file_; }
+    const Source& file() const { return file_; }
 
   private:
     YAML::Node node_;
-    std::string file_;
+    Source file_;
     std::string what_;
 };
 
-double readNumber(const YAML::Node& node, const std::string& file);
-int readInt(const YAML::Node& node, const std::string& file);
-bool readBool(const YAML::Node& node, const std::string& file);
-std::string readString(const YAML::Node& node, const std::string& file);
+double readNumber(const YAML::Node& node, const Source& file);
+int readInt(const YAML::Node& node, const Source& file);
+bool readBool(const YAML::Node& node, const Source& file);
+std::string readString(const YAML::Node& node, const Source& file);
 /// [x, y, z], finite.
-Vec3 readVec3(const YAML::Node& node, const std::string& file);
+Vec3 readVec3(const YAML::Node& node, const Source& file);
 /// A scalar (the same in every channel) or [r, g, b], finite.
-Rgb readRgb(const YAML::Node& node, const std::string& file);
+Rgb readRgb(const YAML::Node& node, const Source& file);
 /// One of `choices`, with "did you mean" on a near miss.
-std::string readChoice(const YAML::Node& node, const std::string& file,
+std::string readChoice(const YAML::Node& node, const Source& file,
                        const std::vector<std::string>& choices);
 
 }  // namespace illum::yaml

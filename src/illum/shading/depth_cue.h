@@ -14,6 +14,7 @@ struct DepthCue {
     double frontScale = 1.0;  ///< sf
     double backScale = 0.0;   ///< sb
     Rgb color{0.0};           ///< Idc, the atmosphere's colour
+    bool radial = false;      ///< depth is the distance to the eye, not eye-space depth
 };
 
 /// s0 = sb + (z0 − zb)(sf − sb)/(zf − zb) with z0 = −depth, zf = −front, zb = −back,

@@ -1,0 +1,34 @@
+#pragma once
+
+// `illum render`: a scene file (or the embedded sphere grid) to an image.
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace illum::app {
+
+/// Flags shared by every command that loads a scene (render, explain, serve).
+struct SceneFlags {
+    std::string scene;                   ///< empty: the embedded lecture figure
+    std::vector<std::string> overrides;  ///< --set path=value
+    int width = 0;                       ///< 0: the scene's
+    int height = 0;
+    int samples = 0;
+};
+
+struct RenderFlags {
+    SceneFlags scene;
+    std::string output;
+    int threads = 0;
+    bool quiet = false;
+};
+
+/// Adds --set, --width, --height, --samples and the positional scene to `cmd`.
+void addSceneFlags(CLI::App& cmd, SceneFlags& flags);
+
+CLI::App* addRenderCommand(CLI::App& app, RenderFlags& flags);
+int runRender(const RenderFlags& flags);
+
+}  // namespace illum::app

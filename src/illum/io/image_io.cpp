@@ -1,0 +1,217 @@
+#include "illum/io/image_io.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfOutputFile.h>
+#include <fmt/format.h>
+#include <spng.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "illum/util/error.h"
+
+namespace illum {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Linear values where the 8-bit sRGB code steps from v − 1 to v, for v = 1..255.
+const std::array<double, 255>& srgbThresholds() {
+    static const std::array<double, 255> thresholds = [] {
+        std::array<double, 255> t{};
+        for (int v = 1; v <= 255; ++v) {
+            const double s = (v - 0.5) / 255.0;  // the sRGB value halfway between codes
+            t[v - 1] = s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4);
+        }
+        return t;
+    }();
+    return thresholds;
+}
+
+std::uint8_t encodeChannel(float value, Encoding encoding, const std::array<double, 255>& t) {
+    if (!(value > 0.0f)) return 0;  // also NaN
+    if (value >= 1.0f) return 255;
+    if (encoding == Encoding::linear)
+        return static_cast<std::uint8_t>(std::lround(static_cast<double>(value) * 255.0));
+    return static_cast<std::uint8_t>(std::upper_bound(t.begin(), t.end(), value) - t.begin());
+}
+
+// A temporary file beside `path`, removed unless committed by renaming it onto `path`.
+class AtomicFile {
+  public:
+    explicit AtomicFile(const std::string& path) : target_(path) {
+        const fs::path p(path);
+        temp_ = (p.parent_path() / fmt::format(".{}.tmp-{}", p.filename().string(), ::getpid()))
+                    .string();
+    }
+    ~AtomicFile() {
+        if (!committed_) {
+            std::error_code ignored;
+            fs::remove(temp_, ignored);
+        }
+    }
+    AtomicFile(const AtomicFile&) = delete;
+    AtomicFile& operator=(const AtomicFile&) = delete;
+
+    const std::string& temp() const { return temp_; }
+
+    void commit() {
+        std::error_code ec;
+        fs::rename(temp_, target_, ec);
+        if (ec) throw Error(SourceLocation{target_, 0, 0}, "cannot write: " + ec.message());
+        committed_ = true;
+    }
+
+  private:
+    std::string target_;
+    std::string temp_;
+    bool committed_ = false;
+};
+
+void writeBytes(const std::string& path, const void* data, std::size_t size,
+                const std::string& target) {
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    if (!f)
+        throw Error(SourceLocation{target, 0, 0}, "cannot write: " + std::string(strerror(errno)));
+    const std::size_t written = std::fwrite(data, 1, size, f);
+    const bool ok = written == size && std::fflush(f) == 0;
+    if (std::fclose(f) != 0 || !ok)
+        throw Error(SourceLocation{target, 0, 0}, "cannot write: disk full?");
+}
+
+void writePng(const Image& image, const std::string& path, Encoding encoding,
+              const std::string& target) {
+    const std::vector<std::uint8_t> rgb = toRgb8(image, encoding);
+    std::unique_ptr<spng_ctx, decltype(&spng_ctx_free)> ctx(spng_ctx_new(SPNG_CTX_ENCODER),
+                                                            spng_ctx_free);
+    if (!ctx) throw Error("cannot create a PNG encoder");
+    spng_set_option(ctx.get(), SPNG_ENCODE_TO_BUFFER, 1);
+    // Rendered images are smooth and mostly flat: fast zlib levels lose little size.
+    spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, 2);
+    spng_set_option(ctx.get(), SPNG_FILTER_CHOICE, SPNG_FILTER_CHOICE_SUB | SPNG_FILTER_CHOICE_UP);
+    spng_ihdr ihdr{};
+    ihdr.width = static_cast<std::uint32_t>(image.width);
+    ihdr.height = static_cast<std::uint32_t>(image.height);
+    ihdr.bit_depth = 8;
+    ihdr.color_type = SPNG_COLOR_TYPE_TRUECOLOR;
+    spng_set_ihdr(ctx.get(), &ihdr);
+    if (encoding == Encoding::srgb) spng_set_srgb(ctx.get(), 0);  // perceptual intent
+    int err =
+        spng_encode_image(ctx.get(), rgb.data(), rgb.size(), SPNG_FMT_PNG, SPNG_ENCODE_FINALIZE);
+    if (err) throw Error(fmt::format("PNG encoding failed: {}", spng_strerror(err)));
+    std::size_t length = 0;
+    void* png = spng_get_png_buffer(ctx.get(), &length, &err);
+    if (!png || err) throw Error(fmt::format("PNG encoding failed: {}", spng_strerror(err)));
+    std::unique_ptr<void, decltype(&std::free)> owned(png, std::free);
+    writeBytes(path, png, length, target);
+}
+
+void writeExr(const Image& image, const std::string& path, const std::string& target) {
+    try {
+        Imf::Header header(image.width, image.height);
+        header.compression() = Imf::ZIP_COMPRESSION;
+        for (const char* c : {"R", "G", "B"}) header.channels().insert(c, Imf::Channel(Imf::FLOAT));
+        Imf::FrameBuffer frame;
+        auto* base = const_cast<char*>(reinterpret_cast<const char*>(image.pixels.data()));
+        const std::size_t xStride = 3 * sizeof(float);
+        const std::size_t yStride = xStride * image.width;
+        frame.insert("R", Imf::Slice(Imf::FLOAT, base, xStride, yStride));
+        frame.insert("G", Imf::Slice(Imf::FLOAT, base + sizeof(float), xStride, yStride));
+        frame.insert("B", Imf::Slice(Imf::FLOAT, base + 2 * sizeof(float), xStride, yStride));
+        Imf::OutputFile file(path.c_str(), header);
+        file.setFrameBuffer(frame);
+        file.writePixels(image.height);
+    } catch (const std::exception& e) {
+        throw Error(SourceLocation{target, 0, 0}, fmt::format("cannot write EXR: {}", e.what()));
+    }
+}
+
+void writePfm(const Image& image, const std::string& path, const std::string& target) {
+    // PFM: "PF", the size, a negative scale for little-endian floats, rows bottom to top.
+    std::string data = fmt::format("PF\n{} {}\n-1.0\n", image.width, image.height);
+    const std::size_t header = data.size();
+    const std::size_t row = static_cast<std::size_t>(image.width) * 3 * sizeof(float);
+    data.resize(header + row * image.height);
+    for (int y = 0; y < image.height; ++y)
+        std::memcpy(&data[header + row * (image.height - 1 - y)], image.at(0, y), row);
+    static_assert(std::endian::native == std::endian::little, "PFM writer assumes little endian");
+    writeBytes(path, data.data(), data.size(), target);
+}
+
+}  // namespace
+
+ImageFormat imageFormatFor(const std::string& path) {
+    std::string ext = fs::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
+    if (ext == ".png") return ImageFormat::png;
+    if (ext == ".exr") return ImageFormat::exr;
+    if (ext == ".pfm") return ImageFormat::pfm;
+    throw Error(fmt::format("'{}': unknown image format '{}' (use .png, .exr or .pfm)", path, ext));
+}
+
+double srgbEncode(double c) {
+    return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+}
+
+std::vector<std::uint8_t> toRgb8(const Image& image, Encoding encoding) {
+    std::vector<std::uint8_t> out(image.pixels.size());
+    const auto& t = srgbThresholds();
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, image.pixels.size(), 1 << 16),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                          for (std::size_t i = r.begin(); i != r.end(); ++i)
+                              out[i] = encodeChannel(image.pixels[i], encoding, t);
+                      });
+    return out;
+}
+
+void writeImage(const Image& image, const std::string& path, Encoding encoding) {
+    const ImageFormat format = imageFormatFor(path);
+    AtomicFile file(path);
+    switch (format) {
+        case ImageFormat::png:
+            writePng(image, file.temp(), encoding, path);
+            break;
+        case ImageFormat::exr:
+            writeExr(image, file.temp(), path);
+            break;
+        case ImageFormat::pfm:
+            writePfm(image, file.temp(), path);
+            break;
+    }
+    file.commit();
+}
+
+Image readPfm(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::string magic;
+    int width = 0, height = 0;
+    double scale = 0.0;
+    in >> magic >> width >> height >> scale;
+    in.get();
+    if (!in || magic != "PF" || width <= 0 || height <= 0 || scale >= 0.0)
+        throw Error(SourceLocation{path, 0, 0}, "not a little-endian colour PFM");
+    Image image(width, height);
+    const std::size_t row = static_cast<std::size_t>(width) * 3 * sizeof(float);
+    for (int y = height - 1; y >= 0; --y)
+        in.read(reinterpret_cast<char*>(image.at(0, y)), static_cast<std::streamsize>(row));
+    if (!in) throw Error(SourceLocation{path, 0, 0}, "truncated PFM");
+    return image;
+}
+
+}  // namespace illum

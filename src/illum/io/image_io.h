@@ -1,0 +1,36 @@
+#pragma once
+
+// Writing images: .png (8-bit, clamped, sRGB or linear), .exr (OpenEXR, float) and .pfm
+// (float). Every write is atomic: the image goes to a temporary file beside the target,
+// which is renamed into place only when complete.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "illum/render/image.h"
+#include "illum/scene/scene_description.h"
+
+namespace illum {
+
+/// The formats by file extension.
+enum class ImageFormat { png, exr, pfm };
+
+/// The format for `path`'s extension; throws Error for an unknown one.
+ImageFormat imageFormatFor(const std::string& path);
+
+/// 8-bit RGB: each channel clamped to [0, 1], then sRGB-encoded (IEC 61966-2-1) or scaled
+/// linearly, rounded to the nearest of 0..255.
+std::vector<std::uint8_t> toRgb8(const Image& image, Encoding encoding);
+
+/// The sRGB transfer function: 12.92c below 0.0031308, else 1.055c^(1/2.4) − 0.055.
+double srgbEncode(double linear);
+
+/// Writes `image` to `path` in the format its extension names; throws Error on failure, and
+/// then leaves nothing under `path` (a previous file there stays as it was).
+void writeImage(const Image& image, const std::string& path, Encoding encoding);
+
+/// Reads a .pfm written by writeImage (for tests and tools).
+Image readPfm(const std::string& path);
+
+}  // namespace illum

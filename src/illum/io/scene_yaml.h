@@ -1,0 +1,28 @@
+#pragma once
+
+// Scene files (docs/scene-format.md): YAML into a validated SceneDescription, with
+// `--set key.path=value` overrides applied to the tree first so that they are checked the same
+// way. Every error is an Error with file:line:col; one caused by an override names it
+// ("--set materials.shiny.n=-1:1:1: error: ...").
+
+#include <string>
+#include <vector>
+
+#include "illum/scene/scene_description.h"
+
+namespace illum {
+
+/// Reads a scene file, applying `overrides` ("path=value") in order.
+SceneDescription loadSceneFile(const std::string& path,
+                               const std::vector<std::string>& overrides = {});
+/// The same from text; `name` stands for the file in diagnostics.
+SceneDescription loadSceneString(const std::string& text, const std::string& name,
+                                 const std::vector<std::string>& overrides = {});
+
+/// True when `error` was caused by an override (a usage error rather than a bad file).
+bool isOverrideError(const Error& error);
+
+/// The lecture's sphere grid (examples/lecture/phong-grid.yaml), embedded in the library.
+const std::string& defaultSceneText();
+
+}  // namespace illum

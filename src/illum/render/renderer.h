@@ -1,0 +1,32 @@
+#pragma once
+
+// Rendering a built scene into a linear float image: primary rays in Embree packets, tiles in
+// parallel on oneTBB. The image is the same, bit for bit, for any thread count.
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+
+#include "illum/render/image.h"
+#include "illum/scene/scene.h"
+
+namespace illum {
+
+struct RenderOptions {
+    int threads = 0;  ///< 0: every core
+    /// Called now and then with the fraction done, from any thread (calls are serialised).
+    std::function<void(double)> progress;
+    /// Set to true from elsewhere to stop early; render() then throws Error("interrupted").
+    const std::atomic<bool>* cancel = nullptr;
+};
+
+struct RenderStats {
+    double seconds = 0.0;
+    std::uint64_t primaryRays = 0;
+    std::uint64_t shadowRays = 0;
+};
+
+/// Renders `scene` at its output settings (width, height, samples).
+Image render(const Scene& scene, const RenderOptions& options = {}, RenderStats* stats = nullptr);
+
+}  // namespace illum

@@ -1,0 +1,41 @@
+#pragma once
+
+// The pinhole (perspective) and orthographic cameras of SPEC.md, "Conventions".
+
+#include "illum/math/vec.h"
+#include "illum/scene/scene_description.h"
+
+namespace illum {
+
+struct Ray {
+    Vec3 origin{0.0};
+    Vec3 direction{0.0, 0.0, -1.0};  ///< unit length
+};
+
+/// A camera for one image size. Pixel (x, y) counts x from the left and y from the top;
+/// (x + 0.5, y + 0.5) is the centre of pixel (x, y).
+class Camera {
+  public:
+    Camera(const CameraDescription& description, int width, int height);
+
+    /// The ray through the image position (px, py), in pixels from the top-left corner:
+    /// direction normalize(f + (2px/W − 1)·w·r + (1 − 2py/H)·h·u) for a perspective camera.
+    Ray ray(double px, double py) const;
+
+    const Vec3& eye() const { return eye_; }
+    const Vec3& forward() const { return forward_; }
+    bool orthographic() const { return orthographic_; }
+
+  private:
+    bool orthographic_;
+    Vec3 eye_;
+    Vec3 forward_;       ///< f
+    Vec3 right_;         ///< r = normalize(f × up)
+    Vec3 up_;            ///< u = r × f
+    double halfHeight_;  ///< h: tan(fov_y/2), or height/2 when orthographic
+    double halfWidth_;   ///< w = h·W/H
+    double invWidth_;
+    double invHeight_;
+};
+
+}  // namespace illum

@@ -1,0 +1,315 @@
+#include "illum/scene/scene.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "illum/scene/scene_data.h"
+
+namespace illum {
+
+namespace detail {
+
+SceneData::~SceneData() {
+    if (scene) rtcReleaseScene(scene);
+    if (device) rtcReleaseDevice(device);
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::GeometryKind;
+using detail::PlaneSet;
+using detail::SceneData;
+using detail::SphereSet;
+
+void sphereBounds(const RTCBoundsFunctionArguments* args) {
+    const auto* s = static_cast<const SphereSet*>(args->geometryUserPtr);
+    const unsigned i = args->primID;
+    RTCBounds* b = args->bounds_o;
+    b->lower_x = s->centerX[i] - s->radius[i];
+    b->lower_y = s->centerY[i] - s->radius[i];
+    b->lower_z = s->centerZ[i] - s->radius[i];
+    b->upper_x = s->centerX[i] + s->radius[i];
+    b->upper_y = s->centerY[i] + s->radius[i];
+    b->upper_z = s->centerZ[i] + s->radius[i];
+}
+
+// Ray–sphere: |o + t·d − c|² = r². With oc = o − c, b = oc·d, q = oc·oc − r², a = d·d:
+// t = (−b ∓ sqrt(b² − a·q))/a; the nearer root inside (tnear, tfar), else the farther one
+// (a ray starting inside the sphere).
+template <bool kOcclusion>
+void sphereIntersectN(int* valid, void* user, unsigned primID, unsigned geomID, RTCRayN* ray,
+                      RTCHitN* hit, unsigned n, unsigned instID) {
+    const auto* s = static_cast<const SphereSet*>(user);
+    const float cx = s->centerX[primID], cy = s->centerY[primID], cz = s->centerZ[primID];
+    const float r = s->radius[primID];
+    for (unsigned i = 0; i < n; ++i) {
+        if (!valid[i]) continue;
+        const float ox = RTCRayN_org_x(ray, n, i) - cx;
+        const float oy = RTCRayN_org_y(ray, n, i) - cy;
+        const float oz = RTCRayN_org_z(ray, n, i) - cz;
+        const float dx = RTCRayN_dir_x(ray, n, i);
+        const float dy = RTCRayN_dir_y(ray, n, i);
+        const float dz = RTCRayN_dir_z(ray, n, i);
+        const float a = dx * dx + dy * dy + dz * dz;
+        const float b = ox * dx + oy * dy + oz * dz;
+        const float q = ox * ox + oy * oy + oz * oz - r * r;
+        const float disc = b * b - a * q;
+        if (disc < 0.0f) continue;
+        const float root = std::sqrt(disc);
+        const float tnear = RTCRayN_tnear(ray, n, i);
+        float& tfar = RTCRayN_tfar(ray, n, i);
+        float t = (-b - root) / a;
+        if (!(t > tnear && t < tfar)) {
+            t = (-b + root) / a;
+            if (!(t > tnear && t < tfar)) continue;
+        }
+        if constexpr (kOcclusion) {
+            tfar = -std::numeric_limits<float>::infinity();  // Embree's "occluded" mark
+        } else {
+            tfar = t;
+            RTCHitN_Ng_x(hit, n, i) = ox + t * dx;
+            RTCHitN_Ng_y(hit, n, i) = oy + t * dy;
+            RTCHitN_Ng_z(hit, n, i) = oz + t * dz;
+            RTCHitN_u(hit, n, i) = 0.0f;
+            RTCHitN_v(hit, n, i) = 0.0f;
+            RTCHitN_primID(hit, n, i) = primID;
+            RTCHitN_geomID(hit, n, i) = geomID;
+            RTCHitN_instID(hit, n, i, 0) = instID;
+        }
+    }
+}
+
+void sphereIntersect(const RTCIntersectFunctionNArguments* args) {
+    sphereIntersectN<false>(args->valid, args->geometryUserPtr, args->primID, args->geomID,
+                            RTCRayHitN_RayN(args->rayhit, args->N),
+                            RTCRayHitN_HitN(args->rayhit, args->N), args->N,
+                            args->context->instID[0]);
+}
+
+void sphereOccluded(const RTCOccludedFunctionNArguments* args) {
+    sphereIntersectN<true>(args->valid, args->geometryUserPtr, args->primID, args->geomID,
+                           args->ray, nullptr, args->N, args->context->instID[0]);
+}
+
+void planeBounds(const RTCBoundsFunctionArguments* args) {
+    const auto* p = static_cast<const PlaneSet*>(args->geometryUserPtr);
+    const Vec3& n = p->normal[args->primID];
+    const Vec3& o = p->point[args->primID];
+    const float e = p->extent;
+    RTCBounds* b = args->bounds_o;
+    // Axis-aligned planes get thin bounds along their normal; others the whole cube.
+    const auto slack = [](double oc) { return static_cast<float>(1e-4 * (1.0 + std::fabs(oc))); };
+    const auto lo = [&](double nc, double oc) {
+        return std::fabs(nc) == 1.0 ? static_cast<float>(oc) - slack(oc) : -e;
+    };
+    const auto hi = [&](double nc, double oc) {
+        return std::fabs(nc) == 1.0 ? static_cast<float>(oc) + slack(oc) : e;
+    };
+    b->lower_x = lo(n.x, o.x);
+    b->lower_y = lo(n.y, o.y);
+    b->lower_z = lo(n.z, o.z);
+    b->upper_x = hi(n.x, o.x);
+    b->upper_y = hi(n.y, o.y);
+    b->upper_z = hi(n.z, o.z);
+}
+
+// Ray–plane: (o + t·d − p)·n = 0, t = (p − o)·n / (d·n), within the bounding cube.
+template <bool kOcclusion>
+void planeIntersectN(int* valid, void* user, unsigned primID, unsigned geomID, RTCRayN* ray,
+                     RTCHitN* hit, unsigned n, unsigned instID) {
+    const auto* p = static_cast<const PlaneSet*>(user);
+    const float nx = static_cast<float>(p->normal[primID].x);
+    const float ny = static_cast<float>(p->normal[primID].y);
+    const float nz = static_cast<float>(p->normal[primID].z);
+    const float px = static_cast<float>(p->point[primID].x);
+    const float py = static_cast<float>(p->point[primID].y);
+    const float pz = static_cast<float>(p->point[primID].z);
+    for (unsigned i = 0; i < n; ++i) {
+        if (!valid[i]) continue;
+        const float ox = RTCRayN_org_x(ray, n, i), oy = RTCRayN_org_y(ray, n, i),
+                    oz = RTCRayN_org_z(ray, n, i);
+        const float dx = RTCRayN_dir_x(ray, n, i), dy = RTCRayN_dir_y(ray, n, i),
+                    dz = RTCRayN_dir_z(ray, n, i);
+        const float dn = dx * nx + dy * ny + dz * nz;
+        if (dn == 0.0f) continue;
+        const float t = ((px - ox) * nx + (py - oy) * ny + (pz - oz) * nz) / dn;
+        float& tfar = RTCRayN_tfar(ray, n, i);
+        if (!(t > RTCRayN_tnear(ray, n, i) && t < tfar)) continue;
+        const float hx = ox + t * dx, hy = oy + t * dy, hz = oz + t * dz;
+        if (std::fabs(hx) > p->extent || std::fabs(hy) > p->extent || std::fabs(hz) > p->extent)
+            continue;
+        if constexpr (kOcclusion) {
+            tfar = -std::numeric_limits<float>::infinity();
+        } else {
+            tfar = t;
+            RTCHitN_Ng_x(hit, n, i) = nx;
+            RTCHitN_Ng_y(hit, n, i) = ny;
+            RTCHitN_Ng_z(hit, n, i) = nz;
+            RTCHitN_u(hit, n, i) = 0.0f;
+            RTCHitN_v(hit, n, i) = 0.0f;
+            RTCHitN_primID(hit, n, i) = primID;
+            RTCHitN_geomID(hit, n, i) = geomID;
+            RTCHitN_instID(hit, n, i, 0) = instID;
+        }
+    }
+}
+
+void planeIntersect(const RTCIntersectFunctionNArguments* args) {
+    planeIntersectN<false>(args->valid, args->geometryUserPtr, args->primID, args->geomID,
+                           RTCRayHitN_RayN(args->rayhit, args->N),
+                           RTCRayHitN_HitN(args->rayhit, args->N), args->N,
+                           args->context->instID[0]);
+}
+
+void planeOccluded(const RTCOccludedFunctionNArguments* args) {
+    planeIntersectN<true>(args->valid, args->geometryUserPtr, args->primID, args->geomID, args->ray,
+                          nullptr, args->N, args->context->instID[0]);
+}
+
+void addBox(const ObjectDescription& box, detail::TriangleSet& triangles) {
+    const auto base = static_cast<unsigned>(triangles.vertices.size() / 3);
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::dvec4 local((corner & 1) ? box.max.x : box.min.x,
+                               (corner & 2) ? box.max.y : box.min.y,
+                               (corner & 4) ? box.max.z : box.min.z, 1.0);
+        const glm::dvec4 world = box.transform * local;
+        for (int c = 0; c < 3; ++c) triangles.vertices.push_back(static_cast<float>(world[c]));
+    }
+    // Two triangles per face, corners numbered by bits (x = 1, y = 2, z = 4).
+    static constexpr unsigned kFaces[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1},
+                                              {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5}};
+    const float* v = triangles.vertices.data();
+    for (const auto& f : kFaces) {
+        for (const auto& tri : {std::array<unsigned, 3>{f[0], f[1], f[2]},
+                                std::array<unsigned, 3>{f[0], f[2], f[3]}}) {
+            Vec3 p[3];
+            for (int k = 0; k < 3; ++k) {
+                const unsigned idx = base + tri[k];
+                triangles.indices.push_back(idx);
+                p[k] = Vec3(v[3 * idx], v[3 * idx + 1], v[3 * idx + 2]);
+            }
+            const Vec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
+            if (!(glm::length(n) > 0.0))
+                throw Error(box.where, "the box is degenerate after its transform");
+            triangles.faceNormal.push_back(glm::normalize(n));
+            triangles.material.push_back(box.material);
+        }
+    }
+}
+
+// Embree reports errors through a C callback; we must not throw through Embree's frames, so
+// the message is kept and checked after each call that can fail.
+thread_local std::string embreeMessage;
+
+void errorCallback(void* /*user*/, RTCError /*code*/, const char* message) {
+    embreeMessage = message ? message : "unknown error";
+}
+
+void checkEmbree(RTCDevice device, const char* what) {
+    const RTCError code = rtcGetDeviceError(device);
+    if (code != RTC_ERROR_NONE)
+        throw Error(fmt::format("Embree failed to {}: {}", what, embreeMessage));
+}
+
+}  // namespace
+
+Scene::Scene(SceneDescription description) : data_(std::make_unique<SceneData>()) {
+    SceneData& d = *data_;
+    d.description = std::move(description);
+    d.device = rtcNewDevice("verbose=0");
+    if (!d.device) throw Error("cannot create the Embree device");
+    rtcSetDeviceErrorFunction(d.device, errorCallback, nullptr);
+    d.scene = rtcNewScene(d.device);
+    rtcSetSceneBuildQuality(d.scene, RTC_BUILD_QUALITY_HIGH);
+
+    // The finite part's size sets the ray offset scale and the planes' extent.
+    Vec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+    const auto grow = [&](const Vec3& p) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    };
+    grow(d.description.camera.eye);
+    for (const ObjectDescription& o : d.description.objects) {
+        switch (o.type) {
+            case ObjectType::sphere:
+                grow(o.center - o.radius);
+                grow(o.center + o.radius);
+                d.spheres.centerX.push_back(static_cast<float>(o.center.x));
+                d.spheres.centerY.push_back(static_cast<float>(o.center.y));
+                d.spheres.centerZ.push_back(static_cast<float>(o.center.z));
+                d.spheres.radius.push_back(static_cast<float>(o.radius));
+                d.spheres.center.push_back(o.center);
+                d.spheres.radiusD.push_back(o.radius);
+                d.spheres.material.push_back(o.material);
+                break;
+            case ObjectType::plane:
+                grow(o.point);
+                d.planes.point.push_back(o.point);
+                d.planes.normal.push_back(o.normal);
+                d.planes.material.push_back(o.material);
+                break;
+            case ObjectType::box:
+                addBox(o, d.triangles);
+                break;
+        }
+    }
+    for (std::size_t i = 0; i + 2 < d.triangles.vertices.size(); i += 3)
+        grow(Vec3(d.triangles.vertices[i], d.triangles.vertices[i + 1],
+                  d.triangles.vertices[i + 2]));
+    d.scale = std::max(1.0, glm::length(hi - lo));
+    d.planes.extent = static_cast<float>(std::max(1e4, 1e4 * d.scale));
+
+    const auto attach = [&](RTCGeometry g, GeometryKind kind) {
+        rtcCommitGeometry(g);
+        const unsigned id = rtcAttachGeometry(d.scene, g);
+        rtcReleaseGeometry(g);
+        if (d.kindOfGeometry.size() <= id) d.kindOfGeometry.resize(id + 1);
+        d.kindOfGeometry[id] = kind;
+    };
+    if (!d.spheres.radius.empty()) {
+        RTCGeometry g = rtcNewGeometry(d.device, RTC_GEOMETRY_TYPE_USER);
+        rtcSetGeometryUserPrimitiveCount(g, static_cast<unsigned>(d.spheres.radius.size()));
+        rtcSetGeometryUserData(g, &d.spheres);
+        rtcSetGeometryBoundsFunction(g, sphereBounds, nullptr);
+        rtcSetGeometryIntersectFunction(g, sphereIntersect);
+        rtcSetGeometryOccludedFunction(g, sphereOccluded);
+        attach(g, GeometryKind::spheres);
+    }
+    if (!d.planes.point.empty()) {
+        RTCGeometry g = rtcNewGeometry(d.device, RTC_GEOMETRY_TYPE_USER);
+        rtcSetGeometryUserPrimitiveCount(g, static_cast<unsigned>(d.planes.point.size()));
+        rtcSetGeometryUserData(g, &d.planes);
+        rtcSetGeometryBoundsFunction(g, planeBounds, nullptr);
+        rtcSetGeometryIntersectFunction(g, planeIntersect);
+        rtcSetGeometryOccludedFunction(g, planeOccluded);
+        attach(g, GeometryKind::planes);
+    }
+    if (!d.triangles.indices.empty()) {
+        const std::size_t vertexCount = d.triangles.vertices.size() / 3;
+        d.triangles.vertices.push_back(0.0f);  // Embree reads 16 bytes at the last vertex
+        RTCGeometry g = rtcNewGeometry(d.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+        rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                   d.triangles.vertices.data(), 0, 3 * sizeof(float), vertexCount);
+        rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                   d.triangles.indices.data(), 0, 3 * sizeof(unsigned),
+                                   d.triangles.indices.size() / 3);
+        attach(g, GeometryKind::triangles);
+    }
+    rtcCommitScene(d.scene);
+    checkEmbree(d.device, "build the scene");
+}
+
+Scene::~Scene() = default;
+Scene::Scene(Scene&&) noexcept = default;
+Scene& Scene::operator=(Scene&&) noexcept = default;
+
+const SceneDescription& Scene::description() const { return data_->description; }
+
+}  // namespace illum
