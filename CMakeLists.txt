@@ -38,7 +38,7 @@ endif()
 
 add_library(illum_warnings INTERFACE)
 target_compile_options(illum_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-    -Wno-sign-conversion)
+    -Wno-sign-conversion -Wno-psabi)
 if(ILLUM_WERROR)
     target_compile_options(illum_warnings INTERFACE -Werror)
 endif()
@@ -70,3 +70,8 @@ if(ILLUM_BUILD_TESTS)
     add_subdirectory(tests)
 endif()
 
+
+option(ILLUM_BUILD_BENCH "Build the benchmarks in bench/" ON)
+if(ILLUM_BUILD_BENCH)
+    add_subdirectory(bench)
+endif()

@@ -21,6 +21,8 @@ add_library(illum STATIC
     ${PROJECT_BINARY_DIR}/generated/default_scene.cpp
     illum/scene/camera.cpp
     illum/scene/scene.cpp
+    illum/render/coverage.cpp
+    illum/render/image.cpp
     illum/render/hit.cpp
     illum/render/renderer.cpp
 )

@@ -47,7 +47,7 @@ std::uint8_t encodeChannel(float value, Encoding encoding, const std::array<doub
     if (!(value > 0.0f)) return 0;  // also NaN
     if (value >= 1.0f) return 255;
     if (encoding == Encoding::linear)
-        return static_cast<std::uint8_t>(std::lround(static_cast<double>(value) * 255.0));
+        return static_cast<std::uint8_t>(value * 255.0f + 0.5f);  // round half up
     return static_cast<std::uint8_t>(std::upper_bound(t.begin(), t.end(), value) - t.begin());
 }
 

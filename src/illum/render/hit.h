@@ -1,11 +1,12 @@
 #pragma once
 
-// Turning an Embree hit into a shaded colour through the shading module. Internal to render.
+// Turning Embree hits into shaded colours through the shading module. Internal to render.
 
 #include <embree3/rtcore.h>
 
 #include <cstdint>
-#include <vector>
+#include <limits>
+#include <span>
 
 #include "illum/scene/camera.h"
 #include "illum/scene/scene_data.h"
@@ -16,7 +17,7 @@ namespace illum {
 struct Hit {
     unsigned geomID = RTC_INVALID_GEOMETRY_ID;
     unsigned primID = 0;
-    float t = 0.0f;
+    double t = 0.0;  ///< distance along the unit ray direction
 };
 
 /// The shaded point of a hit: position, unit normal facing the ray, material.
@@ -45,6 +46,9 @@ inline void setPacketRay(RTCRayHit16& packet, int lane, const Ray& ray) {
 /// Everything per frame that shading a hit needs, hoisted out of the pixel loop.
 class ShadingContext {
   public:
+    /// The most hits shadeBatch takes at once (one packet).
+    static constexpr int kMaxBatch = 16;
+
     ShadingContext(const detail::SceneData& data, const Camera& camera);
 
     /// The colour of a ray that hits nothing: the background, or Idc under depth cueing.
@@ -53,9 +57,22 @@ class ShadingContext {
     /// Position, normal (facing the ray) and material of `hit` along `ray`.
     HitSurface surfaceAt(const Ray& ray, const Hit& hit) const;
 
-    /// The shading module's total for a primary-ray hit, shadows and depth cueing applied.
-    /// `shadowRays` counts the shadow rays traced.
-    Rgb shadePrimary(const Ray& ray, const Hit& hit, std::uint64_t& shadowRays) const;
+    /// V at a hit of a primary ray: back along the ray to the eye (local viewer), or against
+    /// the view direction (infinite viewer, orthographic camera).
+    Vec3 toViewer(const Ray& ray) const { return viewer_.infinite ? -forward_ : -ray.direction; }
+
+    /// Light `light`'s visibility from `surface` (1, or 0 behind an occluder); counts the
+    /// shadow rays it traces in `shadowRays`.
+    double lightVisibility(const SurfacePoint& surface, const Light& light,
+                           std::uint64_t& shadowRays) const;
+
+    /// The shading module's totals for up to kMaxBatch primary-ray hits, shadows and depth
+    /// cueing applied, four hits of one material at a time.
+    void shadeBatch(std::span<const Ray> rays, std::span<const Hit> hits, std::span<Rgb> colors,
+                    std::uint64_t& shadowRays) const;
+
+    /// Applies depth cueing (if on) to the colour of a hit at `position`.
+    Rgb depthCued(const Rgb& color, const Vec3& position) const;
 
   private:
     const detail::SceneData& data_;

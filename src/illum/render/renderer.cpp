@@ -11,6 +11,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "illum/render/coverage.h"
 #include "illum/render/hit.h"
 #include "illum/scene/camera.h"
 #include "illum/scene/scene_data.h"
@@ -33,6 +34,13 @@ struct Counters {
 }  // namespace
 
 Image render(const Scene& scene, const RenderOptions& options, RenderStats* stats) {
+    Image image;
+    renderInto(scene, image, options, stats);
+    return image;
+}
+
+void renderInto(const Scene& scene, Image& image, const RenderOptions& options,
+                RenderStats* stats) {
     const auto start = std::chrono::steady_clock::now();
     const detail::SceneData& data = scene.data();
     const SceneDescription& desc = data.description;
@@ -42,7 +50,7 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
     const Camera camera(desc.camera, width, height);
     const ShadingContext context(data, camera);
 
-    Image image(width, height);
+    if (image.width != width || image.height != height) image = Image(width, height);
     const int tilesX = (width + kTile - 1) / kTile;
     const int tilesY = (height + kTile - 1) / kTile;
     const int tileCount = tilesX * tilesY;
@@ -51,6 +59,10 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
     std::mutex progressMutex;
     Counters counters;
     const float invSamples = 1.0f / static_cast<float>(k * k);
+
+    const int blocksX = (width + kBlock - 1) / kBlock;
+    const std::vector<std::uint8_t> coverage = blockCoverage(data, camera, width, height, kBlock);
+    const Rgb miss = context.missColor();
 
     const auto renderTile = [&](int tile) {
         if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
@@ -67,45 +79,84 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
         ictx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
         alignas(64) RTCRayHit16 packet;
         alignas(64) int valid[kLanes];
-        std::array<Ray, kLanes> rays;
+        for (int lane = 0; lane < kLanes; ++lane) {
+            packet.ray.time[lane] = 0.0f;
+            packet.ray.mask[lane] = 0xFFFFFFFFu;
+            packet.ray.id[lane] = static_cast<unsigned>(lane);
+            packet.ray.flags[lane] = 0;
+        }
         std::array<Rgb, kLanes> sum;
+        std::array<Ray, kLanes> hitRays;
+        std::array<Hit, kLanes> hits;
+        std::array<Rgb, kLanes> colors;
+        std::array<int, kLanes> hitLanes;
         for (int by = y0; by < y1; by += kBlock) {
             for (int bx = x0; bx < x1; bx += kBlock) {
+                if (!coverage[static_cast<std::size_t>(by / kBlock) * blocksX + bx / kBlock]) {
+                    // No object's bounds reach this block: background only, nothing to trace.
+                    for (int y = by; y < std::min(by + kBlock, y1); ++y)
+                        for (int x = bx; x < std::min(bx + kBlock, x1); ++x) {
+                            float* p = image.at(x, y);
+                            p[0] = static_cast<float>(miss.r);
+                            p[1] = static_cast<float>(miss.g);
+                            p[2] = static_cast<float>(miss.b);
+                        }
+                    continue;
+                }
                 sum.fill(Rgb(0.0));
+                for (int lane = 0; lane < kLanes; ++lane)
+                    valid[lane] = (bx + lane % kBlock < x1 && by + lane / kBlock < y1) ? -1 : 0;
                 for (int sy = 0; sy < k; ++sy) {
                     for (int sx = 0; sx < k; ++sx) {
                         // Stratified k×k: sample (sx, sy) at the centre of its stratum.
                         const double ox = (sx + 0.5) / k;
                         const double oy = (sy + 0.5) / k;
+                        const float px[kBlock] = {
+                            static_cast<float>(bx + ox), static_cast<float>(bx + 1 + ox),
+                            static_cast<float>(bx + 2 + ox), static_cast<float>(bx + 3 + ox)};
+                        for (int row = 0; row < kBlock; ++row) {
+                            const int l = row * kBlock;
+                            camera.rawRays4(px, by + row + oy, &packet.ray.org_x[l],
+                                            &packet.ray.org_y[l], &packet.ray.org_z[l],
+                                            &packet.ray.dir_x[l], &packet.ray.dir_y[l],
+                                            &packet.ray.dir_z[l]);
+                        }
                         for (int lane = 0; lane < kLanes; ++lane) {
-                            const int x = bx + lane % kBlock;
-                            const int y = by + lane / kBlock;
-                            if (x >= x1 || y >= y1) {
-                                valid[lane] = 0;
-                                continue;
-                            }
-                            valid[lane] = -1;
-                            rays[lane] = camera.ray(x + ox, y + oy);
-                            setPacketRay(packet, lane, rays[lane]);
+                            packet.ray.tnear[lane] = 0.0f;
+                            packet.ray.tfar[lane] = std::numeric_limits<float>::infinity();
+                            packet.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
+                            packet.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
                         }
                         rtcIntersect16(valid, data.scene, &ictx, &packet);
+                        std::size_t hitCount = 0;
                         for (int lane = 0; lane < kLanes; ++lane) {
                             if (!valid[lane]) continue;
                             const unsigned geomID = packet.hit.geomID[lane];
                             if (geomID == RTC_INVALID_GEOMETRY_ID) {
-                                sum[lane] += context.missColor();
+                                sum[lane] += miss;
                                 continue;
                             }
-                            const Hit hit{geomID, packet.hit.primID[lane], packet.ray.tfar[lane]};
-                            sum[lane] += context.shadePrimary(rays[lane], hit, shadowRays);
+                            // The hit ray in double, from the camera; t rescaled to its unit
+                            // direction.
+                            Ray& ray = hitRays[hitCount];
+                            camera.rawRay(bx + lane % kBlock + ox, by + lane / kBlock + oy,
+                                          ray.origin, ray.direction);
+                            const double length = glm::length(ray.direction);
+                            ray.direction /= length;
+                            hits[hitCount] = {geomID, packet.hit.primID[lane],
+                                              static_cast<double>(packet.ray.tfar[lane]) * length};
+                            hitLanes[hitCount++] = lane;
                         }
+                        if (hitCount == 0) continue;
+                        context.shadeBatch(std::span(hitRays).first(hitCount),
+                                           std::span(hits).first(hitCount),
+                                           std::span(colors).first(hitCount), shadowRays);
+                        for (std::size_t i = 0; i < hitCount; ++i) sum[hitLanes[i]] += colors[i];
                     }
                 }
                 for (int lane = 0; lane < kLanes; ++lane) {
-                    const int x = bx + lane % kBlock;
-                    const int y = by + lane / kBlock;
-                    if (x >= x1 || y >= y1) continue;
-                    float* p = image.at(x, y);
+                    if (!valid[lane]) continue;
+                    float* p = image.at(bx + lane % kBlock, by + lane / kBlock);
                     p[0] = static_cast<float>(sum[lane].r) * invSamples;
                     p[1] = static_cast<float>(sum[lane].g) * invSamples;
                     p[2] = static_cast<float>(sum[lane].b) * invSamples;
@@ -140,7 +191,6 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
         stats->primaryRays = static_cast<std::uint64_t>(width) * height * k * k;
         stats->shadowRays = counters.shadowRays;
     }
-    return image;
 }
 
 }  // namespace illum

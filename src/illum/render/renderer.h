@@ -29,4 +29,9 @@ struct RenderStats {
 /// Renders `scene` at its output settings (width, height, samples).
 Image render(const Scene& scene, const RenderOptions& options = {}, RenderStats* stats = nullptr);
 
+/// The same into `image`, reusing its memory when it already has the right size (a viewer or
+/// a benchmark rendering frame after frame).
+void renderInto(const Scene& scene, Image& image, const RenderOptions& options = {},
+                RenderStats* stats = nullptr);
+
 }  // namespace illum

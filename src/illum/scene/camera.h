@@ -22,7 +22,31 @@ class Camera {
     /// direction normalize(f + (2px/W − 1)·w·r + (1 − 2py/H)·h·u) for a perspective camera.
     Ray ray(double px, double py) const;
 
+    /// ray()'s origin and its direction before normalisation, f + sx·r + sy·u (orthographic:
+    /// f, with the origin moved by sx·r + sy·u), for loops that normalise only what they need.
+    void rawRay(double px, double py, Vec3& origin, Vec3& direction) const {
+        const double sx = (2.0 * px * invWidth_ - 1.0) * halfWidth_;
+        const double sy = (1.0 - 2.0 * py * invHeight_) * halfHeight_;
+        if (orthographic_) {
+            origin = eye_ + sx * right_ + sy * up_;
+            direction = forward_;
+        } else {
+            origin = eye_;
+            direction = forward_ + sx * right_ + sy * up_;
+        }
+    }
+
+    /// rawRay() for a row of four image positions (px[i], py) at once, in float, as Embree
+    /// packets take them: directions (and, orthographic, origins) into the output arrays.
+    void rawRays4(const float px[4], double py, float originX[4], float originY[4],
+                  float originZ[4], float directionX[4], float directionY[4],
+                  float directionZ[4]) const;
+
     const Vec3& eye() const { return eye_; }
+    const Vec3& right() const { return right_; }
+    const Vec3& up() const { return up_; }
+    double halfWidth() const { return halfWidth_; }
+    double halfHeight() const { return halfHeight_; }
     const Vec3& forward() const { return forward_; }
     bool orthographic() const { return orthographic_; }
 

@@ -248,16 +248,29 @@ Scene::Scene(SceneDescription description) : data_(std::make_unique<SceneData>()
                 d.spheres.center.push_back(o.center);
                 d.spheres.radiusD.push_back(o.radius);
                 d.spheres.material.push_back(o.material);
+                d.bounds.emplace_back(o.center, o.radius);
                 break;
             case ObjectType::plane:
                 grow(o.point);
                 d.planes.point.push_back(o.point);
                 d.planes.normal.push_back(o.normal);
                 d.planes.material.push_back(o.material);
+                d.unbounded = true;
                 break;
-            case ObjectType::box:
+            case ObjectType::box: {
+                const std::size_t first = d.triangles.vertices.size();
                 addBox(o, d.triangles);
+                Vec3 boxLo(std::numeric_limits<double>::infinity());
+                Vec3 boxHi(-std::numeric_limits<double>::infinity());
+                for (std::size_t i = first; i < d.triangles.vertices.size(); i += 3) {
+                    const Vec3 v(d.triangles.vertices[i], d.triangles.vertices[i + 1],
+                                 d.triangles.vertices[i + 2]);
+                    boxLo = glm::min(boxLo, v);
+                    boxHi = glm::max(boxHi, v);
+                }
+                d.bounds.emplace_back(0.5 * (boxLo + boxHi), 0.5 * glm::length(boxHi - boxLo));
                 break;
+            }
         }
     }
     for (std::size_t i = 0; i + 2 < d.triangles.vertices.size(); i += 3)

@@ -5,6 +5,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <utility>
 #include <vector>
 
 #include "illum/scene/scene_description.h"
@@ -46,7 +47,10 @@ struct SceneData {
     PlaneSet planes;
     TriangleSet triangles;
     std::vector<GeometryKind> kindOfGeometry;  ///< indexed by Embree geomID
-    double scale = 1.0;  ///< size of the finite part of the scene, for ray offsets
+    /// A bounding sphere (centre, radius) per finite object, for screen-space culling.
+    std::vector<std::pair<Vec3, double>> bounds;
+    bool unbounded = false;  ///< an infinite plane: every pixel may hit something
+    double scale = 1.0;      ///< size of the finite part of the scene, for ray offsets
 
     SceneData() = default;
     SceneData(const SceneData&) = delete;

@@ -3,6 +3,7 @@
 // Atmospheric attenuation, "depth cueing" (SPEC.md, "Atmospheric attenuation").
 
 #include "illum/math/vec.h"
+#include "illum/shading/lanes.h"
 
 namespace illum {
 
@@ -20,6 +21,20 @@ struct DepthCue {
 /// s0 = sb + (z0 − zb)(sf − sb)/(zf − zb) with z0 = −depth, zf = −front, zb = −back,
 /// clamped to sf in front of `front` and to sb beyond `back`.
 double depthCueScale(const DepthCue& cue, double depth);
+
+/// depthCueScale for any arithmetic type (double, or Float4 in the renderer).
+template <typename Real>
+inline Real depthCueScaleT(const DepthCue& cue, Real depth) {
+    // The lecture's z decreases with distance from the observer: z0 = −depth, zf = −front,
+    // zb = −back; s0 = sb + (z0 − zb)(sf − sb)/(zf − zb), with plateaus outside [front, back].
+    const Real sf = broadcast<Real>(cue.frontScale);
+    const Real sb = broadcast<Real>(cue.backScale);
+    const Real zb = broadcast<Real>(-cue.back);
+    const Real zf = broadcast<Real>(-cue.front);
+    const Real s0 = sb + (-depth - zb) * (sf - sb) / (zf - zb);
+    return select(depth <= broadcast<Real>(cue.front), sf,
+                  select(depth >= broadcast<Real>(cue.back), sb, s0));
+}
 
 /// I' = s0·I + (1 − s0)·Idc.
 Rgb applyDepthCue(const Rgb& color, double scale, const Rgb& atmosphere);

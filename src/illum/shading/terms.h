@@ -100,15 +100,26 @@ double distanceAttenuation(const Light& light, double distance);
 /// lights that are not spots. `toLight` is L, unit length.
 double spotFactor(const Light& light, const Vec3& toLight);
 
+/// How much of the breakdown to compute: `full` fills every field of LightTerms; `sums` only
+/// what the total needs (a renderer's inner loop): N·H is left 0 under Phong, R·V under Blinn.
+enum class Detail { full, sums };
+
 /// One light's diffuse and specular terms at `surface`, seen from direction `toViewer` (V).
 /// `visibility` scales the light (1 = unshadowed). A light at the point itself contributes 0.
 LightTerms lightTerms(const SurfacePoint& surface, const Vec3& toViewer, const Material& material,
                       const Light& light, SpecularModel specularModel,
-                      const Rgb& visibility = Rgb(1.0));
+                      const Rgb& visibility = Rgb(1.0), Detail detail = Detail::full);
 
-/// The whole model at one point: ambient + Σ lights (diffuse + specular), honouring the term
-/// switches in `options`. `visibility` is empty (every light visible) or one factor per light.
-/// `perLight` is empty or receives one LightTerms per light; nothing is allocated.
+/// The whole model at one point seen from direction `toViewer` (V, unit): ambient + Σ lights
+/// (diffuse + specular), honouring the term switches in `options`. `visibility` is empty
+/// (every light visible) or one factor per light. `perLight` is empty or receives one full
+/// LightTerms per light; nothing is allocated.
+Breakdown shade(const SurfacePoint& surface, const Vec3& toViewer, const Material& material,
+                const Rgb& ambientIntensity, std::span<const Light> lights,
+                const ModelOptions& options, std::span<const Rgb> visibility = {},
+                std::span<LightTerms> perLight = {});
+
+/// The same with V taken from `viewer` (local or infinite).
 Breakdown shade(const SurfacePoint& surface, const Viewer& viewer, const Material& material,
                 const Rgb& ambientIntensity, std::span<const Light> lights,
                 const ModelOptions& options, std::span<const Rgb> visibility = {},
