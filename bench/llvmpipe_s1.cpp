@@ -3,7 +3,8 @@
 //
 //   llvmpipe_s1 [--samples 1|4] [--frames N] [-o out.png]
 //
-// Prints "render_ms=<median over N frames after one warm-up>" and writes the last frame.
+// Prints "render_ms=<median over N frames after one warm-up>" and writes the last frame;
+// --frames 0 renders a single frame, untimed, as a whole-process run would.
 // With --samples 4 it renders into a 4× multisampled framebuffer and shades every sample
 // (GL_SAMPLE_SHADING), as a ray tracer with 4 samples per pixel would.
 
@@ -236,7 +237,7 @@ int main(int argc, char** argv) {
         }
         glFinish();
     };
-    frame();  // warm-up: shader JIT, buffer set-up
+    frame();  // warm-up: shader JIT, buffer set-up (the only frame with --frames 0)
     std::vector<double> times;
     for (int i = 0; i < frames; ++i) {
         const auto start = std::chrono::steady_clock::now();
@@ -246,7 +247,7 @@ int main(int argc, char** argv) {
                 .count());
     }
     std::sort(times.begin(), times.end());
-    std::printf("render_ms=%.2f\n", times[times.size() / 2]);
+    if (!times.empty()) std::printf("render_ms=%.2f\n", times[times.size() / 2]);
     if (output) {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
         glReadPixels(0, 0, kWidth, kHeight, GL_RGBA, GL_UNSIGNED_BYTE, buffer.data());

@@ -1,7 +1,7 @@
 #include "illum/render/hit.h"
 
-#include <algorithm>
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "illum/shading/depth_cue.h"
@@ -10,53 +10,65 @@
 namespace illum {
 
 namespace {
+
 constexpr double kRelativeOffset = 2e-5;  // of the scene's size
+constexpr int kPacket = 16;
+
+// What a hit lane needs before shading: its material, and either a sphere to take the normal
+// from or a fixed normal.
+struct LaneGeometry {
+    int material = 0;
+    bool sphere = false;
+    float cx = 0, cy = 0, cz = 0, invRadius = 0;  // sphere
+    float nx = 0, ny = 0, nz = 0;                 // plane or triangle
+};
+
+LaneGeometry geometryOf(const detail::SceneData& d, unsigned geomID, unsigned primID) {
+    LaneGeometry g;
+    switch (d.kindOfGeometry[geomID]) {
+        case detail::GeometryKind::spheres:
+            g.material = d.spheres.material[primID];
+            g.sphere = true;
+            g.cx = d.spheres.centerX[primID];
+            g.cy = d.spheres.centerY[primID];
+            g.cz = d.spheres.centerZ[primID];
+            g.invRadius = 1.0f / d.spheres.radius[primID];
+            break;
+        case detail::GeometryKind::planes: {
+            const Vec3& n = d.planes.normal[primID];
+            g.material = d.planes.material[primID];
+            g.nx = static_cast<float>(n.x);
+            g.ny = static_cast<float>(n.y);
+            g.nz = static_cast<float>(n.z);
+            break;
+        }
+        case detail::GeometryKind::triangles: {
+            const Vec3& n = d.triangles.faceNormal[primID];
+            g.material = d.triangles.material[primID];
+            g.nx = static_cast<float>(n.x);
+            g.ny = static_cast<float>(n.y);
+            g.nz = static_cast<float>(n.z);
+            break;
+        }
+    }
+    return g;
+}
+
 }  // namespace
 
 ShadingContext::ShadingContext(const detail::SceneData& data, const Camera& camera)
     : data_(data),
+      // An orthographic camera has no single eye: its viewer is at infinity.
+      infiniteViewer_(data.description.infiniteViewer || camera.orthographic()),
       eye_(camera.eye()),
       forward_(camera.forward()),
-      offset_(kRelativeOffset * data.scale) {
-    const SceneDescription& d = data.description;
-    // An orthographic camera has no single eye: its viewer is at infinity.
-    viewer_.infinite = d.infiniteViewer || camera.orthographic();
-    viewer_.position = camera.eye();
-    viewer_.direction = camera.forward();
-    miss_ = d.depthCue ? d.depthCue->color : d.background;
-}
+      miss_(data.description.depthCue ? data.description.depthCue->color
+                                      : data.description.background),
+      offset_(kRelativeOffset * data.scale) {}
 
-HitSurface ShadingContext::surfaceAt(const Ray& ray, const Hit& hit) const {
-    HitSurface out;
-    Vec3 p = ray.origin + hit.t * ray.direction;
-    Vec3 n;
-    switch (data_.kindOfGeometry[hit.geomID]) {
-        case detail::GeometryKind::spheres: {
-            const Vec3& c = data_.spheres.center[hit.primID];
-            n = safeNormalize(p - c);
-            p = c + data_.spheres.radiusD[hit.primID] * n;  // back onto the sphere, in double
-            out.material = data_.spheres.material[hit.primID];
-            break;
-        }
-        case detail::GeometryKind::planes: {
-            n = data_.planes.normal[hit.primID];
-            p -= glm::dot(p - data_.planes.point[hit.primID], n) * n;  // onto the plane
-            out.material = data_.planes.material[hit.primID];
-            break;
-        }
-        case detail::GeometryKind::triangles:
-            n = data_.triangles.faceNormal[hit.primID];
-            out.material = data_.triangles.material[hit.primID];
-            break;
-    }
-    if (glm::dot(n, ray.direction) > 0.0) n = -n;  // two-sided: face the incoming ray
-    out.surface = {p, n};
-    return out;
-}
-
-double ShadingContext::lightVisibility(const SurfacePoint& surface, const Light& light,
-                                       std::uint64_t& shadowRays) const {
-    const Vec3 origin = surface.position + offset_ * surface.normal;
+float ShadingContext::lightVisibility(const Vec3& position, const Vec3& normal, const Light& light,
+                                      std::uint64_t& shadowRays) const {
+    const Vec3 origin = position + offset_ * normal;
     Vec3 toLight;
     double distance = std::numeric_limits<double>::infinity();
     if (light.type == LightType::directional) {
@@ -64,10 +76,10 @@ double ShadingContext::lightVisibility(const SurfacePoint& surface, const Light&
     } else {
         toLight = light.position - origin;
         distance = glm::length(toLight);
-        if (!(distance > offset_)) return 1.0;
+        if (!(distance > offset_)) return 1.0f;
         toLight /= distance;
     }
-    if (glm::dot(toLight, surface.normal) <= 0.0) return 1.0;  // unlit anyway: no ray needed
+    if (glm::dot(toLight, normal) <= 0.0) return 1.0f;  // unlit anyway: no ray needed
     RTCRay shadow;
     shadow.org_x = static_cast<float>(origin.x);
     shadow.org_y = static_cast<float>(origin.y);
@@ -85,79 +97,103 @@ double ShadingContext::lightVisibility(const SurfacePoint& surface, const Light&
     rtcInitIntersectContext(&ictx);
     rtcOccluded1(data_.scene, &ictx, &shadow);
     ++shadowRays;
-    return shadow.tfar < 0.0f ? 0.0 : 1.0;  // Embree sets tfar = −inf when occluded
+    return shadow.tfar < 0.0f ? 0.0f : 1.0f;  // Embree sets tfar = −inf when occluded
 }
 
-Rgb ShadingContext::depthCued(const Rgb& color, const Vec3& position) const {
-    const auto& cue = data_.description.depthCue;
-    if (!cue) return color;
-    const double depth =
-        cue->radial ? glm::length(position - eye_) : glm::dot(position - eye_, forward_);
-    return applyDepthCue(color, depthCueScale(*cue, depth), cue->color);
-}
-
-void ShadingContext::shadeBatch(std::span<const Ray> rays, std::span<const Hit> hits,
-                                std::span<Rgb> colors, std::uint64_t& shadowRays) const {
+void ShadingContext::shadePacket(const RTCRayHit16& packet, const int* valid, PacketColors& colors,
+                                 std::uint64_t& shadowRays) const {
     const SceneDescription& d = data_.description;
-    const std::size_t count = hits.size();
-    const std::size_t lightCount = d.lights.size();
-    std::array<HitSurface, kMaxBatch> surfaces;
-    std::array<Vec3, kMaxBatch> views;
-    std::array<int, kMaxBatch> order;
-    // Per (hit, light) visibility; grows once per thread, never per ray.
-    thread_local std::vector<float> visibility;
-    if (d.shadows) visibility.resize(kMaxBatch * lightCount);
-    for (std::size_t i = 0; i < count; ++i) {
-        surfaces[i] = surfaceAt(rays[i], hits[i]);
-        views[i] = toViewer(rays[i]);
-        order[i] = static_cast<int>(i);
-        if (d.shadows) {
-            for (std::size_t j = 0; j < lightCount; ++j)
-                visibility[i * lightCount + j] = static_cast<float>(
-                    lightVisibility(surfaces[i].surface, d.lights[j], shadowRays));
-        }
+    std::array<LaneGeometry, kPacket> geometry;
+    std::array<int, kPacket> order;
+    int count = 0;
+    for (int lane = 0; lane < kPacket; ++lane) {
+        if (!valid[lane] || packet.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
+        geometry[lane] = geometryOf(data_, packet.hit.geomID[lane], packet.hit.primID[lane]);
+        // Insertion by material: the hits of one material end up side by side.
+        int j = count++;
+        for (; j > 0 && geometry[order[j - 1]].material > geometry[lane].material; --j)
+            order[j] = order[j - 1];
+        order[j] = lane;
     }
-    // Group the hits by material: each group of up to four is shaded in one go.
-    std::stable_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(count),
-                     [&](int a, int b) { return surfaces[a].material < surfaces[b].material; });
-    std::size_t start = 0;
-    while (start < count) {
-        const int material = surfaces[order[start]].material;
-        std::size_t end = start;
-        while (end < count && end - start < kLanes4 && surfaces[order[end]].material == material)
+    const std::size_t lightCount = d.lights.size();
+    // Per (lane, light) visibility; grows once per thread, never per ray.
+    thread_local std::vector<float> visibility;
+    if (d.shadows) visibility.resize(static_cast<std::size_t>(kLanes4) * lightCount);
+
+    const Float4 zero{};
+    for (int start = 0; start < count;) {
+        const int material = geometry[order[start]].material;
+        int end = start;
+        while (end < count && end - start < kLanes4 && geometry[order[end]].material == material)
             ++end;
-        V3<Float4> p{}, n{}, v{};
-        for (int lane = 0; lane < kLanes4; ++lane) {
-            // Idle lanes repeat the first hit: harmless work, no NaN.
-            const std::size_t i = order[start + std::min<std::size_t>(lane, end - start - 1)];
-            const SurfacePoint& s = surfaces[i].surface;
-            p.x[lane] = static_cast<float>(s.position.x);
-            p.y[lane] = static_cast<float>(s.position.y);
-            p.z[lane] = static_cast<float>(s.position.z);
-            n.x[lane] = static_cast<float>(s.normal.x);
-            n.y[lane] = static_cast<float>(s.normal.y);
-            n.z[lane] = static_cast<float>(s.normal.z);
-            v.x[lane] = static_cast<float>(views[i].x);
-            v.y[lane] = static_cast<float>(views[i].y);
-            v.z[lane] = static_cast<float>(views[i].z);
+        // Gather four lanes; idle ones repeat the first hit (harmless work, no NaN).
+        int lanes[kLanes4];
+        V3<Float4> o{}, dir{}, c{}, fixedNormal{};
+        Float4 t{}, invRadius{};
+        Mask4 sphere{};
+        for (int k = 0; k < kLanes4; ++k) {
+            const int lane = order[start + std::min(k, end - start - 1)];
+            lanes[k] = lane;
+            const LaneGeometry& g = geometry[lane];
+            o.x[k] = packet.ray.org_x[lane];
+            o.y[k] = packet.ray.org_y[lane];
+            o.z[k] = packet.ray.org_z[lane];
+            dir.x[k] = packet.ray.dir_x[lane];
+            dir.y[k] = packet.ray.dir_y[lane];
+            dir.z[k] = packet.ray.dir_z[lane];
+            t[k] = packet.ray.tfar[lane];
+            sphere[k] = g.sphere ? -1 : 0;
+            c.x[k] = g.cx;
+            c.y[k] = g.cy;
+            c.z[k] = g.cz;
+            invRadius[k] = g.invRadius;
+            fixedNormal.x[k] = g.nx;
+            fixedNormal.y[k] = g.ny;
+            fixedNormal.z[k] = g.nz;
+        }
+        const V3<Float4> p = o + t * dir;
+        const Float4 length = sqrtOf(dot(dir, dir));
+        const V3<Float4> unitDir = dir / length;
+        // Sphere normals (P − c)/r; planes and triangles carry theirs. Two-sided: N faces the
+        // incoming ray.
+        V3<Float4> n = select3(sphere, (p - c) * invRadius, fixedNormal);
+        n = select3(dot(n, unitDir) > zero, -n, n);
+        // V: back along the ray to the eye (local viewer), or against the view direction.
+        const V3<Float4> v = infiniteViewer_ ? broadcast3<Float4>(-forward_) : -unitDir;
+
+        if (d.shadows) {
+            for (int k = 0; k < end - start; ++k) {
+                const Vec3 position(p.x[k], p.y[k], p.z[k]);
+                const Vec3 normal(n.x[k], n.y[k], n.z[k]);
+                for (std::size_t j = 0; j < lightCount; ++j)
+                    visibility[k * lightCount + j] =
+                        lightVisibility(position, normal, d.lights[j], shadowRays);
+            }
         }
         const auto visibilityOf = [&](std::size_t light) {
             if (!d.shadows) return broadcast3<Float4>(Rgb(1.0));
             Float4 f{};
-            for (int lane = 0; lane < kLanes4; ++lane) {
-                const std::size_t i = order[start + std::min<std::size_t>(lane, end - start - 1)];
-                f[lane] = visibility[i * lightCount + light];
-            }
+            for (int k = 0; k < kLanes4; ++k)
+                f[k] = visibility[std::min(k, end - start - 1) * lightCount + light];
             return V3<Float4>{f, f, f};
         };
         const SumsT<Float4> sums =
             shadeT<Float4>(p, n, v, d.materials[material], d.ambient, d.lights, d.model,
                            visibilityOf, Detail::sums, [](std::size_t, const auto&) {});
-        for (std::size_t k = start; k < end; ++k) {
-            const auto lane = static_cast<int>(k - start);
-            const std::size_t i = order[k];
-            const Rgb total(sums.total.x[lane], sums.total.y[lane], sums.total.z[lane]);
-            colors[i] = depthCued(total, surfaces[i].surface.position);
+        V3<Float4> total = sums.total;
+        if (d.depthCue) {
+            // SPEC: I' = s0·I + (1 − s0)·Idc, depth along the view axis (or radial).
+            const DepthCue& cue = *d.depthCue;
+            const V3<Float4> fromEye = p - broadcast3<Float4>(eye_);
+            const Float4 depth = cue.radial ? sqrtOf(dot(fromEye, fromEye))
+                                            : dot(fromEye, broadcast3<Float4>(forward_));
+            const Float4 s0 = depthCueScaleT(cue, depth);
+            total = s0 * total + (broadcast<Float4>(1.0) - s0) * broadcast3<Float4>(cue.color);
+        }
+        for (int k = 0; k < end - start; ++k) {
+            colors.r[lanes[k]] = total.x[k];
+            colors.g[lanes[k]] = total.y[k];
+            colors.b[lanes[k]] = total.z[k];
         }
         start = end;
     }

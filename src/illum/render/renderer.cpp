@@ -85,11 +85,11 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options,
             packet.ray.id[lane] = static_cast<unsigned>(lane);
             packet.ray.flags[lane] = 0;
         }
-        std::array<Rgb, kLanes> sum;
-        std::array<Ray, kLanes> hitRays;
-        std::array<Hit, kLanes> hits;
-        std::array<Rgb, kLanes> colors;
-        std::array<int, kLanes> hitLanes;
+        float sumR[kLanes], sumG[kLanes], sumB[kLanes];
+        PacketColors colors;
+        const auto missR = static_cast<float>(miss.r);
+        const auto missG = static_cast<float>(miss.g);
+        const auto missB = static_cast<float>(miss.b);
         for (int by = y0; by < y1; by += kBlock) {
             for (int bx = x0; bx < x1; bx += kBlock) {
                 if (!coverage[static_cast<std::size_t>(by / kBlock) * blocksX + bx / kBlock]) {
@@ -97,13 +97,14 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options,
                     for (int y = by; y < std::min(by + kBlock, y1); ++y)
                         for (int x = bx; x < std::min(bx + kBlock, x1); ++x) {
                             float* p = image.at(x, y);
-                            p[0] = static_cast<float>(miss.r);
-                            p[1] = static_cast<float>(miss.g);
-                            p[2] = static_cast<float>(miss.b);
+                            p[0] = missR;
+                            p[1] = missG;
+                            p[2] = missB;
                         }
                     continue;
                 }
-                sum.fill(Rgb(0.0));
+                for (int lane = 0; lane < kLanes; ++lane)
+                    sumR[lane] = sumG[lane] = sumB[lane] = 0.0f;
                 for (int lane = 0; lane < kLanes; ++lane)
                     valid[lane] = (bx + lane % kBlock < x1 && by + lane / kBlock < y1) ? -1 : 0;
                 for (int sy = 0; sy < k; ++sy) {
@@ -128,38 +129,25 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options,
                             packet.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
                         }
                         rtcIntersect16(valid, data.scene, &ictx, &packet);
-                        std::size_t hitCount = 0;
                         for (int lane = 0; lane < kLanes; ++lane) {
-                            if (!valid[lane]) continue;
-                            const unsigned geomID = packet.hit.geomID[lane];
-                            if (geomID == RTC_INVALID_GEOMETRY_ID) {
-                                sum[lane] += miss;
-                                continue;
-                            }
-                            // The hit ray in double, from the camera; t rescaled to its unit
-                            // direction.
-                            Ray& ray = hitRays[hitCount];
-                            camera.rawRay(bx + lane % kBlock + ox, by + lane / kBlock + oy,
-                                          ray.origin, ray.direction);
-                            const double length = glm::length(ray.direction);
-                            ray.direction /= length;
-                            hits[hitCount] = {geomID, packet.hit.primID[lane],
-                                              static_cast<double>(packet.ray.tfar[lane]) * length};
-                            hitLanes[hitCount++] = lane;
+                            colors.r[lane] = missR;
+                            colors.g[lane] = missG;
+                            colors.b[lane] = missB;
                         }
-                        if (hitCount == 0) continue;
-                        context.shadeBatch(std::span(hitRays).first(hitCount),
-                                           std::span(hits).first(hitCount),
-                                           std::span(colors).first(hitCount), shadowRays);
-                        for (std::size_t i = 0; i < hitCount; ++i) sum[hitLanes[i]] += colors[i];
+                        context.shadePacket(packet, valid, colors, shadowRays);
+                        for (int lane = 0; lane < kLanes; ++lane) {
+                            sumR[lane] += colors.r[lane];
+                            sumG[lane] += colors.g[lane];
+                            sumB[lane] += colors.b[lane];
+                        }
                     }
                 }
                 for (int lane = 0; lane < kLanes; ++lane) {
                     if (!valid[lane]) continue;
                     float* p = image.at(bx + lane % kBlock, by + lane / kBlock);
-                    p[0] = static_cast<float>(sum[lane].r) * invSamples;
-                    p[1] = static_cast<float>(sum[lane].g) * invSamples;
-                    p[2] = static_cast<float>(sum[lane].b) * invSamples;
+                    p[0] = sumR[lane] * invSamples;
+                    p[1] = sumG[lane] * invSamples;
+                    p[2] = sumB[lane] * invSamples;
                 }
             }
         }

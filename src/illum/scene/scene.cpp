@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 
 #include <fmt/format.h>
 
 #include "illum/scene/scene_data.h"
+#include "illum/shading/lanes.h"
 
 namespace illum {
 
@@ -42,14 +44,71 @@ void sphereBounds(const RTCBoundsFunctionArguments* args) {
 
 // Ray–sphere: |o + t·d − c|² = r². With oc = o − c, b = oc·d, q = oc·oc − r², a = d·d:
 // t = (−b ∓ sqrt(b² − a·q))/a; the nearer root inside (tnear, tfar), else the farther one
-// (a ray starting inside the sphere).
+// (a ray starting inside the sphere). Four lanes at a time where the packet allows.
+template <bool kOcclusion>
+void recordSphereHit(RTCRayN* ray, RTCHitN* hit, unsigned n, unsigned i, float t, float nx,
+                     float ny, float nz, unsigned primID, unsigned geomID, unsigned instID) {
+    if constexpr (kOcclusion) {
+        RTCRayN_tfar(ray, n, i) = -std::numeric_limits<float>::infinity();  // "occluded"
+    } else {
+        RTCRayN_tfar(ray, n, i) = t;
+        RTCHitN_Ng_x(hit, n, i) = nx;
+        RTCHitN_Ng_y(hit, n, i) = ny;
+        RTCHitN_Ng_z(hit, n, i) = nz;
+        RTCHitN_u(hit, n, i) = 0.0f;
+        RTCHitN_v(hit, n, i) = 0.0f;
+        RTCHitN_primID(hit, n, i) = primID;
+        RTCHitN_geomID(hit, n, i) = geomID;
+        RTCHitN_instID(hit, n, i, 0) = instID;
+    }
+}
+
+Float4 load4(const float* p) {
+    Float4 v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+
 template <bool kOcclusion>
 void sphereIntersectN(int* valid, void* user, unsigned primID, unsigned geomID, RTCRayN* ray,
                       RTCHitN* hit, unsigned n, unsigned instID) {
     const auto* s = static_cast<const SphereSet*>(user);
     const float cx = s->centerX[primID], cy = s->centerY[primID], cz = s->centerZ[primID];
     const float r = s->radius[primID];
-    for (unsigned i = 0; i < n; ++i) {
+    unsigned i = 0;
+    for (; i + 4 <= n; i += 4) {
+        Mask4 active;
+        std::memcpy(&active, valid + i, sizeof active);
+        if (!(active[0] | active[1] | active[2] | active[3])) continue;
+        const Float4 ox = load4(&RTCRayN_org_x(ray, n, i)) - cx;
+        const Float4 oy = load4(&RTCRayN_org_y(ray, n, i)) - cy;
+        const Float4 oz = load4(&RTCRayN_org_z(ray, n, i)) - cz;
+        const Float4 dx = load4(&RTCRayN_dir_x(ray, n, i));
+        const Float4 dy = load4(&RTCRayN_dir_y(ray, n, i));
+        const Float4 dz = load4(&RTCRayN_dir_z(ray, n, i));
+        const Float4 a = dx * dx + dy * dy + dz * dz;
+        const Float4 b = ox * dx + oy * dy + oz * dz;
+        const Float4 q = ox * ox + oy * oy + oz * oz - r * r;
+        const Float4 disc = b * b - a * q;
+        const Mask4 real = (active != 0) & (disc >= 0.0f);
+        if (!(real[0] | real[1] | real[2] | real[3])) continue;
+        const Float4 root = sqrtOf(maxOf(disc, Float4{}));
+        const Float4 tnear = load4(&RTCRayN_tnear(ray, n, i));
+        const Float4 tfar = load4(&RTCRayN_tfar(ray, n, i));
+        const Float4 t0 = (-b - root) / a;
+        const Float4 t1 = (-b + root) / a;
+        const Mask4 near = (t0 > tnear) & (t0 < tfar);
+        const Mask4 far = (t1 > tnear) & (t1 < tfar);
+        const Mask4 ok = real & (near | far);
+        const Float4 t = near ? t0 : t1;
+        for (unsigned k = 0; k < 4; ++k) {
+            if (!ok[k]) continue;
+            recordSphereHit<kOcclusion>(ray, hit, n, i + k, t[k], ox[k] + t[k] * dx[k],
+                                        oy[k] + t[k] * dy[k], oz[k] + t[k] * dz[k], primID, geomID,
+                                        instID);
+        }
+    }
+    for (; i < n; ++i) {
         if (!valid[i]) continue;
         const float ox = RTCRayN_org_x(ray, n, i) - cx;
         const float oy = RTCRayN_org_y(ray, n, i) - cy;
@@ -64,25 +123,14 @@ void sphereIntersectN(int* valid, void* user, unsigned primID, unsigned geomID, 
         if (disc < 0.0f) continue;
         const float root = std::sqrt(disc);
         const float tnear = RTCRayN_tnear(ray, n, i);
-        float& tfar = RTCRayN_tfar(ray, n, i);
+        const float tfar = RTCRayN_tfar(ray, n, i);
         float t = (-b - root) / a;
         if (!(t > tnear && t < tfar)) {
             t = (-b + root) / a;
             if (!(t > tnear && t < tfar)) continue;
         }
-        if constexpr (kOcclusion) {
-            tfar = -std::numeric_limits<float>::infinity();  // Embree's "occluded" mark
-        } else {
-            tfar = t;
-            RTCHitN_Ng_x(hit, n, i) = ox + t * dx;
-            RTCHitN_Ng_y(hit, n, i) = oy + t * dy;
-            RTCHitN_Ng_z(hit, n, i) = oz + t * dz;
-            RTCHitN_u(hit, n, i) = 0.0f;
-            RTCHitN_v(hit, n, i) = 0.0f;
-            RTCHitN_primID(hit, n, i) = primID;
-            RTCHitN_geomID(hit, n, i) = geomID;
-            RTCHitN_instID(hit, n, i, 0) = instID;
-        }
+        recordSphereHit<kOcclusion>(ray, hit, n, i, t, ox + t * dx, oy + t * dy, oz + t * dz,
+                                    primID, geomID, instID);
     }
 }
 
