@@ -1,6 +1,7 @@
 #include "illum/render/hit.h"
 
 #include <array>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -100,9 +101,96 @@ float ShadingContext::lightVisibility(const Vec3& position, const Vec3& normal, 
     return shadow.tfar < 0.0f ? 0.0f : 1.0f;  // Embree sets tfar = −inf when occluded
 }
 
-void ShadingContext::shadePacket(const RTCRayHit16& packet, const int* valid, PacketColors& colors,
-                                 std::uint64_t& shadowRays) const {
+V3<Float4> ShadingContext::shadeFour(const V3<Float4>& o, const V3<Float4>& dir, Float4 t,
+                                     const FourGeometry& g, int material, int active,
+                                     std::uint64_t& shadowRays) const {
     const SceneDescription& d = data_.description;
+    const Float4 zero{};
+    const V3<Float4> p = o + t * dir;
+    const Float4 length = sqrtOf(dot(dir, dir));
+    const V3<Float4> unitDir = dir / length;
+    // Sphere normals (P − c)/r; planes and triangles carry theirs. Two-sided: N faces the
+    // incoming ray.
+    V3<Float4> n = select3(g.sphere, (p - g.center) * g.invRadius, g.normal);
+    n = select3(dot(n, unitDir) > zero, -n, n);
+    // V: back along the ray to the eye (local viewer), or against the view direction.
+    const V3<Float4> v = infiniteViewer_ ? broadcast3<Float4>(-forward_) : -unitDir;
+
+    // Shadow rays, lane by lane; per (lane, light) visibility in a buffer that grows once
+    // per thread, never per ray.
+    const std::size_t lightCount = d.lights.size();
+    thread_local std::vector<float> visibility;
+    if (d.shadows) {
+        visibility.resize(static_cast<std::size_t>(kLanes4) * lightCount);
+        for (int k = 0; k < kLanes4; ++k) {
+            const Vec3 position(p.x[k], p.y[k], p.z[k]);
+            const Vec3 normal(n.x[k], n.y[k], n.z[k]);
+            for (std::size_t j = 0; j < lightCount; ++j)
+                visibility[k * lightCount + j] =
+                    k < active ? lightVisibility(position, normal, d.lights[j], shadowRays) : 1.0f;
+        }
+    }
+    const auto visibilityOf = [&](std::size_t light) {
+        if (!d.shadows) return broadcast3<Float4>(Rgb(1.0));
+        Float4 f{};
+        for (int k = 0; k < kLanes4; ++k) f[k] = visibility[k * lightCount + light];
+        return V3<Float4>{f, f, f};
+    };
+    const SumsT<Float4> sums =
+        shadeT<Float4>(p, n, v, d.materials[material], d.ambient, d.lights, d.model, visibilityOf,
+                       Detail::sums, [](std::size_t, const auto&) {});
+    if (!d.depthCue) return sums.total;
+    // SPEC: I' = s0·I + (1 − s0)·Idc, depth along the view axis (or radial).
+    const DepthCue& cue = *d.depthCue;
+    const V3<Float4> fromEye = p - broadcast3<Float4>(eye_);
+    const Float4 depth =
+        cue.radial ? sqrtOf(dot(fromEye, fromEye)) : dot(fromEye, broadcast3<Float4>(forward_));
+    const Float4 s0 = depthCueScaleT(cue, depth);
+    return s0 * sums.total + (broadcast<Float4>(1.0) - s0) * broadcast3<Float4>(cue.color);
+}
+
+namespace {
+
+Float4 load4(const float* p) {
+    Float4 v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+
+void store4(float* p, Float4 v) { std::memcpy(p, &v, sizeof v); }
+
+}  // namespace
+
+void ShadingContext::shadePacket(const RTCRayHit16& packet, const int* valid,
+                                 PacketColors& colors, std::uint64_t& shadowRays) const {
+    // The common case inside an object: every lane hit the same primitive. Then each packet
+    // row of four lanes is one group, loaded straight from Embree's arrays.
+    const unsigned geom0 = packet.hit.geomID[0];
+    const unsigned prim0 = packet.hit.primID[0];
+    bool uniform = geom0 != RTC_INVALID_GEOMETRY_ID;
+    for (int lane = 0; lane < kPacket && uniform; ++lane)
+        uniform = valid[lane] && packet.hit.geomID[lane] == geom0 && packet.hit.primID[lane] == prim0;
+    if (uniform) {
+        const LaneGeometry one = geometryOf(data_, geom0, prim0);
+        FourGeometry g;
+        g.sphere = Mask4{} + (one.sphere ? -1 : 0);
+        g.center = {Float4{} + one.cx, Float4{} + one.cy, Float4{} + one.cz};
+        g.invRadius = Float4{} + one.invRadius;
+        g.normal = {Float4{} + one.nx, Float4{} + one.ny, Float4{} + one.nz};
+        for (int row = 0; row < kPacket; row += kLanes4) {
+            const V3<Float4> o{load4(&packet.ray.org_x[row]), load4(&packet.ray.org_y[row]),
+                               load4(&packet.ray.org_z[row])};
+            const V3<Float4> dir{load4(&packet.ray.dir_x[row]), load4(&packet.ray.dir_y[row]),
+                                 load4(&packet.ray.dir_z[row])};
+            const V3<Float4> c = shadeFour(o, dir, load4(&packet.ray.tfar[row]), g, one.material,
+                                           kLanes4, shadowRays);
+            store4(&colors.r[row], c.x);
+            store4(&colors.g[row], c.y);
+            store4(&colors.b[row], c.z);
+        }
+        return;
+    }
+
     std::array<LaneGeometry, kPacket> geometry;
     std::array<int, kPacket> order;
     int count = 0;
@@ -115,12 +203,6 @@ void ShadingContext::shadePacket(const RTCRayHit16& packet, const int* valid, Pa
             order[j] = order[j - 1];
         order[j] = lane;
     }
-    const std::size_t lightCount = d.lights.size();
-    // Per (lane, light) visibility; grows once per thread, never per ray.
-    thread_local std::vector<float> visibility;
-    if (d.shadows) visibility.resize(static_cast<std::size_t>(kLanes4) * lightCount);
-
-    const Float4 zero{};
     for (int start = 0; start < count;) {
         const int material = geometry[order[start]].material;
         int end = start;
@@ -128,13 +210,13 @@ void ShadingContext::shadePacket(const RTCRayHit16& packet, const int* valid, Pa
             ++end;
         // Gather four lanes; idle ones repeat the first hit (harmless work, no NaN).
         int lanes[kLanes4];
-        V3<Float4> o{}, dir{}, c{}, fixedNormal{};
-        Float4 t{}, invRadius{};
-        Mask4 sphere{};
+        V3<Float4> o{}, dir{};
+        Float4 t{};
+        FourGeometry g{};
         for (int k = 0; k < kLanes4; ++k) {
             const int lane = order[start + std::min(k, end - start - 1)];
             lanes[k] = lane;
-            const LaneGeometry& g = geometry[lane];
+            const LaneGeometry& lg = geometry[lane];
             o.x[k] = packet.ray.org_x[lane];
             o.y[k] = packet.ray.org_y[lane];
             o.z[k] = packet.ray.org_z[lane];
@@ -142,58 +224,20 @@ void ShadingContext::shadePacket(const RTCRayHit16& packet, const int* valid, Pa
             dir.y[k] = packet.ray.dir_y[lane];
             dir.z[k] = packet.ray.dir_z[lane];
             t[k] = packet.ray.tfar[lane];
-            sphere[k] = g.sphere ? -1 : 0;
-            c.x[k] = g.cx;
-            c.y[k] = g.cy;
-            c.z[k] = g.cz;
-            invRadius[k] = g.invRadius;
-            fixedNormal.x[k] = g.nx;
-            fixedNormal.y[k] = g.ny;
-            fixedNormal.z[k] = g.nz;
+            g.sphere[k] = lg.sphere ? -1 : 0;
+            g.center.x[k] = lg.cx;
+            g.center.y[k] = lg.cy;
+            g.center.z[k] = lg.cz;
+            g.invRadius[k] = lg.invRadius;
+            g.normal.x[k] = lg.nx;
+            g.normal.y[k] = lg.ny;
+            g.normal.z[k] = lg.nz;
         }
-        const V3<Float4> p = o + t * dir;
-        const Float4 length = sqrtOf(dot(dir, dir));
-        const V3<Float4> unitDir = dir / length;
-        // Sphere normals (P − c)/r; planes and triangles carry theirs. Two-sided: N faces the
-        // incoming ray.
-        V3<Float4> n = select3(sphere, (p - c) * invRadius, fixedNormal);
-        n = select3(dot(n, unitDir) > zero, -n, n);
-        // V: back along the ray to the eye (local viewer), or against the view direction.
-        const V3<Float4> v = infiniteViewer_ ? broadcast3<Float4>(-forward_) : -unitDir;
-
-        if (d.shadows) {
-            for (int k = 0; k < end - start; ++k) {
-                const Vec3 position(p.x[k], p.y[k], p.z[k]);
-                const Vec3 normal(n.x[k], n.y[k], n.z[k]);
-                for (std::size_t j = 0; j < lightCount; ++j)
-                    visibility[k * lightCount + j] =
-                        lightVisibility(position, normal, d.lights[j], shadowRays);
-            }
-        }
-        const auto visibilityOf = [&](std::size_t light) {
-            if (!d.shadows) return broadcast3<Float4>(Rgb(1.0));
-            Float4 f{};
-            for (int k = 0; k < kLanes4; ++k)
-                f[k] = visibility[std::min(k, end - start - 1) * lightCount + light];
-            return V3<Float4>{f, f, f};
-        };
-        const SumsT<Float4> sums =
-            shadeT<Float4>(p, n, v, d.materials[material], d.ambient, d.lights, d.model,
-                           visibilityOf, Detail::sums, [](std::size_t, const auto&) {});
-        V3<Float4> total = sums.total;
-        if (d.depthCue) {
-            // SPEC: I' = s0·I + (1 − s0)·Idc, depth along the view axis (or radial).
-            const DepthCue& cue = *d.depthCue;
-            const V3<Float4> fromEye = p - broadcast3<Float4>(eye_);
-            const Float4 depth = cue.radial ? sqrtOf(dot(fromEye, fromEye))
-                                            : dot(fromEye, broadcast3<Float4>(forward_));
-            const Float4 s0 = depthCueScaleT(cue, depth);
-            total = s0 * total + (broadcast<Float4>(1.0) - s0) * broadcast3<Float4>(cue.color);
-        }
+        const V3<Float4> c = shadeFour(o, dir, t, g, material, end - start, shadowRays);
         for (int k = 0; k < end - start; ++k) {
-            colors.r[lanes[k]] = total.x[k];
-            colors.g[lanes[k]] = total.y[k];
-            colors.b[lanes[k]] = total.z[k];
+            colors.r[lanes[k]] = c.x[k];
+            colors.g[lanes[k]] = c.y[k];
+            colors.b[lanes[k]] = c.z[k];
         }
         start = end;
     }

@@ -9,6 +9,7 @@
 
 #include "illum/scene/camera.h"
 #include "illum/scene/scene_data.h"
+#include "illum/shading/lanes.h"
 #include "illum/shading/terms.h"
 
 namespace illum {
@@ -38,7 +39,22 @@ class ShadingContext {
     void shadePacket(const RTCRayHit16& packet, const int* valid, PacketColors& colors,
                      std::uint64_t& shadowRays) const;
 
-  private:
+      /// Where four hits take their normals from: a sphere (centre, 1/radius) per lane where
+    /// `sphere` holds, else a fixed normal.
+    struct FourGeometry {
+        Mask4 sphere;
+        V3<Float4> center;
+        Float4 invRadius;
+        V3<Float4> normal;
+    };
+
+private:
+    /// Colours of four hits of one material at distances `t` along rays o + t·dir; lanes from
+    /// `active` on are padding (no shadow rays).
+    V3<Float4> shadeFour(const V3<Float4>& o, const V3<Float4>& dir, Float4 t,
+                         const FourGeometry& g, int material, int active,
+                         std::uint64_t& shadowRays) const;
+
     const detail::SceneData& data_;
     bool infiniteViewer_;
     Vec3 eye_;

@@ -1,6 +1,8 @@
 #include "illum/scene/camera.h"
 
 #include <cmath>
+#include <cstring>
+#include <utility>
 
 #include "illum/shading/lanes.h"
 
@@ -15,7 +17,15 @@ Camera::Camera(const CameraDescription& d, int width, int height)
       halfHeight_(d.orthographic ? d.height / 2.0 : std::tan(d.fovY * M_PI / 360.0)),
       halfWidth_(halfHeight_ * width / height),
       invWidth_(1.0 / width),
-      invHeight_(1.0 / height) {}
+      invHeight_(1.0 / height) {
+    const auto f = [](const Vec3& v) {
+        return V3<float>{static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
+    };
+    forwardF_ = f(forward_);
+    rightF_ = f(right_);
+    upF_ = f(up_);
+    eyeF_ = f(eye_);
+}
 
 Ray Camera::ray(double px, double py) const {
     Ray r;
@@ -27,36 +37,26 @@ Ray Camera::ray(double px, double py) const {
 void Camera::rawRays4(const float px[4], double py, float originX[4], float originY[4],
                       float originZ[4], float directionX[4], float directionY[4],
                       float directionZ[4]) const {
-    // Float lanes: Embree traces in float anyway; hits are redone in double by rawRay().
+    // Float lanes: Embree traces in float anyway.
     const auto sy = static_cast<float>((1.0 - 2.0 * py * invHeight_) * halfHeight_);
     Float4 sx;
-    for (int i = 0; i < 4; ++i) sx[i] = px[i];
+    std::memcpy(&sx, px, sizeof sx);
     sx = (sx * static_cast<float>(2.0 * invWidth_) - 1.0f) * static_cast<float>(halfWidth_);
-    const Vec3 base = orthographic_ ? eye_ + static_cast<double>(sy) * up_
-                                    : forward_ + static_cast<double>(sy) * up_;
-    const Float4 bx = Float4{} + static_cast<float>(base.x);
-    const Float4 by = Float4{} + static_cast<float>(base.y);
-    const Float4 bz = Float4{} + static_cast<float>(base.z);
-    const Float4 x = bx + sx * static_cast<float>(right_.x);
-    const Float4 y = by + sx * static_cast<float>(right_.y);
-    const Float4 z = bz + sx * static_cast<float>(right_.z);
-    const Vec3& fixed = orthographic_ ? forward_ : eye_;
+    const V3<float>& base = orthographic_ ? eyeF_ : forwardF_;
+    const Float4 x = (base.x + sy * upF_.x) + sx * rightF_.x;
+    const Float4 y = (base.y + sy * upF_.y) + sx * rightF_.y;
+    const Float4 z = (base.z + sy * upF_.z) + sx * rightF_.z;
+    const V3<float>& fixed = orthographic_ ? forwardF_ : eyeF_;
+    float* varying[3] = {directionX, directionY, directionZ};
+    float* constant[3] = {originX, originY, originZ};
+    if (orthographic_) std::swap(varying, constant);
+    std::memcpy(varying[0], &x, sizeof x);
+    std::memcpy(varying[1], &y, sizeof y);
+    std::memcpy(varying[2], &z, sizeof z);
     for (int i = 0; i < 4; ++i) {
-        if (orthographic_) {
-            originX[i] = x[i];
-            originY[i] = y[i];
-            originZ[i] = z[i];
-            directionX[i] = static_cast<float>(fixed.x);
-            directionY[i] = static_cast<float>(fixed.y);
-            directionZ[i] = static_cast<float>(fixed.z);
-        } else {
-            originX[i] = static_cast<float>(fixed.x);
-            originY[i] = static_cast<float>(fixed.y);
-            originZ[i] = static_cast<float>(fixed.z);
-            directionX[i] = x[i];
-            directionY[i] = y[i];
-            directionZ[i] = z[i];
-        }
+        constant[0][i] = fixed.x;
+        constant[1][i] = fixed.y;
+        constant[2][i] = fixed.z;
     }
 }
 

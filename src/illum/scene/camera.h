@@ -4,6 +4,7 @@
 
 #include "illum/math/vec.h"
 #include "illum/scene/scene_description.h"
+#include "illum/shading/lanes.h"
 
 namespace illum {
 
@@ -60,6 +61,8 @@ class Camera {
     double halfWidth_;   ///< w = h·W/H
     double invWidth_;
     double invHeight_;
+    // Float copies for rawRays4.
+    V3<float> forwardF_, rightF_, upF_, eyeF_;
 };
 
 }  // namespace illum

@@ -46,7 +46,7 @@ void sphereBounds(const RTCBoundsFunctionArguments* args) {
 // t = (−b ∓ sqrt(b² − a·q))/a; the nearer root inside (tnear, tfar), else the farther one
 // (a ray starting inside the sphere). Four lanes at a time where the packet allows.
 template <bool kOcclusion>
-void recordSphereHit(RTCRayN* ray, RTCHitN* hit, unsigned n, unsigned i, float t, float nx,
+inline void recordSphereHit(RTCRayN* ray, RTCHitN* hit, unsigned n, unsigned i, float t, float nx,
                      float ny, float nz, unsigned primID, unsigned geomID, unsigned instID) {
     if constexpr (kOcclusion) {
         RTCRayN_tfar(ray, n, i) = -std::numeric_limits<float>::infinity();  // "occluded"
