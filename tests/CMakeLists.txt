@@ -5,6 +5,8 @@ add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/shading/depth_cue_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/shading/probe_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/io/probe_yaml_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/io/scene_yaml_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/render/render_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/eval_cli_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/testing/run_command.cpp
 )

@@ -65,11 +65,18 @@ void applyOverride(YAML::Node root, const Source& source, int index) {
         } else {
             if (!node.IsMap() && !node.IsNull())
                 throw Error(where, fmt::format("'{}' is a value, not a mapping", walked));
-            if (last) {
+            // A const lookup: yaml-cpp's non-const operator[] would add the key on its own.
+            if (!static_cast<const YAML::Node&>(node)[key]) {
+                // A new key: parsed from the override too, so that an error about the key
+                // itself (unknown, say) points at the override.
+                node.force_insert(
+                    loadOverride(key, source, index),
+                    last ? loadOverride(value, source, index) : YAML::Node(YAML::NodeType::Map));
+                if (last) return;
+            } else if (last) {
                 node[key] = loadOverride(value, source, index);
                 return;
             }
-            if (!node[key]) node[key] = YAML::Node(YAML::NodeType::Map);
             YAML::Node next = node[key];
             node.reset(next);
         }
