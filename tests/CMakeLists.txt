@@ -7,10 +7,15 @@ add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/io/probe_yaml_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/io/scene_yaml_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/render_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/render/golden_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/io/image_io_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/app/render_cli_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/eval_cli_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/testing/run_command.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/testing/png.cpp
 )
-target_link_libraries(illum_tests PRIVATE illum GTest::gtest_main illum_warnings)
+target_link_libraries(illum_tests PRIVATE illum GTest::gtest_main PkgConfig::SPNG OpenEXR::OpenEXR
+    illum_warnings)
 target_compile_definitions(illum_tests PRIVATE
     ILLUM_CLI_PATH="$<TARGET_FILE:illum_cli>"
     ILLUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -21,10 +21,17 @@ void addSceneFlags(CLI::App& cmd, SceneFlags& f) {
     cmd.add_option("--set", f.overrides,
                    "Override a scene value, key.path=value (repeatable), e.g. "
                    "--set materials.shiny.n=200 --set lights.0.intensity=2");
-    cmd.add_option("--width", f.width, "Image width in pixels (overrides output.width)");
-    cmd.add_option("--height", f.height, "Image height in pixels (overrides output.height)");
-    cmd.add_option("--samples", f.samples,
-                   "Samples per pixel, a square k*k: 1, 4, 9, ... (overrides output.samples)");
+    // Each is an override of the scene's output, validated like the file's own value.
+    const auto intoOptional = [&cmd](const char* name, std::optional<int>& target,
+                                     const char* help) {
+        cmd.add_option_function<int>(
+               name, [&target](const int& value) { target = value; }, help)
+            ->type_name("INT");
+    };
+    intoOptional("--width", f.width, "Image width in pixels (overrides output.width)");
+    intoOptional("--height", f.height, "Image height in pixels (overrides output.height)");
+    intoOptional("--samples", f.samples,
+                 "Samples per pixel, a square k*k: 1, 4, 9, ... (overrides output.samples)");
 }
 
 CLI::App* addRenderCommand(CLI::App& app, RenderFlags& f) {

@@ -2,6 +2,7 @@
 
 // `illum render`: a scene file (or the embedded sphere grid) to an image.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,9 +14,9 @@ namespace illum::app {
 struct SceneFlags {
     std::string scene;                   ///< empty: the embedded lecture figure
     std::vector<std::string> overrides;  ///< --set path=value
-    int width = 0;                       ///< 0: the scene's
-    int height = 0;
-    int samples = 0;
+    std::optional<int> width;            ///< absent: the scene's own
+    std::optional<int> height;
+    std::optional<int> samples;
 };
 
 struct RenderFlags {

@@ -1,6 +1,9 @@
 #include "illum/app/scene_loading.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <tuple>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -12,17 +15,30 @@ namespace illum::app {
 std::optional<SceneDescription> loadScene(const SceneFlags& flags, const char* command,
                                           int& exitCode) {
     std::vector<std::string> overrides = flags.overrides;
-    // --width, --height and --samples are overrides like any other, validated the same way.
-    if (flags.width) overrides.push_back(fmt::format("output.width={}", flags.width));
-    if (flags.height) overrides.push_back(fmt::format("output.height={}", flags.height));
-    if (flags.samples) overrides.push_back(fmt::format("output.samples={}", flags.samples));
+    // --width, --height and --samples are overrides like any other, validated the same way;
+    // their errors name the flag.
+    std::vector<std::pair<std::string, std::string>> flagOf;
+    for (const auto& [flag, key, value] : {std::tuple{"--width", "output.width", flags.width},
+                                           {"--height", "output.height", flags.height},
+                                           {"--samples", "output.samples", flags.samples}}) {
+        if (!value) continue;
+        overrides.push_back(fmt::format("{}={}", key, *value));
+        flagOf.emplace_back("--set " + overrides.back(), flag);
+    }
     try {
         if (flags.scene.empty())
             return loadSceneString(defaultSceneText(), "phong-grid.yaml", overrides);
         return loadSceneFile(flags.scene, overrides);
     } catch (const Error& e) {
         if (isOverrideError(e)) {
-            fmt::print(stderr, "illum {}: {}\n", command, e.what());
+            const auto it = std::find_if(flagOf.begin(), flagOf.end(), [&](const auto& f) {
+                return f.first == e.location().file;
+            });
+            if (it != flagOf.end()) {
+                fmt::print(stderr, "illum {}: error: {}: {}\n", command, it->second, e.message());
+            } else {
+                fmt::print(stderr, "illum {}: {}\n", command, e.what());
+            }
             exitCode = kExitUsage;
         } else {
             fmt::print(stderr, "{}\n", e.what());

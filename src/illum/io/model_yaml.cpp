@@ -83,14 +83,11 @@ Light readLight(const YAML::Node& node, const Source& file) {
         light.attenuation =
             parseAttenuation(readChoice(at, file, {"none", "linear", "quadratic", "polynomial"}));
     }
+    // kc, kl, kq describe the light even while another mode is chosen (a class flips modes
+    // with --set lights.0.attenuation=...); only polynomial uses them.
     if (map.has("kc")) light.constant = readNumber(map.get("kc"), file);
     if (map.has("kl")) light.linear = readNumber(map.get("kl"), file);
     if (map.has("kq")) light.quadratic = readNumber(map.get("kq"), file);
-    if ((map.has("kc") || map.has("kl") || map.has("kq")) &&
-        light.attenuation != AttenuationMode::polynomial) {
-        const char* key = map.has("kc") ? "kc" : map.has("kl") ? "kl" : "kq";
-        fail(map.get(key), file, fmt::format("'{}' only applies to attenuation: polynomial", key));
-    }
     if (map.has("cutoff")) light.cutoffDegrees = readNumber(map.get("cutoff"), file);
     if (map.has("exponent")) light.spotExponent = readNumber(map.get("exponent"), file);
     if (light.type == LightType::spot && !map.has("cutoff"))

@@ -1,0 +1,99 @@
+// `illum render` end to end: outputs, exit codes, and that nothing is written on errors.
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "illum/io/image_io.h"
+#include "illum/io/scene_yaml.h"
+#include "illum/render/renderer.h"
+#include "illum/testing/png.h"
+#include "illum/testing/run_command.h"
+
+namespace illum {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::runIllum;
+
+std::string temp(const std::string& name) { return ::testing::TempDir() + name; }
+
+TEST(RenderCli, EmbeddedGridWithOverridesMatchesTheLibrary) {
+    const std::string out = temp("grid-cli.pfm");
+    fs::remove(out);
+    const auto r = runIllum("render -o " + out + " --width 96 --height 54 --samples 4 --threads 2");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("96x54, 4 spp, rendered in"), std::string::npos) << r.err;
+    const Image cli = readPfm(out);
+    const Image lib =
+        render(Scene(loadSceneString(defaultSceneText(), "phong-grid.yaml",
+                                     {"output.width=96", "output.height=54", "output.samples=4"})));
+    EXPECT_TRUE(cli.pixels == lib.pixels);
+}
+
+TEST(RenderCli, DefaultOutputNameIsTheSceneName) {
+    const fs::path dir = temp("default-name");
+    fs::create_directories(dir);
+    const auto r = testing::runCommand("cd " + dir.string() + " && " + ILLUM_CLI_PATH +
+                                       " render --width 32 --height 18 -q");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(r.err.empty()) << r.err;  // -q
+    const auto png = testing::readPng((dir / "phong-grid.png").string());
+    EXPECT_EQ(png.width, 32);
+}
+
+TEST(RenderCli, EveryLectureSceneRenders) {
+    for (const char* name :
+         {"phong-grid", "ambient-only", "diffuse-only", "ambient-diffuse", "attenuation",
+          "attenuation-faces", "phong-vs-blinn", "rgb", "depth-cue"}) {
+        const std::string out = temp(std::string(name) + ".png");
+        const auto r = runIllum(std::string("render ") + ILLUM_SOURCE_DIR + "/examples/lecture/" +
+                                name + ".yaml -q --width 64 --height 36 -o " + out);
+        EXPECT_EQ(r.exitCode, 0) << name << ": " << r.err;
+        EXPECT_TRUE(fs::exists(out)) << name;
+    }
+}
+
+TEST(RenderCli, BadSceneExitsOneAndWritesNothing) {
+    const std::string scene = temp("bad.yaml");
+    std::ofstream(scene) << "materials:\n  m: {kd: -1}\n";
+    const std::string out = temp("bad-out.png");
+    fs::remove(out);
+    const auto r = runIllum("render " + scene + " -o " + out);
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_EQ(r.err, scene + ":2:11: error: kd must be >= 0 (got -1)\n");
+    EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(RenderCli, BadOverrideExitsTwo) {
+    const std::string out = temp("override-out.png");
+    fs::remove(out);
+    auto r = runIllum("render -o " + out + " --set materials.n3-ks010.n=-3");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("--set materials.n3-ks010.n=-3:1:1: error: n must be >= 0"),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(out));
+    r = runIllum("render -o " + out + " --width 0");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.err, "illum render: error: --width: width must be in [1, 65536] pixels (got 0)\n");
+    EXPECT_EQ(runIllum("render -o " + out + " --height -5").exitCode, 2);
+    EXPECT_EQ(runIllum("render -o " + out + " --samples 2").exitCode, 2);
+    EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(RenderCli, BadOutputs) {
+    auto r = runIllum("render -o " + temp("x.jpg"));
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("unknown image format '.jpg'"), std::string::npos) << r.err;
+    r = runIllum("render -o " + temp("no/such/dir/x.png"));
+    EXPECT_EQ(r.exitCode, 3);
+    r = runIllum("render /no/such/scene.yaml");
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_EQ(r.err, "/no/such/scene.yaml: error: cannot open the scene file\n");
+}
+
+}  // namespace
+}  // namespace illum

@@ -1,0 +1,115 @@
+#include "illum/io/image_io.h"
+
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "illum/testing/png.h"
+
+namespace illum {
+namespace {
+
+Image gradient() {
+    Image image(5, 3);
+    for (int y = 0; y < 3; ++y)
+        for (int x = 0; x < 5; ++x) {
+            float* p = image.at(x, y);
+            p[0] = 0.25f * static_cast<float>(x);  // 0 … 1
+            p[1] = 0.5f * static_cast<float>(y);   // 0 … 1
+            p[2] = x == 4 ? 3.0f : -1.0f;          // out of range: clamped in 8 bits only
+        }
+    return image;
+}
+
+std::string temp(const std::string& name) { return ::testing::TempDir() + name; }
+
+TEST(ImageIo, SrgbEncodingRoundsTheTransferFunction) {
+    // Computed here from IEC 61966-2-1: 12.92c below 0.0031308, else 1.055c^(1/2.4) − 0.055.
+    Image image(6, 1);
+    const float values[6] = {0.0f, 0.001f, 0.0031308f, 0.18f, 0.5f, 0.999f};
+    for (int i = 0; i < 6; ++i)
+        image.at(i, 0)[0] = image.at(i, 0)[1] = image.at(i, 0)[2] = values[i];
+    const auto rgb = toRgb8(image, Encoding::srgb);
+    for (int i = 0; i < 6; ++i) {
+        const double c = values[i];
+        const double s = c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+        EXPECT_EQ(rgb[3 * i], static_cast<int>(std::lround(255.0 * s))) << values[i];
+    }
+}
+
+TEST(ImageIo, LinearEncodingClampsAndScales) {
+    const auto rgb = toRgb8(gradient(), Encoding::linear);
+    EXPECT_EQ(rgb[0], 0);        // (0, 0)
+    EXPECT_EQ(rgb[3 * 1], 64);   // 0.25·255 = 63.75
+    EXPECT_EQ(rgb[3 * 2], 128);  // 127.5 rounds up
+    EXPECT_EQ(rgb[3 * 4], 255);
+    EXPECT_EQ(rgb[2], 0);            // −1 → 0
+    EXPECT_EQ(rgb[3 * 4 + 2], 255);  // 3 → 255
+}
+
+TEST(ImageIo, PfmHoldsTheFloatsAsComputed) {
+    const Image image = gradient();
+    writeImage(image, temp("g.pfm"), Encoding::srgb);
+    const Image back = readPfm(temp("g.pfm"));
+    EXPECT_EQ(back.width, 5);
+    EXPECT_EQ(back.height, 3);
+    EXPECT_TRUE(back.pixels == image.pixels);  // unclamped, bit for bit
+}
+
+TEST(ImageIo, ExrHoldsTheFloatsAsComputed) {
+    const Image image = gradient();
+    writeImage(image, temp("g.exr"), Encoding::srgb);
+    Imf::InputFile file(temp("g.exr").c_str());
+    const Imath::Box2i window = file.header().dataWindow();
+    ASSERT_EQ(window.max.x - window.min.x + 1, 5);
+    ASSERT_EQ(window.max.y - window.min.y + 1, 3);
+    std::vector<float> r(15);
+    std::vector<float> b(15);
+    Imf::FrameBuffer frame;
+    frame.insert("R", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(r.data()), sizeof(float),
+                                 5 * sizeof(float)));
+    frame.insert("B", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(b.data()), sizeof(float),
+                                 5 * sizeof(float)));
+    file.setFrameBuffer(frame);
+    file.readPixels(window.min.y, window.max.y);
+    EXPECT_FLOAT_EQ(r[2], 0.5f);
+    EXPECT_FLOAT_EQ(b[4], 3.0f);
+    EXPECT_FLOAT_EQ(b[0], -1.0f);
+}
+
+TEST(ImageIo, PngIsEightBitRgb) {
+    writeImage(gradient(), temp("g.png"), Encoding::linear);
+    const auto png = testing::readPng(temp("g.png"));
+    EXPECT_EQ(png.width, 5);
+    EXPECT_EQ(png.height, 3);
+    EXPECT_EQ(png.rgb[3 * 1], 64);
+    EXPECT_EQ(png.rgb[3 * 5 + 1], 128);  // (0, 1): G = 0.5
+}
+
+TEST(ImageIo, UnknownExtensionIsAnError) {
+    EXPECT_THROW(writeImage(gradient(), temp("g.jpg"), Encoding::srgb), Error);
+    EXPECT_FALSE(std::filesystem::exists(temp("g.jpg")));
+}
+
+TEST(ImageIo, FailedWriteLeavesNothingAndKeepsThePreviousFile) {
+    // The target is a directory: the rename fails, the temporary file is removed, the
+    // directory stays.
+    const std::string dir = temp("taken.png");
+    std::filesystem::create_directories(dir);
+    EXPECT_THROW(writeImage(gradient(), dir, Encoding::srgb), Error);
+    EXPECT_TRUE(std::filesystem::is_directory(dir));
+    for (const auto& entry : std::filesystem::directory_iterator(::testing::TempDir()))
+        EXPECT_EQ(entry.path().filename().string().find(".taken.png.tmp"), std::string::npos);
+    // A folder that does not exist: an error, no file.
+    EXPECT_THROW(writeImage(gradient(), temp("missing/out.png"), Encoding::srgb), Error);
+}
+
+}  // namespace
+}  // namespace illum

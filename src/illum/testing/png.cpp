@@ -1,0 +1,48 @@
+#include "illum/testing/png.h"
+
+#include <spng.h>
+
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+
+namespace illum::testing {
+
+Rgb8Image readPng(const std::string& path) {
+    std::unique_ptr<std::FILE, decltype(&std::fclose)> file(std::fopen(path.c_str(), "rb"),
+                                                            std::fclose);
+    if (!file) throw std::runtime_error("cannot open " + path);
+    std::unique_ptr<spng_ctx, decltype(&spng_ctx_free)> ctx(spng_ctx_new(0), spng_ctx_free);
+    spng_set_png_file(ctx.get(), file.get());
+    spng_ihdr ihdr{};
+    if (spng_get_ihdr(ctx.get(), &ihdr)) throw std::runtime_error("not a PNG: " + path);
+    std::size_t size = 0;
+    spng_decoded_image_size(ctx.get(), SPNG_FMT_RGB8, &size);
+    Rgb8Image image;
+    image.width = static_cast<int>(ihdr.width);
+    image.height = static_cast<int>(ihdr.height);
+    image.rgb.resize(size);
+    if (spng_decode_image(ctx.get(), image.rgb.data(), size, SPNG_FMT_RGB8, 0))
+        throw std::runtime_error("cannot decode " + path);
+    return image;
+}
+
+void writePng(const Rgb8Image& image, const std::string& path) {
+    std::unique_ptr<std::FILE, decltype(&std::fclose)> file(std::fopen(path.c_str(), "wb"),
+                                                            std::fclose);
+    if (!file) throw std::runtime_error("cannot write " + path);
+    std::unique_ptr<spng_ctx, decltype(&spng_ctx_free)> ctx(spng_ctx_new(SPNG_CTX_ENCODER),
+                                                            spng_ctx_free);
+    spng_set_png_file(ctx.get(), file.get());
+    spng_ihdr ihdr{};
+    ihdr.width = static_cast<std::uint32_t>(image.width);
+    ihdr.height = static_cast<std::uint32_t>(image.height);
+    ihdr.bit_depth = 8;
+    ihdr.color_type = SPNG_COLOR_TYPE_TRUECOLOR;
+    spng_set_ihdr(ctx.get(), &ihdr);
+    if (spng_encode_image(ctx.get(), image.rgb.data(), image.rgb.size(), SPNG_FMT_PNG,
+                          SPNG_ENCODE_FINALIZE))
+        throw std::runtime_error("cannot encode " + path);
+}
+
+}  // namespace illum::testing
