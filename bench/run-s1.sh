@@ -22,7 +22,7 @@ command -v povray >/dev/null || { echo "run-s1: povray is missing (apt-get insta
 
 now() { date +%s%N; }
 ms_since() { echo $(( ($(now) - $1) / 1000 )) | awk '{printf "%.1f", $1 / 1000}'; }
-median() { sort -g | awk '{v[NR] = $1} END {if (NR % 2) print v[(NR + 1) / 2]; else printf "%.2f\n", (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
+median() { sort -g | awk '{v[NR] = $1} END {m = (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2; printf "%.1f\n", m}'; }
 gbench_ms() {  # in-process median of Google Benchmark's repetitions, in ms
     "$bench" --benchmark_filter="$1" --benchmark_repetitions=5 --benchmark_min_time=0.2 \
         --benchmark_format=csv 2>/dev/null | grep '_median"' | cut -d, -f3

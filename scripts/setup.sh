@@ -4,6 +4,7 @@
 #
 #   scripts/setup.sh run    # build (release) and render the lecture's main figure
 #   scripts/setup.sh test   # build (ci preset, warnings as errors) and run every test
+#   scripts/setup.sh bench  # also install the peers (POV-Ray, OSMesa) and run bench/run-s1.sh
 #
 # Idempotent: a second run installs nothing and rebuilds only what changed.
 set -euo pipefail
@@ -21,6 +22,10 @@ packages=(
     libcpp-httplib-dev
     clang-format clang-tidy
 )
+
+if [ "$mode" = bench ]; then
+    packages+=(povray libosmesa6-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -49,8 +54,14 @@ case "$mode" in
         cmake --build --preset ci
         ctest --preset ci
         ;;
+    bench)
+        cmake --preset release >/dev/null
+        cmake --build --preset release
+        shift || true
+        exec "$here/bench/run-s1.sh" "$here/build/release" "$@"
+        ;;
     *)
-        echo "usage: scripts/setup.sh run|test" >&2
+        echo "usage: scripts/setup.sh run|test|bench" >&2
         exit 2
         ;;
 esac

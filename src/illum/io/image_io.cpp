@@ -47,7 +47,9 @@ std::uint8_t encodeChannel(float value, Encoding encoding, const std::array<doub
     if (!(value > 0.0f)) return 0;  // also NaN
     if (value >= 1.0f) return 255;
     if (encoding == Encoding::linear)
-        return static_cast<std::uint8_t>(value * 255.0f + 0.5f);  // round half up
+        // value is in (0, 1): adding 0.5 and truncating rounds half up, without lround's call.
+        return static_cast<std::uint8_t>(value * 255.0f +
+                                         0.5f);  // NOLINT(bugprone-incorrect-roundings)
     return static_cast<std::uint8_t>(std::upper_bound(t.begin(), t.end(), value) - t.begin());
 }
 

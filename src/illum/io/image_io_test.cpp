@@ -40,18 +40,19 @@ TEST(ImageIo, SrgbEncodingRoundsTheTransferFunction) {
     for (int i = 0; i < 6; ++i) {
         const double c = values[i];
         const double s = c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
-        EXPECT_EQ(rgb[3 * i], static_cast<int>(std::lround(255.0 * s))) << values[i];
+        EXPECT_EQ(rgb[3 * static_cast<std::size_t>(i)], static_cast<int>(std::lround(255.0 * s)))
+            << values[i];
     }
 }
 
 TEST(ImageIo, LinearEncodingClampsAndScales) {
     const auto rgb = toRgb8(gradient(), Encoding::linear);
-    EXPECT_EQ(rgb[0], 0);        // (0, 0)
-    EXPECT_EQ(rgb[3 * 1], 64);   // 0.25·255 = 63.75
-    EXPECT_EQ(rgb[3 * 2], 128);  // 127.5 rounds up
-    EXPECT_EQ(rgb[3 * 4], 255);
-    EXPECT_EQ(rgb[2], 0);            // −1 → 0
-    EXPECT_EQ(rgb[3 * 4 + 2], 255);  // 3 → 255
+    EXPECT_EQ(rgb[0], 0);    // (0, 0)
+    EXPECT_EQ(rgb[3], 64);   // 0.25·255 = 63.75
+    EXPECT_EQ(rgb[6], 128);  // 127.5 rounds up
+    EXPECT_EQ(rgb[12], 255);
+    EXPECT_EQ(rgb[2], 0);     // −1 → 0
+    EXPECT_EQ(rgb[14], 255);  // 3 → 255
 }
 
 TEST(ImageIo, PfmHoldsTheFloatsAsComputed) {
@@ -89,8 +90,8 @@ TEST(ImageIo, PngIsEightBitRgb) {
     const auto png = testing::readPng(temp("g.png"));
     EXPECT_EQ(png.width, 5);
     EXPECT_EQ(png.height, 3);
-    EXPECT_EQ(png.rgb[3 * 1], 64);
-    EXPECT_EQ(png.rgb[3 * 5 + 1], 128);  // (0, 1): G = 0.5
+    EXPECT_EQ(png.rgb[3], 64);
+    EXPECT_EQ(png.rgb[16], 128);  // (0, 1): G = 0.5
 }
 
 TEST(ImageIo, UnknownExtensionIsAnError) {

@@ -21,7 +21,7 @@ void* allocateImageMemory(std::size_t bytes);
 /// faults instead of thousands.
 template <typename T>
 struct ImageAllocator {
-    using value_type = T;
+    using value_type = T;  // NOLINT(readability-identifier-naming): the allocator interface
     ImageAllocator() = default;
     template <typename U>
     ImageAllocator(const ImageAllocator<U>& /*other*/) {}  // NOLINT: allocator conversion

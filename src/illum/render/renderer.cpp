@@ -1,7 +1,6 @@
 #include "illum/render/renderer.h"
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -15,8 +14,6 @@
 #include "illum/render/hit.h"
 #include "illum/scene/camera.h"
 #include "illum/scene/scene_data.h"
-#include "illum/shading/depth_cue.h"
-#include "illum/shading/terms.h"
 #include "illum/util/error.h"
 
 namespace illum {
@@ -26,10 +23,6 @@ namespace {
 constexpr int kTile = 16;  // pixels per tile side
 constexpr int kBlock = 4;  // a packet covers kBlock × kBlock pixels
 constexpr int kLanes = kBlock * kBlock;
-
-struct Counters {
-    std::atomic<std::uint64_t> shadowRays{0};
-};
 
 }  // namespace
 
@@ -57,7 +50,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options,
     std::atomic<int> tilesDone{0};
     std::atomic<bool> cancelled{false};
     std::mutex progressMutex;
-    Counters counters;
+    std::atomic<std::uint64_t> shadowRaysTraced{0};
     const float invSamples = 1.0f / static_cast<float>(k * k);
 
     const int blocksX = (width + kBlock - 1) / kBlock;
@@ -151,7 +144,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options,
                 }
             }
         }
-        counters.shadowRays += shadowRays;
+        shadowRaysTraced += shadowRays;
         const int done = ++tilesDone;
         if (options.progress && (done % 64 == 0 || done == tileCount)) {
             const std::lock_guard lock(progressMutex);
@@ -177,7 +170,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options,
         stats->seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         stats->primaryRays = static_cast<std::uint64_t>(width) * height * k * k;
-        stats->shadowRays = counters.shadowRays;
+        stats->shadowRays = shadowRaysTraced;
     }
 }
 

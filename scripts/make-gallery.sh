@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Renders every lecture scene (and the variants the lecture compares) into
+# examples/lecture/gallery/, for the gallery in examples/lecture/README.md.
+#   scripts/make-gallery.sh [PATH_TO_ILLUM]
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+illum=${1:-$root/build/release/illum}
+scenes=$root/examples/lecture
+out=$scenes/gallery
+mkdir -p "$out"
+render() {  # NAME SCENE [flags]
+    local name=$1 scene=$2
+    shift 2
+    "$illum" render "$scenes/$scene.yaml" -q -o "$out/$name.png" "$@"
+    echo "$out/$name.png"
+}
+render phong-grid phong-grid --width 960 --height 540 --samples 4
+render ambient-only ambient-only --width 320 --height 240 --samples 4
+render diffuse-only diffuse-only --width 320 --height 240 --samples 4
+render ambient-diffuse ambient-diffuse --width 320 --height 240 --samples 4
+for mode in none linear quadratic polynomial; do
+    render "attenuation-$mode" attenuation --width 480 --height 240 --samples 4 \
+        --set "lights.0.attenuation=$mode"
+done
+render attenuation-faces attenuation-faces --width 320 --height 240 --samples 4
+render attenuation-faces-none attenuation-faces --width 320 --height 240 --samples 4 \
+    --set lights.0.attenuation=none
+render phong-vs-blinn-phong phong-vs-blinn --width 480 --height 192 --samples 4
+render phong-vs-blinn-blinn phong-vs-blinn --width 480 --height 192 --samples 4 \
+    --set model.specular=blinn
+render rgb rgb --width 640 --height 360 --samples 4
+render depth-cue depth-cue --width 640 --height 360 --samples 4
