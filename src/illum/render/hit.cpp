@@ -140,13 +140,12 @@ V3<Float4> ShadingContext::shadeFour(const V3<Float4>& o, const V3<Float4>& dir,
         shadeT<Float4>(p, n, v, d.materials[material], d.ambient, d.lights, d.model, visibilityOf,
                        Detail::sums, [](std::size_t, const auto&) {});
     if (!d.depthCue) return sums.total;
-    // SPEC: I' = s0·I + (1 − s0)·Idc, depth along the view axis (or radial).
+    // Depth cueing by the depth along the view axis (or the distance to the eye).
     const DepthCue& cue = *d.depthCue;
     const V3<Float4> fromEye = p - broadcast3<Float4>(eye_);
     const Float4 depth =
         cue.radial ? sqrtOf(dot(fromEye, fromEye)) : dot(fromEye, broadcast3<Float4>(forward_));
-    const Float4 s0 = depthCueScaleT(cue, depth);
-    return s0 * sums.total + (broadcast<Float4>(1.0) - s0) * broadcast3<Float4>(cue.color);
+    return applyDepthCueT(sums.total, depthCueScaleT(cue, depth), cue.color);
 }
 
 namespace {
@@ -161,15 +160,16 @@ void store4(float* p, Float4 v) { std::memcpy(p, &v, sizeof v); }
 
 }  // namespace
 
-void ShadingContext::shadePacket(const RTCRayHit16& packet, const int* valid,
-                                 PacketColors& colors, std::uint64_t& shadowRays) const {
+void ShadingContext::shadePacket(const RTCRayHit16& packet, const int* valid, PacketColors& colors,
+                                 std::uint64_t& shadowRays) const {
     // The common case inside an object: every lane hit the same primitive. Then each packet
     // row of four lanes is one group, loaded straight from Embree's arrays.
     const unsigned geom0 = packet.hit.geomID[0];
     const unsigned prim0 = packet.hit.primID[0];
     bool uniform = geom0 != RTC_INVALID_GEOMETRY_ID;
     for (int lane = 0; lane < kPacket && uniform; ++lane)
-        uniform = valid[lane] && packet.hit.geomID[lane] == geom0 && packet.hit.primID[lane] == prim0;
+        uniform =
+            valid[lane] && packet.hit.geomID[lane] == geom0 && packet.hit.primID[lane] == prim0;
     if (uniform) {
         const LaneGeometry one = geometryOf(data_, geom0, prim0);
         FourGeometry g;

@@ -5,7 +5,8 @@ namespace illum {
 double depthCueScale(const DepthCue& cue, double depth) { return depthCueScaleT(cue, depth); }
 
 Rgb applyDepthCue(const Rgb& color, double scale, const Rgb& atmosphere) {
-    return scale * color + (1.0 - scale) * atmosphere;
+    const V3<double> c = applyDepthCueT(V3<double>{color.r, color.g, color.b}, scale, atmosphere);
+    return {c.x, c.y, c.z};
 }
 
 }  // namespace illum

@@ -36,6 +36,12 @@ inline Real depthCueScaleT(const DepthCue& cue, Real depth) {
                   select(depth >= broadcast<Real>(cue.back), sb, s0));
 }
 
+/// I' = s0·I + (1 − s0)·Idc for any arithmetic type, per channel.
+template <typename Real>
+inline V3<Real> applyDepthCueT(const V3<Real>& color, Real scale, const Rgb& atmosphere) {
+    return scale * color + (broadcast<Real>(1.0) - scale) * broadcast3<Real>(atmosphere);
+}
+
 /// I' = s0·I + (1 − s0)·Idc.
 Rgb applyDepthCue(const Rgb& color, double scale, const Rgb& atmosphere);
 
