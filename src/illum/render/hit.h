@@ -39,7 +39,7 @@ class ShadingContext {
     void shadePacket(const RTCRayHit16& packet, const int* valid, PacketColors& colors,
                      std::uint64_t& shadowRays) const;
 
-      /// Where four hits take their normals from: a sphere (centre, 1/radius) per lane where
+    /// Where four hits take their normals from: a sphere (centre, 1/radius) per lane where
     /// `sphere` holds, else a fixed normal.
     struct FourGeometry {
         Mask4 sphere;
@@ -48,7 +48,7 @@ class ShadingContext {
         V3<Float4> normal;
     };
 
-private:
+  private:
     /// Colours of four hits of one material at distances `t` along rays o + t·dir; lanes from
     /// `active` on are padding (no shadow rays).
     V3<Float4> shadeFour(const V3<Float4>& o, const V3<Float4>& dir, Float4 t,

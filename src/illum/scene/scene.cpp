@@ -47,7 +47,7 @@ void sphereBounds(const RTCBoundsFunctionArguments* args) {
 // (a ray starting inside the sphere). Four lanes at a time where the packet allows.
 template <bool kOcclusion>
 inline void recordSphereHit(RTCRayN* ray, RTCHitN* hit, unsigned n, unsigned i, float t, float nx,
-                     float ny, float nz, unsigned primID, unsigned geomID, unsigned instID) {
+                            float ny, float nz, unsigned primID, unsigned geomID, unsigned instID) {
     if constexpr (kOcclusion) {
         RTCRayN_tfar(ray, n, i) = -std::numeric_limits<float>::infinity();  // "occluded"
     } else {
