@@ -23,6 +23,7 @@ add_library(illum STATIC
     illum/scene/scene.cpp
     illum/render/coverage.cpp
     illum/render/image.cpp
+    illum/render/explain.cpp
     illum/render/hit.cpp
     illum/render/renderer.cpp
 )
@@ -41,6 +42,7 @@ add_executable(illum_cli
     illum/app/eval_command.cpp
     illum/app/flag_values.cpp
     illum/app/render_command.cpp
+    illum/app/explain_command.cpp
     illum/app/scene_loading.cpp
 )
 set_target_properties(illum_cli PROPERTIES OUTPUT_NAME illum RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

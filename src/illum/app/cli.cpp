@@ -7,6 +7,7 @@
 
 #include "illum/app/eval_command.h"
 #include "illum/app/exit_codes.h"
+#include "illum/app/explain_command.h"
 #include "illum/app/render_command.h"
 #include "illum/version.h"
 
@@ -23,6 +24,8 @@ int run(int argc, char** argv) {
     CLI::App* eval = addEvalCommand(app, evalFlags);
     RenderFlags renderFlags;
     CLI::App* renderCmd = addRenderCommand(app, renderFlags);
+    ExplainFlags explainFlags;
+    CLI::App* explainCmd = addExplainCommand(app, explainFlags);
 
     try {
         app.parse(argc, argv);
@@ -33,6 +36,7 @@ int run(int argc, char** argv) {
     }
     if (eval->parsed()) return runEval(evalFlags);
     if (renderCmd->parsed()) return runRender(renderFlags);
+    if (explainCmd->parsed()) return runExplain(explainFlags);
     return kExitUsage;
 }
 

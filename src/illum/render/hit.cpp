@@ -15,20 +15,14 @@ namespace {
 constexpr double kRelativeOffset = 2e-5;  // of the scene's size
 constexpr int kPacket = 16;
 
-// What a hit lane needs before shading: its material, and either a sphere to take the normal
-// from or a fixed normal.
-struct LaneGeometry {
-    int material = 0;
-    bool sphere = false;
-    float cx = 0, cy = 0, cz = 0, invRadius = 0;  // sphere
-    float nx = 0, ny = 0, nz = 0;                 // plane or triangle
-};
+}  // namespace
 
 LaneGeometry geometryOf(const detail::SceneData& d, unsigned geomID, unsigned primID) {
     LaneGeometry g;
     switch (d.kindOfGeometry[geomID]) {
         case detail::GeometryKind::spheres:
             g.material = d.spheres.material[primID];
+            g.object = d.spheres.object[primID];
             g.sphere = true;
             g.cx = d.spheres.centerX[primID];
             g.cy = d.spheres.centerY[primID];
@@ -38,6 +32,7 @@ LaneGeometry geometryOf(const detail::SceneData& d, unsigned geomID, unsigned pr
         case detail::GeometryKind::planes: {
             const Vec3& n = d.planes.normal[primID];
             g.material = d.planes.material[primID];
+            g.object = d.planes.object[primID];
             g.nx = static_cast<float>(n.x);
             g.ny = static_cast<float>(n.y);
             g.nz = static_cast<float>(n.z);
@@ -46,6 +41,7 @@ LaneGeometry geometryOf(const detail::SceneData& d, unsigned geomID, unsigned pr
         case detail::GeometryKind::triangles: {
             const Vec3& n = d.triangles.faceNormal[primID];
             g.material = d.triangles.material[primID];
+            g.object = d.triangles.object[primID];
             g.nx = static_cast<float>(n.x);
             g.ny = static_cast<float>(n.y);
             g.nz = static_cast<float>(n.z);
@@ -55,7 +51,23 @@ LaneGeometry geometryOf(const detail::SceneData& d, unsigned geomID, unsigned pr
     return g;
 }
 
-}  // namespace
+void initPacket(RTCRayHit16& packet) {
+    for (int lane = 0; lane < kPacket; ++lane) {
+        packet.ray.time[lane] = 0.0f;
+        packet.ray.mask[lane] = 0xFFFFFFFFu;
+        packet.ray.id[lane] = static_cast<unsigned>(lane);
+        packet.ray.flags[lane] = 0;
+    }
+}
+
+void resetPacketHits(RTCRayHit16& packet) {
+    for (int lane = 0; lane < kPacket; ++lane) {
+        packet.ray.tnear[lane] = 0.0f;
+        packet.ray.tfar[lane] = std::numeric_limits<float>::infinity();
+        packet.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
+        packet.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
+    }
+}
 
 ShadingContext::ShadingContext(const detail::SceneData& data, const Camera& camera)
     : data_(data),
@@ -105,16 +117,11 @@ V3<Float4> ShadingContext::shadeFour(const V3<Float4>& o, const V3<Float4>& dir,
                                      const FourGeometry& g, int material, int active,
                                      std::uint64_t& shadowRays) const {
     const SceneDescription& d = data_.description;
-    const Float4 zero{};
-    const V3<Float4> p = o + t * dir;
-    const Float4 length = sqrtOf(dot(dir, dir));
-    const V3<Float4> unitDir = dir / length;
-    // Sphere normals (P − c)/r; planes and triangles carry theirs. Two-sided: N faces the
-    // incoming ray.
-    V3<Float4> n = select3(g.sphere, (p - g.center) * g.invRadius, g.normal);
-    n = select3(dot(n, unitDir) > zero, -n, n);
-    // V: back along the ray to the eye (local viewer), or against the view direction.
-    const V3<Float4> v = infiniteViewer_ ? broadcast3<Float4>(-forward_) : -unitDir;
+    const HitGeometryT<Float4> hit =
+        hitGeometryT(o, dir, t, g.sphere, g.center, g.invRadius, g.normal);
+    const V3<Float4>& p = hit.position;
+    const V3<Float4>& n = hit.normal;
+    const V3<Float4> v = toViewer(hit.direction);
 
     // Shadow rays, lane by lane; per (lane, light) visibility in a buffer that grows once
     // per thread, never per ray.

@@ -72,12 +72,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options,
         ictx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
         alignas(64) RTCRayHit16 packet;
         alignas(64) int valid[kLanes];
-        for (int lane = 0; lane < kLanes; ++lane) {
-            packet.ray.time[lane] = 0.0f;
-            packet.ray.mask[lane] = 0xFFFFFFFFu;
-            packet.ray.id[lane] = static_cast<unsigned>(lane);
-            packet.ray.flags[lane] = 0;
-        }
+        initPacket(packet);
         float sumR[kLanes], sumG[kLanes], sumB[kLanes];
         PacketColors colors;
         const auto missR = static_cast<float>(miss.r);
@@ -115,12 +110,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options,
                                             &packet.ray.dir_x[l], &packet.ray.dir_y[l],
                                             &packet.ray.dir_z[l]);
                         }
-                        for (int lane = 0; lane < kLanes; ++lane) {
-                            packet.ray.tnear[lane] = 0.0f;
-                            packet.ray.tfar[lane] = std::numeric_limits<float>::infinity();
-                            packet.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
-                            packet.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
-                        }
+                        resetPacketHits(packet);
                         rtcIntersect16(valid, data.scene, &ictx, &packet);
                         for (int lane = 0; lane < kLanes; ++lane) {
                             colors.r[lane] = missR;

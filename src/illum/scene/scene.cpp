@@ -221,7 +221,7 @@ void planeOccluded(const RTCOccludedFunctionNArguments* args) {
                           nullptr, args->N, args->context->instID[0]);
 }
 
-void addBox(const ObjectDescription& box, detail::TriangleSet& triangles) {
+void addBox(const ObjectDescription& box, int object, detail::TriangleSet& triangles) {
     const auto base = static_cast<unsigned>(triangles.vertices.size() / 3);
     for (int corner = 0; corner < 8; ++corner) {
         const glm::dvec4 local((corner & 1) ? box.max.x : box.min.x,
@@ -248,6 +248,7 @@ void addBox(const ObjectDescription& box, detail::TriangleSet& triangles) {
                 throw Error(box.where, "the box is degenerate after its transform");
             triangles.faceNormal.push_back(glm::normalize(n));
             triangles.material.push_back(box.material);
+            triangles.object.push_back(object);
         }
     }
 }
@@ -284,7 +285,9 @@ Scene::Scene(SceneDescription description) : data_(std::make_unique<SceneData>()
         hi = glm::max(hi, p);
     };
     grow(d.description.camera.eye);
-    for (const ObjectDescription& o : d.description.objects) {
+    for (std::size_t index = 0; index < d.description.objects.size(); ++index) {
+        const ObjectDescription& o = d.description.objects[index];
+        const auto object = static_cast<int>(index);
         switch (o.type) {
             case ObjectType::sphere:
                 grow(o.center - o.radius);
@@ -296,6 +299,7 @@ Scene::Scene(SceneDescription description) : data_(std::make_unique<SceneData>()
                 d.spheres.center.push_back(o.center);
                 d.spheres.radiusD.push_back(o.radius);
                 d.spheres.material.push_back(o.material);
+                d.spheres.object.push_back(object);
                 d.bounds.emplace_back(o.center, o.radius);
                 break;
             case ObjectType::plane:
@@ -303,11 +307,12 @@ Scene::Scene(SceneDescription description) : data_(std::make_unique<SceneData>()
                 d.planes.point.push_back(o.point);
                 d.planes.normal.push_back(o.normal);
                 d.planes.material.push_back(o.material);
+                d.planes.object.push_back(object);
                 d.unbounded = true;
                 break;
             case ObjectType::box: {
                 const std::size_t first = d.triangles.vertices.size();
-                addBox(o, d.triangles);
+                addBox(o, object, d.triangles);
                 Vec3 boxLo(std::numeric_limits<double>::infinity());
                 Vec3 boxHi(-std::numeric_limits<double>::infinity());
                 for (std::size_t i = first; i < d.triangles.vertices.size(); i += 3) {

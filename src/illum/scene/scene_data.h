@@ -19,6 +19,7 @@ struct SphereSet {
     std::vector<Vec3> center;
     std::vector<double> radiusD;
     std::vector<int> material;
+    std::vector<int> object;  ///< index into SceneDescription::objects
 };
 
 /// Infinite planes as user geometry with large finite bounds.
@@ -26,6 +27,7 @@ struct PlaneSet {
     std::vector<Vec3> point;
     std::vector<Vec3> normal;
     std::vector<int> material;
+    std::vector<int> object;
     float extent = 1e6f;  ///< half-size of the bounding cube Embree sees
 };
 
@@ -35,6 +37,7 @@ struct TriangleSet {
     std::vector<unsigned> indices;
     std::vector<Vec3> faceNormal;  ///< unit, per triangle
     std::vector<int> material;     ///< per triangle
+    std::vector<int> object;       ///< per triangle
 };
 
 enum class GeometryKind { spheres, planes, triangles };

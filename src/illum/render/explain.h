@@ -1,0 +1,40 @@
+#pragma once
+
+// Why a pixel has its colour: the shading module's full breakdown for the centre ray of one
+// pixel, next to the value the renderer computes for that ray (the same code path as the
+// image, so the two agree exactly at one sample per pixel).
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "illum/scene/camera.h"
+#include "illum/scene/scene.h"
+#include "illum/shading/terms.h"
+
+namespace illum {
+
+struct PixelExplanation {
+    int x = 0;
+    int y = 0;
+    Ray ray;  ///< the pixel's centre ray (unit direction)
+    bool hit = false;
+    int object = -1;                 ///< index into the scene's objects
+    int material = -1;               ///< index into the scene's materials
+    double distance = 0.0;           ///< t along the ray
+    SurfacePoint surface;            ///< P and N (facing the ray)
+    Breakdown breakdown;             ///< ambient, sums and I before depth cueing (double precision)
+    std::vector<LightTerms> lights;  ///< one per scene light
+    std::vector<double> visibility;  ///< one per scene light: 1, or 0 in shadow
+    std::optional<double> depth;     ///< the depth used for depth cueing
+    std::optional<double> depthCueScale;  ///< s0
+    Rgb afterDepthCue{0.0};  ///< I' = s0·I + (1 − s0)·Idc (= I without depth cueing)
+    Rgb final{0.0};          ///< the renderer's linear value for this ray (float lanes)
+    std::array<std::uint8_t, 3> final8{};  ///< `final` in the scene's 8-bit encoding
+};
+
+/// Explains pixel (x, y) of `scene` at its output size; throws Error outside the image.
+PixelExplanation explainPixel(const Scene& scene, int x, int y);
+
+}  // namespace illum

@@ -1,0 +1,70 @@
+// `explainPixel` against the rendered image: the explained value is the image's, exactly, at
+// one sample per pixel, and the breakdown in double precision adds up to it.
+
+#include "illum/render/explain.h"
+
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "illum/io/scene_yaml.h"
+#include "illum/render/renderer.h"
+
+namespace illum {
+namespace {
+
+class ExplainLecture : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ExplainLecture, TotalEqualsTheRenderedPixel) {
+    const std::string path =
+        std::string(ILLUM_SOURCE_DIR) + "/examples/lecture/" + GetParam() + ".yaml";
+    const Scene scene(
+        loadSceneFile(path, {"output.width=64", "output.height=36", "output.samples=1"}));
+    const Image image = render(scene);
+    int hits = 0;
+    for (int y = 1; y < 36; y += 5) {
+        for (int x = 2; x < 64; x += 7) {
+            const PixelExplanation e = explainPixel(scene, x, y);
+            const float* p = image.at(x, y);
+            // The renderer's own path: the same floats.
+            EXPECT_EQ(static_cast<float>(e.final.r), p[0]) << GetParam() << " " << x << "," << y;
+            EXPECT_EQ(static_cast<float>(e.final.g), p[1]) << GetParam() << " " << x << "," << y;
+            EXPECT_EQ(static_cast<float>(e.final.b), p[2]) << GetParam() << " " << x << "," << y;
+            if (!e.hit) continue;
+            ++hits;
+            // The double breakdown: ambient + Σ(diffuse + specular) = I, then depth cueing.
+            const Rgb sum = e.breakdown.ambient + e.breakdown.diffuse + e.breakdown.specular;
+            for (int c = 0; c < 3; ++c) {
+                EXPECT_NEAR(sum[c], e.breakdown.total[c], 1e-12);
+                EXPECT_NEAR(e.afterDepthCue[c], e.final[c], 2e-5 * (1.0 + std::fabs(e.final[c])))
+                    << GetParam() << " " << x << "," << y;
+            }
+            Rgb perLight(0.0);
+            for (const LightTerms& t : e.lights) perLight += t.diffuse + t.specular;
+            for (int c = 0; c < 3; ++c)
+                EXPECT_NEAR(perLight[c], e.breakdown.diffuse[c] + e.breakdown.specular[c], 1e-12);
+        }
+    }
+    EXPECT_GT(hits, 0) << GetParam();
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, ExplainLecture,
+                         ::testing::Values("phong-grid", "ambient-only", "diffuse-only",
+                                           "ambient-diffuse", "attenuation", "attenuation-faces",
+                                           "phong-vs-blinn", "rgb", "depth-cue"),
+                         [](const auto& param) {
+                             std::string n = param.param;
+                             for (char& c : n) c = c == '-' ? '_' : c;
+                             return n;
+                         });
+
+TEST(Explain, OutsideTheImageIsAnError) {
+    const Scene scene(
+        loadSceneString(defaultSceneText(), "g.yaml", {"output.width=10", "output.height=10"}));
+    EXPECT_THROW(explainPixel(scene, 10, 0), Error);
+    EXPECT_THROW(explainPixel(scene, 0, -1), Error);
+}
+
+}  // namespace
+}  // namespace illum
