@@ -11,6 +11,7 @@ add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/io/image_io_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/render_cli_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/explain_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/render/aov_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/explain_cli_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/eval_cli_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/testing/run_command.cpp

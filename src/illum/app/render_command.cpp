@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -47,6 +48,19 @@ CLI::App* addRenderCommand(CLI::App& app, RenderFlags& f) {
     cmd->add_option("--threads", f.threads, "Worker threads (default: every core)")
         ->check(CLI::Range(1, 1024));
     cmd->add_flag("-q,--quiet", f.quiet, "No progress bar and no closing line");
+    cmd->add_option("--aov", f.aovs,
+                    "Per-term images beside the main one, comma-separated: ambient, diffuse, "
+                    "specular, reflected, transmitted, normal, depth, s0, n_dot_l "
+                    "(out.png -> out.diffuse.exr, ...)");
+    cmd->add_option("--aov-format", f.aovFormat,
+                    "Format of the AOV images: exr (default), png, pfm")
+        ->check(CLI::IsMember({"exr", "png", "pfm"}));
+    cmd->add_flag("--aov-layers", f.aovLayers,
+                  "Write the AOVs as layers of one multi-layer EXR (out.aovs.exr)");
+    cmd->add_option("--only", f.only,
+                    "Render one term alone, as the lecture's figures show it (= --set "
+                    "model.terms=[TERM])")
+        ->check(CLI::IsMember({"ambient", "diffuse", "specular"}));
     return cmd;
 }
 
@@ -84,9 +98,56 @@ class ProgressBar {
 
 }  // namespace
 
+namespace {
+
+// "out.png" + "diffuse" + "exr" → "out.diffuse.exr".
+std::string aovPath(const std::string& output, const std::string& name, const std::string& ext) {
+    const std::filesystem::path p(output);
+    return (p.parent_path() / (p.stem().string() + "." + name + "." + ext)).string();
+}
+
+// 8-bit AOVs of data rather than colour are written linearly and mapped into [0, 1]: normals
+// as (N + 1)/2, depth divided by the farthest depth in the image.
+void pngReady(Aov aov, Image& image, Encoding& encoding) {
+    if (aov == Aov::normal) {
+        for (float& v : image.pixels) v = 0.5f * (v + 1.0f);
+    } else if (aov == Aov::depth) {
+        float farthest = 0.0f;
+        for (float v : image.pixels) farthest = std::max(farthest, v);
+        if (farthest > 0.0f)
+            for (float& v : image.pixels) v /= farthest;
+    }
+    if (aov == Aov::normal || aov == Aov::depth || aov == Aov::s0 || aov == Aov::nDotL)
+        encoding = Encoding::linear;
+}
+
+}  // namespace
+
 int runRender(const RenderFlags& f) {
+    std::vector<Aov> aovs;
+    if (!f.aovs.empty()) {
+        std::stringstream list(f.aovs);
+        for (std::string name; std::getline(list, name, ',');) {
+            const auto aov = parseAov(name);
+            if (!aov) {
+                fmt::print(stderr,
+                           "illum render: error: --aov: unknown AOV '{}' (expected ambient, "
+                           "diffuse, specular, reflected, transmitted, normal, depth, s0, "
+                           "n_dot_l)\n",
+                           name);
+                return kExitUsage;
+            }
+            aovs.push_back(*aov);
+        }
+    }
+    if (f.aovLayers && aovs.empty()) {
+        fmt::print(stderr, "illum render: error: --aov-layers: needs --aov\n");
+        return kExitUsage;
+    }
+    SceneFlags sceneFlags = f.scene;
+    if (!f.only.empty()) sceneFlags.overrides.push_back("model.terms=[" + f.only + "]");
     int exitCode = kExitOk;
-    std::optional<SceneDescription> description = loadScene(f.scene, "render", exitCode);
+    std::optional<SceneDescription> description = loadScene(sceneFlags, "render", exitCode);
     if (!description) return exitCode;
     const std::string output = f.output.empty() ? description->name + ".png" : f.output;
     try {
@@ -108,10 +169,26 @@ int runRender(const RenderFlags& f) {
         RenderOptions options;
         options.threads = f.threads;
         options.progress = [&bar](double fraction) { bar.update(fraction); };
+        options.aovs = aovs;
         RenderStats stats;
-        const Image image = render(scene, options, &stats);
+        Image image;
+        std::vector<Image> aovImages;
+        renderInto(scene, image, options, &stats, &aovImages);
         const auto writeStart = std::chrono::steady_clock::now();
         writeImage(image, output, encoding);
+        if (f.aovLayers) {
+            std::vector<std::pair<std::string, const Image*>> layers{{"", &image}};
+            for (std::size_t i = 0; i < aovs.size(); ++i)
+                layers.emplace_back(aovName(aovs[i]), &aovImages[i]);
+            writeExrLayers(layers, aovPath(output, "aovs", "exr"));
+        } else {
+            for (std::size_t i = 0; i < aovs.size(); ++i) {
+                Image& aov = aovImages[i];
+                Encoding aovEncoding = encoding;
+                if (f.aovFormat == "png") pngReady(aovs[i], aov, aovEncoding);
+                writeImage(aov, aovPath(output, aovName(aovs[i]), f.aovFormat), aovEncoding);
+            }
+        }
         const double writeSeconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - writeStart).count();
         if (!f.quiet) {

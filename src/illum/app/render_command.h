@@ -24,6 +24,10 @@ struct RenderFlags {
     std::string output;
     int threads = 0;
     bool quiet = false;
+    std::string aovs;               ///< "ambient,diffuse,..."
+    std::string aovFormat = "exr";  ///< exr | png | pfm
+    bool aovLayers = false;         ///< one multi-layer EXR instead of a file per AOV
+    std::string only;               ///< ambient | diffuse | specular
 };
 
 /// Adds --set, --width, --height, --samples and the positional scene to `cmd`.

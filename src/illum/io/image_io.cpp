@@ -123,24 +123,40 @@ void writePng(const Image& image, const std::string& path, Encoding encoding,
     writeBytes(path, png, length, target);
 }
 
-void writeExr(const Image& image, const std::string& path, const std::string& target) {
+// One EXR file with a layer per entry ("" for the plain R, G, B channels).
+void writeExrFile(const std::vector<std::pair<std::string, const Image*>>& layers,
+                  const std::string& path, const std::string& target) {
     try {
-        Imf::Header header(image.width, image.height);
+        const Image& first = *layers.front().second;
+        Imf::Header header(first.width, first.height);
         header.compression() = Imf::ZIP_COMPRESSION;
-        for (const char* c : {"R", "G", "B"}) header.channels().insert(c, Imf::Channel(Imf::FLOAT));
         Imf::FrameBuffer frame;
-        auto* base = const_cast<char*>(reinterpret_cast<const char*>(image.pixels.data()));
-        const std::size_t xStride = 3 * sizeof(float);
-        const std::size_t yStride = xStride * image.width;
-        frame.insert("R", Imf::Slice(Imf::FLOAT, base, xStride, yStride));
-        frame.insert("G", Imf::Slice(Imf::FLOAT, base + sizeof(float), xStride, yStride));
-        frame.insert("B", Imf::Slice(Imf::FLOAT, base + 2 * sizeof(float), xStride, yStride));
+        for (const auto& [name, image] : layers) {
+            if (image->width != first.width || image->height != first.height)
+                throw Error("EXR layers must have the same size");
+            auto* base = const_cast<char*>(reinterpret_cast<const char*>(image->pixels.data()));
+            const std::size_t xStride = 3 * sizeof(float);
+            const std::size_t yStride = xStride * image->width;
+            const char* channels[3] = {"R", "G", "B"};
+            for (int c = 0; c < 3; ++c) {
+                const std::string channel = name.empty() ? channels[c] : name + "." + channels[c];
+                header.channels().insert(channel, Imf::Channel(Imf::FLOAT));
+                frame.insert(channel,
+                             Imf::Slice(Imf::FLOAT, base + c * sizeof(float), xStride, yStride));
+            }
+        }
         Imf::OutputFile file(path.c_str(), header);
         file.setFrameBuffer(frame);
-        file.writePixels(image.height);
+        file.writePixels(first.height);
+    } catch (const Error&) {
+        throw;
     } catch (const std::exception& e) {
         throw Error(SourceLocation{target, 0, 0}, fmt::format("cannot write EXR: {}", e.what()));
     }
+}
+
+void writeExr(const Image& image, const std::string& path, const std::string& target) {
+    writeExrFile({{"", &image}}, path, target);
 }
 
 void writePfm(const Image& image, const std::string& path, const std::string& target) {
@@ -196,6 +212,14 @@ void writeImage(const Image& image, const std::string& path, Encoding encoding) 
             writePfm(image, file.temp(), path);
             break;
     }
+    file.commit();
+}
+
+void writeExrLayers(const std::vector<std::pair<std::string, const Image*>>& layers,
+                    const std::string& path) {
+    if (layers.empty()) throw Error("no layers to write");
+    AtomicFile file(path);
+    writeExrFile(layers, file.temp(), path);
     file.commit();
 }
 

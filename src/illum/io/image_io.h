@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "illum/render/image.h"
@@ -29,6 +30,11 @@ double srgbEncode(double linear);
 /// Writes `image` to `path` in the format its extension names; throws Error on failure, and
 /// then leaves nothing under `path` (a previous file there stays as it was).
 void writeImage(const Image& image, const std::string& path, Encoding encoding);
+
+/// Writes `layers` (name → image, all the same size) as one multi-layer OpenEXR file: the
+/// channels of layer L are L.R, L.G, L.B; atomic like writeImage.
+void writeExrLayers(const std::vector<std::pair<std::string, const Image*>>& layers,
+                    const std::string& path);
 
 /// Reads a .pfm written by writeImage (for tests and tools).
 Image readPfm(const std::string& path);

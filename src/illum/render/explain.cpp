@@ -36,18 +36,14 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y) {
     RTCIntersectContext ictx;
     rtcInitIntersectContext(&ictx);
     rtcIntersect16(valid, data.scene, &ictx, &packet);
-    PacketColors colors{};
+    PacketOutput out;
     const Rgb miss = context.missColor();
-    colors.r[0] = static_cast<float>(miss.r);
-    colors.g[0] = static_cast<float>(miss.g);
-    colors.b[0] = static_cast<float>(miss.b);
+    out.setMiss(0, miss, d.depthCue.has_value());
     std::uint64_t shadowRays = 0;
-    context.shadePacket(packet, valid, colors, shadowRays);
-    e.final = Rgb(colors.r[0], colors.g[0], colors.b[0]);
+    context.shadePacket(packet, valid, out, shadowRays);
     Image one(1, 1);
-    one.at(0, 0)[0] = colors.r[0];
-    one.at(0, 0)[1] = colors.g[0];
-    one.at(0, 0)[2] = colors.b[0];
+    for (int c = 0; c < 3; ++c) one.at(0, 0)[c] = out.value[PacketOutput::kColor + c][0];
+    e.final = one.rgb(0, 0);
     const auto rgb8 = toRgb8(one, d.output.encoding);
     e.final8 = {rgb8[0], rgb8[1], rgb8[2]};
     e.afterDepthCue = miss;
@@ -67,7 +63,7 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y) {
         hitGeometryT(v3(packet.ray.org_x[0], packet.ray.org_y[0], packet.ray.org_z[0]),
                      v3(packet.ray.dir_x[0], packet.ray.dir_y[0], packet.ray.dir_z[0]),
                      static_cast<double>(packet.ray.tfar[0]), g.sphere, v3(g.cx, g.cy, g.cz),
-                     static_cast<double>(g.invRadius), v3(g.nx, g.ny, g.nz));
+                     static_cast<double>(g.radius), v3(g.nx, g.ny, g.nz));
     const auto vec = [](const V3<double>& v) { return Vec3(v.x, v.y, v.z); };
     e.surface = {vec(h.position), vec(h.normal)};
     e.distance = glm::length(e.surface.position - e.ray.origin);

@@ -27,7 +27,7 @@ LaneGeometry geometryOf(const detail::SceneData& d, unsigned geomID, unsigned pr
             g.cx = d.spheres.centerX[primID];
             g.cy = d.spheres.centerY[primID];
             g.cz = d.spheres.centerZ[primID];
-            g.invRadius = 1.0f / d.spheres.radius[primID];
+            g.radius = d.spheres.radius[primID];
             break;
         case detail::GeometryKind::planes: {
             const Vec3& n = d.planes.normal[primID];
@@ -113,12 +113,13 @@ float ShadingContext::lightVisibility(const Vec3& position, const Vec3& normal, 
     return shadow.tfar < 0.0f ? 0.0f : 1.0f;  // Embree sets tfar = −inf when occluded
 }
 
-V3<Float4> ShadingContext::shadeFour(const V3<Float4>& o, const V3<Float4>& dir, Float4 t,
-                                     const FourGeometry& g, int material, int active,
-                                     std::uint64_t& shadowRays) const {
+ShadingContext::FourResult ShadingContext::shadeFour(const V3<Float4>& o, const V3<Float4>& dir,
+                                                     Float4 t, const FourGeometry& g, int material,
+                                                     int active, bool aovs,
+                                                     std::uint64_t& shadowRays) const {
     const SceneDescription& d = data_.description;
     const HitGeometryT<Float4> hit =
-        hitGeometryT(o, dir, t, g.sphere, g.center, g.invRadius, g.normal);
+        hitGeometryT(o, dir, t, g.sphere, g.center, g.radius, g.normal);
     const V3<Float4>& p = hit.position;
     const V3<Float4>& n = hit.normal;
     const V3<Float4> v = toViewer(hit.direction);
@@ -143,16 +144,34 @@ V3<Float4> ShadingContext::shadeFour(const V3<Float4>& o, const V3<Float4>& dir,
         for (int k = 0; k < kLanes4; ++k) f[k] = visibility[k * lightCount + light];
         return V3<Float4>{f, f, f};
     };
+    FourResult r;
+    r.nDotL = Float4{};
     const SumsT<Float4> sums =
         shadeT<Float4>(p, n, v, d.materials[material], d.ambient, d.lights, d.model, visibilityOf,
-                       Detail::sums, [](std::size_t, const auto&) {});
-    if (!d.depthCue) return sums.total;
-    // Depth cueing by the depth along the view axis (or the distance to the eye).
-    const DepthCue& cue = *d.depthCue;
-    const V3<Float4> fromEye = p - broadcast3<Float4>(eye_);
-    const Float4 depth =
-        cue.radial ? sqrtOf(dot(fromEye, fromEye)) : dot(fromEye, broadcast3<Float4>(forward_));
-    return applyDepthCueT(sums.total, depthCueScaleT(cue, depth), cue.color);
+                       Detail::sums, [&r](std::size_t i, const LightTermsT<Float4>& terms) {
+                           if (i == 0) r.nDotL = terms.nDotL;
+                       });
+    r.color = sums.total;
+    r.s0 = broadcast<Float4>(1.0);
+    if (d.depthCue || aovs) {
+        // The depth along the view axis (or, under radial depth cueing, the distance to the
+        // eye) for depth cueing and the depth AOV.
+        const bool radial = d.depthCue && d.depthCue->radial;
+        const V3<Float4> fromEye = p - broadcast3<Float4>(eye_);
+        r.depth =
+            radial ? sqrtOf(dot(fromEye, fromEye)) : dot(fromEye, broadcast3<Float4>(forward_));
+    }
+    if (d.depthCue) {
+        r.s0 = depthCueScaleT(*d.depthCue, r.depth);
+        r.color = applyDepthCueT(sums.total, r.s0, d.depthCue->color);
+    }
+    if (aovs) {
+        r.ambient = sums.ambient;
+        r.diffuse = sums.diffuse;
+        r.specular = sums.specular;
+        r.normal = n;
+    }
+    return r;
 }
 
 namespace {
@@ -167,7 +186,30 @@ void store4(float* p, Float4 v) { std::memcpy(p, &v, sizeof v); }
 
 }  // namespace
 
-void ShadingContext::shadePacket(const RTCRayHit16& packet, const int* valid, PacketColors& colors,
+namespace {
+
+// Writes lane k of `r` into lane `lane` of `out`.
+void storeLane(const ShadingContext::FourResult& r, int k, int lane, PacketOutput& out) {
+    using C = PacketOutput;
+    const auto put3 = [&](int channel, const V3<Float4>& v) {
+        out.value[channel][lane] = v.x[k];
+        out.value[channel + 1][lane] = v.y[k];
+        out.value[channel + 2][lane] = v.z[k];
+    };
+    put3(C::kColor, r.color);
+    if (!out.aovs) return;
+    put3(C::kAmbient, r.ambient);
+    put3(C::kDiffuse, r.diffuse);
+    put3(C::kSpecular, r.specular);
+    put3(C::kNormal, r.normal);
+    out.value[C::kDepth][lane] = r.depth[k];
+    out.value[C::kS0][lane] = r.s0[k];
+    out.value[C::kNDotL][lane] = r.nDotL[k];
+}
+
+}  // namespace
+
+void ShadingContext::shadePacket(const RTCRayHit16& packet, const int* valid, PacketOutput& out,
                                  std::uint64_t& shadowRays) const {
     // The common case inside an object: every lane hit the same primitive. Then each packet
     // row of four lanes is one group, loaded straight from Embree's arrays.
@@ -182,18 +224,22 @@ void ShadingContext::shadePacket(const RTCRayHit16& packet, const int* valid, Pa
         FourGeometry g;
         g.sphere = Mask4{} + (one.sphere ? -1 : 0);
         g.center = {Float4{} + one.cx, Float4{} + one.cy, Float4{} + one.cz};
-        g.invRadius = Float4{} + one.invRadius;
+        g.radius = Float4{} + one.radius;
         g.normal = {Float4{} + one.nx, Float4{} + one.ny, Float4{} + one.nz};
         for (int row = 0; row < kPacket; row += kLanes4) {
             const V3<Float4> o{load4(&packet.ray.org_x[row]), load4(&packet.ray.org_y[row]),
                                load4(&packet.ray.org_z[row])};
             const V3<Float4> dir{load4(&packet.ray.dir_x[row]), load4(&packet.ray.dir_y[row]),
                                  load4(&packet.ray.dir_z[row])};
-            const V3<Float4> c = shadeFour(o, dir, load4(&packet.ray.tfar[row]), g, one.material,
-                                           kLanes4, shadowRays);
-            store4(&colors.r[row], c.x);
-            store4(&colors.g[row], c.y);
-            store4(&colors.b[row], c.z);
+            const FourResult r = shadeFour(o, dir, load4(&packet.ray.tfar[row]), g, one.material,
+                                           kLanes4, out.aovs, shadowRays);
+            if (out.aovs) {
+                for (int k = 0; k < kLanes4; ++k) storeLane(r, k, row + k, out);
+                continue;
+            }
+            store4(&out.value[PacketOutput::kColor][row], r.color.x);
+            store4(&out.value[PacketOutput::kColor + 1][row], r.color.y);
+            store4(&out.value[PacketOutput::kColor + 2][row], r.color.z);
         }
         return;
     }
@@ -235,17 +281,13 @@ void ShadingContext::shadePacket(const RTCRayHit16& packet, const int* valid, Pa
             g.center.x[k] = lg.cx;
             g.center.y[k] = lg.cy;
             g.center.z[k] = lg.cz;
-            g.invRadius[k] = lg.invRadius;
+            g.radius[k] = lg.radius;
             g.normal.x[k] = lg.nx;
             g.normal.y[k] = lg.ny;
             g.normal.z[k] = lg.nz;
         }
-        const V3<Float4> c = shadeFour(o, dir, t, g, material, end - start, shadowRays);
-        for (int k = 0; k < end - start; ++k) {
-            colors.r[lanes[k]] = c.x[k];
-            colors.g[lanes[k]] = c.y[k];
-            colors.b[lanes[k]] = c.z[k];
-        }
+        const FourResult r = shadeFour(o, dir, t, g, material, end - start, out.aovs, shadowRays);
+        for (int k = 0; k < end - start; ++k) storeLane(r, k, lanes[k], out);
         start = end;
     }
 }

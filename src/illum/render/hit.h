@@ -14,9 +14,11 @@
 
 namespace illum {
 
-/// Where a ray o + t·dir hit, with the unit normal facing the ray: spheres give theirs by
-/// (P − c)/r where `sphere` holds, other surfaces a fixed normal. Written once for the
-/// renderer's four float lanes and for the double precision of `illum explain`.
+/// Where a ray o + t·dir hit, with the unit normal facing the ray: a sphere (where `sphere`
+/// holds) gives hers as normalize(P − c), and P is moved back onto it (Embree's float t puts
+/// P off the surface by about 1e-6 of the ray's length, enough to bend a highlight of n = 200
+/// visibly); other surfaces carry a fixed normal. Written once for the renderer's four float
+/// lanes and for the double precision of `illum explain`.
 template <typename Real>
 struct HitGeometryT {
     V3<Real> position;
@@ -26,12 +28,16 @@ struct HitGeometryT {
 
 template <typename Real, typename Mask>
 inline HitGeometryT<Real> hitGeometryT(const V3<Real>& o, const V3<Real>& dir, Real t, Mask sphere,
-                                       const V3<Real>& center, Real invRadius,
+                                       const V3<Real>& center, Real radius,
                                        const V3<Real>& fixedNormal) {
     HitGeometryT<Real> h;
-    h.position = o + t * dir;
+    const V3<Real> p = o + t * dir;
     h.direction = dir / sqrtOf(dot(dir, dir));
-    const V3<Real> n = select3(sphere, (h.position - center) * invRadius, fixedNormal);
+    const V3<Real> fromCenter = p - center;
+    const Real length = sqrtOf(dot(fromCenter, fromCenter));
+    const V3<Real> radial = fromCenter / select(sphere, length, broadcast<Real>(1.0));
+    h.position = select3(sphere, center + radius * radial, p);
+    const V3<Real> n = select3(sphere, radial, fixedNormal);
     h.normal = select3(dot(n, h.direction) > broadcast<Real>(0.0), -n, n);  // two-sided
     return h;
 }
@@ -47,17 +53,38 @@ struct LaneGeometry {
     int material = 0;
     int object = 0;  ///< index into SceneDescription::objects
     bool sphere = false;
-    float cx = 0, cy = 0, cz = 0, invRadius = 0;  // sphere
-    float nx = 0, ny = 0, nz = 0;                 // plane or triangle
+    float cx = 0, cy = 0, cz = 0, radius = 0;  // sphere
+    float nx = 0, ny = 0, nz = 0;              // plane or triangle
 };
 
 LaneGeometry geometryOf(const detail::SceneData& data, unsigned geomID, unsigned primID);
 
-/// A packet's colours, one float triple per lane, as planes.
-struct PacketColors {
-    float r[16];
-    float g[16];
-    float b[16];
+/// What shading a packet produces, per lane, as planes: the colour and, when `aovs` is set,
+/// the terms and quantities the per-term images show.
+struct PacketOutput {
+    enum Channel : int {
+        kColor = 0,     ///< R, G, B: the final colour
+        kAmbient = 3,   ///< R, G, B
+        kDiffuse = 6,   ///< R, G, B, summed over the lights
+        kSpecular = 9,  ///< R, G, B, summed over the lights
+        kNormal = 12,   ///< x, y, z: N facing the viewer
+        kDepth = 15,    ///< depth along the view axis (or radial under depth cueing)
+        kS0 = 16,       ///< the depth-cue scale s0 (1 without depth cueing)
+        kNDotL = 17,    ///< N·L of the first light, unclamped
+        kCount = 18
+    };
+    bool aovs = false;
+    float value[kCount][16];
+
+    /// Sets lane `lane` to a miss: the miss colour, and zero terms (s0 = 0 under depth cueing,
+    /// as the miss colour is then Idc, else 1).
+    void setMiss(int lane, const Rgb& miss, bool depthCue) {
+        for (int c = 0; c < (aovs ? kCount : 3); ++c) value[c][lane] = 0.0f;
+        value[kColor][lane] = static_cast<float>(miss.r);
+        value[kColor + 1][lane] = static_cast<float>(miss.g);
+        value[kColor + 2][lane] = static_cast<float>(miss.b);
+        if (aovs) value[kS0][lane] = depthCue ? 0.0f : 1.0f;
+    }
 };
 
 /// Everything per frame that shading a hit needs, hoisted out of the pixel loop.
@@ -73,9 +100,10 @@ class ShadingContext {
     float lightVisibility(const Vec3& position, const Vec3& normal, const Light& light,
                           std::uint64_t& shadowRays) const;
 
-    /// Writes into `colors` the shaded colour (shadows and depth cueing applied) of every
-    /// lane of `packet` that is valid and hit something; leaves other lanes alone.
-    void shadePacket(const RTCRayHit16& packet, const int* valid, PacketColors& colors,
+    /// Writes into `out` the shaded colour (shadows and depth cueing applied), and the AOV
+    /// channels if asked, of every lane of `packet` that is valid and hit something; leaves
+    /// other lanes alone.
+    void shadePacket(const RTCRayHit16& packet, const int* valid, PacketOutput& out,
                      std::uint64_t& shadowRays) const;
 
     /// V at a hit along unit direction `direction`: back to the eye (local viewer), or against
@@ -85,20 +113,26 @@ class ShadingContext {
         return infiniteViewer_ ? broadcast3<Real>(-forward_) : -direction;
     }
 
-    /// Where four hits take their normals from: a sphere (centre, 1/radius) per lane where
+    /// Where four hits take their normals from: a sphere (centre, radius) per lane where
     /// `sphere` holds, else a fixed normal.
     struct FourGeometry {
         Mask4 sphere;
         V3<Float4> center;
-        Float4 invRadius;
+        Float4 radius;
         V3<Float4> normal;
     };
 
+    /// What shadeFour computes for four hits.
+    struct FourResult {
+        V3<Float4> color, ambient, diffuse, specular, normal;
+        Float4 depth, s0, nDotL;
+    };
+
   private:
-    /// Colours of four hits of one material at distances `t` along rays o + t·dir; lanes from
-    /// `active` on are padding (no shadow rays).
-    V3<Float4> shadeFour(const V3<Float4>& o, const V3<Float4>& dir, Float4 t,
-                         const FourGeometry& g, int material, int active,
+    /// The channels of four hits of one material at distances `t` along rays o + t·dir;
+    /// lanes from `active` on are padding (no shadow rays).
+    FourResult shadeFour(const V3<Float4>& o, const V3<Float4>& dir, Float4 t,
+                         const FourGeometry& g, int material, int active, bool aovs,
                          std::uint64_t& shadowRays) const;
 
     const detail::SceneData& data_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <mutex>
 
@@ -26,14 +27,79 @@ constexpr int kLanes = kBlock * kBlock;
 
 }  // namespace
 
+const char* aovName(Aov aov) {
+    switch (aov) {
+        case Aov::ambient:
+            return "ambient";
+        case Aov::diffuse:
+            return "diffuse";
+        case Aov::specular:
+            return "specular";
+        case Aov::reflected:
+            return "reflected";
+        case Aov::transmitted:
+            return "transmitted";
+        case Aov::normal:
+            return "normal";
+        case Aov::depth:
+            return "depth";
+        case Aov::s0:
+            return "s0";
+        case Aov::nDotL:
+            return "n_dot_l";
+    }
+    return "";
+}
+
+std::optional<Aov> parseAov(std::string_view name) {
+    for (Aov a : {Aov::ambient, Aov::diffuse, Aov::specular, Aov::reflected, Aov::transmitted,
+                  Aov::normal, Aov::depth, Aov::s0, Aov::nDotL}) {
+        if (name == aovName(a)) return a;
+    }
+    return std::nullopt;
+}
+
+namespace {
+
+// The first of PacketOutput's channels holding `aov`, and whether it is a scalar; −1 for the
+// AOVs that are always zero so far.
+int aovChannel(Aov aov, bool& scalar) {
+    scalar = false;
+    switch (aov) {
+        case Aov::ambient:
+            return PacketOutput::kAmbient;
+        case Aov::diffuse:
+            return PacketOutput::kDiffuse;
+        case Aov::specular:
+            return PacketOutput::kSpecular;
+        case Aov::normal:
+            return PacketOutput::kNormal;
+        case Aov::depth:
+            scalar = true;
+            return PacketOutput::kDepth;
+        case Aov::s0:
+            scalar = true;
+            return PacketOutput::kS0;
+        case Aov::nDotL:
+            scalar = true;
+            return PacketOutput::kNDotL;
+        case Aov::reflected:
+        case Aov::transmitted:
+            return -1;
+    }
+    return -1;
+}
+
+}  // namespace
+
 Image render(const Scene& scene, const RenderOptions& options, RenderStats* stats) {
     Image image;
     renderInto(scene, image, options, stats);
     return image;
 }
 
-void renderInto(const Scene& scene, Image& image, const RenderOptions& options,
-                RenderStats* stats) {
+void renderInto(const Scene& scene, Image& image, const RenderOptions& options, RenderStats* stats,
+                std::vector<Image>* aovImages) {
     const auto start = std::chrono::steady_clock::now();
     const detail::SceneData& data = scene.data();
     const SceneDescription& desc = data.description;
@@ -44,6 +110,10 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options,
     const ShadingContext context(data, camera);
 
     if (image.width != width || image.height != height) image = Image(width, height);
+    const bool aovs = !options.aovs.empty() && aovImages;
+    if (aovImages) aovImages->assign(options.aovs.size(), Image(width, height));
+    const int channels = aovs ? PacketOutput::kCount : 3;
+    const bool depthCue = desc.depthCue.has_value();
     const int tilesX = (width + kTile - 1) / kTile;
     const int tilesY = (height + kTile - 1) / kTile;
     const int tileCount = tilesX * tilesY;
@@ -73,26 +143,37 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options,
         alignas(64) RTCRayHit16 packet;
         alignas(64) int valid[kLanes];
         initPacket(packet);
-        float sumR[kLanes], sumG[kLanes], sumB[kLanes];
-        PacketColors colors;
-        const auto missR = static_cast<float>(miss.r);
-        const auto missG = static_cast<float>(miss.g);
-        const auto missB = static_cast<float>(miss.b);
+        float sum[PacketOutput::kCount][kLanes];
+        PacketOutput out;
+        out.aovs = aovs;
+        PacketOutput missed;
+        missed.aovs = aovs;
+        for (int lane = 0; lane < kLanes; ++lane) missed.setMiss(lane, miss, depthCue);
+        // Writes lane sums (divided by the sample count) to the image and the AOV images.
+        const auto writePixel = [&](int x, int y, const float(*values)[kLanes], int lane,
+                                    float scale) {
+            float* p = image.at(x, y);
+            for (int c = 0; c < 3; ++c) p[c] = values[PacketOutput::kColor + c][lane] * scale;
+            if (!aovs) return;
+            for (std::size_t a = 0; a < options.aovs.size(); ++a) {
+                bool scalar = false;
+                const int channel = aovChannel(options.aovs[a], scalar);
+                float* q = (*aovImages)[a].at(x, y);
+                for (int c = 0; c < 3; ++c)
+                    q[c] = channel < 0 ? 0.0f : values[channel + (scalar ? 0 : c)][lane] * scale;
+            }
+        };
         for (int by = y0; by < y1; by += kBlock) {
             for (int bx = x0; bx < x1; bx += kBlock) {
                 if (!coverage[static_cast<std::size_t>(by / kBlock) * blocksX + bx / kBlock]) {
                     // No object's bounds reach this block: background only, nothing to trace.
                     for (int y = by; y < std::min(by + kBlock, y1); ++y)
-                        for (int x = bx; x < std::min(bx + kBlock, x1); ++x) {
-                            float* p = image.at(x, y);
-                            p[0] = missR;
-                            p[1] = missG;
-                            p[2] = missB;
-                        }
+                        for (int x = bx; x < std::min(bx + kBlock, x1); ++x)
+                            writePixel(x, y, missed.value, 0, 1.0f);
                     continue;
                 }
-                for (int lane = 0; lane < kLanes; ++lane)
-                    sumR[lane] = sumG[lane] = sumB[lane] = 0.0f;
+                for (int c = 0; c < channels; ++c)
+                    for (int lane = 0; lane < kLanes; ++lane) sum[c][lane] = 0.0f;
                 for (int lane = 0; lane < kLanes; ++lane)
                     valid[lane] = (bx + lane % kBlock < x1 && by + lane / kBlock < y1) ? -1 : 0;
                 for (int sy = 0; sy < k; ++sy) {
@@ -112,25 +193,16 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options,
                         }
                         resetPacketHits(packet);
                         rtcIntersect16(valid, data.scene, &ictx, &packet);
-                        for (int lane = 0; lane < kLanes; ++lane) {
-                            colors.r[lane] = missR;
-                            colors.g[lane] = missG;
-                            colors.b[lane] = missB;
-                        }
-                        context.shadePacket(packet, valid, colors, shadowRays);
-                        for (int lane = 0; lane < kLanes; ++lane) {
-                            sumR[lane] += colors.r[lane];
-                            sumG[lane] += colors.g[lane];
-                            sumB[lane] += colors.b[lane];
-                        }
+                        std::memcpy(out.value, missed.value, sizeof(float) * kLanes * channels);
+                        context.shadePacket(packet, valid, out, shadowRays);
+                        for (int c = 0; c < channels; ++c)
+                            for (int lane = 0; lane < kLanes; ++lane)
+                                sum[c][lane] += out.value[c][lane];
                     }
                 }
                 for (int lane = 0; lane < kLanes; ++lane) {
-                    if (!valid[lane]) continue;
-                    float* p = image.at(bx + lane % kBlock, by + lane / kBlock);
-                    p[0] = sumR[lane] * invSamples;
-                    p[1] = sumG[lane] * invSamples;
-                    p[2] = sumB[lane] * invSamples;
+                    if (valid[lane])
+                        writePixel(bx + lane % kBlock, by + lane / kBlock, sum, lane, invSamples);
                 }
             }
         }

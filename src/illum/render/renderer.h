@@ -6,11 +6,26 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
+#include <string_view>
+#include <vector>
 
 #include "illum/render/image.h"
 #include "illum/scene/scene.h"
 
 namespace illum {
+
+/// Per-term images (AOVs). ambient + diffuse + specular + reflected + transmitted is the image
+/// before depth cueing; `normal` is N facing the viewer; `depth` the distance along the view
+/// axis (radial under radial depth cueing); `s0` the depth-cue scale; `n_dot_l` N·L of the
+/// first light. Misses give 0 (s0: 0 under depth cueing, else 1). Reflected and transmitted
+/// stay 0 until materials have mirror or glass terms.
+enum class Aov { ambient, diffuse, specular, reflected, transmitted, normal, depth, s0, nDotL };
+
+/// The AOV's name in flags and file names: ambient, …, n_dot_l.
+const char* aovName(Aov aov);
+/// The AOV called `name`, if any.
+std::optional<Aov> parseAov(std::string_view name);
 
 struct RenderOptions {
     int threads = 0;  ///< 0: every core
@@ -18,6 +33,8 @@ struct RenderOptions {
     std::function<void(double)> progress;
     /// Set to true from elsewhere to stop early; render() then throws Error("interrupted").
     const std::atomic<bool>* cancel = nullptr;
+    /// Per-term images to make besides the colour (see renderInto).
+    std::vector<Aov> aovs;
 };
 
 struct RenderStats {
@@ -30,8 +47,9 @@ struct RenderStats {
 Image render(const Scene& scene, const RenderOptions& options = {}, RenderStats* stats = nullptr);
 
 /// The same into `image`, reusing its memory when it already has the right size (a viewer or
-/// a benchmark rendering frame after frame).
+/// a benchmark rendering frame after frame). With options.aovs, `aovImages` receives one image
+/// per AOV, in that order, filtered like the colour (scalar AOVs in all three channels).
 void renderInto(const Scene& scene, Image& image, const RenderOptions& options = {},
-                RenderStats* stats = nullptr);
+                RenderStats* stats = nullptr, std::vector<Image>* aovImages = nullptr);
 
 }  // namespace illum
