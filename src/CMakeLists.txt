@@ -7,6 +7,7 @@ configure_file(illum/io/default_scene.cpp.in ${PROJECT_BINARY_DIR}/generated/def
 
 add_library(illum STATIC
     illum/util/error.cpp
+    illum/util/atomic_file.cpp
     illum/shading/terms.cpp
     illum/shading/optics.cpp
     illum/shading/depth_cue.cpp
@@ -18,6 +19,7 @@ add_library(illum STATIC
     illum/io/breakdown_json.cpp
     illum/io/scene_yaml.cpp
     illum/io/image_io.cpp
+    illum/io/svg_plot.cpp
     ${PROJECT_BINARY_DIR}/generated/default_scene.cpp
     illum/scene/camera.cpp
     illum/scene/scene.cpp

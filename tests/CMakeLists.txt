@@ -12,6 +12,7 @@ add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/app/render_cli_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/explain_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/aov_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/io/svg_plot_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/explain_cli_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/eval_cli_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/testing/run_command.cpp

@@ -176,7 +176,7 @@ namespace {
 
 TEST(EvalCli, ExerciseProbeExample) {
     const auto r = testing::runIllum(std::string("eval ") + ILLUM_SOURCE_DIR +
-                                     "/examples/lecture/exercise-probe.yaml --json");
+                                     "/examples/lecture/exercise.yaml --json");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     ASSERT_EQ(j["max"].size(), 3u);
@@ -184,6 +184,43 @@ TEST(EvalCli, ExerciseProbeExample) {
     // The light is overhead P at t = 0.5: I = ka·Ia + kd·Ip·1 = 1.
     EXPECT_DOUBLE_EQ(j["max"][1]["t"].get<double>(), 0.5);
     EXPECT_NEAR(j["max"][1]["I"][0].get<double>(), 1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace illum
+
+namespace illum {
+namespace {
+
+TEST(EvalCli, ExerciseAnswersAndPlot) {
+    const std::string svg = ::testing::TempDir() + "exercise.svg";
+    const auto r = testing::runIllum(std::string("eval ") + ILLUM_SOURCE_DIR +
+                                     "/examples/lecture/exercise.yaml --plot " + svg);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    // (a) P is brightest with the light overhead, and the viewer cannot matter (ks = 0).
+    EXPECT_NE(r.out.find("point P: I = 1 at t = 0.5 (light (0, 4, 0)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("the viewer's position does not matter"), std::string::npos);
+    // (b) at the start the light is over the side of A: A, then P, then B.
+    EXPECT_NE(r.out.find("at t = 0, brightest first: point A"), std::string::npos);
+    EXPECT_LT(r.out.find("point A (I ="), r.out.find("point P (I ="));
+    EXPECT_LT(r.out.find("point P (I ="), r.out.find("point B (I ="));
+    std::ifstream in(svg);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("<svg"), std::string::npos);
+    EXPECT_NE(text.find("max 1 at t = 0.5"), std::string::npos);
+
+    const auto j = testing::runIllum(std::string("eval ") + ILLUM_SOURCE_DIR +
+                                     "/examples/lecture/exercise.yaml --json");
+    const auto json = nlohmann::json::parse(j.out);
+    EXPECT_TRUE(json["max"][1]["specular_zero"].get<bool>());
+    EXPECT_EQ(json["start_order"], nlohmann::json::array({0, 1, 2}));
+}
+
+TEST(EvalCli, PlotNeedsASweep) {
+    const auto r = testing::runIllum(
+        "eval --point 0,0,0 --normal 0,1,0 --viewer 0,5,5 --light 0,5,0 --plot /tmp/x.svg");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("--plot"), std::string::npos);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "illum/app/eval_command.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -11,6 +12,7 @@
 #include "illum/io/breakdown_json.h"
 #include "illum/io/model_yaml.h"
 #include "illum/io/probe_yaml.h"
+#include "illum/io/svg_plot.h"
 #include "illum/shading/validate.h"
 #include "illum/util/error.h"
 
@@ -58,6 +60,8 @@ CLI::App* addEvalCommand(CLI::App& app, EvalFlags& f) {
     cmd->add_option("--samples", f.samples, "Samples along a sweep, t = 0..1 (default 11)")
         ->check(CLI::Range(2, 1000000));
     cmd->add_flag("--json", f.json, "Print JSON instead of a table");
+    cmd->add_option("--plot", f.plot,
+                    "With a sweep: write an SVG plot of I at each point against t, maxima marked");
     return cmd;
 }
 
@@ -208,6 +212,10 @@ void applyFlags(const EvalFlags& f, Probe& probe) {
     } else if (f.samples != 0) {
         throw FlagError{"--samples", "only applies with --sweep-light or --sweep-viewer"};
     }
+    if (!f.plot.empty() && !probe.sweep)
+        throw FlagError{"--plot",
+                        "only applies to a sweep (--sweep-light, --sweep-viewer or a "
+                        "probe file's sweep)"};
 }
 
 std::string num(double v) { return fmt::format("{:.6g}", v); }
@@ -279,6 +287,52 @@ void printTable(const Probe& probe, const std::vector<PointResult>& results) {
     }
 }
 
+// What the sweep shows, from the terms: the specular term is zero at every sample (so the
+// viewer cannot matter), and the order of the points at the start.
+struct SweepFindings {
+    std::vector<bool> specularZero;       ///< per point
+    std::vector<std::size_t> startOrder;  ///< point indices, brightest first, at t = 0
+};
+
+SweepFindings findings(const SweepResult& result) {
+    SweepFindings f;
+    const std::size_t points = result.maxima.size();
+    f.specularZero.assign(points, true);
+    for (const SweepSample& s : result.samples)
+        for (std::size_t i = 0; i < points; ++i) {
+            const Rgb& spec = s.points[i].breakdown.specular;
+            if (spec.r != 0.0 || spec.g != 0.0 || spec.b != 0.0) f.specularZero[i] = false;
+        }
+    for (std::size_t i = 0; i < points; ++i) f.startOrder.push_back(i);
+    const auto sum = [&](std::size_t i) {
+        const Rgb& c = result.samples.front().points[i].breakdown.total;
+        return c.r + c.g + c.b;
+    };
+    std::stable_sort(f.startOrder.begin(), f.startOrder.end(),
+                     [&](std::size_t a, std::size_t b) { return sum(a) > sum(b); });
+    return f;
+}
+
+Plot sweepPlot(const Probe& probe, const SweepResult& result) {
+    Plot plot;
+    plot.title = "I at each point as the light and the viewer move";
+    plot.xLabel = "t  (light P_L0 -> P_L1, viewer P_V0 -> P_V1, at the same speed)";
+    plot.yLabel = "I";
+    for (std::size_t i = 0; i < probe.points.size(); ++i) {
+        PlotSeries s;
+        s.label =
+            probe.points[i].name.empty() ? fmt::format("point {}", i + 1) : probe.points[i].name;
+        for (const SweepSample& sample : result.samples) {
+            const Rgb& c = sample.points[i].breakdown.total;
+            s.x.push_back(sample.t);
+            s.y.push_back((c.r + c.g + c.b) / 3.0);  // = I for a grey scene
+        }
+        s.marked = static_cast<int>(result.maxima[i].sample);
+        plot.series.push_back(std::move(s));
+    }
+    return plot;
+}
+
 void printSweepTable(const Probe& probe, const SweepResult& result) {
     const Sweep& sweep = *probe.sweep;
     fmt::print("sweep: {} samples, t from 0 to 1", sweep.samples);
@@ -297,13 +351,28 @@ void printSweepTable(const Probe& probe, const SweepResult& result) {
         for (const PointResult& r : s.points) fmt::print("{:>14}", intensity(r.breakdown.total));
         fmt::print("\n");
     }
+    const SweepFindings found = findings(result);
     fmt::print("\ngreatest intensity (by the sum of R, G, B):\n");
     for (const SweepMaximum& m : result.maxima) {
         const SweepSample& s = result.samples[m.sample];
-        fmt::print("  {}: I = {} at t = {} (light {}, viewer {})\n",
+        const PointResult& r = s.points[m.point];
+        fmt::print("  {}: I = {} at t = {} (light {}, viewer {})",
                    pointTitle(probe.points[m.point], m.point), intensity(m.intensity), num(m.t),
                    vec(s.light), vec(s.viewer));
+        if (!r.lights.empty()) fmt::print(", where N.L = {}", num(r.lights[0].nDotL));
+        fmt::print("\n");
+        if (found.specularZero[m.point])
+            fmt::print(
+                "    the specular term is 0 at every sample (ks*Os = 0 or no highlight), "
+                "so V does not enter I: the viewer's position does not matter\n");
     }
+    fmt::print("at t = 0, brightest first:");
+    for (std::size_t k = 0; k < found.startOrder.size(); ++k) {
+        const std::size_t i = found.startOrder[k];
+        fmt::print("{} {} (I = {})", k ? "," : "", pointTitle(probe.points[i], i),
+                   intensity(result.samples.front().points[i].breakdown.total));
+    }
+    fmt::print("\n");
 }
 
 }  // namespace
@@ -330,8 +399,21 @@ int runEval(const EvalFlags& f) {
 
     if (probe.sweep) {
         const SweepResult result = evaluateSweep(probe);
+        if (!f.plot.empty()) {
+            try {
+                writePlotSvg(sweepPlot(probe, result), f.plot);
+            } catch (const Error& e) {
+                fmt::print(stderr, "illum eval: {}\n", e.what());
+                return kExitOutput;
+            }
+        }
         if (f.json) {
-            fmt::print("{}\n", sweepJson(result).dump(2));
+            nlohmann::json j = sweepJson(result);
+            const SweepFindings found = findings(result);
+            for (std::size_t i = 0; i < found.specularZero.size(); ++i)
+                j["max"][i]["specular_zero"] = static_cast<bool>(found.specularZero[i]);
+            j["start_order"] = found.startOrder;
+            fmt::print("{}\n", j.dump(2));
         } else {
             printSweepTable(probe, result);
         }

@@ -26,6 +26,7 @@ struct EvalFlags {
     std::string sweepViewer;
     int samples = 0;
     bool json = false;
+    std::string plot;  ///< an SVG of I against t, for sweeps
 };
 
 /// Adds the `eval` subcommand to `app`, storing into `flags`.

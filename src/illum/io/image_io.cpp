@@ -22,6 +22,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "illum/util/atomic_file.h"
 #include "illum/util/error.h"
 
 namespace illum {
@@ -52,38 +53,6 @@ std::uint8_t encodeChannel(float value, Encoding encoding, const std::array<doub
                                          0.5f);  // NOLINT(bugprone-incorrect-roundings)
     return static_cast<std::uint8_t>(std::upper_bound(t.begin(), t.end(), value) - t.begin());
 }
-
-// A temporary file beside `path`, removed unless committed by renaming it onto `path`.
-class AtomicFile {
-  public:
-    explicit AtomicFile(const std::string& path) : target_(path) {
-        const fs::path p(path);
-        temp_ = (p.parent_path() / fmt::format(".{}.tmp-{}", p.filename().string(), ::getpid()))
-                    .string();
-    }
-    ~AtomicFile() {
-        if (!committed_) {
-            std::error_code ignored;
-            fs::remove(temp_, ignored);
-        }
-    }
-    AtomicFile(const AtomicFile&) = delete;
-    AtomicFile& operator=(const AtomicFile&) = delete;
-
-    const std::string& temp() const { return temp_; }
-
-    void commit() {
-        std::error_code ec;
-        fs::rename(temp_, target_, ec);
-        if (ec) throw Error(SourceLocation{target_, 0, 0}, "cannot write: " + ec.message());
-        committed_ = true;
-    }
-
-  private:
-    std::string target_;
-    std::string temp_;
-    bool committed_ = false;
-};
 
 void writeBytes(const std::string& path, const void* data, std::size_t size,
                 const std::string& target) {

@@ -1,6 +1,6 @@
 # The lecture's exercise as an `illum eval` probe: a horizontal surface (Ka = Kd = 0.5, Ks = 0,
 # n = 1) with points A, P and B; the light moves from PL0 to PL1 while the viewer moves from PV0
-# to PV1 at the same speed.  illum eval examples/lecture/exercise-probe.yaml
+# to PV1 at the same speed.  illum eval examples/lecture/exercise.yaml --plot exercise.svg
 points:
   - {name: A, position: [-3, 0, 0]}
   - {name: P, position: [0, 0, 0]}
@@ -14,4 +14,4 @@ viewer: {position: [6, 4, 0]}
 sweep:
   light: {from: [-6, 4, 0], to: [6, 4, 0]}    # PL0 -> PL1
   viewer: {from: [6, 4, 0], to: [-6, 4, 0]}   # PV0 -> PV1
-  samples: 13
+  samples: 49                                 # t = 0, 1/48, ..., 1

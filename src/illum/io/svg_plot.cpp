@@ -1,0 +1,125 @@
+#include "illum/io/svg_plot.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "illum/util/atomic_file.h"
+
+namespace illum {
+
+namespace {
+
+constexpr double kWidth = 640, kHeight = 400;
+constexpr double kLeft = 70, kRight = 150, kTop = 40, kBottom = 60;
+const char* kColours[] = {"#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
+
+std::string escape(const std::string& text) {
+    std::string out;
+    for (char c : text) {
+        switch (c) {
+            case '&':
+                out += "&amp;";
+                break;
+            case '<':
+                out += "&lt;";
+                break;
+            case '>':
+                out += "&gt;";
+                break;
+            case '"':
+                out += "&quot;";
+                break;
+            default:
+                out += c;
+        }
+    }
+    return out;
+}
+
+// A "nice" tick step for a range (1, 2 or 5 times a power of ten).
+double tickStep(double range) {
+    const double raw = range / 5.0;
+    const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+    for (double m : {1.0, 2.0, 5.0, 10.0})
+        if (raw <= m * magnitude) return m * magnitude;
+    return 10.0 * magnitude;
+}
+
+}  // namespace
+
+std::string plotSvg(const Plot& plot) {
+    double yMax = 0.0;
+    for (const PlotSeries& s : plot.series)
+        for (double v : s.y) yMax = std::max(yMax, v);
+    yMax = yMax > 0.0 ? yMax * 1.1 : 1.0;
+    const double plotW = kWidth - kLeft - kRight, plotH = kHeight - kTop - kBottom;
+    const double xRange = plot.xMax > plot.xMin ? plot.xMax - plot.xMin : 1.0;
+    const auto sx = [&](double x) { return kLeft + (x - plot.xMin) / xRange * plotW; };
+    const auto sy = [&](double y) { return kTop + plotH - y / yMax * plotH; };
+
+    std::string svg = fmt::format(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} "
+        "{}\" "
+        "font-family=\"sans-serif\" font-size=\"13\">\n"
+        "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+        "<text x=\"{}\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">{}</text>\n",
+        kWidth, kHeight, kWidth, kHeight, kLeft + plotW / 2, escape(plot.title));
+    // Axes and ticks.
+    svg += fmt::format("<g stroke=\"black\" fill=\"none\"><path d=\"M{} {} V{} H{}\"/></g>\n",
+                       kLeft, kTop, kTop + plotH, kLeft + plotW);
+    const double xStep = tickStep(xRange);
+    for (double x = plot.xMin; x <= plot.xMax + 1e-9; x += xStep)
+        svg += fmt::format(
+            "<line x1=\"{0:.1f}\" y1=\"{1}\" x2=\"{0:.1f}\" y2=\"{2}\" stroke=\"black\"/>"
+            "<text x=\"{0:.1f}\" y=\"{3}\" text-anchor=\"middle\">{4:g}</text>\n",
+            sx(x), kTop + plotH, kTop + plotH + 5, kTop + plotH + 20, x);
+    const double yStep = tickStep(yMax);
+    for (double y = 0.0; y <= yMax + 1e-9; y += yStep)
+        svg += fmt::format(
+            "<line x1=\"{0}\" y1=\"{1:.1f}\" x2=\"{2}\" y2=\"{1:.1f}\" stroke=\"#ddd\"/>"
+            "<text x=\"{3}\" y=\"{4:.1f}\" text-anchor=\"end\">{5:g}</text>\n",
+            kLeft, sy(y), kLeft + plotW, kLeft - 6, sy(y) + 4, y);
+    svg += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n",
+                       kLeft + plotW / 2, kHeight - 15, escape(plot.xLabel));
+    svg += fmt::format(
+        "<text x=\"18\" y=\"{0}\" text-anchor=\"middle\" transform=\"rotate(-90 18 "
+        "{0})\">{1}</text>\n",
+        kTop + plotH / 2, escape(plot.yLabel));
+    // Series, maxima and legend.
+    for (std::size_t i = 0; i < plot.series.size(); ++i) {
+        const PlotSeries& s = plot.series[i];
+        const char* colour = kColours[i % 6];
+        std::string points;
+        for (std::size_t k = 0; k < s.x.size() && k < s.y.size(); ++k)
+            points += fmt::format("{}{:.2f},{:.2f}", k ? " " : "", sx(s.x[k]), sy(s.y[k]));
+        svg += fmt::format(
+            "<polyline class=\"series\" fill=\"none\" stroke=\"{}\" stroke-width=\"2\" "
+            "points=\"{}\"/>\n",
+            colour, points);
+        if (s.marked >= 0 && s.marked < static_cast<int>(s.y.size())) {
+            const double mx = sx(s.x[s.marked]), my = sy(s.y[s.marked]);
+            svg += fmt::format(
+                "<circle class=\"maximum\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"5\" fill=\"{}\"/>"
+                "<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\" fill=\"{}\">max {:.4g} at "
+                "t = {:.4g}</text>\n",
+                mx, my, colour, mx, my - 10 - 15.0 * static_cast<double>(i), colour, s.y[s.marked],
+                s.x[s.marked]);
+        }
+        const double ly = kTop + 10 + 20.0 * static_cast<double>(i);
+        svg += fmt::format(
+            "<line x1=\"{0}\" y1=\"{1:.1f}\" x2=\"{2}\" y2=\"{1:.1f}\" stroke=\"{3}\" "
+            "stroke-width=\"2\"/><text x=\"{4}\" y=\"{5:.1f}\">{6}</text>\n",
+            kLeft + plotW + 15, ly, kLeft + plotW + 35, colour, kLeft + plotW + 40, ly + 4,
+            escape(s.label));
+    }
+    svg += "</svg>\n";
+    return svg;
+}
+
+void writePlotSvg(const Plot& plot, const std::string& path) {
+    writeFileAtomically(path, plotSvg(plot));
+}
+
+}  // namespace illum
