@@ -38,3 +38,7 @@ if(CLANG_TIDY AND ILLUM_LINT_TESTS)
         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(lint.clang-tidy PROPERTIES TIMEOUT 900)
 endif()
+
+# The guided tour (docs/make-tour) and the gallery script run, into a scratch folder.
+add_test(NAME docs.make-tour
+    COMMAND bash -c "out=$(mktemp -d) && ${PROJECT_SOURCE_DIR}/docs/make-tour $<TARGET_FILE:illum_cli> \"$out\" >/dev/null && test $(ls \"$out\"/tour/*.png | wc -l) -eq 9 && grep -q '## Atmospheric attenuation' \"$out\"/tour.md && grep -q 'specular_R = f_att' \"$out\"/tour.md && ! grep -q 'error' \"$out\"/tour.md && rm -rf \"$out\"")
