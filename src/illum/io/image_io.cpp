@@ -47,10 +47,11 @@ const std::array<double, 255>& srgbThresholds() {
 std::uint8_t encodeChannel(float value, Encoding encoding, const std::array<double, 255>& t) {
     if (!(value > 0.0f)) return 0;  // also NaN
     if (value >= 1.0f) return 255;
-    if (encoding == Encoding::linear)
+    if (encoding == Encoding::linear) {
         // value is in (0, 1): adding 0.5 and truncating rounds half up, without lround's call.
-        return static_cast<std::uint8_t>(value * 255.0f +
-                                         0.5f);  // NOLINT(bugprone-incorrect-roundings)
+        const float scaled = value * 255.0f + 0.5f;
+        return static_cast<std::uint8_t>(scaled);
+    }
     return static_cast<std::uint8_t>(std::upper_bound(t.begin(), t.end(), value) - t.begin());
 }
 

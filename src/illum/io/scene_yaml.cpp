@@ -27,7 +27,7 @@ int countLines(const std::string& text) {
 }
 
 // Grafts "a.b.0.c=value" onto the tree.
-void applyOverride(YAML::Node root, const Source& source, int index) {
+void applyOverride(const YAML::Node& root, const Source& source, int index) {
     const std::string& spec = source.overrides[index];
     const SourceLocation where{"--set " + spec, 0, 0};
     const std::size_t eq = spec.find('=');
@@ -247,7 +247,7 @@ OutputSettings readOutput(const YAML::Node& node, const Source& file) {
     return out;
 }
 
-SceneDescription readScene(YAML::Node root, const Source& file) {
+SceneDescription readScene(const YAML::Node& root, const Source& file) {
     if (root.IsNull()) fail(root, file, "the scene is empty");
     for (int i = 0; i < static_cast<int>(file.overrides.size()); ++i) applyOverride(root, file, i);
     const MapReader map(root, file, "scene",

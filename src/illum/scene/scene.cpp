@@ -241,7 +241,8 @@ void addBox(const ObjectDescription& box, int object, detail::TriangleSet& trian
             for (int k = 0; k < 3; ++k) {
                 const unsigned idx = base + tri[k];
                 triangles.indices.push_back(idx);
-                p[k] = Vec3(v[3 * idx], v[3 * idx + 1], v[3 * idx + 2]);
+                const std::size_t at = 3 * static_cast<std::size_t>(idx);
+                p[k] = Vec3(v[at], v[at + 1], v[at + 2]);
             }
             const Vec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
             if (!(glm::length(n) > 0.0))
