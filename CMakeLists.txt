@@ -38,7 +38,9 @@ endif()
 
 add_library(illum_warnings INTERFACE)
 target_compile_options(illum_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-    -Wno-sign-conversion -Wno-psabi)
+    -Wno-sign-conversion -Wno-psabi
+    # GCC 12's -Wrestrict misfires on std::string concatenation at -O3 (GCC bug 105651).
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(ILLUM_WERROR)
     target_compile_options(illum_warnings INTERFACE -Werror)
 endif()

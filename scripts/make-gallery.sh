@@ -30,3 +30,5 @@ render phong-vs-blinn-blinn phong-vs-blinn --width 480 --height 192 --samples 4 
     --set model.specular=blinn
 render rgb rgb --width 640 --height 360 --samples 4
 render depth-cue depth-cue --width 640 --height 360 --samples 4
+render refraction refraction --width 800 --height 450 --samples 4
+"$illum" render "$root/examples/mirror.yaml" -q -o "$out/mirror.png" --samples 4 && echo "$out/mirror.png"

@@ -12,6 +12,7 @@ add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/app/render_cli_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/explain_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/aov_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/render/whitted_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/io/svg_plot_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/explain_cli_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/eval_cli_test.cpp
@@ -41,4 +42,4 @@ endif()
 
 # The guided tour (docs/make-tour) and the gallery script run, into a scratch folder.
 add_test(NAME docs.make-tour
-    COMMAND bash -c "out=$(mktemp -d) && ${PROJECT_SOURCE_DIR}/docs/make-tour $<TARGET_FILE:illum_cli> \"$out\" >/dev/null && test $(ls \"$out\"/tour/*.png | wc -l) -eq 9 && grep -q '## Atmospheric attenuation' \"$out\"/tour.md && grep -q 'specular_R = f_att' \"$out\"/tour.md && ! grep -q 'error' \"$out\"/tour.md && rm -rf \"$out\"")
+    COMMAND bash -c "out=$(mktemp -d) && ${PROJECT_SOURCE_DIR}/docs/make-tour $<TARGET_FILE:illum_cli> \"$out\" >/dev/null && test $(ls \"$out\"/tour/*.png | wc -l) -eq 10 && grep -q '## Atmospheric attenuation' \"$out\"/tour.md && grep -q 'specular_R = f_att' \"$out\"/tour.md && ! grep -q 'error' \"$out\"/tour.md && rm -rf \"$out\"")

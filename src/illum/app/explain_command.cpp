@@ -187,9 +187,30 @@ void printText(const SceneDescription& d, const PixelExplanation& e) {
                 d.model.specular ? "" : "   (off: model.terms)");
     }
     fmt::print("I = ambient + Σ(diffuse + specular) = {}\n", vec(e.breakdown.total));
-    fmt::print(
-        "reflected = 0, transmitted = 0 (recursion depth 0: the material has no kr or "
-        "kt)\n");
+    if (!e.secondary) {
+        fmt::print("reflected = 0, transmitted = 0 (no secondary rays: {})\n",
+                   d.maxDepth < 1 ? "model.max_depth is 0" : "the material has no kr or kt");
+    } else {
+        const Rgb weight = e.totalInternalReflection ? m.reflection + m.transmission : m.reflection;
+        fmt::print("reflected (ray of depth 1 along {}): {}·I(reflected) = {}{}\n",
+                   vec(e.reflectedDirection), e.totalInternalReflection ? "(kr + kt)" : "kr",
+                   vec(e.reflected), weight == Rgb(0.0) ? "   (kr = 0: not traced)" : "");
+        if (m.transmission == Rgb(0.0)) {
+            fmt::print("transmitted = 0 (kt = 0)\n");
+        } else if (e.totalInternalReflection) {
+            fmt::print(
+                "transmitted = 0: total internal reflection ({} the object, η = ηi/ηr = {}: "
+                "1 − η²(1 − c²) < 0), kt goes to the reflected ray\n",
+                e.entering ? "entering" : "leaving", num(e.eta));
+        } else {
+            fmt::print(
+                "transmitted (ray of depth 1, {} the object, η = ηi/ηr = {}, T = ηD + (ηc − "
+                "sqrt(1 − η²(1 − c²)))N = {}): kt·Tc·I(transmitted) = {}\n",
+                e.entering ? "entering" : "leaving", num(e.eta), vec(e.transmittedDirection),
+                vec(e.transmitted));
+        }
+        fmt::print("I = local + reflected + transmitted = {}\n", vec(e.composite));
+    }
     if (d.depthCue && e.depth && e.depthCueScale) {
         const DepthCue& cue = *d.depthCue;
         const double depth = *e.depth;
@@ -240,9 +261,17 @@ nlohmann::json toJsonExplanation(const SceneDescription& d, const PixelExplanati
     j["ambient"] = toJson(e.breakdown.ambient);
     j["diffuse"] = toJson(e.breakdown.diffuse);
     j["specular"] = toJson(e.breakdown.specular);
-    j["reflected"] = toJson(Rgb(0.0));
-    j["transmitted"] = toJson(Rgb(0.0));
-    j["I"] = toJson(e.breakdown.total);
+    j["reflected"] = toJson(e.reflected);
+    j["transmitted"] = toJson(e.transmitted);
+    j["local"] = toJson(e.breakdown.total);
+    j["I"] = toJson(e.composite);
+    if (e.secondary)
+        j["secondary"] = {{"reflected_direction", toJson(e.reflectedDirection)},
+                          {"transmitted_direction", toJson(e.transmittedDirection)},
+                          {"eta", e.eta},
+                          {"entering", e.entering},
+                          {"total_internal_reflection", e.totalInternalReflection},
+                          {"depth", 1}};
     j["lights"] = nlohmann::json::array();
     for (std::size_t i = 0; i < e.lights.size(); ++i) {
         nlohmann::json l = toJson(e.lights[i]);

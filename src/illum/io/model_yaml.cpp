@@ -39,7 +39,9 @@ SpecularModel parseSpecularModel(const std::string& name) {
 }
 
 Material readMaterial(const YAML::Node& node, const Source& file) {
-    const MapReader map(node, file, "material", {"ka", "kd", "ks", "n", "color", "specular_color"});
+    const MapReader map(node, file, "material",
+                        {"ka", "kd", "ks", "n", "color", "specular_color", "kr", "kt", "ior",
+                         "transmission_color"});
     Material m;
     if (map.has("kd")) m.diffuse = readRgb(map.get("kd"), file);
     // "Ka e Kd são vulgarmente iguais": without ka, ka = kd.
@@ -48,6 +50,11 @@ Material readMaterial(const YAML::Node& node, const Source& file) {
     if (map.has("n")) m.shininess = readRgb(map.get("n"), file);
     if (map.has("color")) m.diffuseColor = readRgb(map.get("color"), file);
     if (map.has("specular_color")) m.specularColor = readRgb(map.get("specular_color"), file);
+    if (map.has("kr")) m.reflection = readRgb(map.get("kr"), file);
+    if (map.has("kt")) m.transmission = readRgb(map.get("kt"), file);
+    if (map.has("ior")) m.ior = readNumber(map.get("ior"), file);
+    if (map.has("transmission_color"))
+        m.transmissionColor = readRgb(map.get("transmission_color"), file);
     checkAt(map, m);
     return m;
 }

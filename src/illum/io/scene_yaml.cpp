@@ -215,12 +215,18 @@ ObjectDescription readObject(const YAML::Node& node, SceneDescription& scene, co
 }
 
 void readModel(const YAML::Node& node, SceneDescription& scene, const Source& file) {
-    const MapReader map(node, file, "model", {"specular", "viewer", "terms", "shadows"});
+    const MapReader map(node, file, "model",
+                        {"specular", "viewer", "terms", "shadows", "max_depth"});
     readModelOptions(node, file, scene.model);
     if (map.has("viewer"))
         scene.infiniteViewer =
             readChoice(map.get("viewer"), file, {"local", "infinite"}) == "infinite";
     if (map.has("shadows")) scene.shadows = readBool(map.get("shadows"), file);
+    if (map.has("max_depth")) {
+        scene.maxDepth = readInt(map.get("max_depth"), file);
+        require(scene.maxDepth >= 0 && scene.maxDepth <= 64, map.get("max_depth"), file,
+                fmt::format("max_depth must be in [0, 64] (got {})", scene.maxDepth));
+    }
 }
 
 OutputSettings readOutput(const YAML::Node& node, const Source& file) {
@@ -251,7 +257,7 @@ SceneDescription readScene(const YAML::Node& root, const Source& file) {
     if (root.IsNull()) fail(root, file, "the scene is empty");
     for (int i = 0; i < static_cast<int>(file.overrides.size()); ++i) applyOverride(root, file, i);
     const MapReader map(root, file, "scene",
-                        {"camera", "ambient", "background", "lights", "materials", "objects",
+                        {"camera", "ambient", "background", "ior", "lights", "materials", "objects",
                          "model", "depth_cue", "output"});
     SceneDescription scene;
     if (map.has("camera")) scene.camera = readCamera(map.get("camera"), file);
@@ -264,6 +270,10 @@ SceneDescription readScene(const YAML::Node& root, const Source& file) {
         scene.background = readRgb(map.get("background"), file);
         require(scene.background.r >= 0 && scene.background.g >= 0 && scene.background.b >= 0,
                 map.get("background"), file, "background must be >= 0");
+    }
+    if (map.has("ior")) {
+        scene.ior = readNumber(map.get("ior"), file);
+        require(scene.ior > 0.0, map.get("ior"), file, "ior must be > 0");
     }
     if (map.has("lights")) {
         const YAML::Node lights = map.get("lights");

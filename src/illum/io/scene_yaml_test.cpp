@@ -138,7 +138,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "unknown key 'camra' in scene (did you mean 'camera'?)"},
         BadScene{"UnknownMaterialKey", "materials:\n  m: {kd: 0.5, shininess: 3}\n", "shininess",
                  "unknown key 'shininess' in material (expected one of: ka, kd, ks, n, color, "
-                 "specular_color)"},
+                 "specular_color, kr, kt, ior, transmission_color)"},
         BadScene{"UnknownLightKeyNearMiss", "lights:\n  - {type: point, postion: [0, 1, 0]}\n",
                  "postion", "unknown key 'postion' in point light (did you mean 'position'?)"},
         BadScene{"DirectionOnPointLight",
@@ -202,7 +202,8 @@ TEST(SceneYaml, OverrideErrorsNameTheOverride) {
               "is no '3'");
     EXPECT_EQ(diagnostic(kMinimal, {"materials.shiny.shininess=3"}),
               "--set materials.shiny.shininess=3:1:1: error: unknown key 'shininess' in "
-              "material (expected one of: ka, kd, ks, n, color, specular_color)");
+              "material (expected one of: ka, kd, ks, n, color, specular_color, kr, kt, ior, "
+              "transmission_color)");
     EXPECT_EQ(diagnostic(kMinimal, {"model.shadows=maybe"}),
               "--set model.shadows=maybe:1:1: error: expected true or false, got 'maybe'");
     EXPECT_EQ(diagnostic(kMinimal, {"novalue"}),

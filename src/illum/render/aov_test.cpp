@@ -56,7 +56,7 @@ TEST_P(AovSum, TermsAddUpToTheImageBeforeDepthCueing) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, AovSum,
                          ::testing::Values("phong-grid.yaml", "rgb.yaml", "ambient-diffuse.yaml",
-                                           "attenuation.yaml"),
+                                           "attenuation.yaml", "refraction.yaml"),
                          [](const auto& param) {
                              std::string n = param.param;
                              n = n.substr(0, n.find('.'));
@@ -113,6 +113,7 @@ TEST(Aov, NormalsAreUnitAndFaceTheViewer) {
                            -1.0);
             EXPECT_LE(glm::dot(n, dir), 0.0);
             EXPECT_TRUE(aovs[3].rgb(x, y) == Rgb(0.0));  // no mirrors: nothing reflected
+            EXPECT_TRUE(aovs[4].rgb(x, y) == Rgb(0.0));  // no glass: nothing transmitted
         }
     EXPECT_GT(hits, 500);
 }

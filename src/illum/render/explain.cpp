@@ -79,13 +79,30 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y) {
     e.lights.resize(d.lights.size());
     e.breakdown = shade(e.surface, vec(context.toViewer(h.direction)), d.materials[g.material],
                         d.ambient, d.lights, d.model, visibility, e.lights);
-    e.afterDepthCue = e.breakdown.total;
+    e.composite = e.breakdown.total;
+    const Material& m = d.materials[g.material];
+    if (d.maxDepth >= 1 && (m.reflection != Rgb(0.0) || m.transmission != Rgb(0.0))) {
+        const Vec3 outward = g.sphere ? glm::normalize(e.surface.position - Vec3(g.cx, g.cy, g.cz))
+                                      : Vec3(g.nx, g.ny, g.nz);
+        const ShadingContext::SecondaryTerms st =
+            context.secondaryTerms(e.surface.position, outward, vec(h.direction), m, 1, shadowRays);
+        e.secondary = true;
+        e.reflected = st.reflected;
+        e.transmitted = st.transmitted;
+        e.reflectedDirection = st.reflectedDirection;
+        e.transmittedDirection = st.transmittedDirection;
+        e.eta = st.eta;
+        e.entering = st.entering;
+        e.totalInternalReflection = st.totalInternalReflection;
+        e.composite += st.reflected + st.transmitted;
+    }
+    e.afterDepthCue = e.composite;
     if (d.depthCue) {
         const DepthCue& cue = *d.depthCue;
         const Vec3 fromEye = e.surface.position - camera.eye();
         e.depth = cue.radial ? glm::length(fromEye) : glm::dot(fromEye, camera.forward());
         e.depthCueScale = depthCueScale(cue, *e.depth);
-        e.afterDepthCue = applyDepthCue(e.breakdown.total, *e.depthCueScale, cue.color);
+        e.afterDepthCue = applyDepthCue(e.composite, *e.depthCueScale, cue.color);
     }
     return e;
 }

@@ -24,10 +24,20 @@ struct PixelExplanation {
     int material = -1;               ///< index into the scene's materials
     double distance = 0.0;           ///< t along the ray
     SurfacePoint surface;            ///< P and N (facing the ray)
-    Breakdown breakdown;             ///< ambient, sums and I before depth cueing (double precision)
+    Breakdown breakdown;             ///< ambient, sums and the local I (double precision)
     std::vector<LightTerms> lights;  ///< one per scene light
     std::vector<double> visibility;  ///< one per scene light: 1, or 0 in shadow
-    std::optional<double> depth;     ///< the depth used for depth cueing
+    /// Mirror and glass terms (depth-1 rays), when the material has kr or kt.
+    bool secondary = false;
+    Rgb reflected{0.0};    ///< kr·I(reflected ray) (plus kt's share on total reflection)
+    Rgb transmitted{0.0};  ///< kt·Tc·I(transmitted ray)
+    Vec3 reflectedDirection{0.0};
+    Vec3 transmittedDirection{0.0};
+    double eta = 1.0;  ///< ηi/ηr of the refraction
+    bool entering = true;
+    bool totalInternalReflection = false;
+    Rgb composite{0.0};                   ///< the local I + reflected + transmitted
+    std::optional<double> depth;          ///< the depth used for depth cueing
     std::optional<double> depthCueScale;  ///< s0
     Rgb afterDepthCue{0.0};  ///< I' = s0·I + (1 − s0)·Idc (= I without depth cueing)
     Rgb final{0.0};          ///< the renderer's linear value for this ray (float lanes)

@@ -33,10 +33,13 @@ TEST_P(ExplainLecture, TotalEqualsTheRenderedPixel) {
             EXPECT_EQ(static_cast<float>(e.final.b), p[2]) << GetParam() << " " << x << "," << y;
             if (!e.hit) continue;
             ++hits;
-            // The double breakdown: ambient + Σ(diffuse + specular) = I, then depth cueing.
+            // The double breakdown: ambient + Σ(diffuse + specular) = local I; plus the mirror
+            // and glass terms; then depth cueing.
             const Rgb sum = e.breakdown.ambient + e.breakdown.diffuse + e.breakdown.specular;
+            const Rgb composite = e.breakdown.total + e.reflected + e.transmitted;
             for (int c = 0; c < 3; ++c) {
                 EXPECT_NEAR(sum[c], e.breakdown.total[c], 1e-12);
+                EXPECT_NEAR(composite[c], e.composite[c], 1e-12);
                 EXPECT_NEAR(e.afterDepthCue[c], e.final[c], 2e-5 * (1.0 + std::fabs(e.final[c])))
                     << GetParam() << " " << x << "," << y;
             }
@@ -52,7 +55,7 @@ TEST_P(ExplainLecture, TotalEqualsTheRenderedPixel) {
 INSTANTIATE_TEST_SUITE_P(Scenes, ExplainLecture,
                          ::testing::Values("phong-grid", "ambient-only", "diffuse-only",
                                            "ambient-diffuse", "attenuation", "attenuation-faces",
-                                           "phong-vs-blinn", "rgb", "depth-cue"),
+                                           "phong-vs-blinn", "rgb", "depth-cue", "refraction"),
                          [](const auto& param) {
                              std::string n = param.param;
                              for (char& c : n) c = c == '-' ? '_' : c;

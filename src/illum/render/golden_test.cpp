@@ -108,7 +108,8 @@ INSTANTIATE_TEST_SUITE_P(
         GoldenCase{"attenuation-faces-none", "attenuation-faces", {"lights.0.attenuation=none"}},
         GoldenCase{"phong-vs-blinn-phong", "phong-vs-blinn", {}},
         GoldenCase{"phong-vs-blinn-blinn", "phong-vs-blinn", {"model.specular=blinn"}},
-        GoldenCase{"rgb", "rgb", {}}, GoldenCase{"depth-cue", "depth-cue", {}}),
+        GoldenCase{"rgb", "rgb", {}}, GoldenCase{"depth-cue", "depth-cue", {}},
+        GoldenCase{"refraction", "refraction", {}}),
     goldenName);
 
 }  // namespace

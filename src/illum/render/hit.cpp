@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "illum/shading/depth_cue.h"
+#include "illum/shading/optics.h"
 #include "illum/shading/terms_core.h"
 
 namespace illum {
@@ -13,6 +14,13 @@ namespace illum {
 namespace {
 
 constexpr double kRelativeOffset = 2e-5;  // of the scene's size
+
+// Per-light visibility of one secondary hit; one buffer per thread and recursion is not
+// needed because the buffer is consumed before the next level is traced.
+std::vector<Rgb>& secondaryVisibility() {
+    thread_local std::vector<Rgb> buffer;
+    return buffer;
+}
 constexpr int kPacket = 16;
 
 }  // namespace
@@ -171,7 +179,113 @@ ShadingContext::FourResult ShadingContext::shadeFour(const V3<Float4>& o, const 
         r.specular = sums.specular;
         r.normal = n;
     }
+    r.reflected = r.transmitted = V3<Float4>{Float4{}, Float4{}, Float4{}};
+    const Material& m = d.materials[material];
+    if (d.maxDepth >= 1 && (m.reflection != Rgb(0.0) || m.transmission != Rgb(0.0))) {
+        // Mirrors and glass: the secondary rays lane by lane, in double.
+        for (int k = 0; k < active; ++k) {
+            const Vec3 position(p.x[k], p.y[k], p.z[k]);
+            const Vec3 direction(hit.direction.x[k], hit.direction.y[k], hit.direction.z[k]);
+            const Vec3 outward =
+                g.sphere[k]
+                    ? glm::normalize(position - Vec3(g.center.x[k], g.center.y[k], g.center.z[k]))
+                    : Vec3(g.normal.x[k], g.normal.y[k], g.normal.z[k]);
+            const SecondaryTerms st =
+                secondaryTerms(position, outward, direction, m, 1, shadowRays);
+            r.reflected.x[k] = static_cast<float>(st.reflected.r);
+            r.reflected.y[k] = static_cast<float>(st.reflected.g);
+            r.reflected.z[k] = static_cast<float>(st.reflected.b);
+            r.transmitted.x[k] = static_cast<float>(st.transmitted.r);
+            r.transmitted.y[k] = static_cast<float>(st.transmitted.g);
+            r.transmitted.z[k] = static_cast<float>(st.transmitted.b);
+        }
+        // SPEC: local + kr·I(reflected) + kt·I(transmitted), then depth cueing of the whole.
+        const V3<Float4> composite = sums.total + r.reflected + r.transmitted;
+        r.color = d.depthCue ? applyDepthCueT(composite, r.s0, d.depthCue->color) : composite;
+    }
     return r;
+}
+
+ShadingContext::SecondaryTerms ShadingContext::secondaryTerms(const Vec3& position,
+                                                              const Vec3& outward,
+                                                              const Vec3& direction,
+                                                              const Material& m, int depth,
+                                                              std::uint64_t& rays) const {
+    SecondaryTerms st;
+    st.entering = glm::dot(direction, outward) < 0.0;
+    const Vec3 facing = st.entering ? outward : -outward;  // the incident side
+    st.reflectedDirection = reflect(direction, facing);
+    Rgb reflectedWeight = m.reflection;
+    if (m.transmission != Rgb(0.0)) {
+        // SPEC: a ray leaving an object swaps ηi and ηr and flips N.
+        const double outside = data_.description.ior;
+        st.eta = st.entering ? outside / m.ior : m.ior / outside;
+        if (const auto t = refract(direction, facing, st.eta)) {
+            st.transmittedDirection = glm::normalize(*t);
+            st.transmitted =
+                m.transmission * m.transmissionColor *
+                traceSecondary(position - offset_ * facing, st.transmittedDirection, depth, rays);
+        } else {
+            // Total internal reflection: all the transmitted energy goes into the reflection.
+            st.totalInternalReflection = true;
+            reflectedWeight += m.transmission;
+        }
+    }
+    if (reflectedWeight != Rgb(0.0))
+        st.reflected = reflectedWeight * traceSecondary(position + offset_ * facing,
+                                                        st.reflectedDirection, depth, rays);
+    return st;
+}
+
+Rgb ShadingContext::traceSecondary(const Vec3& origin, const Vec3& direction, int depth,
+                                   std::uint64_t& rays) const {
+    const SceneDescription& d = data_.description;
+    RTCRayHit rh;
+    rh.ray.org_x = static_cast<float>(origin.x);
+    rh.ray.org_y = static_cast<float>(origin.y);
+    rh.ray.org_z = static_cast<float>(origin.z);
+    rh.ray.dir_x = static_cast<float>(direction.x);
+    rh.ray.dir_y = static_cast<float>(direction.y);
+    rh.ray.dir_z = static_cast<float>(direction.z);
+    rh.ray.tnear = 0.0f;
+    rh.ray.tfar = std::numeric_limits<float>::infinity();
+    rh.ray.time = 0.0f;
+    rh.ray.mask = 0xFFFFFFFFu;
+    rh.ray.id = 0;
+    rh.ray.flags = 0;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    RTCIntersectContext ictx;
+    rtcInitIntersectContext(&ictx);
+    rtcIntersect1(data_.scene, &ictx, &rh);
+    ++rays;
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return miss_;
+    const LaneGeometry g = geometryOf(data_, rh.hit.geomID, rh.hit.primID);
+    const V3<double> o{origin.x, origin.y, origin.z};
+    const V3<double> dir{direction.x, direction.y, direction.z};
+    const V3<double> center{g.cx, g.cy, g.cz};
+    const V3<double> fixed{g.nx, g.ny, g.nz};
+    const HitGeometryT<double> h = hitGeometryT(o, dir, static_cast<double>(rh.ray.tfar), g.sphere,
+                                                center, static_cast<double>(g.radius), fixed);
+    const Vec3 p(h.position.x, h.position.y, h.position.z);
+    const Vec3 n(h.normal.x, h.normal.y, h.normal.z);
+    std::vector<Rgb>& visibility = secondaryVisibility();
+    visibility.assign(d.lights.size(), Rgb(1.0));
+    if (d.shadows)
+        for (std::size_t i = 0; i < d.lights.size(); ++i)
+            visibility[i] = Rgb(lightVisibility(p, n, d.lights[i], rays));
+    const Material& m = d.materials[g.material];
+    // The viewer of a secondary hit is where its ray came from: V = −D.
+    Rgb color = shade({p, n}, -direction, m, d.ambient, d.lights, d.model,
+                      d.shadows ? std::span<const Rgb>(visibility) : std::span<const Rgb>())
+                    .total;
+    if (depth < d.maxDepth && (m.reflection != Rgb(0.0) || m.transmission != Rgb(0.0))) {
+        const Vec3 outward =
+            g.sphere ? glm::normalize(p - Vec3(g.cx, g.cy, g.cz)) : Vec3(g.nx, g.ny, g.nz);
+        const SecondaryTerms st = secondaryTerms(p, outward, direction, m, depth + 1, rays);
+        color += st.reflected + st.transmitted;
+    }
+    return color;
 }
 
 namespace {
@@ -202,6 +316,8 @@ void storeLane(const ShadingContext::FourResult& r, int k, int lane, PacketOutpu
     put3(C::kDiffuse, r.diffuse);
     put3(C::kSpecular, r.specular);
     put3(C::kNormal, r.normal);
+    put3(C::kReflected, r.reflected);
+    put3(C::kTransmitted, r.transmitted);
     out.value[C::kDepth][lane] = r.depth[k];
     out.value[C::kS0][lane] = r.s0[k];
     out.value[C::kNDotL][lane] = r.nDotL[k];

@@ -63,15 +63,17 @@ LaneGeometry geometryOf(const detail::SceneData& data, unsigned geomID, unsigned
 /// the terms and quantities the per-term images show.
 struct PacketOutput {
     enum Channel : int {
-        kColor = 0,     ///< R, G, B: the final colour
-        kAmbient = 3,   ///< R, G, B
-        kDiffuse = 6,   ///< R, G, B, summed over the lights
-        kSpecular = 9,  ///< R, G, B, summed over the lights
-        kNormal = 12,   ///< x, y, z: N facing the viewer
-        kDepth = 15,    ///< depth along the view axis (or radial under depth cueing)
-        kS0 = 16,       ///< the depth-cue scale s0 (1 without depth cueing)
-        kNDotL = 17,    ///< N·L of the first light, unclamped
-        kCount = 18
+        kColor = 0,         ///< R, G, B: the final colour
+        kAmbient = 3,       ///< R, G, B
+        kDiffuse = 6,       ///< R, G, B, summed over the lights
+        kSpecular = 9,      ///< R, G, B, summed over the lights
+        kNormal = 12,       ///< x, y, z: N facing the viewer
+        kDepth = 15,        ///< depth along the view axis (or radial under depth cueing)
+        kS0 = 16,           ///< the depth-cue scale s0 (1 without depth cueing)
+        kNDotL = 17,        ///< N·L of the first light, unclamped
+        kReflected = 18,    ///< R, G, B: kr·I(reflected ray)
+        kTransmitted = 21,  ///< R, G, B: kt·Tc·I(transmitted ray)
+        kCount = 24
     };
     bool aovs = false;
     float value[kCount][16];
@@ -124,9 +126,28 @@ class ShadingContext {
 
     /// What shadeFour computes for four hits.
     struct FourResult {
-        V3<Float4> color, ambient, diffuse, specular, normal;
+        V3<Float4> color, ambient, diffuse, specular, normal, reflected, transmitted;
         Float4 depth, s0, nDotL;
     };
+
+    /// The mirror and glass part of a hit: kr·I(reflected) and kt·Tc·I(transmitted), traced
+    /// to model.max_depth (Whitted). On total internal reflection the transmitted weight goes
+    /// to the reflected ray.
+    struct SecondaryTerms {
+        Rgb reflected{0.0};
+        Rgb transmitted{0.0};
+        Vec3 reflectedDirection{0.0};
+        Vec3 transmittedDirection{0.0};
+        double eta = 1.0;  ///< ηi/ηr used for the refracted ray
+        bool entering = true;
+        bool totalInternalReflection = false;
+    };
+
+    /// SecondaryTerms of a hit at `position` of a material with kr or kt, reached by a ray
+    /// along unit `direction`; `outward` is the surface's outward normal. `depth` is the depth
+    /// of the rays it traces (1 for a primary hit's).
+    SecondaryTerms secondaryTerms(const Vec3& position, const Vec3& outward, const Vec3& direction,
+                                  const Material& material, int depth, std::uint64_t& rays) const;
 
   private:
     /// The channels of four hits of one material at distances `t` along rays o + t·dir;
@@ -134,6 +155,10 @@ class ShadingContext {
     FourResult shadeFour(const V3<Float4>& o, const V3<Float4>& dir, Float4 t,
                          const FourGeometry& g, int material, int active, bool aovs,
                          std::uint64_t& shadowRays) const;
+
+    /// The colour seen along a reflected or refracted ray at recursion `depth`.
+    Rgb traceSecondary(const Vec3& origin, const Vec3& direction, int depth,
+                       std::uint64_t& rays) const;
 
     const detail::SceneData& data_;
     bool infiniteViewer_;

@@ -84,8 +84,9 @@ int aovChannel(Aov aov, bool& scalar) {
             scalar = true;
             return PacketOutput::kNDotL;
         case Aov::reflected:
+            return PacketOutput::kReflected;
         case Aov::transmitted:
-            return -1;
+            return PacketOutput::kTransmitted;
     }
     return -1;
 }

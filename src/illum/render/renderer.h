@@ -18,8 +18,8 @@ namespace illum {
 /// Per-term images (AOVs). ambient + diffuse + specular + reflected + transmitted is the image
 /// before depth cueing; `normal` is N facing the viewer; `depth` the distance along the view
 /// axis (radial under radial depth cueing); `s0` the depth-cue scale; `n_dot_l` N·L of the
-/// first light. Misses give 0 (s0: 0 under depth cueing, else 1). Reflected and transmitted
-/// stay 0 until materials have mirror or glass terms.
+/// first light; reflected and transmitted kr·I(reflected) and kt·Tc·I(transmitted). Misses
+/// give 0 (s0: 0 under depth cueing, else 1).
 enum class Aov { ambient, diffuse, specular, reflected, transmitted, normal, depth, s0, nDotL };
 
 /// The AOV's name in flags and file names: ambient, …, n_dot_l.

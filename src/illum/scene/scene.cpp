@@ -230,6 +230,8 @@ void addBox(const ObjectDescription& box, int object, detail::TriangleSet& trian
         const glm::dvec4 world = box.transform * local;
         for (int c = 0; c < 3; ++c) triangles.vertices.push_back(static_cast<float>(world[c]));
     }
+    const glm::dvec4 middle = box.transform * glm::dvec4(0.5 * (box.min + box.max), 1.0);
+    const Vec3 center(middle.x, middle.y, middle.z);
     // Two triangles per face, corners numbered by bits (x = 1, y = 2, z = 4).
     static constexpr unsigned kFaces[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1},
                                               {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5}};
@@ -244,9 +246,12 @@ void addBox(const ObjectDescription& box, int object, detail::TriangleSet& trian
                 const std::size_t at = 3 * static_cast<std::size_t>(idx);
                 p[k] = Vec3(v[at], v[at + 1], v[at + 2]);
             }
-            const Vec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
+            Vec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
             if (!(glm::length(n) > 0.0))
                 throw Error(box.where, "the box is degenerate after its transform");
+            // Outward, whatever the winding (a mirroring scale flips it): refraction needs to
+            // know which side is inside.
+            if (glm::dot(n, (p[0] + p[1] + p[2]) / 3.0 - center) < 0.0) n = -n;
             triangles.faceNormal.push_back(glm::normalize(n));
             triangles.material.push_back(box.material);
             triangles.object.push_back(object);

@@ -61,6 +61,8 @@ struct SceneDescription {
     ModelOptions model;
     bool infiniteViewer = false;  ///< V = −camera forward everywhere
     bool shadows = false;
+    int maxDepth = 5;  ///< the deepest reflected or refracted ray (model.max_depth)
+    double ior = 1.0;  ///< ηi of the outside medium (air)
     std::optional<DepthCue> depthCue;
     OutputSettings output;
 };

@@ -21,8 +21,12 @@ struct Material {
     Rgb diffuse{0.5};    ///< kd, ≥ 0
     Rgb specular{0.0};   ///< ks, ≥ 0
     Rgb shininess{1.0};  ///< n, ≥ 0 (0 gives (·)^0 = 1 wherever N·L > 0)
-    Rgb diffuseColor{1.0};   ///< Od, ≥ 0
-    Rgb specularColor{1.0};  ///< Os, ≥ 0
+    Rgb diffuseColor{1.0};       ///< Od, ≥ 0
+    Rgb specularColor{1.0};      ///< Os, ≥ 0
+    Rgb reflection{0.0};         ///< kr: weight of the mirror-reflected ray, ≥ 0
+    Rgb transmission{0.0};       ///< kt: weight of the refracted ray, ≥ 0
+    Rgb transmissionColor{1.0};  ///< filters the refracted ray, ≥ 0
+    double ior = 1.5;            ///< ηr, the material's refractive index, > 0
 };
 
 /// A light source. Point and spot lights have a position; directional and spot lights a
