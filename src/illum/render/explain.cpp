@@ -82,10 +82,9 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y) {
     e.composite = e.breakdown.total;
     const Material& m = d.materials[g.material];
     if (d.maxDepth >= 1 && (m.reflection != Rgb(0.0) || m.transmission != Rgb(0.0))) {
-        const Vec3 outward = g.sphere ? glm::normalize(e.surface.position - Vec3(g.cx, g.cy, g.cz))
-                                      : Vec3(g.nx, g.ny, g.nz);
         const ShadingContext::SecondaryTerms st =
-            context.secondaryTerms(e.surface.position, outward, vec(h.direction), m, 1, shadowRays);
+            context.secondaryTerms(e.surface.position, outwardNormal(g, e.surface.position),
+                                   vec(h.direction), m, 1, shadowRays);
         e.secondary = true;
         e.reflected = st.reflected;
         e.transmitted = st.transmitted;

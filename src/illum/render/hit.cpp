@@ -280,9 +280,8 @@ Rgb ShadingContext::traceSecondary(const Vec3& origin, const Vec3& direction, in
                       d.shadows ? std::span<const Rgb>(visibility) : std::span<const Rgb>())
                     .total;
     if (depth < d.maxDepth && (m.reflection != Rgb(0.0) || m.transmission != Rgb(0.0))) {
-        const Vec3 outward =
-            g.sphere ? glm::normalize(p - Vec3(g.cx, g.cy, g.cz)) : Vec3(g.nx, g.ny, g.nz);
-        const SecondaryTerms st = secondaryTerms(p, outward, direction, m, depth + 1, rays);
+        const SecondaryTerms st =
+            secondaryTerms(p, outwardNormal(g, p), direction, m, depth + 1, rays);
         color += st.reflected + st.transmitted;
     }
     return color;

@@ -59,6 +59,12 @@ struct LaneGeometry {
 
 LaneGeometry geometryOf(const detail::SceneData& data, unsigned geomID, unsigned primID);
 
+/// The outward normal at `position` on the surface `g` describes (for refraction: which side is
+/// inside).
+inline Vec3 outwardNormal(const LaneGeometry& g, const Vec3& position) {
+    return g.sphere ? glm::normalize(position - Vec3(g.cx, g.cy, g.cz)) : Vec3(g.nx, g.ny, g.nz);
+}
+
 /// What shading a packet produces, per lane, as planes: the colour and, when `aovs` is set,
 /// the terms and quantities the per-term images show.
 struct PacketOutput {

@@ -46,8 +46,8 @@ void sphereBounds(const RTCBoundsFunctionArguments* args) {
 // t = (−b ∓ sqrt(b² − a·q))/a; the nearer root inside (tnear, tfar), else the farther one
 // (a ray starting inside the sphere). Four lanes at a time where the packet allows.
 template <bool kOcclusion>
-inline void recordSphereHit(RTCRayN* ray, RTCHitN* hit, unsigned n, unsigned i, float t, float nx,
-                            float ny, float nz, unsigned primID, unsigned geomID, unsigned instID) {
+inline void recordHit(RTCRayN* ray, RTCHitN* hit, unsigned n, unsigned i, float t, float nx,
+                      float ny, float nz, unsigned primID, unsigned geomID, unsigned instID) {
     if constexpr (kOcclusion) {
         RTCRayN_tfar(ray, n, i) = -std::numeric_limits<float>::infinity();  // "occluded"
     } else {
@@ -103,9 +103,9 @@ void sphereIntersectN(int* valid, void* user, unsigned primID, unsigned geomID, 
         const Float4 t = near ? t0 : t1;
         for (unsigned k = 0; k < 4; ++k) {
             if (!ok[k]) continue;
-            recordSphereHit<kOcclusion>(ray, hit, n, i + k, t[k], ox[k] + t[k] * dx[k],
-                                        oy[k] + t[k] * dy[k], oz[k] + t[k] * dz[k], primID, geomID,
-                                        instID);
+            recordHit<kOcclusion>(ray, hit, n, i + k, t[k], ox[k] + t[k] * dx[k],
+                                  oy[k] + t[k] * dy[k], oz[k] + t[k] * dz[k], primID, geomID,
+                                  instID);
         }
     }
     for (; i < n; ++i) {
@@ -129,8 +129,8 @@ void sphereIntersectN(int* valid, void* user, unsigned primID, unsigned geomID, 
             t = (-b + root) / a;
             if (!(t > tnear && t < tfar)) continue;
         }
-        recordSphereHit<kOcclusion>(ray, hit, n, i, t, ox + t * dx, oy + t * dy, oz + t * dz,
-                                    primID, geomID, instID);
+        recordHit<kOcclusion>(ray, hit, n, i, t, ox + t * dx, oy + t * dy, oz + t * dz, primID,
+                              geomID, instID);
     }
 }
 
@@ -193,19 +193,7 @@ void planeIntersectN(int* valid, void* user, unsigned primID, unsigned geomID, R
         const float hx = ox + t * dx, hy = oy + t * dy, hz = oz + t * dz;
         if (std::fabs(hx) > p->extent || std::fabs(hy) > p->extent || std::fabs(hz) > p->extent)
             continue;
-        if constexpr (kOcclusion) {
-            tfar = -std::numeric_limits<float>::infinity();
-        } else {
-            tfar = t;
-            RTCHitN_Ng_x(hit, n, i) = nx;
-            RTCHitN_Ng_y(hit, n, i) = ny;
-            RTCHitN_Ng_z(hit, n, i) = nz;
-            RTCHitN_u(hit, n, i) = 0.0f;
-            RTCHitN_v(hit, n, i) = 0.0f;
-            RTCHitN_primID(hit, n, i) = primID;
-            RTCHitN_geomID(hit, n, i) = geomID;
-            RTCHitN_instID(hit, n, i, 0) = instID;
-        }
+        recordHit<kOcclusion>(ray, hit, n, i, t, nx, ny, nz, primID, geomID, instID);
     }
 }
 
