@@ -8,7 +8,7 @@ cd "$root"
 mapfile -t files < <(git ls-files 'src/*.cpp' 2>/dev/null || find src -name '*.cpp')
 jobs=$(nproc 2>/dev/null || echo 2)
 printf '%s\n' "${files[@]}" |
-    xargs -P "$jobs" -n 4 clang-tidy -p "$build" --quiet 2>&1 |
+    xargs -P "$jobs" -n 4 clang-tidy -p "$build" --quiet --extra-arg=-Wno-unknown-warning-option 2>&1 |
     grep -v -E '^[0-9]+ warnings? (and [0-9]+ errors? )?generated|^Suppressed|^Use -header-filter|^Error while processing' |
     tee "$build/tidy.log" || true
 ! grep -q -E 'warning:|error:' "$build/tidy.log"
