@@ -11,6 +11,7 @@
 #include "illum/app/scene_loading.h"
 #include "illum/io/breakdown_json.h"
 #include "illum/render/explain.h"
+#include "illum/shading/optics.h"
 
 namespace illum::app {
 
@@ -191,7 +192,7 @@ void printText(const SceneDescription& d, const PixelExplanation& e) {
         fmt::print("reflected = 0, transmitted = 0 (no secondary rays: {})\n",
                    d.maxDepth < 1 ? "model.max_depth is 0" : "the material has no kr or kt");
     } else {
-        const Rgb weight = e.totalInternalReflection ? m.reflection + m.transmission : m.reflection;
+        const Rgb weight = secondaryWeights(m, e.totalInternalReflection).reflected;
         fmt::print("reflected (ray of depth 1 along {}): {}·I(reflected) = {}{}\n",
                    vec(e.reflectedDirection), e.totalInternalReflection ? "(kr + kt)" : "kr",
                    vec(e.reflected), weight == Rgb(0.0) ? "   (kr = 0: not traced)" : "");

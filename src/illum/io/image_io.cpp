@@ -66,9 +66,8 @@ void writeBytes(const std::string& path, const void* data, std::size_t size,
         throw Error(SourceLocation{target, 0, 0}, "cannot write: disk full?");
 }
 
-void writePng(const Image& image, const std::string& path, Encoding encoding,
-              const std::string& target) {
-    const std::vector<std::uint8_t> rgb = toRgb8(image, encoding);
+void encodePng(const std::vector<std::uint8_t>& rgb, int width, int height, bool srgb,
+               const std::string& path, const std::string& target) {
     std::unique_ptr<spng_ctx, decltype(&spng_ctx_free)> ctx(spng_ctx_new(SPNG_CTX_ENCODER),
                                                             spng_ctx_free);
     if (!ctx) throw Error("cannot create a PNG encoder");
@@ -77,12 +76,12 @@ void writePng(const Image& image, const std::string& path, Encoding encoding,
     spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, 2);
     spng_set_option(ctx.get(), SPNG_FILTER_CHOICE, SPNG_FILTER_CHOICE_SUB | SPNG_FILTER_CHOICE_UP);
     spng_ihdr ihdr{};
-    ihdr.width = static_cast<std::uint32_t>(image.width);
-    ihdr.height = static_cast<std::uint32_t>(image.height);
+    ihdr.width = static_cast<std::uint32_t>(width);
+    ihdr.height = static_cast<std::uint32_t>(height);
     ihdr.bit_depth = 8;
     ihdr.color_type = SPNG_COLOR_TYPE_TRUECOLOR;
     spng_set_ihdr(ctx.get(), &ihdr);
-    if (encoding == Encoding::srgb) spng_set_srgb(ctx.get(), 0);  // perceptual intent
+    if (srgb) spng_set_srgb(ctx.get(), 0);  // perceptual intent
     int err =
         spng_encode_image(ctx.get(), rgb.data(), rgb.size(), SPNG_FMT_PNG, SPNG_ENCODE_FINALIZE);
     if (err) throw Error(fmt::format("PNG encoding failed: {}", spng_strerror(err)));
@@ -91,6 +90,12 @@ void writePng(const Image& image, const std::string& path, Encoding encoding,
     if (!png || err) throw Error(fmt::format("PNG encoding failed: {}", spng_strerror(err)));
     std::unique_ptr<void, decltype(&std::free)> owned(png, std::free);
     writeBytes(path, png, length, target);
+}
+
+void writePng(const Image& image, const std::string& path, Encoding encoding,
+              const std::string& target) {
+    encodePng(toRgb8(image, encoding), image.width, image.height, encoding == Encoding::srgb, path,
+              target);
 }
 
 // One EXR file with a layer per entry ("" for the plain R, G, B channels).
@@ -190,6 +195,13 @@ void writeExrLayers(const std::vector<std::pair<std::string, const Image*>>& lay
     if (layers.empty()) throw Error("no layers to write");
     AtomicFile file(path);
     writeExrFile(layers, file.temp(), path);
+    file.commit();
+}
+
+void writePng8(const std::vector<std::uint8_t>& rgb, int width, int height, const std::string& path,
+               bool srgb) {
+    AtomicFile file(path);
+    encodePng(rgb, width, height, srgb, file.temp(), path);
     file.commit();
 }
 

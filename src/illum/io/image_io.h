@@ -36,6 +36,10 @@ void writeImage(const Image& image, const std::string& path, Encoding encoding);
 void writeExrLayers(const std::vector<std::pair<std::string, const Image*>>& layers,
                     const std::string& path);
 
+/// Writes 8-bit RGB rows (top first) as a PNG at `path`, atomically, tagged sRGB if `srgb`.
+void writePng8(const std::vector<std::uint8_t>& rgb, int width, int height, const std::string& path,
+               bool srgb);
+
 /// Reads a .pfm written by writeImage (for tests and tools).
 Image readPfm(const std::string& path);
 

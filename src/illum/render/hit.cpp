@@ -215,25 +215,23 @@ ShadingContext::SecondaryTerms ShadingContext::secondaryTerms(const Vec3& positi
     st.entering = glm::dot(direction, outward) < 0.0;
     const Vec3 facing = st.entering ? outward : -outward;  // the incident side
     st.reflectedDirection = reflect(direction, facing);
-    Rgb reflectedWeight = m.reflection;
     if (m.transmission != Rgb(0.0)) {
         // SPEC: a ray leaving an object swaps ηi and ηr and flips N.
         const double outside = data_.description.ior;
         st.eta = st.entering ? outside / m.ior : m.ior / outside;
         if (const auto t = refract(direction, facing, st.eta)) {
             st.transmittedDirection = glm::normalize(*t);
-            st.transmitted =
-                m.transmission * m.transmissionColor *
-                traceSecondary(position - offset_ * facing, st.transmittedDirection, depth, rays);
         } else {
-            // Total internal reflection: all the transmitted energy goes into the reflection.
             st.totalInternalReflection = true;
-            reflectedWeight += m.transmission;
         }
     }
-    if (reflectedWeight != Rgb(0.0))
-        st.reflected = reflectedWeight * traceSecondary(position + offset_ * facing,
-                                                        st.reflectedDirection, depth, rays);
+    const SecondaryWeights w = secondaryWeights(m, st.totalInternalReflection);
+    if (w.transmitted != Rgb(0.0))
+        st.transmitted = w.transmitted * traceSecondary(position - offset_ * facing,
+                                                        st.transmittedDirection, depth, rays);
+    if (w.reflected != Rgb(0.0))
+        st.reflected = w.reflected * traceSecondary(position + offset_ * facing,
+                                                    st.reflectedDirection, depth, rays);
     return st;
 }
 

@@ -14,4 +14,9 @@ std::optional<Vec3> refract(const Vec3& d, const Vec3& n, double eta) {
     return eta * d + (eta * c - std::sqrt(k)) * n;
 }
 
+SecondaryWeights secondaryWeights(const Material& m, bool totalInternalReflection) {
+    if (totalInternalReflection) return {m.reflection + m.transmission, Rgb(0.0)};
+    return {m.reflection, m.transmission * m.transmissionColor};
+}
+
 }  // namespace illum

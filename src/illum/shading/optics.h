@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "illum/math/vec.h"
+#include "illum/shading/terms.h"
 
 namespace illum {
 
@@ -17,5 +18,14 @@ Vec3 reflect(const Vec3& d, const Vec3& n);
 /// Returns T = η·d + (η·c − sqrt(1 − η²(1 − c²)))·n with c = −n·d, or nothing on total
 /// internal reflection (negative root argument).
 std::optional<Vec3> refract(const Vec3& d, const Vec3& n, double eta);
+
+/// The weights of the secondary rays in SPEC's local + kr·I(reflected) + kt·I(transmitted):
+/// kr, and kt filtered by the transmission colour; on total internal reflection all of kt goes
+/// to the reflected ray and none is transmitted.
+struct SecondaryWeights {
+    Rgb reflected{0.0};
+    Rgb transmitted{0.0};
+};
+SecondaryWeights secondaryWeights(const Material& material, bool totalInternalReflection);
 
 }  // namespace illum

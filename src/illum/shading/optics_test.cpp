@@ -57,5 +57,21 @@ TEST(Refract, CriticalAngleLeavingGlass) {
     EXPECT_FALSE(refractAt(60.0 * M_PI / 180.0));
 }
 
+TEST(SecondaryWeights, KrAndFilteredKtAndTotalInternalReflection) {
+    Material glass;
+    glass.reflection = Rgb(0.1);
+    glass.transmission = Rgb(0.9);
+    glass.transmissionColor = Rgb(1.0, 0.5, 0.25);
+    const SecondaryWeights w = secondaryWeights(glass, false);
+    EXPECT_EQ(w.reflected, Rgb(0.1));
+    EXPECT_NEAR(w.transmitted.r, 0.9, 1e-15);
+    EXPECT_NEAR(w.transmitted.g, 0.45, 1e-15);
+    EXPECT_NEAR(w.transmitted.b, 0.225, 1e-15);
+    // TIR: all of kt goes to the reflection (kr + kt = 1), nothing is transmitted.
+    const SecondaryWeights tir = secondaryWeights(glass, true);
+    EXPECT_NEAR(tir.reflected.r, 1.0, 1e-15);
+    EXPECT_EQ(tir.transmitted, Rgb(0.0));
+}
+
 }  // namespace
 }  // namespace illum

@@ -6,6 +6,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "illum/io/image_io.h"
+
 namespace illum::testing {
 
 Rgb8Image readPng(const std::string& path) {
@@ -28,21 +30,7 @@ Rgb8Image readPng(const std::string& path) {
 }
 
 void writePng(const Rgb8Image& image, const std::string& path) {
-    std::unique_ptr<std::FILE, decltype(&std::fclose)> file(std::fopen(path.c_str(), "wb"),
-                                                            std::fclose);
-    if (!file) throw std::runtime_error("cannot write " + path);
-    std::unique_ptr<spng_ctx, decltype(&spng_ctx_free)> ctx(spng_ctx_new(SPNG_CTX_ENCODER),
-                                                            spng_ctx_free);
-    spng_set_png_file(ctx.get(), file.get());
-    spng_ihdr ihdr{};
-    ihdr.width = static_cast<std::uint32_t>(image.width);
-    ihdr.height = static_cast<std::uint32_t>(image.height);
-    ihdr.bit_depth = 8;
-    ihdr.color_type = SPNG_COLOR_TYPE_TRUECOLOR;
-    spng_set_ihdr(ctx.get(), &ihdr);
-    if (spng_encode_image(ctx.get(), image.rgb.data(), image.rgb.size(), SPNG_FMT_PNG,
-                          SPNG_ENCODE_FINALIZE))
-        throw std::runtime_error("cannot encode " + path);
+    writePng8(image.rgb, image.width, image.height, path, false);
 }
 
 }  // namespace illum::testing
