@@ -10,6 +10,7 @@
 #include "illum/app/exit_codes.h"
 #include "illum/app/scene_loading.h"
 #include "illum/io/breakdown_json.h"
+#include "illum/io/model_yaml.h"
 #include "illum/render/explain.h"
 #include "illum/shading/optics.h"
 
@@ -62,32 +63,6 @@ const char* objectType(ObjectType t) {
             return "box";
     }
     return "object";
-}
-
-const char* lightType(LightType t) {
-    switch (t) {
-        case LightType::point:
-            return "point";
-        case LightType::directional:
-            return "directional";
-        case LightType::spot:
-            return "spot";
-    }
-    return "light";
-}
-
-const char* attenuationName(AttenuationMode m) {
-    switch (m) {
-        case AttenuationMode::none:
-            return "none";
-        case AttenuationMode::linear:
-            return "linear";
-        case AttenuationMode::quadratic:
-            return "quadratic";
-        case AttenuationMode::polynomial:
-            return "polynomial";
-    }
-    return "";
 }
 
 // "f_att = <formula> = <numbers> = <value>" for one light.
@@ -151,11 +126,12 @@ void printText(const SceneDescription& d, const PixelExplanation& e) {
         const Light& light = d.lights[i];
         const LightTerms& t = e.lights[i];
         if (light.type == LightType::directional)
-            fmt::print("light {} ({}, travelling along {}):\n", i + 1, lightType(light.type),
-                       vec(light.direction));
+            fmt::print("light {} ({}, travelling along {}):\n", i + 1,
+                       yaml::lightTypeName(light.type), vec(light.direction));
         else
-            fmt::print("light {} ({} at {}, attenuation {}):\n", i + 1, lightType(light.type),
-                       vec(light.position), attenuationName(light.attenuation));
+            fmt::print("light {} ({} at {}, attenuation {}):\n", i + 1,
+                       yaml::lightTypeName(light.type), vec(light.position),
+                       yaml::attenuationName(light.attenuation));
         fmt::print("  L = {}   d = {}\n", vec(t.toLight), num(t.distance));
         fmt::print("  {}\n", attenuationLine(light, t));
         fmt::print("  R = 2N(N·L) − L = {}   H = (L + V)/|L + V| = {}\n", vec(t.reflected),
@@ -277,7 +253,7 @@ nlohmann::json toJsonExplanation(const SceneDescription& d, const PixelExplanati
     for (std::size_t i = 0; i < e.lights.size(); ++i) {
         nlohmann::json l = toJson(e.lights[i]);
         l["visibility"] = e.visibility[i];
-        l["type"] = lightType(d.lights[i].type);
+        l["type"] = yaml::lightTypeName(d.lights[i].type);
         j["lights"].push_back(l);
     }
     if (e.depth && e.depthCueScale)

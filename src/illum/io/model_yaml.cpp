@@ -21,11 +21,37 @@ void checkAt(const MapReader& map, const T& value) {
 
 }  // namespace
 
+const char* attenuationName(AttenuationMode mode) {
+    switch (mode) {
+        case AttenuationMode::none:
+            return "none";
+        case AttenuationMode::linear:
+            return "linear";
+        case AttenuationMode::quadratic:
+            return "quadratic";
+        case AttenuationMode::polynomial:
+            return "polynomial";
+    }
+    return "";
+}
+
+const char* lightTypeName(LightType type) {
+    switch (type) {
+        case LightType::point:
+            return "point";
+        case LightType::directional:
+            return "directional";
+        case LightType::spot:
+            return "spot";
+    }
+    return "";
+}
+
 AttenuationMode parseAttenuation(const std::string& name) {
-    if (name == "none") return AttenuationMode::none;
-    if (name == "linear") return AttenuationMode::linear;
-    if (name == "quadratic") return AttenuationMode::quadratic;
-    if (name == "polynomial") return AttenuationMode::polynomial;
+    for (AttenuationMode m : {AttenuationMode::none, AttenuationMode::linear,
+                              AttenuationMode::quadratic, AttenuationMode::polynomial}) {
+        if (name == attenuationName(m)) return m;
+    }
     throw Error(
         fmt::format("unknown attenuation '{}' (expected none, linear, quadratic or "
                     "polynomial)",
