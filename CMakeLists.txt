@@ -24,6 +24,8 @@ find_package(TBB REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(tinyobjloader REQUIRED)
 
 # Compile settings live on INTERFACE targets, never on global flags (pbrt's pbrt_warnings/pbrt_opt).
 add_library(illum_options INTERFACE)

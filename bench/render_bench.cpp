@@ -1,12 +1,21 @@
 // In-process render timings (Google Benchmark): scene S1 of BENCH.md, the lecture's sphere
-// grid, at 1920×1080 with 1 and 4 samples per pixel, and the 8-bit/PNG stage alone.
+// grid, at 1920×1080 with 1 and 4 samples per pixel, and the 8-bit/PNG stage alone; scene S2
+// (a 1,000,000-triangle mesh) loaded, built and rendered, from the files make_s2 writes into
+// $ILLUM_S2_DIR (bench/run-s2.sh sets it; the S2 benchmarks are skipped without it).
 
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "illum/io/image_io.h"
+#include "illum/io/obj_reader.h"
+#include "illum/io/obj_scene.h"
 #include "illum/io/scene_yaml.h"
 #include "illum/render/renderer.h"
 #include "illum/scene/scene.h"
@@ -52,6 +61,68 @@ void BM_BuildS1(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_BuildS1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+std::string s2Dir() {
+    const char* dir = std::getenv("ILLUM_S2_DIR");
+    return dir ? dir : "";
+}
+
+void BM_LoadObjS2(benchmark::State& state) {
+    if (s2Dir().empty()) return state.SkipWithError("ILLUM_S2_DIR is not set");
+    for (auto _ : state) {
+        illum::ObjModel model = illum::readObjFile(s2Dir() + "/s2.obj");
+        benchmark::DoNotOptimize(model.mesh.indices.data());
+    }
+}
+BENCHMARK(BM_LoadObjS2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+illum::SceneDescription s2Description() {
+    return illum::loadObjScene(s2Dir() + "/s2.obj", s2Dir() + "/s2.yaml");
+}
+
+// Resident memory, in MiB.
+double residentMiB() {
+    std::ifstream statm("/proc/self/statm");
+    double size = 0, resident = 0;
+    statm >> size >> resident;
+    return resident * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+
+void BM_BuildS2(benchmark::State& state) {
+    if (s2Dir().empty()) return state.SkipWithError("ILLUM_S2_DIR is not set");
+    const illum::SceneDescription description = s2Description();
+    double built = 0;
+    for (auto _ : state) {
+        const double before = residentMiB();
+        illum::Scene scene(description);
+        built = residentMiB() - before;
+        benchmark::DoNotOptimize(&scene);
+    }
+    // What the built scene holds beyond the loaded mesh: Embree's vertex copy and its BVH.
+    state.counters["scene_MiB"] = built;
+    const illum::TriangleMesh& mesh = *description.objects.front().mesh;
+    state.counters["mesh_float_MiB"] =
+        static_cast<double>((mesh.positions.size() + mesh.normals.size()) * sizeof(float)) /
+        (1024.0 * 1024.0);
+}
+BENCHMARK(BM_BuildS2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_RenderS2(benchmark::State& state) {
+    if (s2Dir().empty()) return state.SkipWithError("ILLUM_S2_DIR is not set");
+    const illum::Scene scene(s2Description());
+    illum::RenderOptions options;
+    options.threads = static_cast<int>(state.range(0));
+    illum::Image image;
+    for (auto _ : state) {
+        illum::renderInto(scene, image, options);
+        benchmark::DoNotOptimize(image.pixels.data());
+    }
+}
+BENCHMARK(BM_RenderS2)
+    ->Arg(2)
+    ->ArgName("threads")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 

@@ -20,9 +20,13 @@ add_library(illum STATIC
     illum/io/scene_yaml.cpp
     illum/io/image_io.cpp
     illum/io/svg_plot.cpp
+    illum/io/obj_reader.cpp
+    illum/io/obj_scene.cpp
     ${PROJECT_BINARY_DIR}/generated/default_scene.cpp
     illum/scene/camera.cpp
     illum/scene/scene.cpp
+    illum/scene/mesh.cpp
+    illum/scene/texture.cpp
     illum/render/coverage.cpp
     illum/render/image.cpp
     illum/render/explain.cpp
@@ -36,7 +40,8 @@ target_include_directories(illum PUBLIC
     $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 target_link_libraries(illum
     PUBLIC glm::glm nlohmann_json::nlohmann_json yaml-cpp fmt::fmt embree TBB::tbb illum_options
-    PRIVATE PkgConfig::SPNG OpenEXR::OpenEXR illum_warnings)
+    PRIVATE PkgConfig::SPNG PkgConfig::STB OpenEXR::OpenEXR tinyobjloader::tinyobjloader
+            illum_warnings)
 
 add_executable(illum_cli
     illum/app/main.cpp

@@ -61,6 +61,8 @@ const char* objectType(ObjectType t) {
             return "plane";
         case ObjectType::box:
             return "box";
+        case ObjectType::mesh:
+            return "mesh";
     }
     return "object";
 }
@@ -92,6 +94,8 @@ std::string attenuationLine(const Light& light, const LightTerms& t) {
     return s + " = " + num(t.attenuation);
 }
 
+void printSecondary(const SceneDescription& d, const PixelExplanation& e, const Material& m);
+
 void printText(const SceneDescription& d, const PixelExplanation& e) {
     fmt::print("pixel ({}, {}) of {}x{}: centre ray from {} along {}\n", e.x, e.y, d.output.width,
                d.output.height, vec(e.ray.origin), vec(e.ray.direction));
@@ -115,8 +119,35 @@ void printText(const SceneDescription& d, const PixelExplanation& e) {
     fmt::print("hit: object {} ({}, {}:{}), material '{}', at distance t = {}\n", e.object,
                objectType(o.type), o.where.line, o.where.column, d.materialNames[e.material],
                num(e.distance));
+    if (e.isMesh) {
+        fmt::print("  mesh triangle, {} shading, barycentric weights ({}, {}, {})\n",
+                   shadingModeName(e.shading), num(e.barycentric[0]), num(e.barycentric[1]),
+                   num(e.barycentric[2]));
+        if (e.shading == ShadingMode::flat)
+            fmt::print("  flat: the face is shaded once, at its centroid, with its face normal\n");
+        if (e.shading == ShadingMode::phong)
+            fmt::print("  phong: N interpolated from the vertex normals\n");
+    }
     fmt::print("  P = {}   N = {}   V = {}\n", vec(e.surface.position), vec(e.surface.normal),
                vec(e.breakdown.toViewer));
+    const SurfaceFactors& f = e.factors;
+    const bool mapped = f.ambient != Rgb(1.0) || f.diffuse != Rgb(1.0) || f.specular != Rgb(1.0);
+    if (e.isMesh && e.shading == ShadingMode::gouraud) {
+        fmt::print(
+            "gouraud: the model was evaluated at the triangle's three vertices (once per frame) "
+            "and the terms are interpolated with the weights above:\n");
+        fmt::print("  ambient = {}   diffuse = {}   specular = {}\n", vec(e.breakdown.ambient),
+                   vec(e.breakdown.diffuse), vec(e.breakdown.specular));
+        if (mapped)
+            fmt::print("  (material maps applied: ambient ×{}, diffuse ×{}, specular ×{})\n",
+                       vec(f.ambient), vec(f.diffuse), vec(f.specular));
+        if (e.breakdown.emission != Rgb(0.0))
+            fmt::print("emission Ke = {}\n", vec(e.breakdown.emission));
+        fmt::print("I = ambient + diffuse + specular{} = {}\n",
+                   e.breakdown.emission != Rgb(0.0) ? " + Ke" : "", vec(e.breakdown.total));
+        printSecondary(d, e, m);
+        return;
+    }
     fmt::print("ambient = ka·Ia·Od{}\n", d.model.ambient ? "" : "   (off: model.terms)");
     for (int c = 0; c < 3; ++c)
         fmt::print("  ambient_{} = {}·{}·{} = {}\n", kChannel[c], num(m.ambient[c]),
@@ -137,40 +168,75 @@ void printText(const SceneDescription& d, const PixelExplanation& e) {
         fmt::print("  R = 2N(N·L) − L = {}   H = (L + V)/|L + V| = {}\n", vec(t.reflected),
                    vec(t.halfway));
         fmt::print("  N·L = {}   R·V = {}   N·H = {}\n", num(t.nDotL), num(t.rDotV), num(t.nDotH));
-        const double vis = e.visibility[i];
-        if (d.shadows)
-            fmt::print("  shadow ray: {}\n", vis > 0.0 ? "the light is visible (×1)"
-                                                       : "blocked, the light is hidden (×0)");
+        const Rgb& visRgb = e.visibility[i];
+        const bool grey = visRgb.r == visRgb.g && visRgb.g == visRgb.b;
+        const double vis = visRgb.r;
+        if (d.shadows) {
+            if (visRgb == Rgb(1.0))
+                fmt::print("  shadow ray: the light is visible (×1)\n");
+            else if (visRgb == Rgb(0.0))
+                fmt::print("  shadow ray: blocked, the light is hidden (×0)\n");
+            else
+                fmt::print("  shadow ray: through transparent surfaces, kt·Tc on the way: ×{}\n",
+                           grey ? num(vis) : vec(visRgb));
+        }
         if (t.nDotL <= 0.0) {
             fmt::print(
                 "  N·L ≤ 0: the light is behind the surface, no diffuse and no specular "
                 "term\n");
             continue;
         }
-        const std::string shadowFactor = d.shadows ? fmt::format("{}·", num(vis)) : "";
+        std::string shadowFactor;
+        if (d.shadows) shadowFactor = fmt::format("{}·", num(vis));
         const char* visName = d.shadows ? "vis·" : "";
         for (int c = 0; c < 3; ++c)
             fmt::print("  diffuse_{} = f_att·Ip·{}kd·Od·(N·L) = {}·{}·{}{}·{}·{} = {}{}\n",
                        kChannel[c], visName, num(t.attenuation), num(light.intensity[c]),
-                       shadowFactor, num(m.diffuse[c]), num(m.diffuseColor[c]), num(t.nDotL),
+                       d.shadows ? fmt::format("{}·", num(visRgb[c])) : shadowFactor,
+                       num(m.diffuse[c]), num(m.diffuseColor[c]), num(t.nDotL),
                        num(t.diffuse[c]), d.model.diffuse ? "" : "   (off: model.terms)");
         const double cosAlpha = std::max(blinn ? t.nDotH : t.rDotV, 0.0);
         for (int c = 0; c < 3; ++c)
             fmt::print(
                 "  specular_{} = f_att·Ip·{}ks·Os·max({}, 0)^n = {}·{}·{}{}·{}·{}^{} = {}{}\n",
                 kChannel[c], visName, blinn ? "N·H" : "R·V", num(t.attenuation),
-                num(light.intensity[c]), shadowFactor, num(m.specular[c]), num(m.specularColor[c]),
+                num(light.intensity[c]),
+                d.shadows ? fmt::format("{}·", num(visRgb[c])) : shadowFactor,
+                m.specularWeight == SpecularWeight::schlick
+                    ? fmt::format("W({})", num(m.specular[c]))
+                    : num(m.specular[c]),
+                num(m.specularColor[c]),
                 num(cosAlpha), num(m.shininess[c]), num(t.specular[c]),
                 d.model.specular ? "" : "   (off: model.terms)");
     }
-    fmt::print("I = ambient + Σ(diffuse + specular) = {}\n", vec(e.breakdown.total));
+    if (m.specularWeight == SpecularWeight::schlick)
+        fmt::print("  (specular_weight schlick: W(ks) = ks + (1 − ks)(1 − N·L)^5 replaces ks)\n");
+    if (mapped)
+        fmt::print(
+            "material maps at uv: ambient ×{}, diffuse ×{}, specular ×{} (applied to the terms "
+            "above): ambient {} diffuse {} specular {}\n",
+            vec(f.ambient), vec(f.diffuse), vec(f.specular), vec(e.breakdown.ambient),
+            vec(e.breakdown.diffuse), vec(e.breakdown.specular));
+    if (e.breakdown.emission != Rgb(0.0))
+        fmt::print("emission Ke = {}\n", vec(e.breakdown.emission));
+    fmt::print("I = ambient + Σ(diffuse + specular){} = {}\n",
+               e.breakdown.emission != Rgb(0.0) ? " + Ke" : "", vec(e.breakdown.total));
+    printSecondary(d, e, m);
+}
+
+void printSecondary(const SceneDescription& d, const PixelExplanation& e, const Material& m) {
     if (!e.secondary) {
         fmt::print("reflected = 0, transmitted = 0 (no secondary rays: {})\n",
                    d.maxDepth < 1 ? "model.max_depth is 0" : "the material has no kr or kt");
     } else {
-        const Rgb weight = secondaryWeights(m, e.totalInternalReflection).reflected;
+        const bool schlick = m.fresnel == FresnelMode::schlick;
+        const Rgb weight =
+            secondaryWeights(m, e.totalInternalReflection, schlick ? 1.0 : 0.0).reflected;
         fmt::print("reflected (ray of depth 1 along {}): {}·I(reflected) = {}{}\n",
-                   vec(e.reflectedDirection), e.totalInternalReflection ? "(kr + kt)" : "kr",
+                   vec(e.reflectedDirection),
+                   e.totalInternalReflection ? "(kr + kt)"
+                   : schlick                 ? "(kr + kt)·F(θ) [fresnel: schlick]"
+                                             : "kr",
                    vec(e.reflected), weight == Rgb(0.0) ? "   (kr = 0: not traced)" : "");
         if (m.transmission == Rgb(0.0)) {
             fmt::print("transmitted = 0 (kt = 0)\n");
@@ -182,12 +248,16 @@ void printText(const SceneDescription& d, const PixelExplanation& e) {
         } else {
             fmt::print(
                 "transmitted (ray of depth 1, {} the object, η = ηi/ηr = {}, T = ηD + (ηc − "
-                "sqrt(1 − η²(1 − c²)))N = {}): kt·Tc·I(transmitted) = {}\n",
+                "sqrt(1 − η²(1 − c²)))N = {}): {}·I(transmitted) = {}\n",
                 e.entering ? "entering" : "leaving", num(e.eta), vec(e.transmittedDirection),
+                m.fresnel == FresnelMode::schlick ? "kt·(1 − F(θ))·Tc" : "kt·Tc",
                 vec(e.transmitted));
         }
         fmt::print("I = local + reflected + transmitted = {}\n", vec(e.composite));
     }
+    if (e.factors.opacity < 1.0)
+        fmt::print("dissolve d = {}: I = d·I + (1 − d)·I(behind) with I(behind) = {}: {}\n",
+                   num(e.factors.opacity), vec(e.behind), vec(e.composite));
     if (d.depthCue && e.depth && e.depthCueScale) {
         const DepthCue& cue = *d.depthCue;
         const double depth = *e.depth;
@@ -206,7 +276,7 @@ void printText(const SceneDescription& d, const PixelExplanation& e) {
                 factor(cue.backScale), factor(-cue.front), factor(-cue.back), num(s0));
         for (int c = 0; c < 3; ++c)
             fmt::print("  I'_{} = s0·I + (1 − s0)·Idc = {}·{} + {}·{} = {}\n", kChannel[c], num(s0),
-                       num(e.breakdown.total[c]), num(1.0 - s0), num(cue.color[c]),
+                       num(e.composite[c]), num(1.0 - s0), num(cue.color[c]),
                        num(e.afterDepthCue[c]));
     }
     fmt::print("final (linear, as rendered) = {}\n", vec(e.final));
@@ -240,7 +310,16 @@ nlohmann::json toJsonExplanation(const SceneDescription& d, const PixelExplanati
     j["specular"] = toJson(e.breakdown.specular);
     j["reflected"] = toJson(e.reflected);
     j["transmitted"] = toJson(e.transmitted);
+    j["emission"] = toJson(e.breakdown.emission);
     j["local"] = toJson(e.breakdown.total);
+    if (e.isMesh) {
+        j["shading"] = shadingModeName(e.shading);
+        j["barycentric"] = {e.barycentric[0], e.barycentric[1], e.barycentric[2]};
+    }
+    j["maps"] = {{"ambient", toJson(e.factors.ambient)},
+                 {"diffuse", toJson(e.factors.diffuse)},
+                 {"specular", toJson(e.factors.specular)}};
+    j["opacity"] = e.factors.opacity;
     j["I"] = toJson(e.composite);
     if (e.secondary)
         j["secondary"] = {{"reflected_direction", toJson(e.reflectedDirection)},
@@ -252,7 +331,8 @@ nlohmann::json toJsonExplanation(const SceneDescription& d, const PixelExplanati
     j["lights"] = nlohmann::json::array();
     for (std::size_t i = 0; i < e.lights.size(); ++i) {
         nlohmann::json l = toJson(e.lights[i]);
-        l["visibility"] = e.visibility[i];
+        const Rgb& vis = e.visibility[i];
+        l["visibility"] = vis.r == vis.g && vis.g == vis.b ? nlohmann::json(vis.r) : toJson(vis);
         l["type"] = yaml::lightTypeName(d.lights[i].type);
         j["lights"].push_back(l);
     }

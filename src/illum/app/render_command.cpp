@@ -18,7 +18,12 @@
 namespace illum::app {
 
 void addSceneFlags(CLI::App& cmd, SceneFlags& f) {
-    cmd.add_option("scene", f.scene, "Scene file (YAML); none: the lecture's sphere grid");
+    cmd.add_option("scene", f.scene,
+                   "Scene file (YAML) or a Wavefront OBJ model; none: the lecture's sphere grid");
+    cmd.add_option("--scene", f.overlay,
+                   "With an OBJ model: a scene file whose values replace the generated scene's "
+                   "(camera, lights, materials, model, output; its objects are added)")
+        ->type_name("FILE");
     cmd.add_option("--set", f.overrides,
                    "Override a scene value, key.path=value (repeatable), e.g. "
                    "--set materials.shiny.n=200 --set lights.0.intensity=2");
@@ -42,7 +47,8 @@ CLI::App* addRenderCommand(CLI::App& app, RenderFlags& f) {
         "Examples:\n"
         "  illum render -o grid.png                       # the lecture's sphere grid\n"
         "  illum render examples/lecture/phong-vs-blinn.yaml -o pb.png --width 960 --height 540\n"
-        "  illum render scene.yaml -o out.exr --set materials.shiny.n=200 --samples 4");
+        "  illum render scene.yaml -o out.exr --set materials.shiny.n=200 --samples 4\n"
+        "  illum render model.obj -o model.png            # framed, lit, MTL materials");
     addSceneFlags(*cmd, f.scene);
     cmd->add_option("-o,--output", f.output, "Output image (default: <scene name>.png)");
     cmd->add_option("--threads", f.threads, "Worker threads (default: every core)")

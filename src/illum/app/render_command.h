@@ -12,7 +12,8 @@ namespace illum::app {
 
 /// Flags shared by every command that loads a scene (render, explain, serve).
 struct SceneFlags {
-    std::string scene;                   ///< empty: the embedded lecture figure
+    std::string scene;                   ///< empty: the embedded lecture figure; or an .obj
+    std::string overlay;                 ///< --scene: a scene file over an OBJ's own scene
     std::vector<std::string> overrides;  ///< --set path=value
     std::optional<int> width;            ///< absent: the scene's own
     std::optional<int> height;

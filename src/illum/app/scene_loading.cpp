@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "illum/app/exit_codes.h"
+#include "illum/io/obj_scene.h"
 #include "illum/io/scene_yaml.h"
 
 namespace illum::app {
@@ -26,9 +27,27 @@ std::optional<SceneDescription> loadScene(const SceneFlags& flags, const char* c
         flagOf.emplace_back("--set " + overrides.back(), flag);
     }
     try {
-        if (flags.scene.empty())
-            return loadSceneString(defaultSceneText(), "phong-grid.yaml", overrides);
-        return loadSceneFile(flags.scene, overrides);
+        if (!flags.overlay.empty() && !isObjPath(flags.scene)) {
+            fmt::print(stderr,
+                       "illum {}: error: --scene: only with an OBJ model (the scene file is the "
+                       "positional argument otherwise)\n",
+                       command);
+            exitCode = kExitUsage;
+            return std::nullopt;
+        }
+        SceneDescription scene =
+            flags.scene.empty()     ? loadSceneString(defaultSceneText(), "phong-grid.yaml", overrides)
+            : isObjPath(flags.scene) ? loadObjScene(flags.scene, flags.overlay, overrides)
+                                     : loadSceneFile(flags.scene, overrides);
+        // What was approximated or ignored, once each.
+        std::vector<std::string> seen;
+        for (const Warning& w : scene.warnings) {
+            std::string line = toString(w);
+            if (std::find(seen.begin(), seen.end(), line) != seen.end()) continue;
+            fmt::print(stderr, "{}\n", line);
+            seen.push_back(std::move(line));
+        }
+        return scene;
     } catch (const Error& e) {
         if (isOverrideError(e)) {
             const auto it = std::find_if(flagOf.begin(), flagOf.end(), [&](const auto& f) {

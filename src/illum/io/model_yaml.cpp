@@ -64,10 +64,18 @@ SpecularModel parseSpecularModel(const std::string& name) {
     throw Error(fmt::format("unknown specular model '{}' (expected phong or blinn)", name));
 }
 
-Material readMaterial(const YAML::Node& node, const Source& file) {
-    const MapReader map(node, file, "material",
-                        {"ka", "kd", "ks", "n", "color", "specular_color", "kr", "kt", "ior",
-                         "transmission_color"});
+Material readMaterial(const YAML::Node& node, const Source& file,
+                      std::array<std::optional<YAML::Node>, 4>* maps) {
+    std::vector<std::string> keys = {"ka", "kd", "ks", "n", "color", "specular_color", "kr", "kt",
+                                     "ior", "transmission_color", "emission", "opacity", "fresnel",
+                                     "specular_weight"};
+    static constexpr const char* kMapKeys[4] = {"map_ka", "map_kd", "map_ks", "map_d"};
+    if (maps) keys.insert(keys.end(), std::begin(kMapKeys), std::end(kMapKeys));
+    const MapReader map(node, file, "material", keys);
+    if (maps) {
+        for (int i = 0; i < 4; ++i)
+            if (map.has(kMapKeys[i])) (*maps)[i] = map.get(kMapKeys[i]);
+    }
     Material m;
     if (map.has("kd")) m.diffuse = readRgb(map.get("kd"), file);
     // "Ka e Kd são vulgarmente iguais": without ka, ka = kd.
@@ -81,6 +89,17 @@ Material readMaterial(const YAML::Node& node, const Source& file) {
     if (map.has("ior")) m.ior = readNumber(map.get("ior"), file);
     if (map.has("transmission_color"))
         m.transmissionColor = readRgb(map.get("transmission_color"), file);
+    if (map.has("emission")) m.emission = readRgb(map.get("emission"), file);
+    if (map.has("opacity")) m.opacity = readNumber(map.get("opacity"), file);
+    if (map.has("fresnel"))
+        m.fresnel = readChoice(map.get("fresnel"), file, {"none", "schlick"}) == "schlick"
+                        ? FresnelMode::schlick
+                        : FresnelMode::none;
+    if (map.has("specular_weight"))
+        m.specularWeight =
+            readChoice(map.get("specular_weight"), file, {"constant", "schlick"}) == "schlick"
+                ? SpecularWeight::schlick
+                : SpecularWeight::constant;
     checkAt(map, m);
     return m;
 }

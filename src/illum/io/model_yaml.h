@@ -3,6 +3,8 @@
 // The lecture's model in YAML: materials, lights, model options and depth cueing, shared by
 // scene files and `illum eval` probe files. Every range error names file:line:col.
 
+#include <array>
+#include <optional>
 #include <string>
 
 #include <yaml-cpp/yaml.h>
@@ -13,8 +15,11 @@
 
 namespace illum::yaml {
 
-/// {ka, kd, ks, n, color, specular_color}; ka defaults to kd.
-Material readMaterial(const YAML::Node& node, const Source& file);
+/// {ka, kd, ks, n, color, specular_color, kr, kt, ior, transmission_color, emission, opacity,
+/// fresnel, specular_weight}; ka defaults to kd. Where `maps` is given, also map_ka, map_kd,
+/// map_ks and map_d, whose nodes (texture paths) it receives in that order.
+Material readMaterial(const YAML::Node& node, const Source& file,
+                      std::array<std::optional<YAML::Node>, 4>* maps = nullptr);
 
 /// {type: point|directional|spot, position, direction, intensity, attenuation, kc, kl, kq,
 ///  cutoff, exponent}.

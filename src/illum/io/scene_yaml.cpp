@@ -5,12 +5,15 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <sstream>
 
 #include <fmt/format.h>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "illum/io/model_yaml.h"
+#include "illum/io/obj_reader.h"
 #include "illum/io/yaml_reader.h"
 
 namespace illum {
@@ -168,11 +171,91 @@ int readMaterialRef(const MapReader& map, const SceneDescription& scene, const S
     fail(node, file, fmt::format("undefined material '{}'", name));
 }
 
+// The scene file's folder, for relative mesh and texture paths.
+std::string folderOf(const Source& file) {
+    return std::filesystem::path(file.file).parent_path().string();
+}
+
+std::string resolvePath(const Source& file, const std::string& path) {
+    const std::filesystem::path p(path);
+    if (p.is_absolute()) return p.string();
+    const std::string folder = folderOf(file);
+    return folder.empty() ? p.string() : (std::filesystem::path(folder) / p).string();
+}
+
+// The shared default material: a plain white diffuse one.
+int defaultMaterial(SceneDescription& scene) {
+    const auto it = std::find(scene.materialNames.begin(), scene.materialNames.end(), "(default)");
+    if (it != scene.materialNames.end()) return static_cast<int>(it - scene.materialNames.begin());
+    return scene.addMaterial("(default)", Material{});
+}
+
+ShadingMode readShadingMode(const YAML::Node& node, const Source& file) {
+    const std::string mode = readChoice(node, file, {"flat", "gouraud", "phong"});
+    return mode == "flat" ? ShadingMode::flat
+                          : (mode == "gouraud" ? ShadingMode::gouraud : ShadingMode::phong);
+}
+
+// A list of numbers, flat or as a list of lists each `width` long.
+std::vector<double> readNumberList(const YAML::Node& node, const Source& file, std::size_t width,
+                                   const char* what) {
+    require(node.IsSequence(), node, file, fmt::format("{} must be a list", what));
+    std::vector<double> out;
+    for (const YAML::Node& item : node) {
+        if (item.IsSequence()) {
+            require(item.size() == width, item, file,
+                    fmt::format("each entry of {} has {} numbers", what, width));
+            for (const YAML::Node& x : item) out.push_back(readNumber(x, file));
+        } else {
+            out.push_back(readNumber(item, file));
+        }
+    }
+    require(out.size() % width == 0, node, file,
+            fmt::format("{} must hold a multiple of {} numbers (got {})", what, width, out.size()));
+    return out;
+}
+
+TriangleMesh readInlineMesh(const MapReader& map, const Source& file) {
+    TriangleMesh mesh;
+    for (double x : readNumberList(map.require("vertices"), file, 3, "vertices"))
+        mesh.positions.push_back(static_cast<float>(x));
+    const std::size_t count = mesh.vertexCount();
+    const YAML::Node indexNode = map.require("indices");
+    for (double x : readNumberList(indexNode, file, 3, "indices")) {
+        require(x >= 0 && x < static_cast<double>(count) && x == std::floor(x), indexNode, file,
+                fmt::format("indices must be whole numbers in [0, {}] (got {})",
+                            count == 0 ? 0 : count - 1, x));
+        mesh.indices.push_back(static_cast<std::uint32_t>(x));
+    }
+    if (map.has("normals")) {
+        for (double x : readNumberList(map.get("normals"), file, 3, "normals"))
+            mesh.normals.push_back(static_cast<float>(x));
+        require(mesh.normals.size() == mesh.positions.size(), map.get("normals"), file,
+                "normals must have one entry per vertex");
+        for (std::size_t v = 0; v < mesh.normals.size(); v += 3) {
+            const Vec3 n(mesh.normals[v], mesh.normals[v + 1], mesh.normals[v + 2]);
+            require(glm::length(n) > 0.0, map.get("normals"), file,
+                    fmt::format("normal {} is the zero vector", v / 3));
+            const Vec3 u = glm::normalize(n);
+            for (int k = 0; k < 3; ++k) mesh.normals[v + k] = static_cast<float>(u[k]);
+        }
+    }
+    if (map.has("uvs")) {
+        for (double x : readNumberList(map.get("uvs"), file, 2, "uvs"))
+            mesh.uvs.push_back(static_cast<float>(x));
+        require(mesh.uvs.size() / 2 == count, map.get("uvs"), file,
+                "uvs must have one entry per vertex");
+    }
+    return mesh;
+}
+
 ObjectDescription readObject(const YAML::Node& node, SceneDescription& scene, const Source& file) {
     require(node.IsMap(), node, file, "an object must be a mapping");
     const YAML::Node typeNode = node["type"];
-    require(static_cast<bool>(typeNode), node, file, "an object needs 'type' (sphere, plane, box)");
-    const std::string type = readChoice(typeNode, file, {"sphere", "plane", "box"});
+    require(static_cast<bool>(typeNode), node, file,
+            "an object needs 'type' (sphere, plane, box, mesh, icosphere, torus, cube)");
+    const std::string type = readChoice(
+        typeNode, file, {"sphere", "plane", "box", "mesh", "icosphere", "torus", "cube"});
     ObjectDescription object;
     object.where = locate(node, file);
     if (type == "sphere") {
@@ -188,7 +271,7 @@ ObjectDescription readObject(const YAML::Node& node, SceneDescription& scene, co
         object.point = readVec3(map.require("point"), file);
         object.normal = readDirection(map.require("normal"), file);
         object.material = readMaterialRef(map, scene, file);
-    } else {
+    } else if (type == "box") {
         const MapReader map(node, file, "box", {"type", "min", "max", "material", "transform"});
         object.type = ObjectType::box;
         object.min = readVec3(map.require("min"), file);
@@ -198,26 +281,137 @@ ObjectDescription readObject(const YAML::Node& node, SceneDescription& scene, co
                 map.get("max"), file, "max must be greater than min on every axis");
         if (map.has("transform")) object.transform = readTransform(map.get("transform"), file);
         object.material = readMaterialRef(map, scene, file);
-    }
-    if (object.material < 0) {
-        // No material named: a plain white diffuse one, shared by all such objects.
-        const auto it =
-            std::find(scene.materialNames.begin(), scene.materialNames.end(), "(default)");
-        if (it == scene.materialNames.end()) {
-            scene.materialNames.emplace_back("(default)");
-            scene.materials.emplace_back();
-            object.material = static_cast<int>(scene.materials.size()) - 1;
+    } else {
+        object.type = ObjectType::mesh;
+        std::vector<std::string> keys = {"type", "material", "transform", "shading"};
+        if (type == "mesh")
+            keys.insert(keys.end(), {"file", "vertices", "indices", "normals", "uvs", "crease",
+                                     "default_material"});
+        if (type == "icosphere") keys.insert(keys.end(), {"subdivisions", "center", "radius"});
+        if (type == "torus")
+            keys.insert(keys.end(), {"major", "minor", "segments", "sides", "center"});
+        if (type == "cube") keys.insert(keys.end(), {"center", "size"});
+        const MapReader map(node, file, type, keys);
+        // Shape parameters become a placement before the object's own transform.
+        glm::dmat4 placement(1.0);
+        std::shared_ptr<const ObjModel> obj;
+        TriangleMesh mesh;
+        const auto readCount = [&](const char* key, int fallback, int lo, int hi) {
+            if (!map.has(key)) return fallback;
+            const int v = readInt(map.get(key), file);
+            require(v >= lo && v <= hi, map.get(key), file,
+                    fmt::format("{} must be in [{}, {}] (got {})", key, lo, hi, v));
+            return v;
+        };
+        const auto readPositive = [&](const char* key, double fallback) {
+            if (!map.has(key)) return fallback;
+            const double v = readNumber(map.get(key), file);
+            require(v > 0.0, map.get(key), file, fmt::format("{} must be > 0", key));
+            return v;
+        };
+        const Vec3 center = map.has("center") ? readVec3(map.get("center"), file) : Vec3(0.0);
+        if (type == "mesh") {
+            require(map.has("file") != map.has("vertices"), node, file,
+                    "a mesh needs either 'file' (an OBJ) or 'vertices' and 'indices'");
+            if (map.has("file")) {
+                const std::string path = resolvePath(file, readString(map.get("file"), file));
+                try {
+                    obj = loadObjCached(path);
+                } catch (const Error& e) {
+                    if (e.location().line > 0) throw;  // a position inside the OBJ
+                    fail(map.get("file"), file, e.message() + " ('" + path + "')");
+                }
+                scene.warnings.insert(scene.warnings.end(), obj->warnings.begin(),
+                                      obj->warnings.end());
+            } else {
+                mesh = readInlineMesh(map, file);
+            }
+        } else if (type == "icosphere") {
+            mesh = makeIcosphere(readCount("subdivisions", 3, 0, 8));
+            const double r = readPositive("radius", 1.0);
+            placement = glm::translate(glm::dmat4(1.0), center) *
+                        glm::scale(glm::dmat4(1.0), Vec3(r));
+        } else if (type == "torus") {
+            const double major = readPositive("major", 1.0);
+            const double minor = readPositive("minor", 0.35);
+            mesh = makeTorus(major, minor, readCount("segments", 64, 3, 4096),
+                             readCount("sides", 32, 3, 4096));
+            placement = glm::translate(glm::dmat4(1.0), center);
         } else {
-            object.material = static_cast<int>(it - scene.materialNames.begin());
+            mesh = makeCube();
+            const double size = readPositive("size", 2.0);
+            placement = glm::translate(glm::dmat4(1.0), center) *
+                        glm::scale(glm::dmat4(1.0), Vec3(size / 2.0));
         }
+        if (!obj) {
+            const double crease = map.has("crease") ? readNumber(map.get("crease"), file) : 60.0;
+            require(crease >= 0.0 && crease <= 180.0, map.has("crease") ? map.get("crease") : node,
+                    file, "crease must be in [0, 180] degrees");
+            removeDegenerate(mesh);
+            if (mesh.skippedDegenerate > 0)
+                scene.warnings.push_back(
+                    {locate(node, file),
+                     fmt::format("{} degenerate triangles skipped", mesh.skippedDegenerate)});
+            require(mesh.triangleCount() > 0, node, file, "the mesh has no triangles");
+            computeNormals(mesh, crease);
+            object.mesh = std::make_shared<const TriangleMesh>(std::move(mesh));
+        } else {
+            if (obj->mesh.normals.empty()) {
+                // Normals for the OBJ that has none: computed once per loaded file.
+                auto copy = std::make_shared<TriangleMesh>(obj->mesh);
+                computeNormals(*copy, 60.0);
+                object.mesh = std::move(copy);
+            } else {
+                object.mesh = std::shared_ptr<const TriangleMesh>(obj, &obj->mesh);
+            }
+        }
+        if (map.has("transform")) object.transform = readTransform(map.get("transform"), file);
+        object.transform = object.transform * placement;
+        if (map.has("shading")) object.shading = readShadingMode(map.get("shading"), file);
+        object.material = readMaterialRef(map, scene, file);
+        int fallback = -1;
+        if (map.has("default_material")) {
+            const YAML::Node at = map.get("default_material");
+            const std::string name = readString(at, file);
+            const auto it = std::find(scene.materialNames.begin(), scene.materialNames.end(), name);
+            if (it == scene.materialNames.end())
+                fail(at, file, fmt::format("undefined material '{}'", name));
+            fallback = static_cast<int>(it - scene.materialNames.begin());
+        }
+        // Each group's material: the object's, else a scene material of the group's name,
+        // else the MTL's, else default_material, else the default.
+        for (const std::string& group : object.mesh->groups) {
+            int m = object.material;
+            if (m < 0 && !group.empty()) {
+                const auto it =
+                    std::find(scene.materialNames.begin(), scene.materialNames.end(), group);
+                if (it != scene.materialNames.end()) {
+                    m = static_cast<int>(it - scene.materialNames.begin());
+                } else if (obj) {
+                    for (const ObjMaterial& om : obj->materials)
+                        if (om.name == group) m = scene.addMaterial(om.name, om.material, om.maps);
+                }
+                if (m < 0)
+                    scene.warnings.push_back(
+                        {locate(map.get("file"), file),
+                         fmt::format("usemtl '{}' names no material of the MTL libraries or the "
+                                     "scene: the default material is used",
+                                     group)});
+            }
+            if (m < 0) m = fallback;
+            object.groupMaterials.push_back(m < 0 ? defaultMaterial(scene) : m);
+        }
+        if (object.material < 0) object.material = object.groupMaterials.front();
     }
+    if (object.material < 0) object.material = defaultMaterial(scene);
     return object;
 }
 
 void readModel(const YAML::Node& node, SceneDescription& scene, const Source& file) {
     const MapReader map(node, file, "model",
-                        {"specular", "viewer", "terms", "shadows", "max_depth"});
+                        {"specular", "viewer", "terms", "shadows", "max_depth", "shading"});
     readModelOptions(node, file, scene.model);
+    if (map.has("shading")) scene.shading = readShadingMode(map.get("shading"), file);
     if (map.has("viewer"))
         scene.infiniteViewer =
             readChoice(map.get("viewer"), file, {"local", "infinite"}) == "infinite";
@@ -284,8 +478,21 @@ SceneDescription readScene(const YAML::Node& root, const Source& file) {
         const YAML::Node materials = map.get("materials");
         require(materials.IsMap(), materials, file, "materials must be a mapping of name: {...}");
         for (const auto& entry : materials) {
-            scene.materialNames.push_back(readString(entry.first, file));
-            scene.materials.push_back(readMaterial(entry.second, file));
+            std::array<std::optional<YAML::Node>, 4> mapNodes;
+            const Material m = readMaterial(entry.second, file, &mapNodes);
+            MaterialMaps maps;
+            TextureMap* targets[4] = {&maps.ambient, &maps.diffuse, &maps.specular, &maps.opacity};
+            for (int i = 0; i < 4; ++i) {
+                if (!mapNodes[i]) continue;
+                const YAML::Node& at = *mapNodes[i];
+                const std::string path = resolvePath(file, readString(at, file));
+                try {
+                    targets[i]->texture = loadTexture(path);
+                } catch (const Error& e) {
+                    fail(at, file, e.message() + " ('" + path + "')");
+                }
+            }
+            scene.addMaterial(readString(entry.first, file), m, std::move(maps));
         }
     }
     if (map.has("objects")) {
@@ -321,6 +528,56 @@ SceneDescription loadSceneFile(const std::string& path, const std::vector<std::s
     std::ostringstream text;
     text << in.rdbuf();
     return loadSceneString(text.str(), path, overrides);
+}
+
+namespace {
+
+void mergeDefaults(YAML::Node target, const YAML::Node& defaults, bool top) {
+    for (const auto& entry : defaults) {
+        const std::string key = entry.first.as<std::string>();
+        const YAML::Node have = static_cast<const YAML::Node&>(target)[key];
+        if (!have) {
+            target[key] = entry.second;
+        } else if (have.IsMap() && entry.second.IsMap()) {
+            mergeDefaults(target[key], entry.second, false);
+        } else if (top && key == "objects" && have.IsSequence() && entry.second.IsSequence()) {
+            YAML::Node all(YAML::NodeType::Sequence);
+            for (const YAML::Node& o : entry.second) all.push_back(o);
+            for (const YAML::Node& o : have) all.push_back(o);
+            target[key] = all;
+        }
+    }
+}
+
+}  // namespace
+
+SceneDescription loadSceneWithDefaults(const std::string& defaults, const std::string& defaultsName,
+                                       const std::string& overlayPath,
+                                       const std::vector<std::string>& overrides) {
+    std::string text;
+    if (!overlayPath.empty()) {
+        std::ifstream in(overlayPath, std::ios::binary);
+        if (!in) throw Error(SourceLocation{overlayPath, 0, 0}, "cannot open the scene file");
+        std::ostringstream all;
+        all << in.rdbuf();
+        text = all.str();
+    }
+    Source source(overlayPath.empty() ? defaultsName : overlayPath);
+    source.lineCount = countLines(text);
+    source.overrides = overrides;
+    source.defaultsLine = source.lineCount + static_cast<int>(overrides.size());
+    source.defaultsName = defaultsName;
+    YAML::Node root = overlayPath.empty() ? YAML::Node(YAML::NodeType::Map)
+                                          : loadString(text, overlayPath);
+    if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+    if (!root.IsMap()) fail(root, source, "the scene must be a mapping");
+    const YAML::Node generated =
+        loadString(std::string(static_cast<std::size_t>(source.defaultsLine), '\n') + defaults,
+                   defaultsName);
+    mergeDefaults(root, generated, true);
+    SceneDescription scene = readScene(root, source);
+    scene.name = stem(defaultsName);
+    return scene;
 }
 
 bool isOverrideError(const Error& error) { return error.location().file.rfind("--set ", 0) == 0; }

@@ -19,6 +19,13 @@ SceneDescription loadSceneFile(const std::string& path,
 SceneDescription loadSceneString(const std::string& text, const std::string& name,
                                  const std::vector<std::string>& overrides = {});
 
+/// A scene from generated `defaults` (YAML text; `defaultsName` names it in diagnostics)
+/// under an optional overlay file: the overlay's mappings win key by key, its other values
+/// replace the defaults', and its `objects` are added after the defaults' objects.
+SceneDescription loadSceneWithDefaults(const std::string& defaults, const std::string& defaultsName,
+                                       const std::string& overlayPath,
+                                       const std::vector<std::string>& overrides = {});
+
 /// True when `error` was caused by an override (a usage error rather than a bad file).
 bool isOverrideError(const Error& error);
 

@@ -138,7 +138,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "unknown key 'camra' in scene (did you mean 'camera'?)"},
         BadScene{"UnknownMaterialKey", "materials:\n  m: {kd: 0.5, shininess: 3}\n", "shininess",
                  "unknown key 'shininess' in material (expected one of: ka, kd, ks, n, color, "
-                 "specular_color, kr, kt, ior, transmission_color)"},
+                 "specular_color, kr, kt, ior, transmission_color, emission, opacity, fresnel, "
+                 "specular_weight, map_ka, map_kd, map_ks, map_d)"},
         BadScene{"UnknownLightKeyNearMiss", "lights:\n  - {type: point, postion: [0, 1, 0]}\n",
                  "postion", "unknown key 'postion' in point light (did you mean 'position'?)"},
         BadScene{"DirectionOnPointLight",
@@ -170,8 +171,9 @@ INSTANTIATE_TEST_SUITE_P(
                  "shiny2", "undefined material 'shiny2' (did you mean 'shiny'?)"},
         BadScene{"ZeroRadius", "objects:\n  - {type: sphere, center: [0, 0, 0], radius: 0}\n", "0}",
                  "radius must be > 0"},
-        BadScene{"UnknownObjectType", "objects:\n  - {type: cube, min: [0, 0, 0]}\n", "cube",
-                 "unknown value 'cube' (expected one of: sphere, plane, box)"},
+        BadScene{"UnknownObjectType", "objects:\n  - {type: cylinder, min: [0, 0, 0]}\n", "cylinder",
+                 "unknown value 'cylinder' (expected one of: sphere, plane, box, mesh, "
+                 "icosphere, torus, cube)"},
         BadScene{"BoxInsideOut", "objects:\n  - {type: box, min: [1, 1, 1], max: [0, 2, 2]}\n",
                  "[0, 2, 2]", "max must be greater than min on every axis"},
         BadScene{"BadAttenuation",
@@ -203,7 +205,8 @@ TEST(SceneYaml, OverrideErrorsNameTheOverride) {
     EXPECT_EQ(diagnostic(kMinimal, {"materials.shiny.shininess=3"}),
               "--set materials.shiny.shininess=3:1:1: error: unknown key 'shininess' in "
               "material (expected one of: ka, kd, ks, n, color, specular_color, kr, kt, ior, "
-              "transmission_color)");
+              "transmission_color, emission, opacity, fresnel, specular_weight, map_ka, map_kd, "
+              "map_ks, map_d)");
     EXPECT_EQ(diagnostic(kMinimal, {"model.shadows=maybe"}),
               "--set model.shadows=maybe:1:1: error: expected true or false, got 'maybe'");
     EXPECT_EQ(diagnostic(kMinimal, {"novalue"}),

@@ -45,6 +45,8 @@ std::string describe(const YAML::Node& node) {
 
 SourceLocation fromMark(const YAML::Mark& mark, const Source& source) {
     if (mark.line < 0) return {source.file, 0, 0};
+    if (source.defaultsLine >= 0 && mark.line >= source.defaultsLine)
+        return {source.defaultsName, mark.line - source.defaultsLine + 1, mark.column + 1};
     const int override = mark.line - source.lineCount;
     if (!source.overrides.empty() && override >= 0 &&
         override < static_cast<int>(source.overrides.size()))

@@ -24,6 +24,10 @@ struct Source {
     std::string file;
     int lineCount = 0;                   ///< lines in the file; marks past it are overrides
     std::vector<std::string> overrides;  ///< "path=value", in order
+    /// Marks from this line on belong to generated defaults (an OBJ's own scene), reported
+    /// as `defaultsName`:line:col counted from there; −1: none.
+    int defaultsLine = -1;
+    std::string defaultsName;
 };
 
 /// Parses a whole YAML file; syntax errors become Error with the position.

@@ -53,38 +53,38 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y) {
 
     // The breakdown in double precision, from the same hit.
     e.hit = true;
-    const LaneGeometry g = geometryOf(data, geomID, packet.hit.primID[0]);
+    const LaneGeometry g =
+        geometryOf(data, geomID, packet.hit.primID[0], packet.hit.u[0], packet.hit.v[0]);
     e.object = g.object;
     e.material = g.material;
-    const auto v3 = [](float a, float b, float c) {
-        return V3<double>{static_cast<double>(a), static_cast<double>(b), static_cast<double>(c)};
-    };
-    const HitGeometryT<double> h =
-        hitGeometryT(v3(packet.ray.org_x[0], packet.ray.org_y[0], packet.ray.org_z[0]),
-                     v3(packet.ray.dir_x[0], packet.ray.dir_y[0], packet.ray.dir_z[0]),
-                     static_cast<double>(packet.ray.tfar[0]), g.sphere, v3(g.cx, g.cy, g.cz),
-                     static_cast<double>(g.radius), v3(g.nx, g.ny, g.nz));
-    const auto vec = [](const V3<double>& v) { return Vec3(v.x, v.y, v.z); };
-    e.surface = {vec(h.position), vec(h.normal)};
-    e.distance = glm::length(e.surface.position - e.ray.origin);
-    e.visibility.assign(d.lights.size(), 1.0);
-    std::vector<Rgb> visibility(d.lights.size(), Rgb(1.0));
-    if (d.shadows) {
-        for (std::size_t i = 0; i < d.lights.size(); ++i) {
+    const Vec3 origin(packet.ray.org_x[0], packet.ray.org_y[0], packet.ray.org_z[0]);
+    const Vec3 direction(packet.ray.dir_x[0], packet.ray.dir_y[0], packet.ray.dir_z[0]);
+    const SurfaceHit h =
+        context.surfaceHit(origin, direction, static_cast<double>(packet.ray.tfar[0]), g);
+    e.surface = {h.position, h.normal};
+    e.shading = g.mesh >= 0 ? data.meshes[static_cast<std::size_t>(g.mesh)].mode
+                            : ShadingMode::phong;
+    e.isMesh = g.mesh >= 0;
+    e.barycentric = {1.0 - g.b1 - g.b2, g.b1, g.b2};
+    e.distance = glm::length(h.hitPoint - e.ray.origin);
+    e.visibility.assign(d.lights.size(), Rgb(1.0));
+    if (d.shadows && !g.gouraud) {
+        for (std::size_t i = 0; i < d.lights.size(); ++i)
             e.visibility[i] = context.lightVisibility(e.surface.position, e.surface.normal,
                                                       d.lights[i], shadowRays);
-            visibility[i] = Rgb(e.visibility[i]);
-        }
     }
     e.lights.resize(d.lights.size());
-    e.breakdown = shade(e.surface, vec(context.toViewer(h.direction)), d.materials[g.material],
-                        d.ambient, d.lights, d.model, visibility, e.lights);
+    const V3<double> dir3{h.direction.x, h.direction.y, h.direction.z};
+    const V3<double> toViewer = context.toViewer(dir3);
+    e.factors = context.factorsAt(g);
+    e.breakdown = context.localTerms(h, Vec3(toViewer.x, toViewer.y, toViewer.z), e.visibility,
+                                     e.lights);
     e.composite = e.breakdown.total;
     const Material& m = d.materials[g.material];
     if (d.maxDepth >= 1 && (m.reflection != Rgb(0.0) || m.transmission != Rgb(0.0))) {
-        const ShadingContext::SecondaryTerms st =
-            context.secondaryTerms(e.surface.position, outwardNormal(g, e.surface.position),
-                                   vec(h.direction), m, 1, shadowRays);
+        const ShadingContext::SecondaryTerms st = context.secondaryTerms(
+            h.position, outwardNormal(g, h.position), h.direction, m, 1, shadowRays,
+            outwardShadingNormal(g, h.position));
         e.secondary = true;
         e.reflected = st.reflected;
         e.transmitted = st.transmitted;
@@ -95,10 +95,16 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y) {
         e.totalInternalReflection = st.totalInternalReflection;
         e.composite += st.reflected + st.transmitted;
     }
+    if (d.maxDepth >= 1 && e.factors.opacity < 1.0) {
+        const Vec3 through = glm::normalize(direction);
+        e.behind = context.traceSecondary(h.hitPoint + context.offset() * through, through, 1,
+                                          shadowRays);
+        e.composite = e.factors.opacity * e.composite + (1.0 - e.factors.opacity) * e.behind;
+    }
     e.afterDepthCue = e.composite;
     if (d.depthCue) {
         const DepthCue& cue = *d.depthCue;
-        const Vec3 fromEye = e.surface.position - camera.eye();
+        const Vec3 fromEye = h.hitPoint - camera.eye();
         e.depth = cue.radial ? glm::length(fromEye) : glm::dot(fromEye, camera.forward());
         e.depthCueScale = depthCueScale(cue, *e.depth);
         e.afterDepthCue = applyDepthCue(e.composite, *e.depthCueScale, cue.color);

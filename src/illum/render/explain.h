@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "illum/render/hit.h"
 #include "illum/scene/camera.h"
 #include "illum/scene/scene.h"
 #include "illum/shading/terms.h"
@@ -26,7 +27,13 @@ struct PixelExplanation {
     SurfacePoint surface;            ///< P and N (facing the ray)
     Breakdown breakdown;             ///< ambient, sums and the local I (double precision)
     std::vector<LightTerms> lights;  ///< one per scene light
-    std::vector<double> visibility;  ///< one per scene light: 1, or 0 in shadow
+    std::vector<Rgb> visibility;     ///< one per scene light: 1, 0 in shadow, kt·Tc behind glass
+    bool isMesh = false;             ///< the hit is on a triangle mesh
+    ShadingMode shading = ShadingMode::phong;  ///< the mesh's mode
+    std::array<double, 3> barycentric{};       ///< the hit's weights of the triangle's corners
+    /// The material maps' factors at the hit and the opacity d (1 without maps).
+    SurfaceFactors factors;
+    Rgb behind{0.0};  ///< what a dissolved surface (d < 1) lets through
     /// Mirror and glass terms (depth-1 rays), when the material has kr or kt.
     bool secondary = false;
     Rgb reflected{0.0};    ///< kr·I(reflected ray) (plus kt's share on total reflection)

@@ -6,6 +6,8 @@
 #include <embree3/rtcore.h>
 
 #include <cstdint>
+#include <span>
+#include <vector>
 
 #include "illum/scene/camera.h"
 #include "illum/scene/scene_data.h"
@@ -17,8 +19,9 @@ namespace illum {
 /// Where a ray o + t·dir hit, with the unit normal facing the ray: a sphere (where `sphere`
 /// holds) gives hers as normalize(P − c), and P is moved back onto it (Embree's float t puts
 /// P off the surface by about 1e-6 of the ray's length, enough to bend a highlight of n = 200
-/// visibly); other surfaces carry a fixed normal. Written once for the renderer's four float
-/// lanes and for the double precision of `illum explain`.
+/// visibly); other surfaces carry a fixed shading normal, turned to the ray's side by their
+/// geometric normal (an interpolated mesh normal may lean past the silhouette). Written once
+/// for the renderer's four float lanes and for the double precision of `illum explain`.
 template <typename Real>
 struct HitGeometryT {
     V3<Real> position;
@@ -29,7 +32,8 @@ struct HitGeometryT {
 template <typename Real, typename Mask>
 inline HitGeometryT<Real> hitGeometryT(const V3<Real>& o, const V3<Real>& dir, Real t, Mask sphere,
                                        const V3<Real>& center, Real radius,
-                                       const V3<Real>& fixedNormal) {
+                                       const V3<Real>& fixedNormal,
+                                       const V3<Real>& fixedGeometric) {
     HitGeometryT<Real> h;
     const V3<Real> p = o + t * dir;
     h.direction = dir / sqrtOf(dot(dir, dir));
@@ -38,7 +42,8 @@ inline HitGeometryT<Real> hitGeometryT(const V3<Real>& o, const V3<Real>& dir, R
     const V3<Real> radial = fromCenter / select(sphere, length, broadcast<Real>(1.0));
     h.position = select3(sphere, center + radius * radial, p);
     const V3<Real> n = select3(sphere, radial, fixedNormal);
-    h.normal = select3(dot(n, h.direction) > broadcast<Real>(0.0), -n, n);  // two-sided
+    const V3<Real> ng = select3(sphere, radial, fixedGeometric);
+    h.normal = select3(dot(ng, h.direction) > broadcast<Real>(0.0), -n, n);  // two-sided
     return h;
 }
 
@@ -48,22 +53,56 @@ void initPacket(RTCRayHit16& packet);
 void resetPacketHits(RTCRayHit16& packet);
 
 /// What a hit lane needs before shading: its material, object, and either a sphere to take
-/// the normal from or a fixed normal.
+/// the normal from or a fixed normal; for meshes also the flat, Gouraud and texture data.
 struct LaneGeometry {
     int material = 0;
     int object = 0;  ///< index into SceneDescription::objects
     bool sphere = false;
     float cx = 0, cy = 0, cz = 0, radius = 0;  // sphere
-    float nx = 0, ny = 0, nz = 0;              // plane or triangle
+    float nx = 0, ny = 0, nz = 0;  ///< shading normal, outward (plane, box face, mesh)
+    float gx = 0, gy = 0, gz = 0;  ///< geometric normal, outward: which side a ray is on
+    bool flat = false;             ///< flat shading: shaded at the face centroid
+    float px = 0, py = 0, pz = 0;  // the centroid
+    int mesh = -1;                 ///< index into SceneData::meshes, or −1
+    unsigned primitive = 0;
+    float b1 = 0, b2 = 0;  ///< barycentrics of corners 1 and 2 (Embree's u, v)
+    bool gouraud = false;  ///< colours interpolated from the vertices
+    bool textured = false;
+    float u = 0, v = 0;  ///< texture coordinates (textured meshes)
 };
 
-LaneGeometry geometryOf(const detail::SceneData& data, unsigned geomID, unsigned primID);
+/// The hit of primitive `primID` of geometry `geomID` at barycentrics (u, v).
+LaneGeometry geometryOf(const detail::SceneData& data, unsigned geomID, unsigned primID,
+                        float u = 0.0f, float v = 0.0f);
 
-/// The outward normal at `position` on the surface `g` describes (for refraction: which side is
-/// inside).
+/// The outward geometric normal at `position` on the surface `g` describes (for refraction:
+/// which side is inside).
 inline Vec3 outwardNormal(const LaneGeometry& g, const Vec3& position) {
+    return g.sphere ? glm::normalize(position - Vec3(g.cx, g.cy, g.cz)) : Vec3(g.gx, g.gy, g.gz);
+}
+
+/// The outward shading normal there (a mesh's interpolated normal).
+inline Vec3 outwardShadingNormal(const LaneGeometry& g, const Vec3& position) {
     return g.sphere ? glm::normalize(position - Vec3(g.cx, g.cy, g.cz)) : Vec3(g.nx, g.ny, g.nz);
 }
+
+/// What a material's maps make of the terms at a hit: factors on ka·Od, kd·Od and ks·Os
+/// (1 without maps) and the opacity d (the material's, times map_d).
+struct SurfaceFactors {
+    Rgb ambient{1.0};
+    Rgb diffuse{1.0};
+    Rgb specular{1.0};
+    double opacity = 1.0;
+};
+
+/// A hit in double precision (secondary rays and `illum explain`).
+struct SurfaceHit {
+    LaneGeometry geometry;
+    Vec3 position{0.0};   ///< where it is shaded: the hit point, or the centroid (flat)
+    Vec3 hitPoint{0.0};   ///< where the ray met the surface
+    Vec3 normal{0.0};     ///< the shading normal, facing the ray's side
+    Vec3 direction{0.0};  ///< the ray's unit direction (towards the centroid, flat)
+};
 
 /// What shading a packet produces, per lane, as planes: the colour and, when `aovs` is set,
 /// the terms and quantities the per-term images show.
@@ -104,9 +143,27 @@ class ShadingContext {
     Rgb missColor() const { return miss_; }
 
     /// Light `light`'s visibility from `position` on a surface with unit normal `normal`
-    /// (facing the viewer): 1, or 0 behind an occluder. Counts traced rays in `shadowRays`.
-    float lightVisibility(const Vec3& position, const Vec3& normal, const Light& light,
-                          std::uint64_t& shadowRays) const;
+    /// (facing the viewer): 1, 0 behind an opaque occluder, kt·Tc behind glass (and 1 − d
+    /// behind a dissolved surface), multiplied along the way. Counts traced rays.
+    Rgb lightVisibility(const Vec3& position, const Vec3& normal, const Light& light,
+                        std::uint64_t& shadowRays) const;
+
+    /// The hit of a ray o + t·dir (unit `dir`) on the surface `g`, in double.
+    SurfaceHit surfaceHit(const Vec3& origin, const Vec3& direction, double t,
+                          const LaneGeometry& g) const;
+
+    /// What `g`'s material maps give at the hit (all 1 without maps).
+    SurfaceFactors factorsAt(const LaneGeometry& g) const;
+
+    /// The local terms at `hit` seen along V = `toViewer`, in double: the model through the
+    /// shading module (per-light terms into `perLight` where given), or the Gouraud
+    /// interpolation of the vertex colours; maps applied.
+    Breakdown localTerms(const SurfaceHit& hit, const Vec3& toViewer,
+                         std::span<const Rgb> visibility, std::span<LightTerms> perLight) const;
+
+    /// The Gouraud vertex terms of mesh `mesh`'s vertex `vertex`, lit from the front (the side
+    /// its normal points to) or the back: ambient, diffuse, specular, 3 floats each.
+    const float* gouraudTerms(int mesh, std::uint32_t vertex, bool front) const;
 
     /// Writes into `out` the shaded colour (shadows and depth cueing applied), and the AOV
     /// channels if asked, of every lane of `packet` that is valid and hit something; leaves
@@ -122,12 +179,17 @@ class ShadingContext {
     }
 
     /// Where four hits take their normals from: a sphere (centre, radius) per lane where
-    /// `sphere` holds, else a fixed normal.
+    /// `sphere` holds, else a fixed normal; `lanes` has the rest (flat, Gouraud, maps).
     struct FourGeometry {
         Mask4 sphere;
         V3<Float4> center;
         Float4 radius;
         V3<Float4> normal;
+        V3<Float4> geometric;
+        const LaneGeometry* lanes[kLanes4] = {};
+        bool flat = false;     ///< some lane is flat-shaded
+        bool gouraud = false;  ///< every lane is Gouraud-shaded
+        bool textured = false;  ///< some lane has maps
     };
 
     /// What shadeFour computes for four hits.
@@ -153,7 +215,15 @@ class ShadingContext {
     /// along unit `direction`; `outward` is the surface's outward normal. `depth` is the depth
     /// of the rays it traces (1 for a primary hit's).
     SecondaryTerms secondaryTerms(const Vec3& position, const Vec3& outward, const Vec3& direction,
-                                  const Material& material, int depth, std::uint64_t& rays) const;
+                                  const Material& material, int depth, std::uint64_t& rays,
+                                  const Vec3& shadingOutward) const;
+
+    /// The colour seen along a reflected, refracted or see-through ray at recursion `depth`.
+    Rgb traceSecondary(const Vec3& origin, const Vec3& direction, int depth,
+                       std::uint64_t& rays) const;
+
+    /// The ray offset off surfaces, scaled to the scene.
+    double offset() const { return offset_; }
 
   private:
     /// The channels of four hits of one material at distances `t` along rays o + t·dir;
@@ -162,16 +232,15 @@ class ShadingContext {
                          const FourGeometry& g, int material, int active, bool aovs,
                          std::uint64_t& shadowRays) const;
 
-    /// The colour seen along a reflected or refracted ray at recursion `depth`.
-    Rgb traceSecondary(const Vec3& origin, const Vec3& direction, int depth,
-                       std::uint64_t& rays) const;
-
     const detail::SceneData& data_;
     bool infiniteViewer_;
     Vec3 eye_;
     Vec3 forward_;
     Rgb miss_;
     double offset_;  ///< ray offset off surfaces, scaled to the scene
+    /// Per mesh (empty unless Gouraud-shaded): 18 floats per vertex, the front and back
+    /// ambient, diffuse and specular terms, computed once per frame.
+    std::vector<std::vector<float>> gouraud_;
 };
 
 }  // namespace illum

@@ -8,6 +8,10 @@
 #include <string>
 
 #include <fmt/format.h>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include "illum/scene/scene_data.h"
 #include "illum/shading/lanes.h"
@@ -304,6 +308,26 @@ Scene::Scene(SceneDescription description) : data_(std::make_unique<SceneData>()
                 d.planes.object.push_back(object);
                 d.unbounded = true;
                 break;
+            case ObjectType::mesh: {
+                if (!o.mesh) throw Error(o.where, "the mesh has no triangles");
+                detail::MeshSet m;
+                m.source = o.mesh;
+                m.object = object;
+                m.mode = o.shading.value_or(d.description.shading);
+                m.groupMaterials = o.groupMaterials;
+                if (m.groupMaterials.empty()) m.groupMaterials.push_back(o.material);
+                m.mirrored = glm::determinant(glm::dmat3(o.transform)) < 0.0;
+                m.vertexCount = o.mesh->vertexCount();
+                m.triangleCount = o.mesh->triangleCount();
+                m.indices = o.mesh->indices.data();
+                m.uvs = o.mesh->uvs.empty() ? nullptr : o.mesh->uvs.data();
+                for (int g : m.groupMaterials)
+                    m.textured = m.textured || (static_cast<std::size_t>(g) <
+                                                    d.description.materialMaps.size() &&
+                                                d.description.materialMaps[g].any());
+                d.meshes.push_back(std::move(m));
+                break;
+            }
             case ObjectType::box: {
                 const std::size_t first = d.triangles.vertices.size();
                 addBox(o, object, d.triangles);
@@ -323,9 +347,6 @@ Scene::Scene(SceneDescription description) : data_(std::make_unique<SceneData>()
     for (std::size_t i = 0; i + 2 < d.triangles.vertices.size(); i += 3)
         grow(Vec3(d.triangles.vertices[i], d.triangles.vertices[i + 1],
                   d.triangles.vertices[i + 2]));
-    d.scale = std::max(1.0, glm::length(hi - lo));
-    d.planes.extent = static_cast<float>(std::max(1e4, 1e4 * d.scale));
-
     const auto attach = [&](RTCGeometry g, GeometryKind kind) {
         rtcCommitGeometry(g);
         const unsigned id = rtcAttachGeometry(d.scene, g);
@@ -362,6 +383,81 @@ Scene::Scene(SceneDescription description) : data_(std::make_unique<SceneData>()
                                    d.triangles.indices.size() / 3);
         attach(g, GeometryKind::triangles);
     }
+    std::size_t meshTriangles = 0;
+    for (std::size_t i = 0; i < d.meshes.size(); ++i) {
+        detail::MeshSet& m = d.meshes[i];
+        const ObjectDescription& o = d.description.objects[m.object];
+        meshTriangles += m.triangleCount;
+        RTCGeometry g = rtcNewGeometry(d.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+        // Embree's own vertex buffer (it pads it), filled in world space.
+        auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+            g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), m.vertexCount));
+        checkEmbree(d.device, "allocate a mesh");
+        const std::vector<float>& src = o.mesh->positions;
+        const bool identity = o.transform == glm::dmat4(1.0);
+        const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(o.transform)));
+        tbb::parallel_for(
+            tbb::blocked_range<std::size_t>(0, m.vertexCount, 4096),
+            [&](const tbb::blocked_range<std::size_t>& r) {
+                for (std::size_t at = 3 * r.begin(); at < 3 * r.end(); at += 3) {
+                    if (identity) {
+                        for (int c = 0; c < 3; ++c) vertices[at + c] = src[at + c];
+                        continue;
+                    }
+                    const glm::dvec4 w =
+                        o.transform * glm::dvec4(src[at], src[at + 1], src[at + 2], 1.0);
+                    for (int c = 0; c < 3; ++c) vertices[at + c] = static_cast<float>(w[c]);
+                }
+            });
+        m.positions = vertices;
+        if (identity) {
+            m.normals = o.mesh->normals.data();
+        } else {
+            m.ownedNormals.resize(o.mesh->normals.size());
+            const std::vector<float>& n = o.mesh->normals;
+            for (std::size_t at = 0; at + 2 < n.size(); at += 3) {
+                const Vec3 w = safeNormalize(normalMatrix * Vec3(n[at], n[at + 1], n[at + 2]));
+                for (int c = 0; c < 3; ++c) m.ownedNormals[at + c] = static_cast<float>(w[c]);
+            }
+            m.normals = m.ownedNormals.data();
+        }
+        rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, m.indices, 0,
+                                   3 * sizeof(std::uint32_t), m.triangleCount);
+        if (m.mode == ShadingMode::gouraud && m.groupMaterials.size() > 1) {
+            // A vertex shared by faces of two materials is lit with the first one's.
+            m.vertexMaterial.assign(m.vertexCount, -1);
+            for (std::size_t t = 0; t < m.triangleCount; ++t)
+                for (int k = 0; k < 3; ++k) {
+                    int& vm = m.vertexMaterial[m.indices[3 * t + k]];
+                    if (vm < 0) vm = m.materialOf(t);
+                }
+        }
+        // Bounds for culling and the scene's size.
+        Vec3 meshLo(std::numeric_limits<double>::infinity());
+        Vec3 meshHi(-std::numeric_limits<double>::infinity());
+        for (std::size_t v = 0; v < m.vertexCount; ++v) {
+            const Vec3 p = m.position(static_cast<std::uint32_t>(v));
+            meshLo = glm::min(meshLo, p);
+            meshHi = glm::max(meshHi, p);
+        }
+        grow(meshLo);
+        grow(meshHi);
+        d.bounds.emplace_back(0.5 * (meshLo + meshHi), 0.5 * glm::length(meshHi - meshLo));
+        rtcCommitGeometry(g);
+        const unsigned id = rtcAttachGeometry(d.scene, g);
+        rtcReleaseGeometry(g);
+        if (d.kindOfGeometry.size() <= id) d.kindOfGeometry.resize(id + 1);
+        d.kindOfGeometry[id] = GeometryKind::mesh;
+        if (d.meshOfGeometry.size() <= id) d.meshOfGeometry.resize(id + 1, -1);
+        d.meshOfGeometry[id] = static_cast<int>(i);
+    }
+    d.scale = std::max(1.0, glm::length(hi - lo));
+    d.planes.extent = static_cast<float>(std::max(1e4, 1e4 * d.scale));
+    // Big meshes: the faster build (HIGH's spatial splits cost seconds for 10⁶ triangles and
+    // gain little for primary rays).
+    if (meshTriangles > 200000) rtcSetSceneBuildQuality(d.scene, RTC_BUILD_QUALITY_MEDIUM);
+    for (const Material& m : d.description.materials)
+        d.anyTransparent = d.anyTransparent || m.transmission != Rgb(0.0) || m.opacity < 1.0;
     rtcCommitScene(d.scene);
     checkEmbree(d.device, "build the scene");
 }

@@ -4,12 +4,15 @@
 // already range-checked by the loader; each object keeps its source position for the errors
 // that only building can find.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
 
+#include "illum/scene/mesh.h"
+#include "illum/scene/texture.h"
 #include "illum/shading/depth_cue.h"
 #include "illum/shading/terms.h"
 #include "illum/util/error.h"
@@ -25,7 +28,7 @@ struct CameraDescription {
     double height = 8.0;  ///< the view's height, orthographic
 };
 
-enum class ObjectType { sphere, plane, box };
+enum class ObjectType { sphere, plane, box, mesh };
 
 struct ObjectDescription {
     ObjectType type = ObjectType::sphere;
@@ -36,7 +39,12 @@ struct ObjectDescription {
     Vec3 normal{0.0, 1.0, 0.0};
     Vec3 min{-1.0};  ///< box corners, before the transform
     Vec3 max{1.0};
-    glm::dmat4 transform{1.0};  ///< box: object to world
+    glm::dmat4 transform{1.0};  ///< box and mesh: object to world
+    /// mesh (a file, inline, or a procedural shape): its triangles before the transform.
+    std::shared_ptr<const TriangleMesh> mesh;
+    /// mesh: the scene material of each of the mesh's groups (TriangleMesh::groups).
+    std::vector<int> groupMaterials;
+    std::optional<ShadingMode> shading;  ///< mesh: its own mode, else model.shading
     SourceLocation where;
 };
 
@@ -57,14 +65,27 @@ struct SceneDescription {
     std::vector<Light> lights;
     std::vector<std::string> materialNames;
     std::vector<Material> materials;
+    std::vector<MaterialMaps> materialMaps;  ///< one per material (most have none)
     std::vector<ObjectDescription> objects;
     ModelOptions model;
+    ShadingMode shading = ShadingMode::phong;  ///< model.shading, for meshes
     bool infiniteViewer = false;  ///< V = −camera forward everywhere
     bool shadows = false;
     int maxDepth = 5;  ///< the deepest reflected or refracted ray (model.max_depth)
     double ior = 1.0;  ///< ηi of the outside medium (air)
     std::optional<DepthCue> depthCue;
     OutputSettings output;
+    /// What loading approximated or ignored (OBJ/MTL), for the command to print.
+    std::vector<Warning> warnings;
+
+    /// Appends a material; returns its index.
+    int addMaterial(std::string materialName, const Material& material,
+                    MaterialMaps maps = {}) {
+        materialNames.push_back(std::move(materialName));
+        materials.push_back(material);
+        materialMaps.push_back(std::move(maps));
+        return static_cast<int>(materials.size()) - 1;
+    }
 };
 
 }  // namespace illum

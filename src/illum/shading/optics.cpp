@@ -1,5 +1,6 @@
 #include "illum/shading/optics.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace illum {
@@ -14,8 +15,19 @@ std::optional<Vec3> refract(const Vec3& d, const Vec3& n, double eta) {
     return eta * d + (eta * c - std::sqrt(k)) * n;
 }
 
-SecondaryWeights secondaryWeights(const Material& m, bool totalInternalReflection) {
+double schlick(double cosIncidence, double etaI, double etaR) {
+    const double r0 = (etaI - etaR) / (etaI + etaR);
+    const double f0 = r0 * r0;
+    const double m = 1.0 - std::clamp(cosIncidence, 0.0, 1.0);
+    return f0 + (1.0 - f0) * m * m * m * m * m;
+}
+
+SecondaryWeights secondaryWeights(const Material& m, bool totalInternalReflection,
+                                  double fresnel) {
     if (totalInternalReflection) return {m.reflection + m.transmission, Rgb(0.0)};
+    if (m.fresnel == FresnelMode::schlick)
+        return {(m.reflection + m.transmission) * fresnel,
+                m.transmission * (1.0 - fresnel) * m.transmissionColor};
     return {m.reflection, m.transmission * m.transmissionColor};
 }
 

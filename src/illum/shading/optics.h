@@ -19,13 +19,20 @@ Vec3 reflect(const Vec3& d, const Vec3& n);
 /// internal reflection (negative root argument).
 std::optional<Vec3> refract(const Vec3& d, const Vec3& n, double eta);
 
+/// Schlick's approximation of the Fresnel reflectance at an interface from index `etaI` into
+/// `etaR`: F0 + (1 − F0)(1 − cos θ)^5 with F0 = ((ηi − ηr)/(ηi + ηr))², `cosIncidence` = cos θi.
+double schlick(double cosIncidence, double etaI, double etaR);
+
 /// The weights of the secondary rays in SPEC's local + kr·I(reflected) + kt·I(transmitted):
 /// kr, and kt filtered by the transmission colour; on total internal reflection all of kt goes
-/// to the reflected ray and none is transmitted.
+/// to the reflected ray and none is transmitted. Under `fresnel: schlick` (only when the
+/// material asks) the Fresnel factor `fresnel` = F(θ) splits them instead: (kr + kt)·F
+/// reflected, kt·(1 − F)·Tc transmitted.
 struct SecondaryWeights {
     Rgb reflected{0.0};
     Rgb transmitted{0.0};
 };
-SecondaryWeights secondaryWeights(const Material& material, bool totalInternalReflection);
+SecondaryWeights secondaryWeights(const Material& material, bool totalInternalReflection,
+                                  double fresnel = 0.0);
 
 }  // namespace illum

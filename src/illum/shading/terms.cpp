@@ -70,6 +70,7 @@ Breakdown shade(const SurfacePoint& surface, const Vec3& toViewer, const Materia
     result.ambient = toVec3(sums.ambient);
     result.diffuse = toVec3(sums.diffuse);
     result.specular = toVec3(sums.specular);
+    result.emission = toVec3(sums.emission);
     result.total = toVec3(sums.total);
     return result;
 }

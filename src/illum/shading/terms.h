@@ -13,6 +13,12 @@ namespace illum {
 enum class SpecularModel { phong, blinn };
 enum class AttenuationMode { none, linear, quadratic, polynomial };
 enum class LightType { point, directional, spot };
+/// How the secondary-ray weights are chosen: SPEC's constants kr, kt, or Schlick's
+/// approximation of the Fresnel factor F(θ) = F0 + (1 − F0)(1 − cos θ)^5.
+enum class FresnelMode { none, schlick };
+/// The specular coefficient: the constant ks, or the lecture's W(θ) as
+/// W(θ) = ks + (1 − ks)(1 − cos θ)^5 with θ the light's angle of incidence (cos θ = N·L).
+enum class SpecularWeight { constant, schlick };
 
 /// A material of the improved model: I = ka·Ia·Od + f_att·Ip·[kd·Od·(N·L) + ks·Os·(R·V)^n].
 /// Every coefficient is per channel; a scalar is the same value in every channel.
@@ -27,6 +33,12 @@ struct Material {
     Rgb transmission{0.0};       ///< kt: weight of the refracted ray, ≥ 0
     Rgb transmissionColor{1.0};  ///< filters the refracted ray, ≥ 0
     double ior = 1.5;            ///< ηr, the material's refractive index, > 0
+    Rgb emission{0.0};           ///< Ke: light the surface gives off itself, ≥ 0 (OBJ/MTL)
+    /// d: the surface's opacity in [0, 1]; below 1 the colour is d·local + (1 − d)·I(the ray
+    /// continued straight through) (MTL's dissolve).
+    double opacity = 1.0;
+    FresnelMode fresnel = FresnelMode::none;
+    SpecularWeight specularWeight = SpecularWeight::constant;
 };
 
 /// A light source. Point and spot lights have a position; directional and spot lights a
@@ -87,6 +99,7 @@ struct Breakdown {
     Rgb ambient{0.0};
     Rgb diffuse{0.0};
     Rgb specular{0.0};
+    Rgb emission{0.0};  ///< Ke, the material's own light (0 for the lecture's materials)
     Rgb total{0.0};
 };
 

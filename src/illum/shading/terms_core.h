@@ -21,8 +21,21 @@ struct LightTermsT {
 
 template <typename Real>
 struct SumsT {
-    V3<Real> ambient, diffuse, specular, total;
+    V3<Real> ambient, diffuse, specular, emission, total;
 };
+
+/// The specular coefficient at N·L = `nDotL`: ks, or the lecture's W(θ) under
+/// `specular_weight: schlick`, W(θ) = ks + (1 − ks)(1 − cos θ)^5 with cos θ = max(N·L, 0).
+template <typename Real>
+inline V3<Real> specularWeightT(const Material& material, Real nDotL) {
+    const V3<Real> ks = broadcast3<Real>(material.specular);
+    if (material.specularWeight == SpecularWeight::constant) return ks;
+    const Real one = broadcast<Real>(1.0);
+    const Real m = one - minOf(maxOf(nDotL, broadcast<Real>(0.0)), one);
+    const Real m2 = m * m;
+    const Real m5 = m2 * m2 * m;
+    return ks + (broadcast3<Real>(Rgb(1.0)) - ks) * m5;
+}
 
 /// SPEC: f_att for a positional light at distance d (> 0).
 template <typename Real>
@@ -108,7 +121,10 @@ inline LightTermsT<Real> lightTermsT(const V3<Real>& p, const V3<Real>& n, const
     highlight.y = e.g == e.r ? highlight.x : powerOf(cosAlpha, e.g);
     highlight.z = e.b == e.r ? highlight.x : powerOf(cosAlpha, e.b);
     const V3<Real> specular =
-        incoming * broadcast3<Real>(material.specular * material.specularColor) * highlight;
+        material.specularWeight == SpecularWeight::constant
+            ? incoming * broadcast3<Real>(material.specular * material.specularColor) * highlight
+            : incoming * specularWeightT(material, t.nDotL) *
+                  broadcast3<Real>(material.specularColor) * highlight;
     const V3<Real> none{zero, zero, zero};
     t.diffuse = select3(lit, diffuse, none);
     t.specular = select3(lit, specular, none);
@@ -125,7 +141,7 @@ inline SumsT<Real> shadeT(const V3<Real>& p, const V3<Real>& n, const V3<Real>& 
                           VisibilityOf&& visibilityOf, Detail detail, PerLight&& perLight) {
     const Real zero = broadcast<Real>(0.0);
     const V3<Real> none{zero, zero, zero};
-    SumsT<Real> s{none, none, none, none};
+    SumsT<Real> s{none, none, none, none, none};
     if (options.ambient) s.ambient = broadcast3<Real>(ambientTerm(material, ambientIntensity));
     for (std::size_t i = 0; i < lights.size(); ++i) {
         LightTermsT<Real> t = lightTermsT(p, n, v, material, lights[i], options.specularModel,
@@ -136,8 +152,12 @@ inline SumsT<Real> shadeT(const V3<Real>& p, const V3<Real>& n, const V3<Real>& 
         s.specular += t.specular;
         perLight(i, t);
     }
-    // SPEC: I = ambient + Σ_lights (diffuse + specular)
+    // SPEC: I = ambient + Σ_lights (diffuse + specular); plus MTL's Ke where a material has it.
     s.total = s.ambient + s.diffuse + s.specular;
+    if (material.emission != Rgb(0.0)) {
+        s.emission = broadcast3<Real>(material.emission);
+        s.total += s.emission;
+    }
     return s;
 }
 

@@ -47,9 +47,15 @@ std::optional<Invalid> check(const Material& m) {
     for (auto bad :
          {nonNegative("kd", m.diffuse), nonNegative("ka", m.ambient), nonNegative("ks", m.specular),
           nonNegative("n", m.shininess), nonNegative("color", m.diffuseColor),
-          nonNegative("specular_color", m.specularColor)}) {
+          nonNegative("specular_color", m.specularColor), nonNegative("kr", m.reflection),
+          nonNegative("kt", m.transmission), nonNegative("transmission_color", m.transmissionColor),
+          nonNegative("emission", m.emission)}) {
         if (bad) return bad;
     }
+    if (!(std::isfinite(m.ior) && m.ior > 0.0))
+        return Invalid{"ior", fmt::format("ior must be finite and > 0 (got {})", m.ior)};
+    if (!(m.opacity >= 0.0 && m.opacity <= 1.0))
+        return Invalid{"opacity", fmt::format("opacity must be in [0, 1] (got {})", m.opacity)};
     return std::nullopt;
 }
 

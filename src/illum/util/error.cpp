@@ -6,6 +6,7 @@ namespace illum {
 
 std::string toString(const SourceLocation& location) {
     if (location.line <= 0) return location.file;
+    if (location.column <= 0) return fmt::format("{}:{}", location.file, location.line);
     return fmt::format("{}:{}:{}", location.file, location.line, location.column);
 }
 
@@ -15,6 +16,11 @@ std::string formatDiagnostic(const SourceLocation& location, const std::string& 
     return fmt::format("{}: error: {}", toString(location), message);
 }
 }  // namespace
+
+std::string toString(const Warning& warning) {
+    if (warning.where.file.empty()) return "warning: " + warning.message;
+    return fmt::format("{}: warning: {}", toString(warning.where), warning.message);
+}
 
 Error::Error(std::string message)
     : std::runtime_error("error: " + message), message_(std::move(message)) {}

@@ -28,6 +28,15 @@ class Error : public std::runtime_error {
     std::string message_;
 };
 
+/// A warning about an input file: what was approximated or ignored, and where.
+struct Warning {
+    SourceLocation where;
+    std::string message;
+};
+
+/// "file:line: warning: message" (the column where one is known).
+std::string toString(const Warning& warning);
+
 /// "file:line:col" (or "file" alone when the line is unknown).
 std::string toString(const SourceLocation& location);
 

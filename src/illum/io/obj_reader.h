@@ -1,0 +1,57 @@
+#pragma once
+
+// Wavefront OBJ meshes and their MTL materials (docs/obj-mtl.md). The OBJ reader is the
+// project's own: a parallel parser over the mapped file, because the 1,000,000-triangle
+// benchmark mesh must load in well under a second (tinyobjloader takes 1.1 s for it alone);
+// MTL files are read by tinyobjloader and mapped onto the lecture's model here.
+// Malformed files throw Error with file:line:col; what is only approximated or ignored
+// becomes a Warning with its line.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "illum/scene/mesh.h"
+#include "illum/scene/texture.h"
+#include "illum/shading/terms.h"
+#include "illum/util/error.h"
+
+namespace illum {
+
+/// A material from an MTL file, already in the lecture's terms.
+struct ObjMaterial {
+    std::string name;
+    Material material;
+    MaterialMaps maps;
+    /// The texture files the maps came from (absolute or relative to the working directory),
+    /// for writing the material back out as a scene file.
+    std::string mapPaths[4];  // ambient, diffuse, specular, opacity
+    SourceLocation where;     ///< its newmtl line
+};
+
+struct ObjModel {
+    TriangleMesh mesh;                   ///< groups name the materials below, by usemtl
+    std::vector<ObjMaterial> materials;  ///< every material of the MTL libraries, in order
+    std::vector<Warning> warnings;
+};
+
+/// Reads an OBJ file and the MTL libraries it names (resolved against its folder).
+ObjModel readObjFile(const std::string& path);
+/// The same, shared: while anyone holds the result, loading the same unchanged file again
+/// returns it (a command that read the file to frame the camera does not read it twice).
+std::shared_ptr<const ObjModel> loadObjCached(const std::string& path);
+/// The same from text; `name` stands for the file in diagnostics and `folder` resolves
+/// mtllib and texture paths.
+ObjModel readObjString(const std::string& text, const std::string& name,
+                       const std::string& folder = ".");
+
+/// An MTL library from text, appended to `materials`; warnings for what illum does not
+/// support or only approximates, with their lines.
+void readMtlString(const std::string& text, const std::string& name, const std::string& folder,
+                   std::vector<ObjMaterial>& materials, std::vector<Warning>& warnings);
+
+/// Loads an image file (PNG, JPEG, TGA, BMP, ... through stb_image) as a texture; throws
+/// Error when it cannot.
+std::shared_ptr<const Texture> loadTexture(const std::string& path);
+
+}  // namespace illum

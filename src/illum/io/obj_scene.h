@@ -1,0 +1,26 @@
+#pragma once
+
+// The scene `illum render model.obj` renders without a scene file (docs/obj-mtl.md): the
+// model framed from a three-quarter view, a headlight and a key light, and the MTL's
+// materials written out as scene materials so that --set and an overlay scene can change them.
+
+#include <string>
+#include <vector>
+
+#include "illum/io/obj_reader.h"
+#include "illum/scene/scene_description.h"
+
+namespace illum {
+
+/// The generated scene for `model` (read from `objPath`) as scene-file YAML.
+std::string objSceneText(const std::string& objPath, const ObjModel& model);
+
+/// Loads `objPath` with its generated scene under `overlayPath` (a scene file, "" for none)
+/// and `overrides`, as loadSceneWithDefaults merges them.
+SceneDescription loadObjScene(const std::string& objPath, const std::string& overlayPath,
+                              const std::vector<std::string>& overrides = {});
+
+/// True for a path ending in .obj (any case).
+bool isObjPath(const std::string& path);
+
+}  // namespace illum

@@ -1,0 +1,52 @@
+#pragma once
+
+// Triangle meshes as plain data (the OBJ loader, inline scene meshes and the procedural
+// shapes all produce one), and the computations on them that do not need Embree: vertex
+// normals with a crease angle, and the procedural shapes.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace illum {
+
+/// How a mesh is shaded (SPEC.md, "Shading modes for triangle meshes").
+enum class ShadingMode { flat, gouraud, phong };
+
+const char* shadingModeName(ShadingMode mode);
+
+struct TriangleMesh {
+    std::vector<float> positions;         ///< x, y, z per vertex
+    std::vector<float> normals;           ///< x, y, z per vertex (unit), or empty
+    std::vector<float> uvs;               ///< u, v per vertex, or empty
+    std::vector<std::uint32_t> indices;   ///< three per triangle, counter-clockwise outside
+    std::vector<std::uint32_t> faceGroup; ///< per triangle: index into groups; empty: all 0
+    /// The material name each group asks for (OBJ `usemtl`; "" where none was given).
+    std::vector<std::string> groups{std::string()};
+    std::size_t skippedDegenerate = 0;  ///< zero-area triangles left out when built
+
+    std::size_t vertexCount() const { return positions.size() / 3; }
+    std::size_t triangleCount() const { return indices.size() / 3; }
+    std::uint32_t groupOf(std::size_t triangle) const {
+        return faceGroup.empty() ? 0u : faceGroup[triangle];
+    }
+};
+
+/// Gives `mesh` area-weighted vertex normals where it has none: each corner averages the
+/// faces around its vertex that meet its own face at less than `creaseDegrees`, so a cube
+/// stays faceted and a sphere smooth; vertices are split where their corners disagree.
+void computeNormals(TriangleMesh& mesh, double creaseDegrees = 60.0);
+
+/// Removes triangles with zero area or non-finite corners (counted in skippedDegenerate).
+void removeDegenerate(TriangleMesh& mesh);
+
+/// A unit sphere at the origin from an icosahedron subdivided `subdivisions` times (20·4^s
+/// triangles), its normals the exact radial ones.
+TriangleMesh makeIcosphere(int subdivisions);
+/// A torus around the y axis: ring radius `major`, tube radius `minor`, `segments` around the
+/// ring and `sides` around the tube; exact normals, uv over [0, 1]².
+TriangleMesh makeTorus(double major, double minor, int segments, int sides);
+/// The cube [−1, 1]³: 12 triangles with face normals (24 vertices) and per-face uv.
+TriangleMesh makeCube();
+
+}  // namespace illum
