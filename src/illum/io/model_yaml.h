@@ -17,9 +17,9 @@ namespace illum::yaml {
 
 /// {ka, kd, ks, n, color, specular_color, kr, kt, ior, transmission_color, emission, opacity,
 /// fresnel, specular_weight}; ka defaults to kd. Where `maps` is given, also map_ka, map_kd,
-/// map_ks and map_d, whose nodes (texture paths) it receives in that order.
+/// map_ks, map_d and map_ke, whose nodes (texture paths) it receives in that order.
 Material readMaterial(const YAML::Node& node, const Source& file,
-                      std::array<std::optional<YAML::Node>, 4>* maps = nullptr);
+                      std::array<std::optional<YAML::Node>, 5>* maps = nullptr);
 
 /// {type: point|directional|spot, position, direction, intensity, attenuation, kc, kl, kq,
 ///  cutoff, exponent}.

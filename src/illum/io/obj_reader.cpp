@@ -129,7 +129,10 @@ bool parseIndex(const char*& p, const char* end, std::size_t localCount, std::si
     std::int64_t raw = 0;
     const auto [next, ec] = std::from_chars(p, end, raw);
     if (ec != std::errc()) {
-        if (!chunk.error) chunk.error = ParseError{start, "expected a vertex index"};
+        static constexpr const char* kExpected[3] = {"expected a vertex index",
+                                                     "expected a texture coordinate index",
+                                                     "expected a normal index"};
+        if (!chunk.error) chunk.error = ParseError{start, kExpected[slot]};
         return false;
     }
     if (raw == 0) {
@@ -373,7 +376,15 @@ std::map<std::string, std::vector<MtlLine>> scanMtl(const std::string& text,
     return keys;
 }
 
-Rgb rgbOf(const tinyobj::real_t* c) { return {c[0], c[1], c[2]}; }
+// tinyobjloader reads floats; the double the file wrote (0.4, not 0.4000000059604645).
+double exact(tinyobj::real_t f) {
+    const std::string text = fmt::format("{}", f);
+    double d = 0.0;
+    std::from_chars(text.data(), text.data() + text.size(), d);
+    return d;
+}
+
+Rgb rgbOf(const tinyobj::real_t* c) { return {exact(c[0]), exact(c[1]), exact(c[2])}; }
 
 const std::set<std::string>& supportedMtlKeys() {
     static const std::set<std::string> keys = {"Ka", "Kd", "Ks", "Ke", "Ns", "Ni", "d", "Tr",
@@ -442,6 +453,7 @@ void readMtlString(const std::string& text, const std::string& name, const std::
     if (!err.empty()) throw Error(SourceLocation{name, 0, 0}, err);
     std::vector<std::pair<int, std::string>> newmtl;
     const auto keys = scanMtl(text, newmtl);
+    const std::size_t firstWarning = warnings.size();
     const auto warnAt = [&](int line, std::string message) {
         warnings.push_back({SourceLocation{name, line, 0}, std::move(message)});
     };
@@ -486,11 +498,11 @@ void readMtlString(const std::string& text, const std::string& name, const std::
         }
         m.specular = Rgb(1.0);
         m.specularColor = ks;
-        m.shininess = Rgb(has("Ns") ? std::max<double>(t.shininess, 0.0) : 10.0);
+        m.shininess = Rgb(has("Ns") ? std::max(exact(t.shininess), 0.0) : 10.0);
         if (has("Ke")) m.emission = glm::max(rgbOf(t.emission), Rgb(0.0));
-        if (has("Ni")) m.ior = t.ior > 0 ? t.ior : 1.0;
+        if (has("Ni")) m.ior = t.ior > 0 ? exact(t.ior) : 1.0;
         // tinyobjloader folds Tr into dissolve as 1 − Tr.
-        const double d = std::clamp<double>(t.dissolve, 0.0, 1.0);
+        const double d = std::clamp(exact(t.dissolve), 0.0, 1.0);
         const bool transparent = (has("d") || has("Tr")) && d < 1.0;
         const Rgb tf = has("Tf") ? glm::max(rgbOf(t.transmittance), Rgb(0.0)) : Rgb(1.0);
         const int illumLine = lineOfKey("illum");
@@ -571,9 +583,15 @@ void readMtlString(const std::string& text, const std::string& name, const std::
         loadMap("map_Ks", t.specular_texname, t.specular_texopt, out.maps.specular,
                 out.mapPaths[2]);
         loadMap("map_d", t.alpha_texname, t.alpha_texopt, out.maps.opacity, out.mapPaths[3]);
+        if (model == 0) {  // the colour is Kd·map_Kd
+            out.maps.emission = out.maps.diffuse;
+            out.mapPaths[4] = out.mapPaths[1];
+        }
         materials.push_back(std::move(out));
     }
     (void)warn;  // tinyobjloader's own warnings duplicate ours, without lines
+    std::stable_sort(warnings.begin() + static_cast<std::ptrdiff_t>(firstWarning), warnings.end(),
+                     [](const Warning& a, const Warning& b) { return a.where.line < b.where.line; });
 }
 
 namespace {

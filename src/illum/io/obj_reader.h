@@ -25,7 +25,7 @@ struct ObjMaterial {
     MaterialMaps maps;
     /// The texture files the maps came from (absolute or relative to the working directory),
     /// for writing the material back out as a scene file.
-    std::string mapPaths[4];  // ambient, diffuse, specular, opacity
+    std::string mapPaths[5];  // ambient, diffuse, specular, opacity, emission
     SourceLocation where;     ///< its newmtl line
 };
 

@@ -93,8 +93,9 @@ std::string objSceneText(const std::string& objPath, const ObjModel& model) {
         if (m.emission != Rgb(0.0)) s += fmt::format(", emission: {}", rgb(m.emission));
         if (m.opacity != 1.0) s += fmt::format(", opacity: {}", m.opacity);
         if (m.fresnel == FresnelMode::schlick) s += ", fresnel: schlick";
-        static constexpr const char* kMapKeys[4] = {"map_ka", "map_kd", "map_ks", "map_d"};
-        for (int i = 0; i < 4; ++i) {
+        static constexpr const char* kMapKeys[5] = {"map_ka", "map_kd", "map_ks", "map_d",
+                                                    "map_ke"};
+        for (int i = 0; i < 5; ++i) {
             if (om.mapPaths[i].empty()) continue;
             s += fmt::format(", {}: {}", kMapKeys[i],
                              quoted(std::filesystem::absolute(om.mapPaths[i]).string()));

@@ -478,11 +478,12 @@ SceneDescription readScene(const YAML::Node& root, const Source& file) {
         const YAML::Node materials = map.get("materials");
         require(materials.IsMap(), materials, file, "materials must be a mapping of name: {...}");
         for (const auto& entry : materials) {
-            std::array<std::optional<YAML::Node>, 4> mapNodes;
+            std::array<std::optional<YAML::Node>, 5> mapNodes;
             const Material m = readMaterial(entry.second, file, &mapNodes);
             MaterialMaps maps;
-            TextureMap* targets[4] = {&maps.ambient, &maps.diffuse, &maps.specular, &maps.opacity};
-            for (int i = 0; i < 4; ++i) {
+            TextureMap* targets[5] = {&maps.ambient, &maps.diffuse, &maps.specular, &maps.opacity,
+                                      &maps.emission};
+            for (int i = 0; i < 5; ++i) {
                 if (!mapNodes[i]) continue;
                 const YAML::Node& at = *mapNodes[i];
                 const std::string path = resolvePath(file, readString(at, file));

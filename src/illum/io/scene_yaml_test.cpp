@@ -139,7 +139,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"UnknownMaterialKey", "materials:\n  m: {kd: 0.5, shininess: 3}\n", "shininess",
                  "unknown key 'shininess' in material (expected one of: ka, kd, ks, n, color, "
                  "specular_color, kr, kt, ior, transmission_color, emission, opacity, fresnel, "
-                 "specular_weight, map_ka, map_kd, map_ks, map_d)"},
+                 "specular_weight, map_ka, map_kd, map_ks, map_d, map_ke)"},
         BadScene{"UnknownLightKeyNearMiss", "lights:\n  - {type: point, postion: [0, 1, 0]}\n",
                  "postion", "unknown key 'postion' in point light (did you mean 'position'?)"},
         BadScene{"DirectionOnPointLight",
@@ -206,7 +206,7 @@ TEST(SceneYaml, OverrideErrorsNameTheOverride) {
               "--set materials.shiny.shininess=3:1:1: error: unknown key 'shininess' in "
               "material (expected one of: ka, kd, ks, n, color, specular_color, kr, kt, ior, "
               "transmission_color, emission, opacity, fresnel, specular_weight, map_ka, map_kd, "
-              "map_ks, map_d)");
+              "map_ks, map_d, map_ke)");
     EXPECT_EQ(diagnostic(kMinimal, {"model.shadows=maybe"}),
               "--set model.shadows=maybe:1:1: error: expected true or false, got 'maybe'");
     EXPECT_EQ(diagnostic(kMinimal, {"novalue"}),

@@ -69,9 +69,10 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y) {
     e.distance = glm::length(h.hitPoint - e.ray.origin);
     e.visibility.assign(d.lights.size(), Rgb(1.0));
     if (d.shadows && !g.gouraud) {
+        const Vec3 from = context.shadowOrigin(g, e.surface.position, e.surface.normal);
         for (std::size_t i = 0; i < d.lights.size(); ++i)
-            e.visibility[i] = context.lightVisibility(e.surface.position, e.surface.normal,
-                                                      d.lights[i], shadowRays);
+            e.visibility[i] =
+                context.lightVisibility(from, e.surface.normal, d.lights[i], shadowRays);
     }
     e.lights.resize(d.lights.size());
     const V3<double> dir3{h.direction.x, h.direction.y, h.direction.z};

@@ -196,6 +196,21 @@ const float* ShadingContext::gouraudTerms(int mesh, std::uint32_t vertex, bool f
                     [18 * static_cast<std::size_t>(vertex) + (front ? 0 : 9)];
 }
 
+Vec3 ShadingContext::shadowOrigin(const LaneGeometry& g, const Vec3& p, const Vec3& facing) const {
+    if (g.mesh < 0 || g.flat || glm::dot(facing, Vec3(g.gx, g.gy, g.gz)) < 0.0) return p;
+    const detail::MeshSet& m = data_.meshes[static_cast<std::size_t>(g.mesh)];
+    const std::uint32_t* t = m.indices + 3 * static_cast<std::size_t>(g.primitive);
+    const double w[3] = {1.0 - g.b1 - g.b2, g.b1, g.b2};
+    // Each vertex's tangent plane, p projected onto it, blended with the barycentrics.
+    Vec3 q(0.0);
+    for (int k = 0; k < 3; ++k) {
+        const Vec3 v = m.position(t[k]);
+        const Vec3 n = m.normal(t[k]);
+        q += w[k] * (p - std::min(glm::dot(p - v, n), 0.0) * n);
+    }
+    return q;
+}
+
 SurfaceFactors ShadingContext::factorsAt(const LaneGeometry& g) const {
     SurfaceFactors f;
     const Material& m = data_.description.materials[g.material];
@@ -213,6 +228,7 @@ SurfaceFactors ShadingContext::factorsAt(const LaneGeometry& g) const {
         if (!maps.ambient) f.ambient = f.diffuse;
     }
     if (maps.specular) f.specular = rgb(maps.specular);
+    if (maps.emission) f.emission = rgb(maps.emission);
     if (maps.opacity) f.opacity *= maps.opacity.sampleScalar(g.u, g.v);
     return f;
 }
@@ -270,6 +286,7 @@ Breakdown ShadingContext::localTerms(const SurfaceHit& hit, const Vec3& toViewer
         b.ambient *= f.ambient;
         b.diffuse *= f.diffuse;
         b.specular *= f.specular;
+        b.emission *= f.emission;
     }
     b.total = b.ambient + b.diffuse + b.specular + b.emission;
     return b;
@@ -414,8 +431,10 @@ ShadingContext::FourResult ShadingContext::shadeFour(const V3<Float4>& o, const 
         if (d.shadows) {
             visibility.resize(static_cast<std::size_t>(kLanes4) * lightCount);
             for (int k = 0; k < kLanes4; ++k) {
-                const Vec3 position(p.x[k], p.y[k], p.z[k]);
+                Vec3 position(p.x[k], p.y[k], p.z[k]);
                 const Vec3 normal(n.x[k], n.y[k], n.z[k]);
+                if (g.lanes[k] && k < active)
+                    position = shadowOrigin(*g.lanes[k], position, normal);
                 for (std::size_t j = 0; j < lightCount; ++j)
                     visibility[k * lightCount + j] =
                         k < active ? lightVisibility(position, normal, d.lights[j], shadowRays)
@@ -442,7 +461,7 @@ ShadingContext::FourResult ShadingContext::shadeFour(const V3<Float4>& o, const 
     if (g.textured) {
         // The material's maps, lane by lane: factors on the terms (they are linear in ka·Od,
         // kd·Od and ks·Os) and on d.
-        V3<Float4> fa = broadcast3<Float4>(Rgb(1.0)), fd = fa, fs = fa;
+        V3<Float4> fa = broadcast3<Float4>(Rgb(1.0)), fd = fa, fs = fa, fe = fa;
         for (int k = 0; k < active; ++k) {
             const SurfaceFactors f = factorsAt(*g.lanes[k]);
             fa.x[k] = static_cast<float>(f.ambient.r);
@@ -454,11 +473,15 @@ ShadingContext::FourResult ShadingContext::shadeFour(const V3<Float4>& o, const 
             fs.x[k] = static_cast<float>(f.specular.r);
             fs.y[k] = static_cast<float>(f.specular.g);
             fs.z[k] = static_cast<float>(f.specular.b);
+            fe.x[k] = static_cast<float>(f.emission.r);
+            fe.y[k] = static_cast<float>(f.emission.g);
+            fe.z[k] = static_cast<float>(f.emission.b);
             opacity[k] = static_cast<float>(f.opacity);
         }
         sums.ambient = sums.ambient * fa;
         sums.diffuse = sums.diffuse * fd;
         sums.specular = sums.specular * fs;
+        sums.emission = sums.emission * fe;
         sums.total = sums.ambient + sums.diffuse + sums.specular + sums.emission;
     }
     r.color = sums.total;
@@ -602,9 +625,11 @@ Rgb ShadingContext::traceSecondary(const Vec3& origin, const Vec3& direction, in
     const SurfaceHit h = surfaceHit(origin, direction, static_cast<double>(rh.ray.tfar), g);
     std::vector<Rgb>& visibility = secondaryVisibility();
     visibility.assign(d.lights.size(), Rgb(1.0));
-    if (d.shadows && !g.gouraud)
+    if (d.shadows && !g.gouraud) {
+        const Vec3 from = shadowOrigin(g, h.position, h.normal);
         for (std::size_t i = 0; i < d.lights.size(); ++i)
-            visibility[i] = lightVisibility(h.position, h.normal, d.lights[i], rays);
+            visibility[i] = lightVisibility(from, h.normal, d.lights[i], rays);
+    }
     const Material& m = d.materials[g.material];
     // The viewer of a secondary hit is where its ray came from: V = −D.
     Rgb color = localTerms(h, -h.direction,

@@ -92,6 +92,7 @@ struct SurfaceFactors {
     Rgb ambient{1.0};
     Rgb diffuse{1.0};
     Rgb specular{1.0};
+    Rgb emission{1.0};
     double opacity = 1.0;
 };
 
@@ -147,6 +148,12 @@ class ShadingContext {
     /// behind a dissolved surface), multiplied along the way. Counts traced rays.
     Rgb lightVisibility(const Vec3& position, const Vec3& normal, const Light& light,
                         std::uint64_t& shadowRays) const;
+
+    /// Where shadow rays leave a mesh point `p` on `g`: p moved onto the curved surface its
+    /// vertex normals describe (Hanika, "Hacking the shadow terminator", 2021), so that a
+    /// coarse mesh under Phong shading does not shadow itself in facets; p elsewhere, and on
+    /// the back of a face (`facing`, the normal turned to the ray, against the outward one).
+    Vec3 shadowOrigin(const LaneGeometry& g, const Vec3& p, const Vec3& facing) const;
 
     /// The hit of a ray o + t·dir (unit `dir`) on the surface `g`, in double.
     SurfaceHit surfaceHit(const Vec3& origin, const Vec3& direction, double t,

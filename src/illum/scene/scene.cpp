@@ -451,8 +451,13 @@ Scene::Scene(SceneDescription description) : data_(std::make_unique<SceneData>()
         if (d.meshOfGeometry.size() <= id) d.meshOfGeometry.resize(id + 1, -1);
         d.meshOfGeometry[id] = static_cast<int>(i);
     }
-    d.scale = std::max(1.0, glm::length(hi - lo));
-    d.planes.extent = static_cast<float>(std::max(1e4, 1e4 * d.scale));
+    // Ray offsets scale with the scene: its size, or the size of its coordinates where those
+    // are larger (float positions far from the origin are coarser), never a fixed epsilon.
+    const double extent = std::max({glm::length(hi - lo), std::abs(lo.x), std::abs(lo.y),
+                                    std::abs(lo.z), std::abs(hi.x), std::abs(hi.y),
+                                    std::abs(hi.z)});
+    d.scale = extent > 0.0 && std::isfinite(extent) ? extent : 1.0;
+    d.planes.extent = static_cast<float>(1e4 * d.scale);
     // Big meshes: the faster build (HIGH's spatial splits cost seconds for 10⁶ triangles and
     // gain little for primary rays).
     if (meshTriangles > 200000) rtcSetSceneBuildQuality(d.scene, RTC_BUILD_QUALITY_MEDIUM);

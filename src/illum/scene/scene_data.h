@@ -100,7 +100,7 @@ struct SceneData {
     /// A bounding sphere (centre, radius) per finite object, for screen-space culling.
     std::vector<std::pair<Vec3, double>> bounds;
     bool unbounded = false;  ///< an infinite plane: every pixel may hit something
-    double scale = 1.0;      ///< size of the finite part of the scene, for ray offsets
+    double scale = 1.0;  ///< size of the finite part of the scene (and its coordinates), for offsets
 
     SceneData() = default;
     SceneData(const SceneData&) = delete;

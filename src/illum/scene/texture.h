@@ -55,9 +55,11 @@ struct MaterialMaps {
     TextureMap diffuse;   ///< multiplies kd·Od (map_Kd)
     TextureMap specular;  ///< multiplies ks·Os (map_Ks)
     TextureMap opacity;   ///< multiplies d (map_d)
+    TextureMap emission;  ///< multiplies Ke (MTL illum 0: the colour is Kd·map_Kd, unlit)
     bool any() const {
         return static_cast<bool>(ambient) || static_cast<bool>(diffuse) ||
-               static_cast<bool>(specular) || static_cast<bool>(opacity);
+               static_cast<bool>(specular) || static_cast<bool>(opacity) ||
+               static_cast<bool>(emission);
     }
 };
 

@@ -73,5 +73,28 @@ TEST(SecondaryWeights, KrAndFilteredKtAndTotalInternalReflection) {
     EXPECT_EQ(tir.transmitted, Rgb(0.0));
 }
 
+TEST(Schlick, NormalIncidenceIsF0AndGrazingIsOne) {
+    // F0 = ((1 − 1.5)/(1 + 1.5))² = 0.04, either way across the interface.
+    EXPECT_NEAR(schlick(1.0, 1.0, 1.5), 0.04, 1e-15);
+    EXPECT_NEAR(schlick(1.0, 1.5, 1.0), 0.04, 1e-15);
+    EXPECT_NEAR(schlick(0.0, 1.0, 1.5), 1.0, 1e-15);
+    // cos θ = 0.5: 0.04 + 0.96·0.5^5 = 0.07.
+    EXPECT_NEAR(schlick(0.5, 1.0, 1.5), 0.07, 1e-15);
+}
+
+TEST(SecondaryWeights, SchlickSplitsKrPlusKtOnlyWhenAsked) {
+    Material glass;
+    glass.reflection = Rgb(0.1);
+    glass.transmission = Rgb(0.9);
+    glass.transmissionColor = Rgb(1.0, 0.5, 0.25);
+    // Without fresnel: the factor is ignored.
+    EXPECT_EQ(secondaryWeights(glass, false, 0.3).reflected, Rgb(0.1));
+    glass.fresnel = FresnelMode::schlick;
+    const SecondaryWeights w = secondaryWeights(glass, false, 0.3);
+    EXPECT_NEAR(w.reflected.r, 1.0 * 0.3, 1e-15);               // (kr + kt)·F
+    EXPECT_NEAR(w.transmitted.g, 0.9 * 0.7 * 0.5, 1e-15);       // kt·(1 − F)·Tc
+    EXPECT_NEAR(secondaryWeights(glass, true, 0.3).reflected.r, 1.0, 1e-15);  // TIR
+}
+
 }  // namespace
 }  // namespace illum

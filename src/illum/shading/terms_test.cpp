@@ -381,5 +381,37 @@ TEST(Validation, RejectsBadLights) {
     EXPECT_EQ(check(light)->field, "direction");
 }
 
+TEST(Specular, SchlickWeightReplacesKsOnlyWhenAsked) {
+    // N = +y, light along (0, 1, 1)/√2: N·L = cos 45°; viewer on the mirror direction
+    // R = (0, 1, −1)/√2, so R·V = 1 and the highlight factor is 1.
+    const SurfacePoint surface{{0, 0, 0}, {0, 1, 0}};
+    const Light light = pointLight({0, 5, 5});
+    const Vec3 v = glm::normalize(Vec3(0, 1, -1));
+    Material m;
+    m.specular = Rgb(0.2);
+    m.shininess = Rgb(10.0);
+    const double nl = std::sqrt(0.5);
+    const LightTerms constant = lightTerms(surface, v, m, light, SpecularModel::phong);
+    expectRgb(constant.specular, 0.2, 0.2, 0.2, 1e-12);
+    m.specularWeight = SpecularWeight::schlick;
+    const LightTerms weighted = lightTerms(surface, v, m, light, SpecularModel::phong);
+    // W(θ) = ks + (1 − ks)(1 − cos θ)^5, cos θ = N·L.
+    const double w = 0.2 + 0.8 * std::pow(1.0 - nl, 5.0);
+    expectRgb(weighted.specular, w, w, w, 1e-12);
+    expectRgb(weighted.diffuse, constant.diffuse.r, constant.diffuse.g, constant.diffuse.b);
+}
+
+TEST(Model, EmissionAddsToTheTotal) {
+    Material m = gridMaterial();
+    m.emission = Rgb(0.5, 0.25, 0.125);
+    const LectureSetup s;
+    const Breakdown plain = shade(s.surface, s.viewer, gridMaterial(), Rgb(1.0),
+                                  std::vector<Light>{s.light}, ModelOptions{});
+    const Breakdown lit = shade(s.surface, s.viewer, m, Rgb(1.0), std::vector<Light>{s.light},
+                                ModelOptions{});
+    expectRgb(lit.emission, 0.5, 0.25, 0.125);
+    expectRgb(lit.total, plain.total.r + 0.5, plain.total.g + 0.25, plain.total.b + 0.125);
+}
+
 }  // namespace
 }  // namespace illum
