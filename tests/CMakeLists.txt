@@ -14,6 +14,7 @@ add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/render/aov_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/whitted_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/mesh_render_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/render/obj_scene_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/io/svg_plot_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/io/obj_reader_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/explain_cli_test.cpp

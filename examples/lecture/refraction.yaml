@@ -2,6 +2,7 @@
 # A glass sphere and a glass block (η = 1.5) over a checkered floor: through the sphere the
 # floor is seen bent and upside down; the block shifts the rows behind it, and at the grazing
 # angles of its far faces the light inside is totally internally reflected (the bright rims).
+# Their shadows are light: shadow rays pass the glass, weakened by kt at each surface.
 camera: {eye: [0, 3.2, 9], look_at: [0, 0.6, 0], up: [0, 1, 0], fov_y: 40}
 ambient: 0.3
 background: [0.25, 0.3, 0.4]
@@ -32,5 +33,5 @@ objects:
   - {type: box, min: [-6, 0, 2], max: [-4, 0.01, 4], material: dark}
   - {type: box, min: [-2, 0, 2], max: [0, 0.01, 4], material: dark}
   - {type: box, min: [2, 0, 2], max: [4, 0.01, 4], material: dark}
-model: {max_depth: 6}
+model: {max_depth: 6, shadows: true}   # shadows through glass: kt·Tc at each surface
 output: {width: 800, height: 450, encoding: srgb}

@@ -95,5 +95,53 @@ TEST(RenderCli, BadOutputs) {
     EXPECT_EQ(r.err, "/no/such/scene.yaml: error: cannot open the scene file\n");
 }
 
+TEST(RenderCli, AnObjModelRendersWithItsOwnScene) {
+    const std::string model = std::string(ILLUM_SOURCE_DIR) + "/examples/obj/illum-models.obj";
+    const std::string out = temp("illum-models.png");
+    fs::remove(out);
+    auto r = runIllum("render " + model + " -q --width 64 --height 36 -o " + out);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(r.err.empty()) << r.err;  // the example's MTL is fully supported
+    EXPECT_EQ(testing::readPng(out).width, 64);
+    // --scene overlays a scene file; --set reaches the MTL's materials by name.
+    const std::string overlay = temp("overlay.yaml");
+    std::ofstream(overlay) << "output: {width: 40, height: 20}\n";
+    r = runIllum("render " + model + " -q --scene " + overlay +
+                 " --set materials.plastic.n=5 -o " + out);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(testing::readPng(out).height, 20);
+    // --scene without an OBJ is a usage error.
+    r = runIllum("render --scene " + overlay + " -o " + out);
+    EXPECT_EQ(r.exitCode, 2);
+}
+
+TEST(RenderCli, ObjProblemsAreWarningsOrPositionedErrors) {
+    const std::string dir = temp("objcli");
+    fs::create_directories(dir);
+    std::ofstream(dir + "/warn.obj") << "mtllib missing.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                                        "usemtl nothing\nf 1 2 3\n";
+    const std::string out = dir + "/warn.png";
+    fs::remove(out);
+    auto r = runIllum("render " + dir + "/warn.obj -q --width 16 --height 9 -o " + out);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find(dir + "/warn.obj:1: warning: cannot open the material library"),
+              std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("usemtl 'nothing' names no material"), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::exists(out));
+
+    std::ofstream(dir + "/bad.obj", std::ios::binary) << "v 0 0 0\r\nv 1 0 0\r\nf 1 2 3\r\n";
+    const std::string badOut = dir + "/bad.png";
+    fs::remove(badOut);
+    r = runIllum("render " + dir + "/bad.obj -o " + badOut);
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_EQ(r.err, dir + "/bad.obj:3:7: error: vertex index 3 out of range (the file has 2 "
+                           "vertices)\n");
+    EXPECT_FALSE(fs::exists(badOut));
+    r = runIllum("render " + dir + "/none.obj -o " + badOut);
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("cannot open the OBJ file"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace illum

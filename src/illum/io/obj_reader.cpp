@@ -650,6 +650,7 @@ ObjModel parseObj(const char* data, std::size_t size, const std::string& name,
         direct(n, 1);
     const std::size_t count[3] = {vCount, vtCount, vnCount};
     static constexpr const char* kWhat[3] = {"vertex", "texture coordinate", "normal"};
+    static constexpr const char* kPlural[3] = {"vertices", "texture coordinates", "normals"};
     tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
         Chunk& c = chunks[i];
         const std::size_t before[3] = {vBefore[i], vtBefore[i], vnBefore[i]};
@@ -682,9 +683,9 @@ ObjModel parseObj(const char* data, std::size_t size, const std::string& name,
                 if (static_cast<std::size_t>(idx[a]) >= count[a] && !rangeError[i])
                     rangeError[i] =
                         ParseError{cornerPosition(at + a),
-                                   fmt::format("{} index {} out of range (the file has {} {}{})",
+                                   fmt::format("{} index {} out of range (the file has {} {})",
                                                kWhat[a], static_cast<std::int64_t>(idx[a]) + 1,
-                                               count[a], kWhat[a], count[a] == 1 ? "" : "s")};
+                                               count[a], count[a] == 1 ? kWhat[a] : kPlural[a])};
             }
             if (idx[1] == kMissing)
                 allHaveVt[i] = 0;

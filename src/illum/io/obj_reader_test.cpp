@@ -90,7 +90,7 @@ TEST_F(ObjFiles, MalformedFilesNameLineAndColumn) {
     EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nf 1 2\n"),
               "m.obj:3:1: error: a face needs at least 3 corners (got 2)");
     EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n"),
-              "m.obj:4:7: error: vertex index 7 out of range (the file has 3 vertexs)");
+              "m.obj:4:7: error: vertex index 7 out of range (the file has 3 vertices)");
     EXPECT_EQ(errorOf("v 0 0 0\nf 0 1 1\n"),
               "m.obj:2:3: error: OBJ indices start at 1; 0 is invalid");
     EXPECT_EQ(errorOf("v 0 zero 0\n"), "m.obj:1:5: error: expected a number");

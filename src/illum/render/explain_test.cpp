@@ -3,6 +3,7 @@
 
 #include "illum/render/explain.h"
 
+#include <cctype>
 #include <cmath>
 #include <string>
 
@@ -18,7 +19,7 @@ class ExplainLecture : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ExplainLecture, TotalEqualsTheRenderedPixel) {
     const std::string path =
-        std::string(ILLUM_SOURCE_DIR) + "/examples/lecture/" + GetParam() + ".yaml";
+        std::string(ILLUM_SOURCE_DIR) + "/examples/" + GetParam() + ".yaml";
     const Scene scene(
         loadSceneFile(path, {"output.width=64", "output.height=36", "output.samples=1"}));
     const Image image = render(scene);
@@ -35,16 +36,21 @@ TEST_P(ExplainLecture, TotalEqualsTheRenderedPixel) {
             ++hits;
             // The double breakdown: ambient + Σ(diffuse + specular) = local I; plus the mirror
             // and glass terms; then depth cueing.
-            const Rgb sum = e.breakdown.ambient + e.breakdown.diffuse + e.breakdown.specular;
-            const Rgb composite = e.breakdown.total + e.reflected + e.transmitted;
+            const Rgb sum = e.breakdown.ambient + e.breakdown.diffuse + e.breakdown.specular +
+                            e.breakdown.emission;
+            Rgb composite = e.breakdown.total + e.reflected + e.transmitted;
+            const double d = e.factors.opacity;
+            if (d < 1.0) composite = d * composite + (1.0 - d) * e.behind;
             for (int c = 0; c < 3; ++c) {
                 EXPECT_NEAR(sum[c], e.breakdown.total[c], 1e-12);
                 EXPECT_NEAR(composite[c], e.composite[c], 1e-12);
                 EXPECT_NEAR(e.afterDepthCue[c], e.final[c], 2e-5 * (1.0 + std::fabs(e.final[c])))
                     << GetParam() << " " << x << "," << y;
             }
+            if (e.isMesh && e.shading == ShadingMode::gouraud) continue;  // no per-light terms
+            const SurfaceFactors& f = e.factors;
             Rgb perLight(0.0);
-            for (const LightTerms& t : e.lights) perLight += t.diffuse + t.specular;
+            for (const LightTerms& t : e.lights) perLight += f.diffuse * t.diffuse + f.specular * t.specular;
             for (int c = 0; c < 3; ++c)
                 EXPECT_NEAR(perLight[c], e.breakdown.diffuse[c] + e.breakdown.specular[c], 1e-12);
         }
@@ -53,12 +59,15 @@ TEST_P(ExplainLecture, TotalEqualsTheRenderedPixel) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, ExplainLecture,
-                         ::testing::Values("phong-grid", "ambient-only", "diffuse-only",
-                                           "ambient-diffuse", "attenuation", "attenuation-faces",
-                                           "phong-vs-blinn", "rgb", "depth-cue", "refraction"),
+                         ::testing::Values("lecture/phong-grid", "lecture/ambient-only",
+                                           "lecture/diffuse-only", "lecture/ambient-diffuse",
+                                           "lecture/attenuation", "lecture/attenuation-faces",
+                                           "lecture/phong-vs-blinn", "lecture/rgb",
+                                           "lecture/depth-cue", "lecture/refraction", "mirror",
+                                           "meshes", "obj/illum-models"),
                          [](const auto& param) {
                              std::string n = param.param;
-                             for (char& c : n) c = c == '-' ? '_' : c;
+                             for (char& c : n) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
                              return n;
                          });
 

@@ -23,7 +23,7 @@ namespace {
 
 struct GoldenCase {
     const char* name;   // tests/golden/<name>.png
-    const char* scene;  // examples/lecture/<scene>.yaml
+    const char* scene;  // examples/<scene>.yaml
     std::vector<std::string> overrides;
 };
 
@@ -37,7 +37,7 @@ class Golden : public ::testing::TestWithParam<GoldenCase> {};
 TEST_P(Golden, MatchesTheReference) {
     const GoldenCase& g = GetParam();
     const std::string scenePath =
-        std::string(ILLUM_SOURCE_DIR) + "/examples/lecture/" + g.scene + ".yaml";
+        std::string(ILLUM_SOURCE_DIR) + "/examples/" + g.scene + ".yaml";
     const std::string goldenPath =
         std::string(ILLUM_SOURCE_DIR) + "/tests/golden/" + g.name + ".png";
     SceneDescription description = loadSceneFile(scenePath, g.overrides);
@@ -97,19 +97,21 @@ std::string goldenName(const ::testing::TestParamInfo<GoldenCase>& info) {
 INSTANTIATE_TEST_SUITE_P(
     Lecture, Golden,
     ::testing::Values(
-        GoldenCase{"phong-grid", "phong-grid", {}}, GoldenCase{"ambient-only", "ambient-only", {}},
-        GoldenCase{"diffuse-only", "diffuse-only", {}},
-        GoldenCase{"ambient-diffuse", "ambient-diffuse", {}},
-        GoldenCase{"attenuation-none", "attenuation", {"lights.0.attenuation=none"}},
-        GoldenCase{"attenuation-linear", "attenuation", {"lights.0.attenuation=linear"}},
-        GoldenCase{"attenuation-quadratic", "attenuation", {"lights.0.attenuation=quadratic"}},
-        GoldenCase{"attenuation-polynomial", "attenuation", {}},
-        GoldenCase{"attenuation-faces", "attenuation-faces", {}},
-        GoldenCase{"attenuation-faces-none", "attenuation-faces", {"lights.0.attenuation=none"}},
-        GoldenCase{"phong-vs-blinn-phong", "phong-vs-blinn", {}},
-        GoldenCase{"phong-vs-blinn-blinn", "phong-vs-blinn", {"model.specular=blinn"}},
-        GoldenCase{"rgb", "rgb", {}}, GoldenCase{"depth-cue", "depth-cue", {}},
-        GoldenCase{"refraction", "refraction", {}}),
+        GoldenCase{"phong-grid", "lecture/phong-grid", {}}, GoldenCase{"ambient-only", "lecture/ambient-only", {}},
+        GoldenCase{"diffuse-only", "lecture/diffuse-only", {}},
+        GoldenCase{"ambient-diffuse", "lecture/ambient-diffuse", {}},
+        GoldenCase{"attenuation-none", "lecture/attenuation", {"lights.0.attenuation=none"}},
+        GoldenCase{"attenuation-linear", "lecture/attenuation", {"lights.0.attenuation=linear"}},
+        GoldenCase{"attenuation-quadratic", "lecture/attenuation", {"lights.0.attenuation=quadratic"}},
+        GoldenCase{"attenuation-polynomial", "lecture/attenuation", {}},
+        GoldenCase{"attenuation-faces", "lecture/attenuation-faces", {}},
+        GoldenCase{"attenuation-faces-none", "lecture/attenuation-faces", {"lights.0.attenuation=none"}},
+        GoldenCase{"phong-vs-blinn-phong", "lecture/phong-vs-blinn", {}},
+        GoldenCase{"phong-vs-blinn-blinn", "lecture/phong-vs-blinn", {"model.specular=blinn"}},
+        GoldenCase{"rgb", "lecture/rgb", {}}, GoldenCase{"depth-cue", "lecture/depth-cue", {}},
+        GoldenCase{"refraction", "lecture/refraction", {}},
+        GoldenCase{"meshes", "meshes", {"output.samples=1"}},
+        GoldenCase{"obj-illum-models", "obj/illum-models", {"output.samples=1"}}),
     goldenName);
 
 }  // namespace
