@@ -12,7 +12,6 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <GL/osmesa.h>
-#include <spng.h>
 
 #include <algorithm>
 #include <chrono>
@@ -26,7 +25,12 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "osmesa_peer.h"
+
 namespace {
+
+using peer::compile;
+using peer::writePng;
 
 constexpr int kWidth = 1920;
 constexpr int kHeight = 1080;
@@ -64,46 +68,6 @@ void main() {
     }
     color = vec4(vec3(i), 1.0);
 })";
-
-GLuint compile(GLenum type, const char* source) {
-    const GLuint shader = glCreateShader(type);
-    glShaderSource(shader, 1, &source, nullptr);
-    glCompileShader(shader);
-    GLint ok = 0;
-    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        char log[2048];
-        glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-        std::fprintf(stderr, "shader: %s\n", log);
-        std::exit(1);
-    }
-    return shader;
-}
-
-void writePng(const std::vector<unsigned char>& rgba, const char* path) {
-    // Flip to top-down RGB, then the same libspng settings as illum's writer.
-    std::vector<unsigned char> rgb(static_cast<size_t>(kWidth) * kHeight * 3);
-    for (int y = 0; y < kHeight; ++y)
-        for (int x = 0; x < kWidth; ++x)
-            for (int c = 0; c < 3; ++c)
-                rgb[(static_cast<size_t>(y) * kWidth + x) * 3 + c] =
-                    rgba[(static_cast<size_t>(kHeight - 1 - y) * kWidth + x) * 4 + c];
-    spng_ctx* ctx = spng_ctx_new(SPNG_CTX_ENCODER);
-    FILE* f = std::fopen(path, "wb");
-    if (!f) std::exit(1);
-    spng_set_png_file(ctx, f);
-    spng_set_option(ctx, SPNG_IMG_COMPRESSION_LEVEL, 2);
-    spng_set_option(ctx, SPNG_FILTER_CHOICE, SPNG_FILTER_CHOICE_SUB | SPNG_FILTER_CHOICE_UP);
-    spng_ihdr ihdr{};
-    ihdr.width = kWidth;
-    ihdr.height = kHeight;
-    ihdr.bit_depth = 8;
-    ihdr.color_type = SPNG_COLOR_TYPE_TRUECOLOR;
-    spng_set_ihdr(ctx, &ihdr);
-    spng_encode_image(ctx, rgb.data(), rgb.size(), SPNG_FMT_PNG, SPNG_ENCODE_FINALIZE);
-    spng_ctx_free(ctx);
-    std::fclose(f);
-}
 
 }  // namespace
 
@@ -251,7 +215,7 @@ int main(int argc, char** argv) {
     if (output) {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
         glReadPixels(0, 0, kWidth, kHeight, GL_RGBA, GL_UNSIGNED_BYTE, buffer.data());
-        writePng(buffer, output);
+        writePng(buffer, kWidth, kHeight, output);
     }
     OSMesaDestroyContext(context);
     return 0;

@@ -49,7 +49,8 @@ inline Mesh make(int along = 2000, int around = 250) {
                 return static_cast<std::uint32_t>((ii % along) * around + (jj % around));
             };
             const std::uint32_t q[4] = {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)};
-            m.indices.insert(m.indices.end(), {q[0], q[1], q[2], q[0], q[2], q[3]});
+            // Counter-clockwise seen from outside: outward normals, back faces culled by GL.
+            m.indices.insert(m.indices.end(), {q[0], q[2], q[1], q[0], q[3], q[2]});
         }
     }
     m.normals.assign(m.positions.size(), glm::dvec3(0.0));

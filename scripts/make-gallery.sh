@@ -32,3 +32,6 @@ render rgb rgb --width 640 --height 360 --samples 4
 render depth-cue depth-cue --width 640 --height 360 --samples 4
 render refraction refraction --width 800 --height 450 --samples 4
 "$illum" render "$root/examples/mirror.yaml" -q -o "$out/mirror.png" --samples 4 && echo "$out/mirror.png"
+"$illum" render "$root/examples/meshes.yaml" -q -o "$out/meshes.png" && echo "$out/meshes.png"
+"$illum" render "$root/examples/obj/illum-models.yaml" -q -o "$out/obj-illum-models.png" &&
+    echo "$out/obj-illum-models.png"

@@ -24,7 +24,7 @@ packages=(
 )
 
 if [ "$mode" = bench ]; then
-    packages+=(povray libosmesa6-dev)
+    packages+=(povray libosmesa6-dev time)
 fi
 
 missing=()
@@ -58,7 +58,8 @@ case "$mode" in
         cmake --preset release >/dev/null
         cmake --build --preset release
         shift || true
-        exec "$here/bench/run-s1.sh" "$here/build/release" "$@"
+        "$here/bench/run-s1.sh" "$here/build/release" "$@"
+        exec "$here/bench/run-s2.sh" "$here/build/release" "$@"
         ;;
     *)
         echo "usage: scripts/setup.sh run|test|bench" >&2

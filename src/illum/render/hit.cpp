@@ -30,7 +30,7 @@ constexpr int kPacket = 16;
 }  // namespace
 
 LaneGeometry geometryOf(const detail::SceneData& d, unsigned geomID, unsigned primID, float u,
-                        float v) {
+                        float v, const float* ng) {
     LaneGeometry g;
     const auto setNormal = [&g](const Vec3& n) {
         g.nx = g.gx = static_cast<float>(n.x);
@@ -66,16 +66,24 @@ LaneGeometry geometryOf(const detail::SceneData& d, unsigned geomID, unsigned pr
             g.object = m.object;
             g.b1 = u;
             g.b2 = v;
-            // In float, as the lanes will use it: this runs for every mesh hit.
+            // In float, as the lanes will use it: this runs for every mesh hit. The face normal
+            // is Embree's Ng where the caller has it (cross(v1 − v0, v2 − v0), as here).
             const std::uint32_t* t = m.indices + 3 * static_cast<std::size_t>(primID);
             const float* p0 = m.positions + 3 * static_cast<std::size_t>(t[0]);
             const float* p1 = m.positions + 3 * static_cast<std::size_t>(t[1]);
             const float* p2 = m.positions + 3 * static_cast<std::size_t>(t[2]);
-            const float e1[3] = {p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]};
-            const float e2[3] = {p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]};
-            float fx = e1[1] * e2[2] - e1[2] * e2[1];
-            float fy = e1[2] * e2[0] - e1[0] * e2[2];
-            float fz = e1[0] * e2[1] - e1[1] * e2[0];
+            float fx = 0, fy = 0, fz = 0;
+            if (ng) {
+                fx = ng[0];
+                fy = ng[1];
+                fz = ng[2];
+            } else {
+                const float e1[3] = {p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]};
+                const float e2[3] = {p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]};
+                fx = e1[1] * e2[2] - e1[2] * e2[1];
+                fy = e1[2] * e2[0] - e1[0] * e2[2];
+                fz = e1[0] * e2[1] - e1[1] * e2[0];
+            }
             const float fl = std::sqrt(fx * fx + fy * fy + fz * fz);
             const float fs = fl > 0.0f ? (m.mirrored ? -1.0f : 1.0f) / fl : 0.0f;
             fx *= fs;
@@ -728,8 +736,9 @@ void ShadingContext::shadePacket(const RTCRayHit16& packet, const int* valid, Pa
     int count = 0;
     for (int lane = 0; lane < kPacket; ++lane) {
         if (!valid[lane] || packet.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
+        const float ng[3] = {packet.hit.Ng_x[lane], packet.hit.Ng_y[lane], packet.hit.Ng_z[lane]};
         geometry[lane] = geometryOf(data_, packet.hit.geomID[lane], packet.hit.primID[lane],
-                                    packet.hit.u[lane], packet.hit.v[lane]);
+                                    packet.hit.u[lane], packet.hit.v[lane], ng);
         // Insertion by key: the hits of one group end up side by side.
         const int key = keyOf(geometry[lane]);
         int j = count++;

@@ -71,9 +71,10 @@ struct LaneGeometry {
     float u = 0, v = 0;  ///< texture coordinates (textured meshes)
 };
 
-/// The hit of primitive `primID` of geometry `geomID` at barycentrics (u, v).
+/// The hit of primitive `primID` of geometry `geomID` at barycentrics (u, v); `ng` is
+/// Embree's geometric normal of the hit where the caller has it (saves reading the corners).
 LaneGeometry geometryOf(const detail::SceneData& data, unsigned geomID, unsigned primID,
-                        float u = 0.0f, float v = 0.0f);
+                        float u = 0.0f, float v = 0.0f, const float* ng = nullptr);
 
 /// The outward geometric normal at `position` on the surface `g` describes (for refraction:
 /// which side is inside).

@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# Scene S2 of BENCH.md (a 1,000,000-triangle mesh, 1920×1080, 1 spp, Blinn-Phong per pixel)
+# rendered by illum, Mesa's llvmpipe and POV-Ray 3.7 side by side, in interleaved rounds on
+# this machine; prints the medians, the ratios and illum's peak memory. make_s2 writes the
+# mesh first. Run through `scripts/setup.sh bench`, or directly: bench/run-s2.sh BUILD [ROUNDS].
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${1:-$root/build/release}
+rounds=${2:-5}
+illum=$build/illum
+bench=$build/bench/illum_bench
+llvmpipe=$build/bench/llvmpipe_s2
+make_s2=$build/bench/make_s2
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+export LP_NUM_THREADS=2 ILLUM_S2_DIR=$out
+
+for tool in "$illum" "$bench" "$llvmpipe" "$make_s2"; do
+    [ -x "$tool" ] || { echo "run-s2: $tool is missing (scripts/setup.sh bench builds it)" >&2; exit 1; }
+done
+command -v povray >/dev/null || { echo "run-s2: povray is missing (apt-get install povray)" >&2; exit 1; }
+[ -x /usr/bin/time ] || { echo "run-s2: /usr/bin/time is missing (apt-get install time)" >&2; exit 1; }
+
+echo "generating S2 in $out" >&2
+"$make_s2" "$out"
+
+now() { date +%s%N; }
+ms_since() { echo $(( ($(now) - $1) / 1000 )) | awk '{printf "%.1f", $1 / 1000}'; }
+median() { sort -g | awk '{v[NR] = $1} END {m = (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2; printf "%.1f\n", m}'; }
+gbench() {  # NAME FIELD: the median of Google Benchmark's repetitions (ms, or a counter)
+    "$bench" --benchmark_filter="$1" --benchmark_repetitions=3 --benchmark_min_time=0.2 \
+        --benchmark_format=csv 2>/dev/null | grep '_median"' | cut -d, -f"$2"
+}
+
+declare -A samples
+add() { samples[$1]+="$2"$'\n'; }
+for round in $(seq "$rounds"); do
+    echo "round $round/$rounds" >&2
+    add illumR "$(gbench 'BM_RenderS2/threads:2/' 3)"
+    add llvmR "$("$llvmpipe" "$out/s2.obj" --frames 9 | sed 's/render_ms=//')"
+    t=$(now)
+    /usr/bin/time -f '%M' -o "$out/rss" "$illum" render "$out/s2.obj" --scene "$out/s2.yaml" -q \
+        -o "$out/illum.png"
+    add illumP "$(ms_since "$t")"
+    add illumM "$(awk '{printf "%.1f", $1 / 1024}' "$out/rss")"
+    t=$(now); "$llvmpipe" "$out/s2.obj" --frames 0 -o "$out/llvm.png" >/dev/null; add llvmP "$(ms_since "$t")"
+    if [ "$round" -le 3 ]; then  # POV-Ray takes seconds a round: three are enough
+        t=$(now)
+        pov=$(cd "$out" && povray +Is2.pov +Opov.png +W1920 +H1080 +WT2 -A +Q3 -D +FN \
+            File_Gamma=1.0 2>&1 | tr '\r' '\n')
+        add povP "$(ms_since "$t")"
+        add povR "$(sed -n 's/.*Trace Time.*(\([0-9.]*\) seconds).*/\1/p' <<<"$pov" | awk '{print $1 * 1000}')"
+        add povParse "$(sed -n 's/.*Parse Time.*(\([0-9.]*\) seconds).*/\1/p' <<<"$pov" | awk '{print $1 * 1000}')"
+    fi
+done
+load=$(gbench 'BM_LoadObjS2' 3)
+build_ms=$(gbench 'BM_BuildS2' 3)
+# The counters by their column names.
+counter() {
+    "$bench" --benchmark_filter=BM_BuildS2 --benchmark_format=csv 2>/dev/null |
+        awk -F, -v want="\"$1\"" 'NR == 1 {for (i = 1; i <= NF; ++i) if ($i == want) c = i}
+                                   NR > 1 && c {v = $c} END {print v}'
+}
+scene_mib=$(counter scene_MiB)
+mesh_mib=$(counter mesh_float_MiB)
+
+m() { printf '%s' "${samples[$1]}" | grep -v '^$' | median; }
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN {printf "%.2f", a / b}'; }
+iR=$(m illumR) lR=$(m llvmR) pR=$(m povR) iP=$(m illumP) lP=$(m llvmP) pP=$(m povP)
+iM=$(m illumM) pParse=$(m povParse)
+budget=$(awk -v a="$mesh_mib" -v b="$scene_mib" 'BEGIN {printf "%.1f", 2.5 * (a + b)}')
+cat <<TABLE
+S2 "mesh", 1,000,000 triangles, 1920x1080, 1 spp, 2 threads, median of $rounds interleaved rounds ($(nproc) CPUs)
+
+| system | render (ms) | whole process, OBJ read to PNG written (ms) |
+|---|---|---|
+| illum | $iR | $iP |
+| Mesa llvmpipe (OSMesa, back-face culling, per-fragment Blinn-Phong) | $lR | $lP |
+| POV-Ray 3.7 (mesh2, +Q3; parse $pParse ms) | $pR | $pP |
+
+ratios (peer time / illum time, higher is better for illum):
+  render:        llvmpipe $(ratio "$lR" "$iR")x  POV-Ray $(ratio "$pR" "$iR")x
+  whole process: llvmpipe $(ratio "$lP" "$iP")x  POV-Ray $(ratio "$pP" "$iP")x
+
+illum in-process: OBJ read $load ms, scene build (Embree BVH) $build_ms ms
+illum peak memory (whole process, max RSS): $iM MiB; mesh floats $mesh_mib MiB + built scene
+  (Embree's vertex copy and BVH) $scene_mib MiB; 2.5x their sum = $budget MiB
+TABLE
