@@ -133,9 +133,17 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "llvmpipe_s2: cannot read the OBJ\n");
         return 1;
     }
-    const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE,
-                              OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 4,
-                              OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
+    const int attributes[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS,
+                              24,
+                              OSMESA_PROFILE,
+                              OSMESA_CORE_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION,
+                              4,
+                              OSMESA_CONTEXT_MINOR_VERSION,
+                              5,
+                              0};
     OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
     if (!context) return 1;
     std::vector<unsigned char> buffer(static_cast<size_t>(kWidth) * kHeight * 4);

@@ -50,7 +50,8 @@ int main(int argc, char** argv) {
                    "camera {{ right x*1920/1080 location <0, 0, -20> look_at <0, 0, 0> "
                    "angle 40 }}\n"
                    "light_source {{ <-10, 10, -15> color rgb 1 }}\n"
-                   "mesh2 {{\n vertex_vectors {{ {}", m.positions.size());
+                   "mesh2 {{\n vertex_vectors {{ {}",
+                   m.positions.size());
         // POV-Ray is left-handed: z is negated throughout.
         for (const auto& p : m.positions) fmt::print(f, ",<{:.6f},{:.6f},{:.6f}>", p.x, p.y, -p.z);
         fmt::print(f, " }}\n normal_vectors {{ {}", m.normals.size());

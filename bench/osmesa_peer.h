@@ -29,7 +29,8 @@ inline GLuint compile(GLenum type, const char* source) {
     return shader;
 }
 
-inline void writePng(const std::vector<unsigned char>& rgba, int width, int height, const char* path) {
+inline void writePng(const std::vector<unsigned char>& rgba, int width, int height,
+                     const char* path) {
     // Flip to top-down RGB, then the same libspng settings as illum's writer.
     std::vector<unsigned char> rgb(static_cast<size_t>(width) * height * 3);
     for (int y = 0; y < height; ++y)
@@ -53,6 +54,5 @@ inline void writePng(const std::vector<unsigned char>& rgba, int width, int heig
     spng_ctx_free(ctx);
     std::fclose(f);
 }
-
 
 }  // namespace peer

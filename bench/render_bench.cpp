@@ -118,11 +118,7 @@ void BM_RenderS2(benchmark::State& state) {
         benchmark::DoNotOptimize(image.pixels.data());
     }
 }
-BENCHMARK(BM_RenderS2)
-    ->Arg(2)
-    ->ArgName("threads")
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+BENCHMARK(BM_RenderS2)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

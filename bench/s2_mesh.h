@@ -56,8 +56,8 @@ inline Mesh make(int along = 2000, int around = 250) {
     m.normals.assign(m.positions.size(), glm::dvec3(0.0));
     for (std::size_t f = 0; f < m.indices.size(); f += 3) {
         const glm::dvec3& p0 = m.positions[m.indices[f]];
-        const glm::dvec3 e = glm::cross(m.positions[m.indices[f + 1]] - p0,
-                                        m.positions[m.indices[f + 2]] - p0);
+        const glm::dvec3 e =
+            glm::cross(m.positions[m.indices[f + 1]] - p0, m.positions[m.indices[f + 2]] - p0);
         for (int k = 0; k < 3; ++k) m.normals[m.indices[f + k]] += e;
     }
     // Tilt 35° about x.

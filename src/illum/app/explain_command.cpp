@@ -193,8 +193,8 @@ void printText(const SceneDescription& d, const PixelExplanation& e) {
             fmt::print("  diffuse_{} = f_att·Ip·{}kd·Od·(N·L) = {}·{}·{}{}·{}·{} = {}{}\n",
                        kChannel[c], visName, num(t.attenuation), num(light.intensity[c]),
                        d.shadows ? fmt::format("{}·", num(visRgb[c])) : shadowFactor,
-                       num(m.diffuse[c]), num(m.diffuseColor[c]), num(t.nDotL),
-                       num(t.diffuse[c]), d.model.diffuse ? "" : "   (off: model.terms)");
+                       num(m.diffuse[c]), num(m.diffuseColor[c]), num(t.nDotL), num(t.diffuse[c]),
+                       d.model.diffuse ? "" : "   (off: model.terms)");
         const double cosAlpha = std::max(blinn ? t.nDotH : t.rDotV, 0.0);
         for (int c = 0; c < 3; ++c)
             fmt::print(
@@ -205,8 +205,7 @@ void printText(const SceneDescription& d, const PixelExplanation& e) {
                 m.specularWeight == SpecularWeight::schlick
                     ? fmt::format("W({})", num(m.specular[c]))
                     : num(m.specular[c]),
-                num(m.specularColor[c]),
-                num(cosAlpha), num(m.shininess[c]), num(t.specular[c]),
+                num(m.specularColor[c]), num(cosAlpha), num(m.shininess[c]), num(t.specular[c]),
                 d.model.specular ? "" : "   (off: model.terms)");
     }
     if (m.specularWeight == SpecularWeight::schlick)

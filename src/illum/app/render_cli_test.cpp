@@ -106,8 +106,8 @@ TEST(RenderCli, AnObjModelRendersWithItsOwnScene) {
     // --scene overlays a scene file; --set reaches the MTL's materials by name.
     const std::string overlay = temp("overlay.yaml");
     std::ofstream(overlay) << "output: {width: 40, height: 20}\n";
-    r = runIllum("render " + model + " -q --scene " + overlay +
-                 " --set materials.plastic.n=5 -o " + out);
+    r = runIllum("render " + model + " -q --scene " + overlay + " --set materials.plastic.n=5 -o " +
+                 out);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(testing::readPng(out).height, 20);
     // --scene without an OBJ is a usage error.
@@ -135,8 +135,9 @@ TEST(RenderCli, ObjProblemsAreWarningsOrPositionedErrors) {
     fs::remove(badOut);
     r = runIllum("render " + dir + "/bad.obj -o " + badOut);
     EXPECT_EQ(r.exitCode, 1);
-    EXPECT_EQ(r.err, dir + "/bad.obj:3:7: error: vertex index 3 out of range (the file has 2 "
-                           "vertices)\n");
+    EXPECT_EQ(r.err, dir +
+                         "/bad.obj:3:7: error: vertex index 3 out of range (the file has 2 "
+                         "vertices)\n");
     EXPECT_FALSE(fs::exists(badOut));
     r = runIllum("render " + dir + "/none.obj -o " + badOut);
     EXPECT_EQ(r.exitCode, 1);

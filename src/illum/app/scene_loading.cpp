@@ -36,7 +36,7 @@ std::optional<SceneDescription> loadScene(const SceneFlags& flags, const char* c
             return std::nullopt;
         }
         SceneDescription scene =
-            flags.scene.empty()     ? loadSceneString(defaultSceneText(), "phong-grid.yaml", overrides)
+            flags.scene.empty() ? loadSceneString(defaultSceneText(), "phong-grid.yaml", overrides)
             : isObjPath(flags.scene) ? loadObjScene(flags.scene, flags.overlay, overrides)
                                      : loadSceneFile(flags.scene, overrides);
         // What was approximated or ignored, once each.

@@ -66,9 +66,13 @@ SpecularModel parseSpecularModel(const std::string& name) {
 
 Material readMaterial(const YAML::Node& node, const Source& file,
                       std::array<std::optional<YAML::Node>, 5>* maps) {
-    std::vector<std::string> keys = {"ka", "kd", "ks", "n", "color", "specular_color", "kr", "kt",
-                                     "ior", "transmission_color", "emission", "opacity", "fresnel",
-                                     "specular_weight"};
+    std::vector<std::string> keys = {"ka",       "kd",
+                                     "ks",       "n",
+                                     "color",    "specular_color",
+                                     "kr",       "kt",
+                                     "ior",      "transmission_color",
+                                     "emission", "opacity",
+                                     "fresnel",  "specular_weight"};
     static constexpr const char* kMapKeys[5] = {"map_ka", "map_kd", "map_ks", "map_d", "map_ke"};
     if (maps) keys.insert(keys.end(), std::begin(kMapKeys), std::end(kMapKeys));
     const MapReader map(node, file, "material", keys);

@@ -100,8 +100,8 @@ bool parseFloat(const char*& p, const char* end, float& out, Chunk& chunk) {
 }
 
 // Reads `count` numbers (and ignores up to `optional` more, e.g. vt's w or v's colour).
-bool parseFloats(const char*& p, const char* end, int count, int optional,
-                 std::vector<float>& out, Chunk& chunk) {
+bool parseFloats(const char*& p, const char* end, int count, int optional, std::vector<float>& out,
+                 Chunk& chunk) {
     for (int i = 0; i < count; ++i) {
         float f = 0.0f;
         if (!parseFloat(p, end, f, chunk)) return false;
@@ -141,8 +141,9 @@ bool parseIndex(const char*& p, const char* end, std::size_t localCount, std::si
     }
     if (raw > kMaxIndex || raw < -kMaxIndex) {
         if (!chunk.error)
-            chunk.error = ParseError{start, "index out of range (illum reads up to 2,147,483,647 "
-                                            "of each)"};
+            chunk.error = ParseError{start,
+                                     "index out of range (illum reads up to 2,147,483,647 "
+                                     "of each)"};
         return false;
     }
     if (raw > 0) {
@@ -176,7 +177,9 @@ bool parseFace(const char*& p, const char* end, const char* lineStart, Chunk& ch
             }
         }
         if (p < end && !isSpace(*p) && *p != '\n' && *p != '#') {
-            if (!chunk.error) chunk.error = ParseError{p, "malformed face corner (expected v, v/vt, v//vn or v/vt/vn)"};
+            if (!chunk.error)
+                chunk.error =
+                    ParseError{p, "malformed face corner (expected v, v/vt, v//vn or v/vt/vn)"};
             return false;
         }
         chunk.corners.insert(chunk.corners.end(), {v, vt, vn});
@@ -353,8 +356,8 @@ struct MtlLine {
 
 // Which keys each material of an MTL file sets, with their lines (tinyobjloader keeps no
 // positions, and its defaults do not tell "absent" from "zero").
-std::map<std::string, std::vector<MtlLine>> scanMtl(const std::string& text,
-                                                      std::vector<std::pair<int, std::string>>& newmtl) {
+std::map<std::string, std::vector<MtlLine>> scanMtl(
+    const std::string& text, std::vector<std::pair<int, std::string>>& newmtl) {
     std::map<std::string, std::vector<MtlLine>> keys;
     std::istringstream in(text);
     std::string line;
@@ -387,9 +390,9 @@ double exact(tinyobj::real_t f) {
 Rgb rgbOf(const tinyobj::real_t* c) { return {exact(c[0]), exact(c[1]), exact(c[2])}; }
 
 const std::set<std::string>& supportedMtlKeys() {
-    static const std::set<std::string> keys = {"Ka", "Kd", "Ks", "Ke", "Ns", "Ni", "d", "Tr",
-                                               "Tf", "illum", "map_Ka", "map_Kd", "map_Ks",
-                                               "map_d"};
+    static const std::set<std::string> keys = {"Ka",     "Kd",     "Ks",     "Ke",   "Ns",
+                                               "Ni",     "d",      "Tr",     "Tf",   "illum",
+                                               "map_Ka", "map_Kd", "map_Ks", "map_d"};
     return keys;
 }
 
@@ -402,7 +405,8 @@ std::string fileKey(const std::string& path) {
     std::error_code ec;
     const auto size = std::filesystem::file_size(path, ec);
     const auto time = std::filesystem::last_write_time(path, ec).time_since_epoch().count();
-    return fmt::format("{}|{}|{}", std::filesystem::weakly_canonical(path, ec).string(), size, time);
+    return fmt::format("{}|{}|{}", std::filesystem::weakly_canonical(path, ec).string(), size,
+                       time);
 }
 
 template <typename T, typename Load>
@@ -419,7 +423,6 @@ std::shared_ptr<const T> cached(const std::string& path, Load&& load) {
     cache[key] = loaded;
     return loaded;
 }
-
 
 std::shared_ptr<const Texture> readTexture(const std::string& path) {
     int width = 0, height = 0, channels = 0;
@@ -521,8 +524,9 @@ void readMtlString(const std::string& text, const std::string& name, const std::
             case 8:
                 m.reflection = ks;
                 if (model == 8)
-                    warnAt(illumLine, "illum 8 (reflection without ray tracing) is approximated "
-                                      "by illum 3 (ray-traced reflection)");
+                    warnAt(illumLine,
+                           "illum 8 (reflection without ray tracing) is approximated "
+                           "by illum 3 (ray-traced reflection)");
                 break;
             case 5:  // + Fresnel reflection
                 m.reflection = ks;
@@ -538,16 +542,18 @@ void readMtlString(const std::string& text, const std::string& name, const std::
                 if (model == 4 || model == 9) m.ior = 1.0;
                 if (model == 7) m.fresnel = FresnelMode::schlick;
                 if (model == 9)
-                    warnAt(illumLine, "illum 9 (glass without ray-traced reflection) is "
-                                      "approximated by illum 4 (glass, ray-traced reflection)");
+                    warnAt(illumLine,
+                           "illum 9 (glass without ray-traced reflection) is "
+                           "approximated by illum 4 (glass, ray-traced reflection)");
                 if (!transparent)
                     warnAt(illumLine, fmt::format("illum {} asks for transparency but d is 1 (or "
                                                   "Tr 0): the material is opaque",
                                                   model));
                 break;
             case 10:
-                warnAt(illumLine, "illum 10 (shadows on invisible surfaces) is not supported; "
-                                  "shaded as illum 2");
+                warnAt(illumLine,
+                       "illum 10 (shadows on invisible surfaces) is not supported; "
+                       "shaded as illum 2");
                 break;
             default:
                 warnAt(illumLine, fmt::format("illum {} is not a valid illumination model (0-10); "
@@ -567,8 +573,8 @@ void readMtlString(const std::string& text, const std::string& name, const std::
             try {
                 map.texture = loadTexture(path);
             } catch (const Error& e) {
-                warnAt(line, fmt::format("{} '{}' cannot be read ({}); ignored", key, path,
-                                         e.message()));
+                warnAt(line,
+                       fmt::format("{} '{}' cannot be read ({}); ignored", key, path, e.message()));
                 path.clear();
                 return;
             }
@@ -590,8 +596,9 @@ void readMtlString(const std::string& text, const std::string& name, const std::
         materials.push_back(std::move(out));
     }
     (void)warn;  // tinyobjloader's own warnings duplicate ours, without lines
-    std::stable_sort(warnings.begin() + static_cast<std::ptrdiff_t>(firstWarning), warnings.end(),
-                     [](const Warning& a, const Warning& b) { return a.where.line < b.where.line; });
+    std::stable_sort(
+        warnings.begin() + static_cast<std::ptrdiff_t>(firstWarning), warnings.end(),
+        [](const Warning& a, const Warning& b) { return a.where.line < b.where.line; });
 }
 
 namespace {
@@ -618,12 +625,16 @@ ObjModel parseObj(const char* data, std::size_t size, const std::string& name,
     tbb::parallel_for(std::size_t{0}, chunks.size(), [&](std::size_t i) {
         parseChunk(chunks[i]);
         if (release) {
-            // Parsed text need not stay resident (the file is 3× the mesh it holds).
-            const auto first = (reinterpret_cast<std::uintptr_t>(chunks[i].begin) + page - 1) /
-                               page * page;
-            const auto last = reinterpret_cast<std::uintptr_t>(chunks[i].end) / page * page;
-            if (last > first)
-                ::madvise(reinterpret_cast<void*>(first), last - first, MADV_DONTNEED);
+            // Parsed text need not stay resident (the file is 3× the mesh it holds): the
+            // whole pages inside the chunk go back to the page cache.
+            const auto begin = reinterpret_cast<std::uintptr_t>(chunks[i].begin);
+            const auto end = reinterpret_cast<std::uintptr_t>(chunks[i].end);
+            const std::uintptr_t skip = (page - begin % page) % page;
+            if (end > begin + skip) {
+                const std::uintptr_t length = (end - begin - skip) / page * page;
+                char* first = const_cast<char*>(chunks[i].begin) + skip;
+                if (length > 0) ::madvise(first, length, MADV_DONTNEED);
+            }
         }
     });
     const Positions where(name, chunks);
@@ -658,7 +669,8 @@ ObjModel parseObj(const char* data, std::size_t size, const std::string& name,
         const auto cornerPosition = [&](std::size_t slotIndex) {
             const std::size_t corner = slotIndex / 3;
             std::size_t first = 0, f = 0;
-            while (f < c.faceSize.size() && first + c.faceSize[f] <= corner) first += c.faceSize[f++];
+            while (f < c.faceSize.size() && first + c.faceSize[f] <= corner)
+                first += c.faceSize[f++];
             return cornerAt(c.begin + c.faceAt[f], c.end, corner - first);
         };
         bool relativeBad = false;
@@ -666,10 +678,10 @@ ObjModel parseObj(const char* data, std::size_t size, const std::string& name,
             const std::int64_t absolute = static_cast<std::int64_t>(before[slotIndex % 3]) + local;
             if (absolute < 0) {
                 if (!rangeError[i])
-                    rangeError[i] = ParseError{
-                        cornerPosition(slotIndex),
-                        fmt::format("relative {} index points before the first {}",
-                                    kWhat[slotIndex % 3], kWhat[slotIndex % 3])};
+                    rangeError[i] =
+                        ParseError{cornerPosition(slotIndex),
+                                   fmt::format("relative {} index points before the first {}",
+                                               kWhat[slotIndex % 3], kWhat[slotIndex % 3])};
                 relativeBad = true;
                 continue;
             }
@@ -695,7 +707,8 @@ ObjModel parseObj(const char* data, std::size_t size, const std::string& name,
                 allHaveVn[i] = 0;
             else
                 anyVn[i] = 1;
-            if ((idx[1] != kMissing && idx[1] != idx[0]) || (idx[2] != kMissing && idx[2] != idx[0]))
+            if ((idx[1] != kMissing && idx[1] != idx[0]) ||
+                (idx[2] != kMissing && idx[2] != idx[0]))
                 direct[i] = 0;
         }
     });
@@ -725,12 +738,12 @@ ObjModel parseObj(const char* data, std::size_t size, const std::string& name,
         std::vector<float> out(total * width);
         tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
             const std::vector<float>& src = chunks[i].*member;
-            std::copy(src.begin(), src.end(),
-                      out.begin() + static_cast<std::ptrdiff_t>(
-                                        (member == &Chunk::v    ? vBefore[i]
-                                         : member == &Chunk::vt ? vtBefore[i]
-                                                                : vnBefore[i]) *
-                                        width));
+            std::copy(
+                src.begin(), src.end(),
+                out.begin() + static_cast<std::ptrdiff_t>((member == &Chunk::v    ? vBefore[i]
+                                                           : member == &Chunk::vt ? vtBefore[i]
+                                                                                  : vnBefore[i]) *
+                                                          width));
         });
         return out;
     };
@@ -776,8 +789,8 @@ ObjModel parseObj(const char* data, std::size_t size, const std::string& name,
         mesh.faceGroup.resize(triangles);
     }
 
-    const bool directIndices = all(direct) && (!useVt || vtCount >= vCount) &&
-                               (!useVn || vnCount >= vCount);
+    const bool directIndices =
+        all(direct) && (!useVt || vtCount >= vCount) && (!useVn || vnCount >= vCount);
     if (directIndices) {
         // v, vt and vn agree everywhere (the common export): the OBJ's vertices as they are.
         tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
@@ -806,7 +819,9 @@ ObjModel parseObj(const char* data, std::size_t size, const std::string& name,
         // One vertex per distinct (v, vt, vn).
         struct KeyHash {
             std::size_t operator()(const std::array<Index, 3>& k) const {
-                const auto h = [](Index x) { return static_cast<std::size_t>(static_cast<std::uint32_t>(x)); };
+                const auto h = [](Index x) {
+                    return static_cast<std::size_t>(static_cast<std::uint32_t>(x));
+                };
                 return h(k[0]) * 73856093u ^ h(k[1]) * 19349663u ^ h(k[2]) * 83492791u;
             }
         };
@@ -927,7 +942,8 @@ ObjModel readObjString(const std::string& text, const std::string& name,
 }
 
 std::shared_ptr<const ObjModel> loadObjCached(const std::string& path) {
-    return cached<ObjModel>(path, [&] { return std::make_shared<const ObjModel>(readObjFile(path)); });
+    return cached<ObjModel>(path,
+                            [&] { return std::make_shared<const ObjModel>(readObjFile(path)); });
 }
 
 ObjModel readObjFile(const std::string& path) {

@@ -20,27 +20,26 @@ namespace fs = std::filesystem;
 class ObjFiles : public ::testing::Test {
   protected:
     void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("illum-obj-" + std::string(::testing::UnitTest::GetInstance()
-                                               ->current_test_info()
-                                               ->name()));
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
+        folder = fs::temp_directory_path() /
+                 ("illum-obj-" +
+                  std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        fs::remove_all(folder);
+        fs::create_directories(folder);
     }
-    void TearDown() override { fs::remove_all(dir_); }
+    void TearDown() override { fs::remove_all(folder); }
     std::string write(const std::string& name, const std::string& text) const {
-        const fs::path p = dir_ / name;
+        const fs::path p = folder / name;
         std::ofstream(p, std::ios::binary) << text;
         return p.string();
     }
     // A 2×2 texture: red, green / blue, white (top row first), sRGB-encoded bytes.
     std::string writeTexture(const std::string& name) const {
-        const fs::path p = dir_ / name;
+        const fs::path p = folder / name;
         const std::vector<std::uint8_t> rgb = {255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255};
         writePng8(rgb, 2, 2, p.string(), true);
         return p.string();
     }
-    fs::path dir_;
+    fs::path folder;
 };
 
 std::string errorOf(const std::string& text) {
@@ -95,7 +94,8 @@ TEST_F(ObjFiles, MalformedFilesNameLineAndColumn) {
               "m.obj:2:3: error: OBJ indices start at 1; 0 is invalid");
     EXPECT_EQ(errorOf("v 0 zero 0\n"), "m.obj:1:5: error: expected a number");
     EXPECT_EQ(errorOf("v 0 nan 0\n"), "m.obj:1:5: error: the number must be finite");
-    EXPECT_EQ(errorOf("v 1 2 3 4 5 6 7 8\n"), "m.obj:1:17: error: unexpected text after the numbers");
+    EXPECT_EQ(errorOf("v 1 2 3 4 5 6 7 8\n"),
+              "m.obj:1:17: error: unexpected text after the numbers");
     EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/x 2 3\n"),
               "m.obj:4:5: error: expected a texture coordinate index");
     EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1x 2 3\n"),
@@ -113,7 +113,8 @@ TEST_F(ObjFiles, UnsupportedStatementsAndDegenerateFacesAreCountedWarnings) {
         "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\nl 2 3\nf 1 2 3\nf 1 1 2\ncurv 0 1 1 2\n", "m.obj");
     EXPECT_EQ(m.mesh.triangleCount(), 1u);
     ASSERT_EQ(m.warnings.size(), 3u);
-    EXPECT_EQ(toString(m.warnings[0]), "m.obj: warning: 1 degenerate triangles (zero area) skipped");
+    EXPECT_EQ(toString(m.warnings[0]),
+              "m.obj: warning: 1 degenerate triangles (zero area) skipped");
     EXPECT_EQ(toString(m.warnings[1]),
               "m.obj:8: warning: 'curv' is not supported by illum; 1 such line ignored");
     EXPECT_EQ(toString(m.warnings[2]),
@@ -134,9 +135,9 @@ TEST_F(ObjFiles, MtlKeysMapOntoTheLecturesModel) {
           "newmtl flat\nKd 0.2 0.4 0.6\nillum 0\n"
           "newmtl veil\nKd 0.5 0.5 0.5\nd 0.25\nillum 2\n"
           "newmtl fresnel\nKs 0.5 0.5 0.5\nNi 1.33\nillum 5\n");
-    const std::string obj = write(
-        "m.obj",
-        "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl plastic\nf 1 2 3\nusemtl glass\nf 1 2 3\n");
+    const std::string obj = write("m.obj",
+                                  "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl plastic\nf 1 2 "
+                                  "3\nusemtl glass\nf 1 2 3\n");
     const ObjModel m = readObjFile(obj);
     ASSERT_EQ(m.materials.size(), 8u);
     EXPECT_EQ(m.mesh.groups, (std::vector<std::string>{"plastic", "glass"}));
@@ -161,14 +162,14 @@ TEST_F(ObjFiles, MtlKeysMapOntoTheLecturesModel) {
     EXPECT_EQ(mirror.transmission, Rgb(0.0));
 
     const Material& glass = m.materials[2].material;  // illum 7: refraction + Fresnel
-    EXPECT_NEAR(glass.transmission.r, 0.9, 1e-6);      // kt = 1 − d
+    EXPECT_NEAR(glass.transmission.r, 0.9, 1e-6);     // kt = 1 − d
     EXPECT_EQ(glass.transmissionColor, Rgb(1.0, 0.9, 0.8));
     EXPECT_NEAR(glass.ior, 1.5, 1e-6);
     EXPECT_EQ(glass.fresnel, FresnelMode::schlick);
     EXPECT_EQ(glass.reflection, Rgb(0.2, 0.2, 0.2));
 
     const Material& window = m.materials[3].material;  // illum 4: glass without bending
-    EXPECT_NEAR(window.transmission.r, 0.75, 1e-6);     // Tr = 1 − d
+    EXPECT_NEAR(window.transmission.r, 0.75, 1e-6);    // Tr = 1 − d
     EXPECT_EQ(window.ior, 1.0);
 
     const Material& lamp = m.materials[4].material;  // Ke, and illum 1: no highlight
@@ -180,7 +181,7 @@ TEST_F(ObjFiles, MtlKeysMapOntoTheLecturesModel) {
     EXPECT_EQ(flat.diffuse, Rgb(0.0));
     EXPECT_EQ(flat.ambient, Rgb(0.0));
 
-    EXPECT_NEAR(m.materials[6].material.opacity, 0.25, 1e-6);  // d outside glass: dissolve
+    EXPECT_NEAR(m.materials[6].material.opacity, 0.25, 1e-6);          // d outside glass: dissolve
     EXPECT_EQ(m.materials[7].material.fresnel, FresnelMode::schlick);  // illum 5
     EXPECT_EQ(m.materials[7].material.reflection, Rgb(0.5, 0.5, 0.5));
     EXPECT_TRUE(m.warnings.empty()) << toString(m.warnings.front());
@@ -197,18 +198,20 @@ TEST_F(ObjFiles, UnsupportedMtlPartsAreWarningsWithTheirLines) {
     const ObjModel m = readObjFile(obj);
     std::vector<std::string> lines;
     for (const Warning& w : m.warnings) lines.push_back(toString(w));
-    const std::string mtl = (dir_ / "m.mtl").string();
+    const std::string mtl = (folder / "m.mtl").string();
     const std::vector<std::string> expected = {
         mtl + ":3: warning: 'bump' is not supported by illum; ignored",
-        mtl + ":4: warning: illum 8 (reflection without ray tracing) is approximated by illum 3 "
-              "(ray-traced reflection)",
-        mtl + ":6: warning: illum 6 asks for transparency but d is 1 (or Tr 0): the material is "
-              "opaque",
-        mtl + ":8: warning: map_Kd '" + (dir_ / "missing.png").string() +
+        mtl +
+            ":4: warning: illum 8 (reflection without ray tracing) is approximated by illum 3 "
+            "(ray-traced reflection)",
+        mtl +
+            ":6: warning: illum 6 asks for transparency but d is 1 (or Tr 0): the material is "
+            "opaque",
+        mtl + ":8: warning: map_Kd '" + (folder / "missing.png").string() +
             "' cannot be read (cannot read the texture: can't fopen); ignored",
         mtl + ":9: warning: illum 12 is not a valid illumination model (0-10); shaded as illum 2",
-        obj + ":2: warning: cannot open the material library '" + (dir_ / "nowhere.mtl").string() +
-            "'; its materials get the default material",
+        obj + ":2: warning: cannot open the material library '" +
+            (folder / "nowhere.mtl").string() + "'; its materials get the default material",
     };
     EXPECT_EQ(lines, expected);
 }

@@ -329,8 +329,8 @@ ObjectDescription readObject(const YAML::Node& node, SceneDescription& scene, co
         } else if (type == "icosphere") {
             mesh = makeIcosphere(readCount("subdivisions", 3, 0, 8));
             const double r = readPositive("radius", 1.0);
-            placement = glm::translate(glm::dmat4(1.0), center) *
-                        glm::scale(glm::dmat4(1.0), Vec3(r));
+            placement =
+                glm::translate(glm::dmat4(1.0), center) * glm::scale(glm::dmat4(1.0), Vec3(r));
         } else if (type == "torus") {
             const double major = readPositive("major", 1.0);
             const double minor = readPositive("minor", 0.35);
@@ -568,13 +568,12 @@ SceneDescription loadSceneWithDefaults(const std::string& defaults, const std::s
     source.overrides = overrides;
     source.defaultsLine = source.lineCount + static_cast<int>(overrides.size());
     source.defaultsName = defaultsName;
-    YAML::Node root = overlayPath.empty() ? YAML::Node(YAML::NodeType::Map)
-                                          : loadString(text, overlayPath);
+    YAML::Node root =
+        overlayPath.empty() ? YAML::Node(YAML::NodeType::Map) : loadString(text, overlayPath);
     if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
     if (!root.IsMap()) fail(root, source, "the scene must be a mapping");
-    const YAML::Node generated =
-        loadString(std::string(static_cast<std::size_t>(source.defaultsLine), '\n') + defaults,
-                   defaultsName);
+    const YAML::Node generated = loadString(
+        std::string(static_cast<std::size_t>(source.defaultsLine), '\n') + defaults, defaultsName);
     mergeDefaults(root, generated, true);
     SceneDescription scene = readScene(root, source);
     scene.name = stem(defaultsName);

@@ -171,7 +171,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "shiny2", "undefined material 'shiny2' (did you mean 'shiny'?)"},
         BadScene{"ZeroRadius", "objects:\n  - {type: sphere, center: [0, 0, 0], radius: 0}\n", "0}",
                  "radius must be > 0"},
-        BadScene{"UnknownObjectType", "objects:\n  - {type: cylinder, min: [0, 0, 0]}\n", "cylinder",
+        BadScene{"UnknownObjectType", "objects:\n  - {type: cylinder, min: [0, 0, 0]}\n",
+                 "cylinder",
                  "unknown value 'cylinder' (expected one of: sphere, plane, box, mesh, "
                  "icosphere, torus, cube)"},
         BadScene{"BoxInsideOut", "objects:\n  - {type: box, min: [1, 1, 1], max: [0, 2, 2]}\n",

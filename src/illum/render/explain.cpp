@@ -62,8 +62,8 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y) {
     const SurfaceHit h =
         context.surfaceHit(origin, direction, static_cast<double>(packet.ray.tfar[0]), g);
     e.surface = {h.position, h.normal};
-    e.shading = g.mesh >= 0 ? data.meshes[static_cast<std::size_t>(g.mesh)].mode
-                            : ShadingMode::phong;
+    e.shading =
+        g.mesh >= 0 ? data.meshes[static_cast<std::size_t>(g.mesh)].mode : ShadingMode::phong;
     e.isMesh = g.mesh >= 0;
     e.barycentric = {1.0 - g.b1 - g.b2, g.b1, g.b2};
     e.distance = glm::length(h.hitPoint - e.ray.origin);
@@ -78,14 +78,14 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y) {
     const V3<double> dir3{h.direction.x, h.direction.y, h.direction.z};
     const V3<double> toViewer = context.toViewer(dir3);
     e.factors = context.factorsAt(g);
-    e.breakdown = context.localTerms(h, Vec3(toViewer.x, toViewer.y, toViewer.z), e.visibility,
-                                     e.lights);
+    e.breakdown =
+        context.localTerms(h, Vec3(toViewer.x, toViewer.y, toViewer.z), e.visibility, e.lights);
     e.composite = e.breakdown.total;
     const Material& m = d.materials[g.material];
     if (d.maxDepth >= 1 && (m.reflection != Rgb(0.0) || m.transmission != Rgb(0.0))) {
-        const ShadingContext::SecondaryTerms st = context.secondaryTerms(
-            h.position, outwardNormal(g, h.position), h.direction, m, 1, shadowRays,
-            outwardShadingNormal(g, h.position));
+        const ShadingContext::SecondaryTerms st =
+            context.secondaryTerms(h.position, outwardNormal(g, h.position), h.direction, m, 1,
+                                   shadowRays, outwardShadingNormal(g, h.position));
         e.secondary = true;
         e.reflected = st.reflected;
         e.transmitted = st.transmitted;
@@ -98,8 +98,8 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y) {
     }
     if (d.maxDepth >= 1 && e.factors.opacity < 1.0) {
         const Vec3 through = glm::normalize(direction);
-        e.behind = context.traceSecondary(h.hitPoint + context.offset() * through, through, 1,
-                                          shadowRays);
+        e.behind =
+            context.traceSecondary(h.hitPoint + context.offset() * through, through, 1, shadowRays);
         e.composite = e.factors.opacity * e.composite + (1.0 - e.factors.opacity) * e.behind;
     }
     e.afterDepthCue = e.composite;

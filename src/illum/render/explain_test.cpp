@@ -18,8 +18,7 @@ namespace {
 class ExplainLecture : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ExplainLecture, TotalEqualsTheRenderedPixel) {
-    const std::string path =
-        std::string(ILLUM_SOURCE_DIR) + "/examples/" + GetParam() + ".yaml";
+    const std::string path = std::string(ILLUM_SOURCE_DIR) + "/examples/" + GetParam() + ".yaml";
     const Scene scene(
         loadSceneFile(path, {"output.width=64", "output.height=36", "output.samples=1"}));
     const Image image = render(scene);
@@ -50,7 +49,8 @@ TEST_P(ExplainLecture, TotalEqualsTheRenderedPixel) {
             if (e.isMesh && e.shading == ShadingMode::gouraud) continue;  // no per-light terms
             const SurfaceFactors& f = e.factors;
             Rgb perLight(0.0);
-            for (const LightTerms& t : e.lights) perLight += f.diffuse * t.diffuse + f.specular * t.specular;
+            for (const LightTerms& t : e.lights)
+                perLight += f.diffuse * t.diffuse + f.specular * t.specular;
             for (int c = 0; c < 3; ++c)
                 EXPECT_NEAR(perLight[c], e.breakdown.diffuse[c] + e.breakdown.specular[c], 1e-12);
         }
@@ -67,7 +67,8 @@ INSTANTIATE_TEST_SUITE_P(Scenes, ExplainLecture,
                                            "meshes", "obj/illum-models"),
                          [](const auto& param) {
                              std::string n = param.param;
-                             for (char& c : n) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+                             for (char& c : n)
+                                 c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
                              return n;
                          });
 

@@ -36,8 +36,7 @@ class Golden : public ::testing::TestWithParam<GoldenCase> {};
 
 TEST_P(Golden, MatchesTheReference) {
     const GoldenCase& g = GetParam();
-    const std::string scenePath =
-        std::string(ILLUM_SOURCE_DIR) + "/examples/" + g.scene + ".yaml";
+    const std::string scenePath = std::string(ILLUM_SOURCE_DIR) + "/examples/" + g.scene + ".yaml";
     const std::string goldenPath =
         std::string(ILLUM_SOURCE_DIR) + "/tests/golden/" + g.name + ".png";
     SceneDescription description = loadSceneFile(scenePath, g.overrides);
@@ -97,15 +96,18 @@ std::string goldenName(const ::testing::TestParamInfo<GoldenCase>& info) {
 INSTANTIATE_TEST_SUITE_P(
     Lecture, Golden,
     ::testing::Values(
-        GoldenCase{"phong-grid", "lecture/phong-grid", {}}, GoldenCase{"ambient-only", "lecture/ambient-only", {}},
+        GoldenCase{"phong-grid", "lecture/phong-grid", {}},
+        GoldenCase{"ambient-only", "lecture/ambient-only", {}},
         GoldenCase{"diffuse-only", "lecture/diffuse-only", {}},
         GoldenCase{"ambient-diffuse", "lecture/ambient-diffuse", {}},
         GoldenCase{"attenuation-none", "lecture/attenuation", {"lights.0.attenuation=none"}},
         GoldenCase{"attenuation-linear", "lecture/attenuation", {"lights.0.attenuation=linear"}},
-        GoldenCase{"attenuation-quadratic", "lecture/attenuation", {"lights.0.attenuation=quadratic"}},
+        GoldenCase{
+            "attenuation-quadratic", "lecture/attenuation", {"lights.0.attenuation=quadratic"}},
         GoldenCase{"attenuation-polynomial", "lecture/attenuation", {}},
         GoldenCase{"attenuation-faces", "lecture/attenuation-faces", {}},
-        GoldenCase{"attenuation-faces-none", "lecture/attenuation-faces", {"lights.0.attenuation=none"}},
+        GoldenCase{
+            "attenuation-faces-none", "lecture/attenuation-faces", {"lights.0.attenuation=none"}},
         GoldenCase{"phong-vs-blinn-phong", "lecture/phong-vs-blinn", {}},
         GoldenCase{"phong-vs-blinn-blinn", "lecture/phong-vs-blinn", {"model.specular=blinn"}},
         GoldenCase{"rgb", "lecture/rgb", {}}, GoldenCase{"depth-cue", "lecture/depth-cue", {}},

@@ -183,10 +183,9 @@ ShadingContext::ShadingContext(const detail::SceneData& data, const Camera& came
                         if (d.shadows)
                             for (std::size_t l = 0; l < d.lights.size(); ++l)
                                 visibility[l] = lightVisibility(p, n, d.lights[l], rays);
-                        const Breakdown b =
-                            shade({p, n}, v, material, d.ambient, d.lights, d.model,
-                                  d.shadows ? std::span<const Rgb>(visibility)
-                                            : std::span<const Rgb>());
+                        const Breakdown b = shade(
+                            {p, n}, v, material, d.ambient, d.lights, d.model,
+                            d.shadows ? std::span<const Rgb>(visibility) : std::span<const Rgb>());
                         float* o = &out[18 * vtx + 9 * static_cast<std::size_t>(side)];
                         for (int c = 0; c < 3; ++c) {
                             o[c] = static_cast<float>(b.ambient[c]);
@@ -248,8 +247,8 @@ SurfaceHit ShadingContext::surfaceHit(const Vec3& origin, const Vec3& direction,
     const V3<double> center{g.cx, g.cy, g.cz};
     const V3<double> fixed{g.nx, g.ny, g.nz};
     const V3<double> geometric{g.gx, g.gy, g.gz};
-    const HitGeometryT<double> h = hitGeometryT(o, dir, t, g.sphere, center,
-                                                static_cast<double>(g.radius), fixed, geometric);
+    const HitGeometryT<double> h =
+        hitGeometryT(o, dir, t, g.sphere, center, static_cast<double>(g.radius), fixed, geometric);
     SurfaceHit s;
     s.geometry = g;
     s.hitPoint = s.position = Vec3(h.position.x, h.position.y, h.position.z);
@@ -286,8 +285,8 @@ Breakdown ShadingContext::localTerms(const SurfaceHit& hit, const Vec3& toViewer
         b.emission = m.emission;
         for (LightTerms& l : perLight) l = LightTerms{};
     } else {
-        b = shade({hit.position, hit.normal}, toViewer, m, d.ambient, d.lights, d.model,
-                  visibility, perLight);
+        b = shade({hit.position, hit.normal}, toViewer, m, d.ambient, d.lights, d.model, visibility,
+                  perLight);
     }
     if (g.textured) {
         const SurfaceFactors f = factorsAt(g);
@@ -460,8 +459,8 @@ ShadingContext::FourResult ShadingContext::shadeFour(const V3<Float4>& o, const 
             }
             return f;
         };
-        sums = shadeT<Float4>(p, n, v, m, d.ambient, d.lights, d.model, visibilityOf,
-                              Detail::sums, [&r](std::size_t i, const LightTermsT<Float4>& terms) {
+        sums = shadeT<Float4>(p, n, v, m, d.ambient, d.lights, d.model, visibilityOf, Detail::sums,
+                              [&r](std::size_t i, const LightTermsT<Float4>& terms) {
                                   if (i == 0) r.nDotL = terms.nDotL;
                               });
     }
@@ -528,16 +527,15 @@ ShadingContext::FourResult ShadingContext::shadeFour(const V3<Float4>& o, const 
                 g.sphere[k]
                     ? glm::normalize(position - Vec3(g.center.x[k], g.center.y[k], g.center.z[k]))
                     : Vec3(0.0);
-            const Vec3 outward =
-                g.sphere[k] ? sphereNormal
-                            : Vec3(g.geometric.x[k], g.geometric.y[k], g.geometric.z[k]);
-            const Vec3 shadingOutward =
-                g.sphere[k] ? sphereNormal
-                : g.lanes[k] ? outwardShadingNormal(*g.lanes[k], position)
-                             : outward;
+            const Vec3 outward = g.sphere[k]
+                                     ? sphereNormal
+                                     : Vec3(g.geometric.x[k], g.geometric.y[k], g.geometric.z[k]);
+            const Vec3 shadingOutward = g.sphere[k]  ? sphereNormal
+                                        : g.lanes[k] ? outwardShadingNormal(*g.lanes[k], position)
+                                                     : outward;
             if (secondary) {
-                const SecondaryTerms st = secondaryTerms(position, outward, direction, m, 1,
-                                                         shadowRays, shadingOutward);
+                const SecondaryTerms st =
+                    secondaryTerms(position, outward, direction, m, 1, shadowRays, shadingOutward);
                 r.reflected.x[k] = static_cast<float>(st.reflected.r);
                 r.reflected.y[k] = static_cast<float>(st.reflected.g);
                 r.reflected.z[k] = static_cast<float>(st.reflected.b);
@@ -558,7 +556,8 @@ ShadingContext::FourResult ShadingContext::shadeFour(const V3<Float4>& o, const 
         // SPEC: local + kr·I(reflected) + kt·I(transmitted); a dissolved surface blends that
         // with what lies behind it, d·(...) + (1 − d)·I(behind); then depth cueing.
         V3<Float4> composite = sums.total + r.reflected + r.transmitted;
-        if (dissolved) composite = opacity * composite + (broadcast<Float4>(1.0) - opacity) * behind;
+        if (dissolved)
+            composite = opacity * composite + (broadcast<Float4>(1.0) - opacity) * behind;
         r.color = d.depthCue ? applyDepthCueT(composite, r.s0, d.depthCue->color) : composite;
     }
     return r;
@@ -640,10 +639,10 @@ Rgb ShadingContext::traceSecondary(const Vec3& origin, const Vec3& direction, in
     }
     const Material& m = d.materials[g.material];
     // The viewer of a secondary hit is where its ray came from: V = −D.
-    Rgb color = localTerms(h, -h.direction,
-                           d.shadows ? std::span<const Rgb>(visibility) : std::span<const Rgb>(),
-                           {})
-                    .total;
+    Rgb color =
+        localTerms(h, -h.direction,
+                   d.shadows ? std::span<const Rgb>(visibility) : std::span<const Rgb>(), {})
+            .total;
     if (depth < d.maxDepth) {
         if (m.reflection != Rgb(0.0) || m.transmission != Rgb(0.0)) {
             const SecondaryTerms st =
@@ -732,7 +731,9 @@ void ShadingContext::shadePacket(const RTCRayHit16& packet, const int* valid, Pa
     std::array<LaneGeometry, kPacket> geometry;
     std::array<int, kPacket> order;
     // Groups are made of hits of one material shaded one way: Gouraud lanes apart.
-    const auto keyOf = [](const LaneGeometry& lg) { return 2 * lg.material + (lg.gouraud ? 1 : 0); };
+    const auto keyOf = [](const LaneGeometry& lg) {
+        return 2 * lg.material + (lg.gouraud ? 1 : 0);
+    };
     int count = 0;
     for (int lane = 0; lane < kPacket; ++lane) {
         if (!valid[lane] || packet.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;

@@ -59,7 +59,7 @@ struct LaneGeometry {
     int object = 0;  ///< index into SceneDescription::objects
     bool sphere = false;
     float cx = 0, cy = 0, cz = 0, radius = 0;  // sphere
-    float nx = 0, ny = 0, nz = 0;  ///< shading normal, outward (plane, box face, mesh)
+    float nx = 0, ny = 0, nz = 0;              ///< shading normal, outward (plane, box face, mesh)
     float gx = 0, gy = 0, gz = 0;  ///< geometric normal, outward: which side a ray is on
     bool flat = false;             ///< flat shading: shaded at the face centroid
     float px = 0, py = 0, pz = 0;  // the centroid
@@ -195,8 +195,8 @@ class ShadingContext {
         V3<Float4> normal;
         V3<Float4> geometric;
         const LaneGeometry* lanes[kLanes4] = {};
-        bool flat = false;     ///< some lane is flat-shaded
-        bool gouraud = false;  ///< every lane is Gouraud-shaded
+        bool flat = false;      ///< some lane is flat-shaded
+        bool gouraud = false;   ///< every lane is Gouraud-shaded
         bool textured = false;  ///< some lane has maps
     };
 

@@ -92,7 +92,8 @@ std::optional<MeshHit> intersect(const TriangleMesh& m, const D3& o, const D3& d
 
 D3 vertex(const TriangleMesh& m, std::uint32_t v, bool normal) {
     const std::vector<float>& a = normal ? m.normals : m.positions;
-    return {a[3 * v], a[3 * v + 1], a[3 * v + 2]};
+    const std::size_t at = 3 * static_cast<std::size_t>(v);
+    return {a[at], a[at + 1], a[at + 2]};
 }
 
 Image renderText(const std::string& text) {
@@ -115,8 +116,8 @@ int compareHits(const Image& image, const TriangleMesh& mesh, Expected&& expecte
             if (std::min({hit->b1, hit->b2, 1.0 - hit->b1 - hit->b2}) < 2e-3) continue;
             const double want = expected(*hit, d);
             const Rgb got = image.rgb(x, y);
-            EXPECT_NEAR(got.r, want, tol) << "pixel " << x << "," << y << " triangle "
-                                          << hit->triangle;
+            EXPECT_NEAR(got.r, want, tol)
+                << "pixel " << x << "," << y << " triangle " << hit->triangle;
             EXPECT_EQ(got.r, got.g);
             ++compared;
         }
@@ -131,7 +132,8 @@ TEST(MeshShading, FlatIsOneColourPerFaceEvaluatedAtTheCentroid) {
         image, mesh,
         [&](const MeshHit& h, const D3&) {
             D3 p[3];
-            for (int k = 0; k < 3; ++k) p[k] = vertex(mesh, mesh.indices[3 * h.triangle + k], false);
+            for (int k = 0; k < 3; ++k)
+                p[k] = vertex(mesh, mesh.indices[3 * h.triangle + k], false);
             const D3 c = (p[0] + p[1] + p[2]) / 3.0;
             const D3 n = glm::normalize(glm::cross(p[1] - p[0], p[2] - p[0]));
             return phong(c, n, glm::normalize(kEye - c));
@@ -167,7 +169,8 @@ TEST(MeshShading, PhongInterpolatesNormalsPerPixel) {
         [&](const MeshHit& h, const D3& d) {
             const double w[3] = {1.0 - h.b1 - h.b2, h.b1, h.b2};
             D3 n(0.0);
-            for (int k = 0; k < 3; ++k) n += w[k] * vertex(mesh, mesh.indices[3 * h.triangle + k], true);
+            for (int k = 0; k < 3; ++k)
+                n += w[k] * vertex(mesh, mesh.indices[3 * h.triangle + k], true);
             const D3 p = kEye + h.t * d;
             return phong(p, glm::normalize(n), glm::normalize(kEye - p));
         },

@@ -24,45 +24,46 @@ namespace fs = std::filesystem;
 class ObjScenes : public ::testing::Test {
   protected:
     void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("illum-objscene-" +
-                std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
+        folder = fs::temp_directory_path() /
+                 ("illum-objscene-" +
+                  std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        fs::remove_all(folder);
+        fs::create_directories(folder);
         // A unit quad facing +z, its uv over [0, 1]², with a 2×2 texture: red, green on top,
         // blue, white below.
-        write("quad.obj",
-              "mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
-              "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\nusemtl %MTL%\nf 1/1/1 2/2/1 3/3/1 4/4/1\n");
+        write(
+            "quad.obj",
+            "mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
+            "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\nusemtl %MTL%\nf 1/1/1 2/2/1 3/3/1 4/4/1\n");
         writePng8({255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255}, 2, 2,
-                  (dir_ / "tex.png").string(), true);
+                  (folder / "tex.png").string(), true);
         write("quad.mtl",
               "newmtl colour\nKd 1 1 1\nmap_Kd tex.png\nillum 0\n"
               "newmtl lit\nKa 0 0 0\nKd 0.5 0.5 0.5\nmap_Kd tex.png\nillum 1\n");
     }
-    void TearDown() override { fs::remove_all(dir_); }
+    void TearDown() override { fs::remove_all(folder); }
     std::string write(const std::string& name, const std::string& text) const {
-        std::ofstream(dir_ / name, std::ios::binary) << text;
-        return (dir_ / name).string();
+        std::ofstream(folder / name, std::ios::binary) << text;
+        return (folder / name).string();
     }
     // The quad with material `mtl`, seen face-on by a 2×2 orthographic camera that frames it
     // exactly: pixel centres fall on texel centres.
     Image renderQuad(const std::string& mtl, const std::string& extra = "") {
-        std::ifstream in(dir_ / "quad.obj");
+        std::ifstream in(folder / "quad.obj");
         std::string obj((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
         obj.replace(obj.find("%MTL%"), 5, mtl);
         write(mtl + ".obj", obj);
-        const std::string scene = write(
-            "quad.yaml",
-            fmt::format("camera: {{type: orthographic, eye: [0, 0, 5], look_at: [0, 0, 0], "
-                        "height: 2}}\nambient: 0\n"
-                        "lights: [{{type: directional, direction: [0, 0, -1]}}]\n"
-                        "objects: [{{type: mesh, file: {}.obj}}]\n"
-                        "output: {{width: 2, height: 2, encoding: linear}}\n{}",
-                        mtl, extra));
+        const std::string scene =
+            write("quad.yaml",
+                  fmt::format("camera: {{type: orthographic, eye: [0, 0, 5], look_at: [0, 0, 0], "
+                              "height: 2}}\nambient: 0\n"
+                              "lights: [{{type: directional, direction: [0, 0, -1]}}]\n"
+                              "objects: [{{type: mesh, file: {}.obj}}]\n"
+                              "output: {{width: 2, height: 2, encoding: linear}}\n{}",
+                              mtl, extra));
         return render(Scene(loadSceneFile(scene)));
     }
-    fs::path dir_;
+    fs::path folder;
 };
 
 void expectPixel(const Image& image, int x, int y, Rgb want, double tol = 1e-6) {
@@ -110,11 +111,11 @@ output: {width: 80, height: 80, encoding: linear}
 )";
     const Image image = render(Scene(loadSceneString(text, "shadow.yaml")));
     // x = −0.5 + 8·(px + 0.5)/80 − 4 → px for x = −0.45 is 35; x = −3.5 is 5; x = 2.5 is 65.
-    const double lit = 0.8 * std::sqrt(0.5);  // kd·Ip·(N·L), N·L = cos 45°
+    const double lit = 0.8 * std::sqrt(0.5);    // kd·Ip·(N·L), N·L = cos 45°
     expectPixel(image, 5, 40, Rgb(lit), 1e-5);  // unshadowed, left of everything
     const Rgb filter = Rgb(0.5) * Rgb(1, 0.5, 0.25);
     expectPixel(image, 35, 40, lit * filter * filter, 1e-5);  // through both glass faces
-    expectPixel(image, 68, 40, Rgb(0.0), 1e-6);                // behind the stone block
+    expectPixel(image, 68, 40, Rgb(0.0), 1e-6);               // behind the stone block
 }
 
 // The same scene at `scale`: a sphere on a floor with a shadow and a mirror sphere.
@@ -126,7 +127,8 @@ Image scaledScene(double scale) {
         "lights: [{{position: [{}, {}, {}]}}]\n"
         "materials:\n  matte: {{kd: 0.7, ka: 0.2}}\n  mirror: {{kd: 0.1, ka: 0, kr: 0.8}}\n"
         "objects:\n"
-        "  - {{type: icosphere, subdivisions: 3, center: [{}, {}, 0], radius: {}, material: matte}}\n"
+        "  - {{type: icosphere, subdivisions: 3, center: [{}, {}, 0], radius: {}, material: "
+        "matte}}\n"
         "  - {{type: sphere, center: [{}, {}, 0], radius: {}, material: mirror}}\n"
         "  - {{type: plane, point: [0, 0, 0], normal: [0, 1, 0], material: matte}}\n"
         "model: {{shadows: true, max_depth: 3}}\n"
@@ -149,7 +151,7 @@ TEST(RayOffsets, ScaleWithTheSceneNoAcneLargeOrSmall) {
 }
 
 TEST_F(ObjScenes, GeneratedSceneFramesTheModelAndOverlaysChangeIt) {
-    const std::string obj = (dir_ / "colour.obj").string();
+    const std::string obj = (folder / "colour.obj").string();
     renderQuad("colour");  // writes colour.obj
     SceneDescription d = loadObjScene(obj, "");
     EXPECT_EQ(d.name, "colour");
@@ -159,7 +161,8 @@ TEST_F(ObjScenes, GeneratedSceneFramesTheModelAndOverlaysChangeIt) {
     EXPECT_EQ(d.model.specularModel, SpecularModel::blinn);
     // The camera looks at the middle of the bounds and sees all of the model.
     EXPECT_NEAR(glm::length(d.camera.lookAt), 0.0, 1e-9);
-    const Image image = render(Scene(loadObjScene(obj, "", {"output.width=64", "output.height=36"})));
+    const Image image =
+        render(Scene(loadObjScene(obj, "", {"output.width=64", "output.height=36"})));
     int covered = 0;
     for (int y = 0; y < 36; ++y)
         for (int x = 0; x < 64; ++x) {
@@ -172,10 +175,10 @@ TEST_F(ObjScenes, GeneratedSceneFramesTheModelAndOverlaysChangeIt) {
         }
     EXPECT_GT(covered, 64 * 36 / 10);
     // An overlay: its keys win, its objects are added.
-    const std::string overlay = write(
-        "overlay.yaml",
-        "camera: {fov_y: 20}\nlights: [{type: directional, direction: [0, 0, -1]}]\n"
-        "objects: [{type: sphere, center: [0, 0, -3], radius: 0.5}]\noutput: {width: 32}\n");
+    const std::string overlay =
+        write("overlay.yaml",
+              "camera: {fov_y: 20}\nlights: [{type: directional, direction: [0, 0, -1]}]\n"
+              "objects: [{type: sphere, center: [0, 0, -3], radius: 0.5}]\noutput: {width: 32}\n");
     d = loadObjScene(obj, overlay, {"output.height=10"});
     EXPECT_EQ(d.camera.fovY, 20.0);
     EXPECT_EQ(d.lights.size(), 1u);
@@ -189,8 +192,9 @@ TEST_F(ObjScenes, GeneratedSceneFramesTheModelAndOverlaysChangeIt) {
         ADD_FAILURE() << "no error";
     } catch (const Error& e) {
         EXPECT_EQ(std::string(e.what()),
-                  bad + ":2:12: error: unknown value 'smooth' (expected one of: flat, gouraud, "
-                        "phong)");
+                  bad +
+                      ":2:12: error: unknown value 'smooth' (expected one of: flat, gouraud, "
+                      "phong)");
     }
 }
 
@@ -217,7 +221,8 @@ TEST_F(ObjScenes, ExplainOnAMeshEqualsTheRenderedPixel) {
                 ++hits;
                 EXPECT_EQ(shadingModeName(e.shading), std::string(mode));
                 for (int c = 0; c < 3; ++c)
-                    EXPECT_NEAR(e.afterDepthCue[c], e.final[c], 2e-5) << mode << " " << x << "," << y;
+                    EXPECT_NEAR(e.afterDepthCue[c], e.final[c], 2e-5)
+                        << mode << " " << x << "," << y;
             }
         EXPECT_GT(hits, 20) << mode;
     }

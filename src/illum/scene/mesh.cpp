@@ -111,8 +111,9 @@ void computeNormals(TriangleMesh& mesh, double creaseDegrees) {
         if (added) {
             for (int k = 0; k < 3; ++k) mesh.positions.push_back(mesh.positions[at + k]);
             if (!mesh.uvs.empty()) {
-                mesh.uvs.push_back(mesh.uvs[2 * v]);
-                mesh.uvs.push_back(mesh.uvs[2 * v + 1]);
+                const std::size_t uv = 2 * static_cast<std::size_t>(v);
+                mesh.uvs.push_back(mesh.uvs[uv]);
+                mesh.uvs.push_back(mesh.uvs[uv + 1]);
             }
             normals.insert(normals.end(), bits.begin(), bits.end());
         }
@@ -123,14 +124,14 @@ void computeNormals(TriangleMesh& mesh, double creaseDegrees) {
 
 TriangleMesh makeIcosphere(int subdivisions) {
     const double phi = (1.0 + std::sqrt(5.0)) / 2.0;
-    std::vector<glm::dvec3> p = {{-1, phi, 0}, {1, phi, 0},  {-1, -phi, 0}, {1, -phi, 0},
-                                 {0, -1, phi}, {0, 1, phi},  {0, -1, -phi}, {0, 1, -phi},
-                                 {phi, 0, -1}, {phi, 0, 1},  {-phi, 0, -1}, {-phi, 0, 1}};
+    std::vector<glm::dvec3> p = {{-1, phi, 0}, {1, phi, 0}, {-1, -phi, 0}, {1, -phi, 0},
+                                 {0, -1, phi}, {0, 1, phi}, {0, -1, -phi}, {0, 1, -phi},
+                                 {phi, 0, -1}, {phi, 0, 1}, {-phi, 0, -1}, {-phi, 0, 1}};
     for (auto& v : p) v = glm::normalize(v);
-    std::vector<std::uint32_t> tri = {0, 11, 5, 0, 5,  1,  0, 1, 7, 0, 7,  10, 0, 10, 11,
-                                      1, 5,  9, 5, 11, 4,  11, 10, 2, 10, 7, 6, 7, 1, 8,
-                                      3, 9,  4, 3, 4,  2,  3, 2, 6, 3, 6,  8,  3, 8,  9,
-                                      4, 9,  5, 2, 4,  11, 6, 2, 10, 8, 6, 7, 9, 8,  1};
+    std::vector<std::uint32_t> tri = {0, 11, 5, 0, 5,  1,  0,  1,  7,  0,  7, 10, 0, 10, 11,
+                                      1, 5,  9, 5, 11, 4,  11, 10, 2,  10, 7, 6,  7, 1,  8,
+                                      3, 9,  4, 3, 4,  2,  3,  2,  6,  3,  6, 8,  3, 8,  9,
+                                      4, 9,  5, 2, 4,  11, 6,  2,  10, 8,  6, 7,  9, 8,  1};
     for (int s = 0; s < subdivisions; ++s) {
         std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> middle;
         const auto mid = [&](std::uint32_t a, std::uint32_t b) {
@@ -154,8 +155,8 @@ TriangleMesh makeIcosphere(int subdivisions) {
         pushVec(mesh.normals, v);
         // Equirectangular uv, for textures.
         mesh.uvs.push_back(static_cast<float>(0.5 + std::atan2(v.z, v.x) / (2 * std::numbers::pi)));
-        mesh.uvs.push_back(static_cast<float>(0.5 + std::asin(std::clamp(v.y, -1.0, 1.0)) /
-                                                       std::numbers::pi));
+        mesh.uvs.push_back(
+            static_cast<float>(0.5 + std::asin(std::clamp(v.y, -1.0, 1.0)) / std::numbers::pi));
     }
     mesh.indices = std::move(tri);
     return mesh;
@@ -189,19 +190,17 @@ TriangleMesh makeTorus(double major, double minor, int segments, int sides) {
 TriangleMesh makeCube() {
     TriangleMesh mesh;
     // Each face: its normal and two in-plane axes (u, v) with u × v = n.
-    const glm::dvec3 axes[6][3] = {{{1, 0, 0}, {0, 0, -1}, {0, 1, 0}},
-                                   {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
-                                   {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}},
-                                   {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}},
-                                   {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},
-                                   {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}}};
+    const glm::dvec3 axes[6][3] = {
+        {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}}, {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
+        {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}}, {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}},
+        {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},  {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}}};
     for (const auto& [n, u, v] : axes) {
         const auto base = static_cast<std::uint32_t>(mesh.vertexCount());
         for (const auto& [su, sv] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
             pushVec(mesh.positions, n + static_cast<double>(su) * u + static_cast<double>(sv) * v);
             pushVec(mesh.normals, n);
-            mesh.uvs.push_back(static_cast<float>((su + 1) / 2));
-            mesh.uvs.push_back(static_cast<float>((sv + 1) / 2));
+            mesh.uvs.push_back(su > 0 ? 1.0f : 0.0f);
+            mesh.uvs.push_back(sv > 0 ? 1.0f : 0.0f);
         }
         mesh.indices.insert(mesh.indices.end(),
                             {base, base + 1, base + 2, base, base + 2, base + 3});

@@ -16,11 +16,11 @@ enum class ShadingMode { flat, gouraud, phong };
 const char* shadingModeName(ShadingMode mode);
 
 struct TriangleMesh {
-    std::vector<float> positions;         ///< x, y, z per vertex
-    std::vector<float> normals;           ///< x, y, z per vertex (unit), or empty
-    std::vector<float> uvs;               ///< u, v per vertex, or empty
-    std::vector<std::uint32_t> indices;   ///< three per triangle, counter-clockwise outside
-    std::vector<std::uint32_t> faceGroup; ///< per triangle: index into groups; empty: all 0
+    std::vector<float> positions;          ///< x, y, z per vertex
+    std::vector<float> normals;            ///< x, y, z per vertex (unit), or empty
+    std::vector<float> uvs;                ///< u, v per vertex, or empty
+    std::vector<std::uint32_t> indices;    ///< three per triangle, counter-clockwise outside
+    std::vector<std::uint32_t> faceGroup;  ///< per triangle: index into groups; empty: all 0
     /// The material name each group asks for (OBJ `usemtl`; "" where none was given).
     std::vector<std::string> groups{std::string()};
     std::size_t skippedDegenerate = 0;  ///< zero-area triangles left out when built

@@ -8,10 +8,10 @@
 #include <string>
 
 #include <fmt/format.h>
-#include <glm/mat3x3.hpp>
-#include <glm/matrix.hpp>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
 
 #include "illum/scene/scene_data.h"
 #include "illum/shading/lanes.h"
@@ -322,9 +322,9 @@ Scene::Scene(SceneDescription description) : data_(std::make_unique<SceneData>()
                 m.indices = o.mesh->indices.data();
                 m.uvs = o.mesh->uvs.empty() ? nullptr : o.mesh->uvs.data();
                 for (int g : m.groupMaterials)
-                    m.textured = m.textured || (static_cast<std::size_t>(g) <
-                                                    d.description.materialMaps.size() &&
-                                                d.description.materialMaps[g].any());
+                    m.textured = m.textured ||
+                                 (static_cast<std::size_t>(g) < d.description.materialMaps.size() &&
+                                  d.description.materialMaps[g].any());
                 d.meshes.push_back(std::move(m));
                 break;
             }
@@ -396,19 +396,20 @@ Scene::Scene(SceneDescription description) : data_(std::make_unique<SceneData>()
         const std::vector<float>& src = o.mesh->positions;
         const bool identity = o.transform == glm::dmat4(1.0);
         const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(o.transform)));
-        tbb::parallel_for(
-            tbb::blocked_range<std::size_t>(0, m.vertexCount, 4096),
-            [&](const tbb::blocked_range<std::size_t>& r) {
-                for (std::size_t at = 3 * r.begin(); at < 3 * r.end(); at += 3) {
-                    if (identity) {
-                        for (int c = 0; c < 3; ++c) vertices[at + c] = src[at + c];
-                        continue;
-                    }
-                    const glm::dvec4 w =
-                        o.transform * glm::dvec4(src[at], src[at + 1], src[at + 2], 1.0);
-                    for (int c = 0; c < 3; ++c) vertices[at + c] = static_cast<float>(w[c]);
-                }
-            });
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m.vertexCount, 4096),
+                          [&](const tbb::blocked_range<std::size_t>& r) {
+                              for (std::size_t at = 3 * r.begin(); at < 3 * r.end(); at += 3) {
+                                  if (identity) {
+                                      for (int c = 0; c < 3; ++c) vertices[at + c] = src[at + c];
+                                      continue;
+                                  }
+                                  const glm::dvec4 w =
+                                      o.transform *
+                                      glm::dvec4(src[at], src[at + 1], src[at + 2], 1.0);
+                                  for (int c = 0; c < 3; ++c)
+                                      vertices[at + c] = static_cast<float>(w[c]);
+                              }
+                          });
         m.positions = vertices;
         if (identity) {
             m.normals = o.mesh->normals.data();
@@ -453,9 +454,9 @@ Scene::Scene(SceneDescription description) : data_(std::make_unique<SceneData>()
     }
     // Ray offsets scale with the scene: its size, or the size of its coordinates where those
     // are larger (float positions far from the origin are coarser), never a fixed epsilon.
-    const double extent = std::max({glm::length(hi - lo), std::abs(lo.x), std::abs(lo.y),
-                                    std::abs(lo.z), std::abs(hi.x), std::abs(hi.y),
-                                    std::abs(hi.z)});
+    const double extent =
+        std::max({glm::length(hi - lo), std::abs(lo.x), std::abs(lo.y), std::abs(lo.z),
+                  std::abs(hi.x), std::abs(hi.y), std::abs(hi.z)});
     d.scale = extent > 0.0 && std::isfinite(extent) ? extent : 1.0;
     d.planes.extent = static_cast<float>(1e4 * d.scale);
     // Big meshes: the faster build (HIGH's spatial splits cost seconds for 10⁶ triangles and

@@ -52,10 +52,10 @@ struct MeshSet {
     const std::uint32_t* indices = nullptr;
     std::size_t vertexCount = 0;
     std::size_t triangleCount = 0;
-    std::vector<float> ownedNormals;        ///< the transformed normals, where transformed
+    std::vector<float> ownedNormals;  ///< the transformed normals, where transformed
     std::shared_ptr<const TriangleMesh> source;
-    std::vector<int> groupMaterials;        ///< scene material per group of `source`
-    std::vector<int> vertexMaterial;        ///< Gouraud: the material each vertex is lit with
+    std::vector<int> groupMaterials;  ///< scene material per group of `source`
+    std::vector<int> vertexMaterial;  ///< Gouraud: the material each vertex is lit with
     ShadingMode mode = ShadingMode::phong;
     bool mirrored = false;  ///< the transform flips orientation: face normals are negated
     bool textured = false;  ///< some of its materials have maps
@@ -76,8 +76,7 @@ struct MeshSet {
     /// The unit outward face normal of `triangle` (by its winding).
     Vec3 faceNormal(std::size_t triangle) const {
         const std::uint32_t* t = indices + 3 * triangle;
-        const Vec3 n =
-            glm::cross(position(t[1]) - position(t[0]), position(t[2]) - position(t[0]));
+        const Vec3 n = glm::cross(position(t[1]) - position(t[0]), position(t[2]) - position(t[0]));
         const double length = glm::length(n);
         const Vec3 unit = length > 0.0 ? n / length : Vec3(0.0, 0.0, 1.0);
         return mirrored ? -unit : unit;
@@ -96,11 +95,13 @@ struct SceneData {
     std::vector<MeshSet> meshes;
     std::vector<GeometryKind> kindOfGeometry;  ///< indexed by Embree geomID
     std::vector<int> meshOfGeometry;           ///< indexed by Embree geomID: into meshes, or −1
-    bool anyTransparent = false;  ///< some material has kt or opacity < 1 (shadow rays look through)
+    bool anyTransparent =
+        false;  ///< some material has kt or opacity < 1 (shadow rays look through)
     /// A bounding sphere (centre, radius) per finite object, for screen-space culling.
     std::vector<std::pair<Vec3, double>> bounds;
     bool unbounded = false;  ///< an infinite plane: every pixel may hit something
-    double scale = 1.0;  ///< size of the finite part of the scene (and its coordinates), for offsets
+    double scale =
+        1.0;  ///< size of the finite part of the scene (and its coordinates), for offsets
 
     SceneData() = default;
     SceneData(const SceneData&) = delete;

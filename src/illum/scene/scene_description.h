@@ -69,7 +69,7 @@ struct SceneDescription {
     std::vector<ObjectDescription> objects;
     ModelOptions model;
     ShadingMode shading = ShadingMode::phong;  ///< model.shading, for meshes
-    bool infiniteViewer = false;  ///< V = −camera forward everywhere
+    bool infiniteViewer = false;               ///< V = −camera forward everywhere
     bool shadows = false;
     int maxDepth = 5;  ///< the deepest reflected or refracted ray (model.max_depth)
     double ior = 1.0;  ///< ηi of the outside medium (air)
@@ -79,8 +79,7 @@ struct SceneDescription {
     std::vector<Warning> warnings;
 
     /// Appends a material; returns its index.
-    int addMaterial(std::string materialName, const Material& material,
-                    MaterialMaps maps = {}) {
+    int addMaterial(std::string materialName, const Material& material, MaterialMaps maps = {}) {
         materialNames.push_back(std::move(materialName));
         materials.push_back(material);
         materialMaps.push_back(std::move(maps));

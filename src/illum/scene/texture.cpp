@@ -14,7 +14,8 @@ const std::array<float, 256>& srgbToLinear() {
         std::array<float, 256> t{};
         for (int i = 0; i < 256; ++i) {
             const double c = i / 255.0;
-            t[i] = static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+            t[i] =
+                static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
         }
         return t;
     }();
@@ -34,7 +35,8 @@ Footprint footprint(const Texture& t, float u, float v) {
     const float fx = std::floor(x), fy = std::floor(y);
     const float ax = x - fx, ay = y - fy;
     const auto wrap = [](int i, int n) { return ((i % n) + n) % n; };
-    const int x0 = wrap(static_cast<int>(fx), t.width), x1 = wrap(static_cast<int>(fx) + 1, t.width);
+    const int x0 = wrap(static_cast<int>(fx), t.width),
+              x1 = wrap(static_cast<int>(fx) + 1, t.width);
     const int y0 = wrap(static_cast<int>(fy), t.height);
     const int y1 = wrap(static_cast<int>(fy) + 1, t.height);
     const auto index = [&](int xi, int yi) {
@@ -66,7 +68,8 @@ glm::vec4 Texture::sample(float u, float v) const {
     glm::vec4 s(0.0f);
     for (int k = 0; k < 4; ++k) {
         const std::uint8_t* p = &texels[f.at[k]];
-        s += f.weight[k] * glm::vec4(lin[p[0]], lin[p[1]], lin[p[2]], p[3] / 255.0f);
+        s += f.weight[k] *
+             glm::vec4(lin[p[0]], lin[p[1]], lin[p[2]], static_cast<float>(p[3]) / 255.0f);
     }
     return s;
 }
@@ -76,7 +79,8 @@ float Texture::sampleScalar(float u, float v) const {
     const Footprint f = footprint(*this, u, v);
     const int channel = hasAlpha ? 3 : 0;
     float s = 0.0f;
-    for (int k = 0; k < 4; ++k) s += f.weight[k] * (texels[f.at[k] + channel] / 255.0f);
+    for (int k = 0; k < 4; ++k)
+        s += f.weight[k] * (static_cast<float>(texels[f.at[k] + channel]) / 255.0f);
     return s;
 }
 

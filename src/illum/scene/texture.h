@@ -15,7 +15,7 @@ namespace illum {
 struct Texture {
     int width = 0;
     int height = 0;
-    bool hasAlpha = false;            ///< the file had an alpha channel
+    bool hasAlpha = false;             ///< the file had an alpha channel
     std::vector<std::uint8_t> texels;  ///< RGBA, row 0 at the top of the image
     std::string path;
 

@@ -22,8 +22,7 @@ double schlick(double cosIncidence, double etaI, double etaR) {
     return f0 + (1.0 - f0) * m * m * m * m * m;
 }
 
-SecondaryWeights secondaryWeights(const Material& m, bool totalInternalReflection,
-                                  double fresnel) {
+SecondaryWeights secondaryWeights(const Material& m, bool totalInternalReflection, double fresnel) {
     if (totalInternalReflection) return {m.reflection + m.transmission, Rgb(0.0)};
     if (m.fresnel == FresnelMode::schlick)
         return {(m.reflection + m.transmission) * fresnel,

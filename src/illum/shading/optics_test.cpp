@@ -91,8 +91,8 @@ TEST(SecondaryWeights, SchlickSplitsKrPlusKtOnlyWhenAsked) {
     EXPECT_EQ(secondaryWeights(glass, false, 0.3).reflected, Rgb(0.1));
     glass.fresnel = FresnelMode::schlick;
     const SecondaryWeights w = secondaryWeights(glass, false, 0.3);
-    EXPECT_NEAR(w.reflected.r, 1.0 * 0.3, 1e-15);               // (kr + kt)·F
-    EXPECT_NEAR(w.transmitted.g, 0.9 * 0.7 * 0.5, 1e-15);       // kt·(1 − F)·Tc
+    EXPECT_NEAR(w.reflected.r, 1.0 * 0.3, 1e-15);                             // (kr + kt)·F
+    EXPECT_NEAR(w.transmitted.g, 0.9 * 0.7 * 0.5, 1e-15);                     // kt·(1 − F)·Tc
     EXPECT_NEAR(secondaryWeights(glass, true, 0.3).reflected.r, 1.0, 1e-15);  // TIR
 }
 

@@ -407,8 +407,8 @@ TEST(Model, EmissionAddsToTheTotal) {
     const LectureSetup s;
     const Breakdown plain = shade(s.surface, s.viewer, gridMaterial(), Rgb(1.0),
                                   std::vector<Light>{s.light}, ModelOptions{});
-    const Breakdown lit = shade(s.surface, s.viewer, m, Rgb(1.0), std::vector<Light>{s.light},
-                                ModelOptions{});
+    const Breakdown lit =
+        shade(s.surface, s.viewer, m, Rgb(1.0), std::vector<Light>{s.light}, ModelOptions{});
     expectRgb(lit.emission, 0.5, 0.25, 0.125);
     expectRgb(lit.total, plain.total.r + 0.5, plain.total.g + 0.25, plain.total.b + 0.125);
 }
