@@ -30,6 +30,7 @@ add_library(illum STATIC
     illum/render/coverage.cpp
     illum/render/image.cpp
     illum/render/explain.cpp
+    illum/render/explain_format.cpp
     illum/render/hit.cpp
     illum/render/renderer.cpp
 )
