@@ -12,6 +12,7 @@ option(ILLUM_BUILD_TESTS "Build the unit and CLI tests" ON)
 option(ILLUM_LINT_TESTS "Add clang-format and clang-tidy checks to the test suite" ON)
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)
 
 # Debian packages only, found through their CMake packages.
 find_package(fmt REQUIRED)
@@ -48,11 +49,39 @@ if(ILLUM_WERROR)
 endif()
 
 add_subdirectory(src)
+add_subdirectory(python)
+
+# Installation: the command line, both libraries, the public headers, the CMake package, a
+# pkg-config file, the man page and bash completion (docs/library.md).
+include(CMakePackageConfigHelpers)
+install(TARGETS illum_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS illum illum_shared EXPORT illumTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES include/illum/illum.h ${PROJECT_BINARY_DIR}/generated/illum/version.h
+    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/illum)
+install(FILES src/illum/util/error.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/illum/util)
+install(FILES src/illum/math/vec.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/illum/math)
+install(FILES src/illum/shading/terms.h src/illum/shading/optics.h
+    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/illum/shading)
+install(EXPORT illumTargets NAMESPACE illum:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/illum)
+configure_package_config_file(cmake/illumConfig.cmake.in
+    ${PROJECT_BINARY_DIR}/illumConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/illum)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/illumConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/illumConfig.cmake ${PROJECT_BINARY_DIR}/illumConfigVersion.cmake
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/illum)
+configure_file(cmake/illum.pc.in ${PROJECT_BINARY_DIR}/illum.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/illum.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+install(FILES docs/illum.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES scripts/completion/illum.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+    RENAME illum)
 
 # Formatting and lint targets over the project's own sources.
 file(GLOB_RECURSE ILLUM_ALL_SOURCES CONFIGURE_DEPENDS
     ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/*.h
-    ${PROJECT_SOURCE_DIR}/include/*.h)
+    ${PROJECT_SOURCE_DIR}/include/*.h ${PROJECT_SOURCE_DIR}/python/*.cpp)
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)
     add_custom_target(format COMMAND ${CLANG_FORMAT} -i ${ILLUM_ALL_SOURCES}

@@ -20,6 +20,7 @@ packages=(
     libembree-dev libtbb-dev libyaml-cpp-dev libtinyobjloader-dev libglm-dev
     libspng-dev libopenexr-dev libstb-dev libcli11-dev libfmt-dev nlohmann-json3-dev
     libcpp-httplib-dev
+    pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
     clang-format clang-tidy
 )
 

@@ -5,7 +5,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${ILLUM_DEFAULT_S
 file(READ ${ILLUM_DEFAULT_SCENE_FILE} ILLUM_DEFAULT_SCENE)
 configure_file(illum/io/default_scene.cpp.in ${PROJECT_BINARY_DIR}/generated/default_scene.cpp @ONLY)
 
-add_library(illum STATIC
+set(ILLUM_LIBRARY_SOURCES
     illum/util/error.cpp
     illum/util/atomic_file.cpp
     illum/shading/terms.cpp
@@ -33,16 +33,41 @@ add_library(illum STATIC
     illum/render/explain_format.cpp
     illum/render/hit.cpp
     illum/render/renderer.cpp
+    illum/api/document.cpp
 )
-add_library(illum::illum ALIAS illum)
-target_include_directories(illum PUBLIC
-    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
-    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
-target_link_libraries(illum
-    PUBLIC glm::glm nlohmann_json::nlohmann_json yaml-cpp fmt::fmt embree TBB::tbb illum_options
-    PRIVATE PkgConfig::SPNG PkgConfig::STB OpenEXR::OpenEXR tinyobjloader::tinyobjloader
-            illum_warnings)
+# Compiled once (position-independent), linked into the static and the shared library.
+add_library(illum_objects OBJECT ${ILLUM_LIBRARY_SOURCES})
+set_target_properties(illum_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(illum_objects PUBLIC
+    ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src ${PROJECT_BINARY_DIR}/generated)
+set(ILLUM_PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp fmt::fmt embree TBB::tbb
+    PkgConfig::SPNG PkgConfig::STB OpenEXR::OpenEXR tinyobjloader::tinyobjloader)
+target_link_libraries(illum_objects PUBLIC glm::glm illum_options ${ILLUM_PRIVATE_DEPS}
+    PRIVATE illum_warnings)
+
+# The installed libraries (illum::illum shared, illum::illum_static): their interface is
+# include/illum/illum.h and what it includes; Embree, oneTBB and yaml-cpp stay private.
+add_library(illum STATIC $<TARGET_OBJECTS:illum_objects>)
+add_library(illum_shared SHARED $<TARGET_OBJECTS:illum_objects>)
+foreach(lib illum illum_shared)
+    target_include_directories(${lib} PUBLIC
+        $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+        $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+        $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+    target_compile_features(${lib} PUBLIC cxx_std_20)
+    target_link_libraries(${lib} PUBLIC glm::glm PRIVATE ${ILLUM_PRIVATE_DEPS})
+endforeach()
+set_target_properties(illum PROPERTIES EXPORT_NAME illum_static)
+set_target_properties(illum_shared PROPERTIES OUTPUT_NAME illum EXPORT_NAME illum
+    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+add_library(illum::illum ALIAS illum_shared)
+add_library(illum::illum_static ALIAS illum)
+
+# In the tree: the static library with the internal headers and what they include (the
+# command line, the tests, the benchmarks).
+add_library(illum_internal INTERFACE)
+target_link_libraries(illum_internal INTERFACE illum illum_options ${ILLUM_PRIVATE_DEPS})
 
 add_executable(illum_cli
     illum/app/main.cpp
@@ -54,4 +79,4 @@ add_executable(illum_cli
     illum/app/scene_loading.cpp
 )
 set_target_properties(illum_cli PROPERTIES OUTPUT_NAME illum RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(illum_cli PRIVATE illum CLI11::CLI11 illum_warnings)
+target_link_libraries(illum_cli PRIVATE illum_internal CLI11::CLI11 illum_warnings)

@@ -15,6 +15,7 @@ add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/render/whitted_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/mesh_render_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/obj_scene_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/api/document_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/io/svg_plot_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/io/obj_reader_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/explain_cli_test.cpp
@@ -22,7 +23,7 @@ add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/testing/run_command.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/testing/png.cpp
 )
-target_link_libraries(illum_tests PRIVATE illum GTest::gtest_main PkgConfig::SPNG OpenEXR::OpenEXR
+target_link_libraries(illum_tests PRIVATE illum_internal GTest::gtest_main PkgConfig::SPNG OpenEXR::OpenEXR
     illum_warnings)
 target_compile_definitions(illum_tests PRIVATE
     ILLUM_CLI_PATH="$<TARGET_FILE:illum_cli>"
@@ -46,3 +47,17 @@ endif()
 # The guided tour (docs/make-tour) and the gallery script run, into a scratch folder.
 add_test(NAME docs.make-tour
     COMMAND bash -c "out=$(mktemp -d) && ${PROJECT_SOURCE_DIR}/docs/make-tour $<TARGET_FILE:illum_cli> \"$out\" >/dev/null && test $(ls \"$out\"/tour/*.png | wc -l) -eq 10 && grep -q '## Atmospheric attenuation' \"$out\"/tour.md && grep -q 'specular_R = f_att' \"$out\"/tour.md && ! grep -q 'error' \"$out\"/tour.md && rm -rf \"$out\"")
+
+# The Python module against the command line (pytest), from the build tree.
+if(ILLUM_HAVE_PYTHON)
+    add_test(NAME python.pytest
+        COMMAND ${ILLUM_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests
+        WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+    set_tests_properties(python.pytest PROPERTIES ENVIRONMENT
+        "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ILLUM_CLI=$<TARGET_FILE:illum_cli>;ILLUM_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
+endif()
+
+# cmake --install, then an out-of-tree program against the package and through pkg-config.
+add_test(NAME install.consumer
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(install.consumer PROPERTIES TIMEOUT 600)

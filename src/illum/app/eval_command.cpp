@@ -287,32 +287,6 @@ void printTable(const Probe& probe, const std::vector<PointResult>& results) {
     }
 }
 
-// What the sweep shows, from the terms: the specular term is zero at every sample (so the
-// viewer cannot matter), and the order of the points at the start.
-struct SweepFindings {
-    std::vector<bool> specularZero;       ///< per point
-    std::vector<std::size_t> startOrder;  ///< point indices, brightest first, at t = 0
-};
-
-SweepFindings findings(const SweepResult& result) {
-    SweepFindings f;
-    const std::size_t points = result.maxima.size();
-    f.specularZero.assign(points, true);
-    for (const SweepSample& s : result.samples)
-        for (std::size_t i = 0; i < points; ++i) {
-            const Rgb& spec = s.points[i].breakdown.specular;
-            if (spec.r != 0.0 || spec.g != 0.0 || spec.b != 0.0) f.specularZero[i] = false;
-        }
-    for (std::size_t i = 0; i < points; ++i) f.startOrder.push_back(i);
-    const auto sum = [&](std::size_t i) {
-        const Rgb& c = result.samples.front().points[i].breakdown.total;
-        return c.r + c.g + c.b;
-    };
-    std::stable_sort(f.startOrder.begin(), f.startOrder.end(),
-                     [&](std::size_t a, std::size_t b) { return sum(a) > sum(b); });
-    return f;
-}
-
 Plot sweepPlot(const Probe& probe, const SweepResult& result) {
     Plot plot;
     plot.title = "I at each point as the light and the viewer move";
@@ -351,7 +325,7 @@ void printSweepTable(const Probe& probe, const SweepResult& result) {
         for (const PointResult& r : s.points) fmt::print("{:>14}", intensity(r.breakdown.total));
         fmt::print("\n");
     }
-    const SweepFindings found = findings(result);
+    const SweepFindings found = sweepFindings(result);
     fmt::print("\ngreatest intensity (by the sum of R, G, B):\n");
     for (const SweepMaximum& m : result.maxima) {
         const SweepSample& s = result.samples[m.sample];
@@ -408,12 +382,7 @@ int runEval(const EvalFlags& f) {
             }
         }
         if (f.json) {
-            nlohmann::json j = sweepJson(result);
-            const SweepFindings found = findings(result);
-            for (std::size_t i = 0; i < found.specularZero.size(); ++i)
-                j["max"][i]["specular_zero"] = static_cast<bool>(found.specularZero[i]);
-            j["start_order"] = found.startOrder;
-            fmt::print("{}\n", j.dump(2));
+            fmt::print("{}\n", sweepFindingsJson(result).dump(2));
         } else {
             printSweepTable(probe, result);
         }

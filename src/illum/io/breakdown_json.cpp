@@ -67,4 +67,19 @@ nlohmann::json sweepJson(const SweepResult& result) {
     return {{"samples", samples}, {"max", maxima}};
 }
 
+nlohmann::json sweepFindingsJson(const SweepResult& result) {
+    nlohmann::json j = sweepJson(result);
+    const SweepFindings found = sweepFindings(result);
+    for (std::size_t i = 0; i < found.specularZero.size(); ++i)
+        j["max"][i]["specular_zero"] = static_cast<bool>(found.specularZero[i]);
+    j["start_order"] = found.startOrder;
+    return j;
+}
+
+nlohmann::json probeJson(const Probe& probe) {
+    validate(probe);
+    if (probe.sweep) return sweepFindingsJson(evaluateSweep(probe));
+    return evaluationJson(evaluate(probe));
+}
+
 }  // namespace illum

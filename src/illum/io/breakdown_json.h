@@ -20,4 +20,11 @@ nlohmann::json evaluationJson(const std::vector<PointResult>& results);
 /// {"samples": [{"t", "light", "viewer", "points"}], "max": [{"point", "name"?, "t", "I"}]}.
 nlohmann::json sweepJson(const SweepResult& result);
 
+/// sweepJson with the findings: `max[i].specular_zero` and `start_order` (`illum eval --json`).
+nlohmann::json sweepFindingsJson(const SweepResult& result);
+
+/// What `illum eval --json` prints for `probe`: evaluationJson, or sweepFindingsJson when it
+/// has a sweep.
+nlohmann::json probeJson(const Probe& probe);
+
 }  // namespace illum

@@ -10,17 +10,24 @@
 
 namespace illum {
 
-PixelExplanation explainPixel(const Scene& scene, int x, int y) {
+PixelExplanation explainPixel(const Scene& scene, int x, int y, std::optional<int> width,
+                              std::optional<int> height) {
     const detail::SceneData& data = scene.data();
     const SceneDescription& d = data.description;
-    if (x < 0 || y < 0 || x >= d.output.width || y >= d.output.height)
-        throw Error(fmt::format("pixel ({}, {}) is outside the {}x{} image", x, y, d.output.width,
-                                d.output.height));
-    const Camera camera(d.camera, d.output.width, d.output.height);
+    const int imageWidth = width.value_or(d.output.width);
+    const int imageHeight = height.value_or(d.output.height);
+    if (imageWidth < 1 || imageHeight < 1 || imageWidth > 65536 || imageHeight > 65536)
+        throw Error(fmt::format("cannot explain a {}x{} image", imageWidth, imageHeight));
+    if (x < 0 || y < 0 || x >= imageWidth || y >= imageHeight)
+        throw Error(fmt::format("pixel ({}, {}) is outside the {}x{} image", x, y, imageWidth,
+                                imageHeight));
+    const Camera camera(d.camera, imageWidth, imageHeight);
     const ShadingContext context(data, camera);
     PixelExplanation e;
     e.x = x;
     e.y = y;
+    e.width = imageWidth;
+    e.height = imageHeight;
     e.ray = camera.ray(x + 0.5, y + 0.5);
 
     // The renderer's own path: a packet whose first lane is this pixel's centre ray.

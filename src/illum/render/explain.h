@@ -19,6 +19,8 @@ namespace illum {
 struct PixelExplanation {
     int x = 0;
     int y = 0;
+    int width = 0;  ///< the image size the pixel is of
+    int height = 0;
     Ray ray;  ///< the pixel's centre ray (unit direction)
     bool hit = false;
     int object = -1;                 ///< index into the scene's objects
@@ -51,7 +53,9 @@ struct PixelExplanation {
     std::array<std::uint8_t, 3> final8{};  ///< `final` in the scene's 8-bit encoding
 };
 
-/// Explains pixel (x, y) of `scene` at its output size; throws Error outside the image.
-PixelExplanation explainPixel(const Scene& scene, int x, int y);
+/// Explains pixel (x, y) of `scene` at its output size, or at `width` × `height`; throws
+/// Error outside the image.
+PixelExplanation explainPixel(const Scene& scene, int x, int y, std::optional<int> width = {},
+                              std::optional<int> height = {});
 
 }  // namespace illum

@@ -13,7 +13,6 @@ namespace illum {
 
 namespace {
 
-
 // Four decimals, trailing zeros dropped ("0.45", "1", "0.7071"); tiny or huge values in
 // scientific notation.
 std::string num(double v) {
@@ -79,8 +78,8 @@ void printSecondary(std::string& out, const SceneDescription& d, const PixelExpl
                     const Material& m);
 
 void printText(std::string& out, const SceneDescription& d, const PixelExplanation& e) {
-    out += fmt::format("pixel ({}, {}) of {}x{}: centre ray from {} along {}\n", e.x, e.y, d.output.width,
-               d.output.height, vec(e.ray.origin), vec(e.ray.direction));
+    out += fmt::format("pixel ({}, {}) of {}x{}: centre ray from {} along {}\n", e.x, e.y, e.width,
+                       e.height, vec(e.ray.origin), vec(e.ray.direction));
     if (!e.hit) {
         if (d.depthCue)
             out += fmt::format(
@@ -89,67 +88,71 @@ void printText(std::string& out, const SceneDescription& d, const PixelExplanati
                 vec(d.depthCue->color));
         else
             out += fmt::format("no hit: the ray leaves the scene and gets the background {}\n",
-                       vec(d.background));
+                               vec(d.background));
         out += fmt::format("final (linear, as rendered) = {}\n", vec(e.final));
         out += fmt::format("8-bit ({}) = ({}, {}, {})\n",
-                   d.output.encoding == Encoding::srgb ? "srgb" : "linear", e.final8[0],
-                   e.final8[1], e.final8[2]);
+                           d.output.encoding == Encoding::srgb ? "srgb" : "linear", e.final8[0],
+                           e.final8[1], e.final8[2]);
         return;
     }
     const ObjectDescription& o = d.objects[e.object];
     const Material& m = d.materials[e.material];
     out += fmt::format("hit: object {} ({}, {}:{}), material '{}', at distance t = {}\n", e.object,
-               objectType(o.type), o.where.line, o.where.column, d.materialNames[e.material],
-               num(e.distance));
+                       objectType(o.type), o.where.line, o.where.column,
+                       d.materialNames[e.material], num(e.distance));
     if (e.isMesh) {
         out += fmt::format("  mesh triangle, {} shading, barycentric weights ({}, {}, {})\n",
-                   shadingModeName(e.shading), num(e.barycentric[0]), num(e.barycentric[1]),
-                   num(e.barycentric[2]));
+                           shadingModeName(e.shading), num(e.barycentric[0]), num(e.barycentric[1]),
+                           num(e.barycentric[2]));
         if (e.shading == ShadingMode::flat)
-            out += fmt::format("  flat: the face is shaded once, at its centroid, with its face normal\n");
+            out += fmt::format(
+                "  flat: the face is shaded once, at its centroid, with its face normal\n");
         if (e.shading == ShadingMode::phong)
             out += fmt::format("  phong: N interpolated from the vertex normals\n");
     }
-    out += fmt::format("  P = {}   N = {}   V = {}\n", vec(e.surface.position), vec(e.surface.normal),
-               vec(e.breakdown.toViewer));
+    out += fmt::format("  P = {}   N = {}   V = {}\n", vec(e.surface.position),
+                       vec(e.surface.normal), vec(e.breakdown.toViewer));
     const SurfaceFactors& f = e.factors;
     const bool mapped = f.ambient != Rgb(1.0) || f.diffuse != Rgb(1.0) || f.specular != Rgb(1.0);
     if (e.isMesh && e.shading == ShadingMode::gouraud) {
         out += fmt::format(
             "gouraud: the model was evaluated at the triangle's three vertices (once per frame) "
             "and the terms are interpolated with the weights above:\n");
-        out += fmt::format("  ambient = {}   diffuse = {}   specular = {}\n", vec(e.breakdown.ambient),
-                   vec(e.breakdown.diffuse), vec(e.breakdown.specular));
+        out +=
+            fmt::format("  ambient = {}   diffuse = {}   specular = {}\n", vec(e.breakdown.ambient),
+                        vec(e.breakdown.diffuse), vec(e.breakdown.specular));
         if (mapped)
-            out += fmt::format("  (material maps applied: ambient ×{}, diffuse ×{}, specular ×{})\n",
-                       vec(f.ambient), vec(f.diffuse), vec(f.specular));
+            out +=
+                fmt::format("  (material maps applied: ambient ×{}, diffuse ×{}, specular ×{})\n",
+                            vec(f.ambient), vec(f.diffuse), vec(f.specular));
         if (e.breakdown.emission != Rgb(0.0))
             out += fmt::format("emission Ke = {}\n", vec(e.breakdown.emission));
         out += fmt::format("I = ambient + diffuse + specular{} = {}\n",
-                   e.breakdown.emission != Rgb(0.0) ? " + Ke" : "", vec(e.breakdown.total));
+                           e.breakdown.emission != Rgb(0.0) ? " + Ke" : "", vec(e.breakdown.total));
         printSecondary(out, d, e, m);
         return;
     }
     out += fmt::format("ambient = ka·Ia·Od{}\n", d.model.ambient ? "" : "   (off: model.terms)");
     for (int c = 0; c < 3; ++c)
         out += fmt::format("  ambient_{} = {}·{}·{} = {}\n", kChannel[c], num(m.ambient[c]),
-                   num(d.ambient[c]), num(m.diffuseColor[c]), num(e.breakdown.ambient[c]));
+                           num(d.ambient[c]), num(m.diffuseColor[c]), num(e.breakdown.ambient[c]));
     const bool blinn = d.model.specularModel == SpecularModel::blinn;
     for (std::size_t i = 0; i < d.lights.size(); ++i) {
         const Light& light = d.lights[i];
         const LightTerms& t = e.lights[i];
         if (light.type == LightType::directional)
             out += fmt::format("light {} ({}, travelling along {}):\n", i + 1,
-                       yaml::lightTypeName(light.type), vec(light.direction));
+                               yaml::lightTypeName(light.type), vec(light.direction));
         else
             out += fmt::format("light {} ({} at {}, attenuation {}):\n", i + 1,
-                       yaml::lightTypeName(light.type), vec(light.position),
-                       yaml::attenuationName(light.attenuation));
+                               yaml::lightTypeName(light.type), vec(light.position),
+                               yaml::attenuationName(light.attenuation));
         out += fmt::format("  L = {}   d = {}\n", vec(t.toLight), num(t.distance));
         out += fmt::format("  {}\n", attenuationLine(light, t));
         out += fmt::format("  R = 2N(N·L) − L = {}   H = (L + V)/|L + V| = {}\n", vec(t.reflected),
-                   vec(t.halfway));
-        out += fmt::format("  N·L = {}   R·V = {}   N·H = {}\n", num(t.nDotL), num(t.rDotV), num(t.nDotH));
+                           vec(t.halfway));
+        out += fmt::format("  N·L = {}   R·V = {}   N·H = {}\n", num(t.nDotL), num(t.rDotV),
+                           num(t.nDotH));
         const Rgb& visRgb = e.visibility[i];
         const bool grey = visRgb.r == visRgb.g && visRgb.g == visRgb.b;
         const double vis = visRgb.r;
@@ -159,8 +162,9 @@ void printText(std::string& out, const SceneDescription& d, const PixelExplanati
             else if (visRgb == Rgb(0.0))
                 out += fmt::format("  shadow ray: blocked, the light is hidden (×0)\n");
             else
-                out += fmt::format("  shadow ray: through transparent surfaces, kt·Tc on the way: ×{}\n",
-                           grey ? num(vis) : vec(visRgb));
+                out += fmt::format(
+                    "  shadow ray: through transparent surfaces, kt·Tc on the way: ×{}\n",
+                    grey ? num(vis) : vec(visRgb));
         }
         if (t.nDotL <= 0.0) {
             out += fmt::format(
@@ -173,10 +177,10 @@ void printText(std::string& out, const SceneDescription& d, const PixelExplanati
         const char* visName = d.shadows ? "vis·" : "";
         for (int c = 0; c < 3; ++c)
             out += fmt::format("  diffuse_{} = f_att·Ip·{}kd·Od·(N·L) = {}·{}·{}{}·{}·{} = {}{}\n",
-                       kChannel[c], visName, num(t.attenuation), num(light.intensity[c]),
-                       d.shadows ? fmt::format("{}·", num(visRgb[c])) : shadowFactor,
-                       num(m.diffuse[c]), num(m.diffuseColor[c]), num(t.nDotL), num(t.diffuse[c]),
-                       d.model.diffuse ? "" : "   (off: model.terms)");
+                               kChannel[c], visName, num(t.attenuation), num(light.intensity[c]),
+                               d.shadows ? fmt::format("{}·", num(visRgb[c])) : shadowFactor,
+                               num(m.diffuse[c]), num(m.diffuseColor[c]), num(t.nDotL),
+                               num(t.diffuse[c]), d.model.diffuse ? "" : "   (off: model.terms)");
         const double cosAlpha = std::max(blinn ? t.nDotH : t.rDotV, 0.0);
         for (int c = 0; c < 3; ++c)
             out += fmt::format(
@@ -191,7 +195,8 @@ void printText(std::string& out, const SceneDescription& d, const PixelExplanati
                 d.model.specular ? "" : "   (off: model.terms)");
     }
     if (m.specularWeight == SpecularWeight::schlick)
-        out += fmt::format("  (specular_weight schlick: W(ks) = ks + (1 − ks)(1 − N·L)^5 replaces ks)\n");
+        out += fmt::format(
+            "  (specular_weight schlick: W(ks) = ks + (1 − ks)(1 − N·L)^5 replaces ks)\n");
     if (mapped)
         out += fmt::format(
             "material maps at uv: ambient ×{}, diffuse ×{}, specular ×{} (applied to the terms "
@@ -201,25 +206,26 @@ void printText(std::string& out, const SceneDescription& d, const PixelExplanati
     if (e.breakdown.emission != Rgb(0.0))
         out += fmt::format("emission Ke = {}\n", vec(e.breakdown.emission));
     out += fmt::format("I = ambient + Σ(diffuse + specular){} = {}\n",
-               e.breakdown.emission != Rgb(0.0) ? " + Ke" : "", vec(e.breakdown.total));
+                       e.breakdown.emission != Rgb(0.0) ? " + Ke" : "", vec(e.breakdown.total));
     printSecondary(out, d, e, m);
 }
 
 void printSecondary(std::string& out, const SceneDescription& d, const PixelExplanation& e,
                     const Material& m) {
     if (!e.secondary) {
-        out += fmt::format("reflected = 0, transmitted = 0 (no secondary rays: {})\n",
-                   d.maxDepth < 1 ? "model.max_depth is 0" : "the material has no kr or kt");
+        out +=
+            fmt::format("reflected = 0, transmitted = 0 (no secondary rays: {})\n",
+                        d.maxDepth < 1 ? "model.max_depth is 0" : "the material has no kr or kt");
     } else {
         const bool schlick = m.fresnel == FresnelMode::schlick;
         const Rgb weight =
             secondaryWeights(m, e.totalInternalReflection, schlick ? 1.0 : 0.0).reflected;
         out += fmt::format("reflected (ray of depth 1 along {}): {}·I(reflected) = {}{}\n",
-                   vec(e.reflectedDirection),
-                   e.totalInternalReflection ? "(kr + kt)"
-                   : schlick                 ? "(kr + kt)·F(θ) [fresnel: schlick]"
-                                             : "kr",
-                   vec(e.reflected), weight == Rgb(0.0) ? "   (kr = 0: not traced)" : "");
+                           vec(e.reflectedDirection),
+                           e.totalInternalReflection ? "(kr + kt)"
+                           : schlick                 ? "(kr + kt)·F(θ) [fresnel: schlick]"
+                                                     : "kr",
+                           vec(e.reflected), weight == Rgb(0.0) ? "   (kr = 0: not traced)" : "");
         if (m.transmission == Rgb(0.0)) {
             out += fmt::format("transmitted = 0 (kt = 0)\n");
         } else if (e.totalInternalReflection) {
@@ -239,13 +245,13 @@ void printSecondary(std::string& out, const SceneDescription& d, const PixelExpl
     }
     if (e.factors.opacity < 1.0)
         out += fmt::format("dissolve d = {}: I = d·I + (1 − d)·I(behind) with I(behind) = {}: {}\n",
-                   num(e.factors.opacity), vec(e.behind), vec(e.composite));
+                           num(e.factors.opacity), vec(e.behind), vec(e.composite));
     if (d.depthCue && e.depth && e.depthCueScale) {
         const DepthCue& cue = *d.depthCue;
         const double depth = *e.depth;
         const double s0 = *e.depthCueScale;
-        out += fmt::format("depth cue: depth {} = {}", cue.radial ? "|P − eye|" : "along the view axis",
-                   num(depth));
+        out += fmt::format("depth cue: depth {} = {}",
+                           cue.radial ? "|P − eye|" : "along the view axis", num(depth));
         if (depth <= cue.front)
             out += fmt::format(" ≤ front {}: s0 = sf = {}\n", num(cue.front), num(s0));
         else if (depth >= cue.back)
@@ -257,14 +263,14 @@ void printSecondary(std::string& out, const SceneDescription& d, const PixelExpl
                 num(cue.backScale), factor(-depth), factor(-cue.back), factor(cue.frontScale),
                 factor(cue.backScale), factor(-cue.front), factor(-cue.back), num(s0));
         for (int c = 0; c < 3; ++c)
-            out += fmt::format("  I'_{} = s0·I + (1 − s0)·Idc = {}·{} + {}·{} = {}\n", kChannel[c], num(s0),
-                       num(e.composite[c]), num(1.0 - s0), num(cue.color[c]),
-                       num(e.afterDepthCue[c]));
+            out += fmt::format("  I'_{} = s0·I + (1 − s0)·Idc = {}·{} + {}·{} = {}\n", kChannel[c],
+                               num(s0), num(e.composite[c]), num(1.0 - s0), num(cue.color[c]),
+                               num(e.afterDepthCue[c]));
     }
     out += fmt::format("final (linear, as rendered) = {}\n", vec(e.final));
     out += fmt::format("8-bit ({}) = ({}, {}, {})\n",
-               d.output.encoding == Encoding::srgb ? "srgb" : "linear", e.final8[0], e.final8[1],
-               e.final8[2]);
+                       d.output.encoding == Encoding::srgb ? "srgb" : "linear", e.final8[0],
+                       e.final8[1], e.final8[2]);
 }
 
 }  // namespace
@@ -272,7 +278,7 @@ void printSecondary(std::string& out, const SceneDescription& d, const PixelExpl
 nlohmann::json explanationJson(const SceneDescription& d, const PixelExplanation& e) {
     nlohmann::json j;
     j["pixel"] = {e.x, e.y};
-    j["size"] = {d.output.width, d.output.height};
+    j["size"] = {e.width, e.height};
     j["ray"] = {{"origin", toJson(e.ray.origin)}, {"direction", toJson(e.ray.direction)}};
     j["hit"] = e.hit;
     j["final"] = toJson(e.final);

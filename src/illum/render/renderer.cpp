@@ -7,6 +7,7 @@
 #include <limits>
 #include <mutex>
 
+#include <fmt/format.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -104,9 +105,15 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     const auto start = std::chrono::steady_clock::now();
     const detail::SceneData& data = scene.data();
     const SceneDescription& desc = data.description;
-    const int width = desc.output.width;
-    const int height = desc.output.height;
-    const int k = static_cast<int>(std::lround(std::sqrt(desc.output.samples)));
+    const int width = options.width.value_or(desc.output.width);
+    const int height = options.height.value_or(desc.output.height);
+    const int samples = options.samples.value_or(desc.output.samples);
+    const int k = static_cast<int>(std::lround(std::sqrt(std::max(samples, 1))));
+    if (width < 1 || height < 1 || width > 65536 || height > 65536 || k * k != samples)
+        throw Error(
+            fmt::format("cannot render {}x{} pixels at {} samples per pixel (sizes 1 to "
+                        "65536, samples a square k*k)",
+                        width, height, samples));
     const Camera camera(desc.camera, width, height);
     const ShadingContext context(data, camera);
 

@@ -35,6 +35,9 @@ struct RenderOptions {
     const std::atomic<bool>* cancel = nullptr;
     /// Per-term images to make besides the colour (see renderInto).
     std::vector<Aov> aovs;
+    /// The image size and samples per pixel, instead of the scene's output settings (a
+    /// viewer's preview, a library caller's size); checked like the scene's.
+    std::optional<int> width, height, samples;
 };
 
 struct RenderStats {

@@ -1,5 +1,7 @@
 #include "illum/shading/probe.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "illum/util/error.h"
@@ -146,6 +148,25 @@ SweepResult evaluateSweep(const Probe& probe) {
         result.samples.push_back(std::move(sample));
     }
     return result;
+}
+
+SweepFindings sweepFindings(const SweepResult& result) {
+    SweepFindings f;
+    const std::size_t points = result.maxima.size();
+    f.specularZero.assign(points, true);
+    for (const SweepSample& s : result.samples)
+        for (std::size_t i = 0; i < points; ++i) {
+            const Rgb& spec = s.points[i].breakdown.specular;
+            if (spec.r != 0.0 || spec.g != 0.0 || spec.b != 0.0) f.specularZero[i] = false;
+        }
+    for (std::size_t i = 0; i < points; ++i) f.startOrder.push_back(i);
+    const auto sum = [&](std::size_t i) {
+        const Rgb& c = result.samples.front().points[i].breakdown.total;
+        return c.r + c.g + c.b;
+    };
+    std::stable_sort(f.startOrder.begin(), f.startOrder.end(),
+                     [&](std::size_t a, std::size_t b) { return sum(a) > sum(b); });
+    return f;
 }
 
 }  // namespace illum

@@ -81,4 +81,12 @@ std::vector<PointResult> evaluate(const Probe& probe);
 /// Every sample of the probe's sweep, and the maximum per point. Requires probe.sweep.
 SweepResult evaluateSweep(const Probe& probe);
 
+/// What a sweep shows, from the terms: whether a point's specular term is zero at every
+/// sample (then the viewer cannot matter), and the order of the points at t = 0.
+struct SweepFindings {
+    std::vector<bool> specularZero;       ///< per point
+    std::vector<std::size_t> startOrder;  ///< point indices, brightest first, at t = 0
+};
+SweepFindings sweepFindings(const SweepResult& result);
+
 }  // namespace illum

@@ -1,0 +1,159 @@
+"""The Python module against the command line: the same floats, the same explanations and
+evaluations, errors as exceptions with their positions, and the GIL released while rendering.
+Run by ctest (python.pytest) with PYTHONPATH at the build tree's module and ILLUM_CLI at the
+command line."""
+
+import json
+import os
+import subprocess
+import sys
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import illum
+
+CLI = os.environ.get("ILLUM_CLI", "illum")
+SOURCE = os.environ.get("ILLUM_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+LECTURE = os.path.join(SOURCE, "examples", "lecture")
+
+
+def cli(*args):
+    return subprocess.run([CLI, *args], capture_output=True, text=True)
+
+
+def read_pfm(path):
+    with open(path, "rb") as f:
+        assert f.readline().strip() == b"PF"
+        width, height = map(int, f.readline().split())
+        assert float(f.readline()) < 0  # little-endian
+        data = np.frombuffer(f.read(), dtype="<f4").reshape(height, width, 3)
+    return data[::-1]  # PFM rows run bottom to top
+
+
+def test_render_equals_the_cli_pfm_bit_for_bit(tmp_path):
+    out = tmp_path / "grid.pfm"
+    r = cli("render", "-q", "-o", str(out), "--width", "96", "--height", "54", "--samples", "4")
+    assert r.returncode == 0, r.stderr
+    image = illum.Scene.lecture().render(width=96, height=54, samples=4)
+    assert image.shape == (54, 96, 3) and image.dtype == np.float32
+    assert np.array_equal(image, read_pfm(out))
+
+
+def test_overrides_and_aovs_equal_the_cli(tmp_path):
+    scene_file = os.path.join(LECTURE, "rgb.yaml")
+    out = tmp_path / "rgb.pfm"
+    r = cli("render", scene_file, "-q", "-o", str(out), "--width", "64", "--height", "36",
+            "--set", "lights.0.intensity=[1, 0.5, 0.25]", "--aov", "diffuse,specular",
+            "--aov-format", "pfm")
+    assert r.returncode == 0, r.stderr
+    scene = illum.Scene.load(scene_file).set("lights.0.intensity", [1, 0.5, 0.25])
+    result = scene.render(width=64, height=36, aov=["diffuse", "specular"])
+    assert set(result) == {"image", "diffuse", "specular"}
+    assert np.array_equal(result["image"], read_pfm(out))
+    assert np.array_equal(result["diffuse"], read_pfm(tmp_path / "rgb.diffuse.pfm"))
+    assert np.array_equal(result["specular"], read_pfm(tmp_path / "rgb.specular.pfm"))
+
+
+def test_arrays_share_the_renderers_memory():
+    image = illum.Scene.lecture().render(width=32, height=18)
+    assert not image.flags["OWNDATA"]  # a view of the renderer's buffer, kept alive by it
+    assert image.base is not None
+    assert image.strides == (32 * 3 * 4, 12, 4)
+
+
+def test_errors_are_exceptions_with_positions(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("materials:\n  m: {kd: -1}\n")
+    with pytest.raises(illum.Error) as e:
+        illum.Scene.load(bad)
+    assert str(e.value) == f"{bad}:2:11: error: kd must be >= 0 (got -1)"
+    scene = illum.Scene.lecture()
+    with pytest.raises(illum.Error) as e:
+        scene.set("materials.n27-ks050.n", -1)
+    assert str(e.value).startswith("--set materials.n27-ks050.n=-1:1:1: error: n must be >= 0")
+    assert scene.overrides == []  # unchanged
+    with pytest.raises(illum.Error, match="unknown AOV 'glow'"):
+        scene.render(width=8, height=8, aov=["glow"])
+    with pytest.raises(illum.Error, match="outside the 8x8 image"):
+        scene.explain(8, 0, width=8, height=8)
+
+
+def test_set_changes_the_picture():
+    scene = illum.Scene.lecture()
+    before = scene.render(width=96, height=54)
+    scene.set("materials.n27-ks050.ks", 0)
+    after = scene.render(width=96, height=54)
+    assert scene.overrides == ["materials.n27-ks050.ks=0"]
+    assert not np.array_equal(before, after)
+
+
+def test_explain_equals_the_cli():
+    r = cli("explain", "--pixel", "1256,836", "--json")
+    assert r.returncode == 0, r.stderr
+    mine = illum.Scene.lecture().explain(1256, 836)
+    assert mine == json.loads(r.stdout)
+    assert mine["hit"] and mine["material"] == "n27-ks050"
+    text = illum.Scene.lecture().explain_text(1256, 836)
+    assert text == cli("explain", "--pixel", "1256,836").stdout
+
+
+def test_explain_at_a_rendered_size_matches_the_pixel():
+    scene = illum.Scene.lecture()
+    image = scene.render(width=96, height=54)
+    e = scene.explain(31, 20, width=96, height=54)
+    assert np.array_equal(np.float32(e["final"]), image[20, 31])
+
+
+def test_eval_mirrors_the_cli():
+    args = ["--point", "0,0,0", "--normal", "0,1,0", "--viewer", "0,5,5", "--light", "0,5,0",
+            "--ka", "0.1", "--kd", "0.45", "--ks", "0.5", "--n", "27", "--json"]
+    r = cli("eval", *args)
+    assert r.returncode == 0, r.stderr
+    mine = illum.eval(point=[0, 0, 0], normal=[0, 1, 0], viewer=[0, 5, 5], light=[0, 5, 0],
+                      ka=0.1, kd=0.45, ks=0.5, n=27)
+    assert mine == json.loads(r.stdout)
+    assert mine["points"][0]["I"][0] == pytest.approx(0.550043, abs=1e-6)
+    exercise = os.path.join(LECTURE, "exercise.yaml")
+    with open(exercise) as f:
+        assert illum.eval(f.read()) == json.loads(cli("eval", exercise, "--json").stdout)
+    with pytest.raises(illum.Error, match="error"):
+        illum.eval({"points": [[0, 0, 0]], "normal": [0, 0, 0]})
+
+
+def test_rendering_releases_the_gil():
+    scene = illum.Scene.lecture()
+    ticks = 0
+    stop = False
+
+    def count():
+        nonlocal ticks
+        while not stop:
+            ticks += 1
+            time.sleep(0)
+
+    worker = threading.Thread(target=count)
+    worker.start()
+    time.sleep(0.05)
+    before = ticks
+    start = time.perf_counter()
+    scene.render(width=1920, height=1080, samples=4, threads=1)
+    elapsed = time.perf_counter() - start
+    during = ticks - before
+    stop = True
+    worker.join()
+    # With the GIL held the counter could not move while the render ran.
+    assert elapsed > 0.05
+    assert during > 100, f"{during} ticks in {elapsed:.3f} s of rendering"
+
+
+def test_the_python_example_runs(tmp_path):
+    example = os.path.join(SOURCE, "examples", "python", "lecture.py")
+    r = subprocess.run([sys.executable, example, str(tmp_path)], capture_output=True, text=True,
+                       env={**os.environ, "MPLBACKEND": "Agg"})
+    assert r.returncode == 0, r.stderr
+    for name in ("phong-grid.png", "row-profile.png"):
+        assert (tmp_path / name).stat().st_size > 1000
+    assert "material n27-ks025" in r.stdout
