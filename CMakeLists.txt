@@ -49,7 +49,10 @@ if(ILLUM_WERROR)
 endif()
 
 add_subdirectory(src)
-add_subdirectory(python)
+option(ILLUM_BUILD_PYTHON "Build the Python module when Python and pybind11 are found" ON)
+if(ILLUM_BUILD_PYTHON)
+    add_subdirectory(python)
+endif()
 
 # Installation: the command line, both libraries, the public headers, the CMake package, a
 # pkg-config file, the man page and bash completion (docs/library.md).
@@ -103,6 +106,12 @@ if(ILLUM_BUILD_TESTS)
     add_subdirectory(tests)
 endif()
 
+
+option(ILLUM_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+if(ILLUM_FUZZ)
+    target_compile_options(illum_options INTERFACE -fsanitize=fuzzer-no-link)
+    add_subdirectory(fuzz)
+endif()
 
 option(ILLUM_BUILD_BENCH "Build the benchmarks in bench/" ON)
 if(ILLUM_BUILD_BENCH)

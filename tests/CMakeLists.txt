@@ -57,7 +57,16 @@ if(ILLUM_HAVE_PYTHON)
         "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ILLUM_CLI=$<TARGET_FILE:illum_cli>;ILLUM_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
 endif()
 
-# cmake --install, then an out-of-tree program against the package and through pkg-config.
-add_test(NAME install.consumer
-    COMMAND ${PROJECT_SOURCE_DIR}/tests/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(install.consumer PROPERTIES TIMEOUT 600)
+# cmake --install, then an out-of-tree program against the package and through pkg-config
+# (not for sanitizer builds: a consumer would need the sanitizers' runtime too).
+if(NOT ILLUM_SANITIZE)
+    add_test(NAME install.consumer
+        COMMAND ${PROJECT_SOURCE_DIR}/tests/install_test.sh ${PROJECT_BINARY_DIR}
+                ${PROJECT_SOURCE_DIR})
+    set_tests_properties(install.consumer PROPERTIES TIMEOUT 600)
+endif()
+
+# The bad-input corpus: each file's exit code and message (tests/bad-inputs/EXPECTED).
+add_test(NAME bad-inputs
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/bad_inputs.sh $<TARGET_FILE:illum_cli>
+            ${PROJECT_SOURCE_DIR}/tests/bad-inputs)

@@ -1,9 +1,11 @@
 // `illum render` end to end: outputs, exit codes, and that nothing is written on errors.
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "illum/io/image_io.h"
@@ -143,6 +145,38 @@ TEST(RenderCli, ObjProblemsAreWarningsOrPositionedErrors) {
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("cannot open the OBJ file"), std::string::npos) << r.err;
 }
+
+// A render long enough to interrupt (seconds), signalled after it has started: it must stop
+// within a second, exit 128 + the signal, and leave nothing under the output name.
+void expectStopsOn(const char* signal, int code) {
+    const std::string out = temp(std::string("interrupted-") + signal + ".png");
+    fs::remove(out);
+    const std::string script = fmt::format(
+        "{} render --width 4096 --height 4096 --samples 64 -q -o {} & pid=$!; sleep 0.7; "
+        "start=$(date +%s%N); kill -{} $pid; wait $pid; code=$?; end=$(date +%s%N); "
+        "echo $code $(( (end - start) / 1000000 ))",
+        ILLUM_CLI_PATH, out, signal);
+    const auto r = testing::runCommand("bash -c '" + script + "'");
+    int exitCode = -1, ms = -1;
+    ASSERT_EQ(std::sscanf(r.out.c_str(), "%d %d", &exitCode, &ms), 2) << r.out << r.err;
+    EXPECT_EQ(exitCode, code) << r.err;
+#ifdef NDEBUG
+    constexpr int kLimit = 1000;  // optimised builds (CI): about 30 ms
+#else
+    // Unoptimised, the 200 MB image's element-wise set-up and tear-down alone take a second.
+    constexpr int kLimit = 4000;
+#endif
+    EXPECT_LT(ms, kLimit) << "took " << ms << " ms to stop";
+    EXPECT_NE(r.err.find("stopped, nothing written"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+    // No temporary file left beside it either.
+    for (const auto& entry : fs::directory_iterator(fs::path(out).parent_path()))
+        EXPECT_EQ(entry.path().filename().string().find(".interrupted-"), std::string::npos)
+            << entry.path();
+}
+
+TEST(RenderCli, CtrlCStopsWithinASecondAndWritesNothing) { expectStopsOn("INT", 130); }
+TEST(RenderCli, SigtermStopsWithinASecondAndWritesNothing) { expectStopsOn("TERM", 143); }
 
 }  // namespace
 }  // namespace illum

@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -127,6 +129,40 @@ void pngReady(Aov aov, Image& image, Encoding& encoding) {
         encoding = Encoding::linear;
 }
 
+// Ctrl-C and SIGTERM during a render: the handler only raises the renderer's cancel flag
+// (lock-free, so async-signal-safe); the render stops at the next tile and nothing is
+// written under the output name.
+std::atomic<bool> cancelRender{false};
+std::atomic<int> stopSignal{0};
+static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
+
+extern "C" void onStopSignal(int signal) {
+    stopSignal.store(signal);
+    cancelRender.store(true);
+}
+
+// Installs the handlers for its lifetime.
+class StopSignals {
+  public:
+    StopSignals() {
+        struct sigaction action {};
+        action.sa_handler = onStopSignal;
+        sigemptyset(&action.sa_mask);
+        sigaction(SIGINT, &action, &oldInt_);
+        sigaction(SIGTERM, &action, &oldTerm_);
+    }
+    ~StopSignals() {
+        sigaction(SIGINT, &oldInt_, nullptr);
+        sigaction(SIGTERM, &oldTerm_, nullptr);
+    }
+    StopSignals(const StopSignals&) = delete;
+    StopSignals& operator=(const StopSignals&) = delete;
+
+  private:
+    struct sigaction oldInt_ {};
+    struct sigaction oldTerm_ {};
+};
+
 }  // namespace
 
 int runRender(const RenderFlags& f) {
@@ -169,10 +205,12 @@ int runRender(const RenderFlags& f) {
         return kExitOutput;
     }
     const Encoding encoding = description->output.encoding;
+    const StopSignals signals;
     try {
         const Scene scene(std::move(*description));
         ProgressBar bar(!f.quiet);
         RenderOptions options;
+        options.cancel = &cancelRender;
         options.threads = f.threads;
         options.progress = [&bar](double fraction) { bar.update(fraction); };
         options.aovs = aovs;
@@ -180,6 +218,7 @@ int runRender(const RenderFlags& f) {
         Image image;
         std::vector<Image> aovImages;
         renderInto(scene, image, options, &stats, &aovImages);
+        if (cancelRender.load()) throw Error("interrupted");
         const auto writeStart = std::chrono::steady_clock::now();
         writeImage(image, output, encoding);
         if (f.aovLayers) {
@@ -208,6 +247,12 @@ int runRender(const RenderFlags& f) {
                 writeSeconds * 1e3, output);
         }
     } catch (const Error& e) {
+        if (cancelRender.load()) {
+            const int signal = stopSignal.load();
+            fmt::print(stderr, "\nillum render: {}: stopped, nothing written\n",
+                       signal == SIGTERM ? "terminated" : "interrupted");
+            return signal == SIGTERM ? kExitTerminated : kExitInterrupted;
+        }
         fmt::print(stderr, "illum render: {}\n", e.what());
         return e.location().file == output ? kExitOutput : kExitBadInput;
     }

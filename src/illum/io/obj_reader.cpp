@@ -53,6 +53,7 @@ struct Chunk {
     std::vector<std::uint32_t> faceAt;  // offset of the face's line from `begin`
     std::size_t lines = 0;
     std::vector<std::pair<std::size_t, std::string>> usemtl;  // (local face, name)
+    std::vector<const char*> usemtlAt;                        // each one's line
     std::vector<std::pair<const char*, std::string>> mtllib;
     std::map<std::string, std::pair<const char*, std::size_t>> ignored;  // keyword → first, count
     std::optional<ParseError> error;
@@ -226,6 +227,7 @@ void parseChunk(Chunk& chunk) {
             } else if (key == "f") {
                 parseFace(p, end, lineStart, chunk);
             } else if (key == "usemtl") {
+                chunk.usemtlAt.push_back(lineStart);
                 chunk.usemtl.emplace_back(chunk.faceSize.size(), restOfLine(p, end));
             } else if (key == "mtllib") {
                 chunk.mtllib.emplace_back(lineStart, restOfLine(p, end));
@@ -356,12 +358,15 @@ struct MtlLine {
 
 // Which keys each material of an MTL file sets, with their lines (tinyobjloader keeps no
 // positions, and its defaults do not tell "absent" from "zero").
-std::map<std::string, std::vector<MtlLine>> scanMtl(
-    const std::string& text, std::vector<std::pair<int, std::string>>& newmtl) {
-    std::map<std::string, std::vector<MtlLine>> keys;
+struct MtlScan {
+    std::vector<MtlLine> stray;                     ///< keys before the first newmtl
+    std::vector<std::vector<MtlLine>> perMaterial;  ///< by newmtl, in order (as tinyobjloader)
+};
+
+MtlScan scanMtl(const std::string& text, std::vector<std::pair<int, std::string>>& newmtl) {
+    MtlScan scan;
     std::istringstream in(text);
     std::string line;
-    std::string current;
     for (int number = 1; std::getline(in, line); ++number) {
         std::istringstream words(line);
         std::string key;
@@ -370,13 +375,13 @@ std::map<std::string, std::vector<MtlLine>> scanMtl(
             std::string name;
             std::getline(words >> std::ws, name);
             while (!name.empty() && isSpace(name.back())) name.pop_back();
-            current = name;
             newmtl.emplace_back(number, name);
+            scan.perMaterial.emplace_back();
             continue;
         }
-        keys[current].push_back({number, key});
+        (scan.perMaterial.empty() ? scan.stray : scan.perMaterial.back()).push_back({number, key});
     }
-    return keys;
+    return scan;
 }
 
 // tinyobjloader reads floats; the double the file wrote (0.4, not 0.4000000059604645).
@@ -460,17 +465,15 @@ void readMtlString(const std::string& text, const std::string& name, const std::
     const auto warnAt = [&](int line, std::string message) {
         warnings.push_back({SourceLocation{name, line, 0}, std::move(message)});
     };
-    if (const auto stray = keys.find(""); stray != keys.end() && !stray->second.empty())
-        warnAt(stray->second.front().line, "values before the first newmtl are ignored");
+    if (!keys.stray.empty())
+        warnAt(keys.stray.front().line, "values before the first newmtl are ignored");
 
     for (std::size_t i = 0; i < parsed.size() && i < newmtl.size(); ++i) {
         const tinyobj::material_t& t = parsed[i];
         ObjMaterial out;
         out.name = t.name;
         out.where = {name, newmtl[i].first, 0};
-        const auto found = keys.find(t.name);
-        const std::vector<MtlLine> none;
-        const std::vector<MtlLine>& lines = found != keys.end() ? found->second : none;
+        const std::vector<MtlLine>& lines = keys.perMaterial[i];
         const auto lineOfKey = [&](const char* key) {
             for (const MtlLine& l : lines)
                 if (l.key == key) return l.line;
@@ -768,11 +771,15 @@ ObjModel parseObj(const char* data, std::size_t size, const std::string& name,
     for (const Chunk& c : chunks) grouped = grouped || !c.usemtl.empty();
     if (grouped) {
         mesh.groups.clear();
+        mesh.groupLines.clear();
         std::map<std::string, std::uint32_t> groupIndex;
-        const auto groupOf = [&](const std::string& g) {
+        const auto groupOf = [&](const std::string& g, const char* at) {
             const auto [it, added] =
                 groupIndex.try_emplace(g, static_cast<std::uint32_t>(mesh.groups.size()));
-            if (added) mesh.groups.push_back(g);
+            if (added) {
+                mesh.groups.push_back(g);
+                mesh.groupLines.push_back(at ? where.at(at, false).line : 0);
+            }
             return it->second;
         };
         std::uint32_t current = std::numeric_limits<std::uint32_t>::max();
@@ -780,9 +787,12 @@ ObjModel parseObj(const char* data, std::size_t size, const std::string& name,
         for (std::size_t i = 0; i < n; ++i) {
             std::size_t next = 0;
             for (std::size_t f = 0; f < chunks[i].faceSize.size(); ++f) {
-                while (next < chunks[i].usemtl.size() && chunks[i].usemtl[next].first <= f)
-                    current = groupOf(chunks[i].usemtl[next++].second);
-                if (current == std::numeric_limits<std::uint32_t>::max()) current = groupOf("");
+                while (next < chunks[i].usemtl.size() && chunks[i].usemtl[next].first <= f) {
+                    current = groupOf(chunks[i].usemtl[next].second, chunks[i].usemtlAt[next]);
+                    ++next;
+                }
+                if (current == std::numeric_limits<std::uint32_t>::max())
+                    current = groupOf("", nullptr);
                 faceGroupOfFace[faceBefore[i] + f] = current;
             }
         }

@@ -295,6 +295,7 @@ ObjectDescription readObject(const YAML::Node& node, SceneDescription& scene, co
         // Shape parameters become a placement before the object's own transform.
         glm::dmat4 placement(1.0);
         std::shared_ptr<const ObjModel> obj;
+        std::string objPath;
         TriangleMesh mesh;
         const auto readCount = [&](const char* key, int fallback, int lo, int hi) {
             if (!map.has(key)) return fallback;
@@ -315,6 +316,7 @@ ObjectDescription readObject(const YAML::Node& node, SceneDescription& scene, co
                     "a mesh needs either 'file' (an OBJ) or 'vertices' and 'indices'");
             if (map.has("file")) {
                 const std::string path = resolvePath(file, readString(map.get("file"), file));
+                objPath = path;
                 try {
                     obj = loadObjCached(path);
                 } catch (const Error& e) {
@@ -391,12 +393,17 @@ ObjectDescription readObject(const YAML::Node& node, SceneDescription& scene, co
                     for (const ObjMaterial& om : obj->materials)
                         if (om.name == group) m = scene.addMaterial(om.name, om.material, om.maps);
                 }
-                if (m < 0)
+                if (m < 0) {
+                    // At the OBJ's usemtl line.
+                    const std::size_t g = object.groupMaterials.size();
+                    const int line =
+                        g < object.mesh->groupLines.size() ? object.mesh->groupLines[g] : 0;
                     scene.warnings.push_back(
-                        {locate(map.get("file"), file),
+                        {SourceLocation{objPath, line, 0},
                          fmt::format("usemtl '{}' names no material of the MTL libraries or the "
                                      "scene: the default material is used",
                                      group)});
+                }
             }
             if (m < 0) m = fallback;
             object.groupMaterials.push_back(m < 0 ? defaultMaterial(scene) : m);

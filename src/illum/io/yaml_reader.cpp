@@ -56,7 +56,57 @@ SourceLocation fromMark(const YAML::Mark& mark, const Source& source) {
 
 }  // namespace
 
+namespace {
+
+// yaml-cpp parses nested flow collections recursively; far below the stack's limit, a file
+// nested deeper than any scene needs is refused with its position (0-based line and column).
+constexpr int kMaxNesting = 256;
+
+void checkNesting(const std::string& text, const Source& source) {
+    int depth = 0, line = 0, column = 0;
+    char quote = 0;
+    bool comment = false;
+    for (std::size_t i = 0; i < text.size(); ++i, ++column) {
+        const char c = text[i];
+        if (c == '\n') {
+            ++line;
+            column = -1;
+            comment = false;
+            if (quote == '\'') quote = 0;  // a broken plain quote: let yaml-cpp report it
+            continue;
+        }
+        if (comment) continue;
+        if (quote) {
+            if (quote == '"' && c == '\\') {
+                ++i;
+                ++column;
+            } else if (c == quote) {
+                quote = 0;
+            }
+            continue;
+        }
+        if (c == '#' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t')) {
+            comment = true;
+        } else if (c == '"' || c == '\'') {
+            quote = c;
+        } else if (c == '[' || c == '{') {
+            if (++depth > kMaxNesting) {
+                YAML::Mark mark;
+                mark.line = line;
+                mark.column = column;
+                throw Error(fromMark(mark, source),
+                            fmt::format("nested more than {} levels deep", kMaxNesting));
+            }
+        } else if ((c == ']' || c == '}') && depth > 0) {
+            --depth;
+        }
+    }
+}
+
+}  // namespace
+
 YAML::Node loadString(const std::string& text, const std::string& name) {
+    checkNesting(text, Source(name));
     try {
         return YAML::Load(text);
     } catch (const YAML::Exception& e) {
@@ -66,6 +116,7 @@ YAML::Node loadString(const std::string& text, const std::string& name) {
 
 YAML::Node loadOverride(const std::string& value, const Source& source, int index) {
     const std::string text = std::string(source.lineCount + index, '\n') + value;
+    checkNesting(text, source);
     try {
         return YAML::Load(text);
     } catch (const YAML::Exception& e) {

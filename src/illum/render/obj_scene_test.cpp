@@ -228,5 +228,30 @@ TEST_F(ObjScenes, ExplainOnAMeshEqualsTheRenderedPixel) {
     }
 }
 
+TEST(Examples, NoNaNOrInfinityReachesAnOutputPixel) {
+    // Every example scene, with its per-term images, at a small size.
+    int scenes = 0;
+    for (const auto& entry :
+         fs::recursive_directory_iterator(std::string(ILLUM_SOURCE_DIR) + "/examples")) {
+        if (entry.path().extension() != ".yaml" || entry.path().filename() == "exercise.yaml")
+            continue;
+        const Scene scene(loadSceneFile(entry.path().string()));
+        RenderOptions options;
+        options.width = 48;
+        options.height = 27;
+        options.samples = 1;
+        options.aovs = {Aov::ambient, Aov::diffuse, Aov::specular, Aov::reflected, Aov::transmitted,
+                        Aov::normal,  Aov::depth,   Aov::s0,       Aov::nDotL};
+        Image image;
+        std::vector<Image> aovs;
+        renderInto(scene, image, options, nullptr, &aovs);
+        for (float v : image.pixels) ASSERT_TRUE(std::isfinite(v)) << entry.path();
+        for (const Image& a : aovs)
+            for (float v : a.pixels) ASSERT_TRUE(std::isfinite(v)) << entry.path();
+        ++scenes;
+    }
+    EXPECT_GE(scenes, 13);
+}
+
 }  // namespace
 }  // namespace illum

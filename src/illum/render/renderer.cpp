@@ -172,6 +172,11 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
             }
         };
         for (int by = y0; by < y1; by += kBlock) {
+            // Within a tile too: at many samples per pixel one tile can take long.
+            if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
+                cancelled = true;
+                return;
+            }
             for (int bx = x0; bx < x1; bx += kBlock) {
                 if (!coverage[static_cast<std::size_t>(by / kBlock) * blocksX + bx / kBlock]) {
                     // No object's bounds reach this block: background only, nothing to trace.

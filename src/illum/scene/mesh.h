@@ -23,6 +23,7 @@ struct TriangleMesh {
     std::vector<std::uint32_t> faceGroup;  ///< per triangle: index into groups; empty: all 0
     /// The material name each group asks for (OBJ `usemtl`; "" where none was given).
     std::vector<std::string> groups{std::string()};
+    std::vector<int> groupLines{0};     ///< the line of each group's first usemtl (0: none)
     std::size_t skippedDegenerate = 0;  ///< zero-area triangles left out when built
 
     std::size_t vertexCount() const { return positions.size() / 3; }

@@ -1,0 +1,2 @@
+camera: {fov_y: 180}
+objects: [{type: sphere, center: [0, 0, 0], radius: 1}]

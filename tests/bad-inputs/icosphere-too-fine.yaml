@@ -1,0 +1,1 @@
+objects: [{type: icosphere, subdivisions: 12}]

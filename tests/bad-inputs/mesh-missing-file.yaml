@@ -1,0 +1,1 @@
+objects: [{type: mesh, file: nowhere.obj}]

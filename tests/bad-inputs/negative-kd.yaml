@@ -1,0 +1,2 @@
+materials:
+  m: {kd: -1}

@@ -1,0 +1,2 @@
+materials:
+  glass: {kt: -0.5}

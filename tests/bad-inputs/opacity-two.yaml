@@ -1,0 +1,2 @@
+materials:
+  veil: {opacity: 2}

@@ -1,0 +1,4 @@
+points: [[0, 0, 0]]
+normal: [0, 1, 0]
+lights: [{position: [0, 0, 0]}]
+viewer: {position: [0, 5, 5]}

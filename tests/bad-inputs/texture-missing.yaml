@@ -1,0 +1,2 @@
+materials:
+  wood: {map_kd: missing.png}

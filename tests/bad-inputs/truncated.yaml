@@ -1,0 +1,1 @@
+camera: {eye: [0, 0, 20], look_at: [0, 

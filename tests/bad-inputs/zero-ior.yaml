@@ -1,0 +1,2 @@
+materials:
+  glass: {kt: 0.9, ior: 0}
