@@ -33,6 +33,7 @@ set(ILLUM_LIBRARY_SOURCES
     illum/render/explain_format.cpp
     illum/render/hit.cpp
     illum/render/renderer.cpp
+    illum/render/limits.cpp
     illum/api/document.cpp
 )
 # Compiled once (position-independent), linked into the static and the shared library.

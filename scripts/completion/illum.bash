@@ -40,7 +40,7 @@ _illum() {
             mapfile -t COMPREPLY < <(compgen -W "ambient diffuse specular reflected transmitted normal depth s0 n_dot_l" -- "$cur")
             return
             ;;
-        --set | --width | --height | --samples | --threads | --pixel | --point | --normal | \
+        --set | --width | --height | --samples | --threads | --max-size | --max-memory | --pixel | --point | --normal | \
             --viewer | --viewer-direction | --light | --light-direction | --ka | --kd | --ks | \
             --n | --od | --os | --ia | --ip | --kc | --kl | --kq | --sweep-light | --sweep-viewer)
             return
@@ -48,7 +48,7 @@ _illum() {
     esac
     local flags
     case $command in
-        render) flags="-o --output --set --width --height --samples --scene --threads -q --quiet --aov --aov-format --aov-layers --only --help" ;;
+        render) flags="-o --output --set --width --height --samples --scene --threads -q --quiet --aov --aov-format --aov-layers --only --max-size --max-memory --allow-long --help" ;;
         explain) flags="--pixel --json --set --width --height --samples --scene --help" ;;
         eval) flags="--point --normal --viewer --viewer-direction --light --light-direction --ka --kd --ks --n --od --os --ia --ip --specular --attenuation --kc --kl --kq --sweep-light --sweep-viewer --samples --plot --json --help" ;;
     esac

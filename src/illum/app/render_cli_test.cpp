@@ -178,5 +178,33 @@ void expectStopsOn(const char* signal, int code) {
 TEST(RenderCli, CtrlCStopsWithinASecondAndWritesNothing) { expectStopsOn("INT", 130); }
 TEST(RenderCli, SigtermStopsWithinASecondAndWritesNothing) { expectStopsOn("TERM", 143); }
 
+TEST(RenderCli, LimitsRefuseBeforeAllocating) {
+    const std::string out = temp("limited.png");
+    fs::remove(out);
+    // 1920×1080 needs about 36 MiB of images: refused under a 10 MiB limit.
+    auto r = runIllum("render --width 1920 --height 1080 --max-memory 10 -o " + out);
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_EQ(r.err,
+              "illum render: error: the render needs about 35.6 MiB, more than the 10.0 MiB "
+              "--max-memory allows\n");
+    // Sides beyond --max-size (16384 by default).
+    r = runIllum("render --width 20000 --height 10 -o " + out);
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("20000x10 pixels exceeds the largest side allowed, 16384"),
+              std::string::npos)
+        << r.err;
+    // Hours of work: refused with the estimate unless --allow-long.
+    r = runIllum("render --width 16384 --height 16384 --samples 1024 --max-memory 100000 -o " +
+                 out);
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("hours"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--allow-long runs it anyway"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+    // Within the limits (raised), it renders.
+    r = runIllum("render --width 20000 --height 4 --max-size 20000 -q -o " + out);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(testing::readPng(out).width, 20000);
+}
+
 }  // namespace
 }  // namespace illum

@@ -2,18 +2,21 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <thread>
 
 #include <fmt/format.h>
 
 #include "illum/app/exit_codes.h"
 #include "illum/app/scene_loading.h"
 #include "illum/io/image_io.h"
+#include "illum/render/limits.h"
 #include "illum/render/renderer.h"
 #include "illum/scene/scene.h"
 
@@ -69,6 +72,17 @@ CLI::App* addRenderCommand(CLI::App& app, RenderFlags& f) {
                     "Render one term alone, as the lecture's figures show it (= --set "
                     "model.terms=[TERM])")
         ->check(CLI::IsMember({"ambient", "diffuse", "specular"}));
+    cmd->add_option("--max-size", f.maxSize,
+                    "The largest image side allowed, in pixels (default 16384; at most 65536)")
+        ->check(CLI::Range(1, 65536));
+    cmd->add_option_function<double>(
+           "--max-memory", [&f](const double& mib) { f.maxMemoryMiB = mib; },
+           "Refuse renders estimated to need more memory than this, in MiB (default: 80% of "
+           "the available memory)")
+        ->type_name("MIB")
+        ->check(CLI::PositiveNumber);
+    cmd->add_flag("--allow-long", f.allowLong,
+                  "Run a render estimated to take over an hour (refused otherwise)");
     return cmd;
 }
 
@@ -203,6 +217,47 @@ int runRender(const RenderFlags& f) {
         fmt::print(stderr, "illum render: error: -o: the folder '{}' does not exist\n",
                    parent.string());
         return kExitOutput;
+    }
+    // Limits, before anything large is allocated (docs/errors.md, "Limits").
+    {
+        const OutputSettings& out = description->output;
+        if (out.width > f.maxSize || out.height > f.maxSize) {
+            fmt::print(stderr,
+                       "illum render: error: {}x{} pixels exceeds the largest side allowed, {} "
+                       "(--max-size to allow more)\n",
+                       out.width, out.height, f.maxSize);
+            return kExitUsage;
+        }
+        const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+        const int threads = f.threads > 0 ? f.threads : static_cast<int>(cores);
+        const ResourceEstimate cost =
+            estimateRender(*description, out.width, out.height, out.samples,
+                           static_cast<int>(aovs.size()), threads);
+        const double available = static_cast<double>(availableMemory());
+        const double limit = f.maxMemoryMiB ? *f.maxMemoryMiB * 1024.0 * 1024.0 : 0.8 * available;
+        if (limit > 0.0 && static_cast<double>(cost.bytes) > limit) {
+            fmt::print(stderr,
+                       "illum render: error: the render needs about {:.1f} MiB, more than the "
+                       "{:.1f} MiB {}\n",
+                       static_cast<double>(cost.bytes) / 1048576.0, limit / 1048576.0,
+                       f.maxMemoryMiB ? "--max-memory allows"
+                                      : "allowed (80% of the available memory; --max-memory "
+                                        "MIB to change)");
+            return kExitBadInput;
+        }
+        if (cost.seconds > 3600.0) {
+            const std::string estimate =
+                fmt::format("about {:.1f} hours ({:.3g} rays at most on {} threads)",
+                            cost.seconds / 3600.0, static_cast<double>(cost.rays), threads);
+            if (!f.allowLong) {
+                fmt::print(stderr,
+                           "illum render: error: the render could take {}; --allow-long runs "
+                           "it anyway (Ctrl-C stops it)\n",
+                           estimate);
+                return kExitUsage;
+            }
+            fmt::print(stderr, "illum render: this could take {}; Ctrl-C stops it\n", estimate);
+        }
     }
     const Encoding encoding = description->output.encoding;
     const StopSignals signals;

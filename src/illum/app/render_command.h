@@ -25,10 +25,13 @@ struct RenderFlags {
     std::string output;
     int threads = 0;
     bool quiet = false;
-    std::string aovs;               ///< "ambient,diffuse,..."
-    std::string aovFormat = "exr";  ///< exr | png | pfm
-    bool aovLayers = false;         ///< one multi-layer EXR instead of a file per AOV
-    std::string only;               ///< ambient | diffuse | specular
+    std::string aovs;                    ///< "ambient,diffuse,..."
+    std::string aovFormat = "exr";       ///< exr | png | pfm
+    bool aovLayers = false;              ///< one multi-layer EXR instead of a file per AOV
+    std::string only;                    ///< ambient | diffuse | specular
+    int maxSize = 16384;                 ///< --max-size: the largest image side allowed
+    std::optional<double> maxMemoryMiB;  ///< --max-memory; default: 80 % of the available
+    bool allowLong = false;              ///< --allow-long: run renders estimated over an hour
 };
 
 /// Adds --set, --width, --height, --samples and the positional scene to `cmd`.
