@@ -190,6 +190,10 @@ SourceLocation MapReader::keyLocation(const char* key) const {
     return locate(node_, file_);
 }
 
+namespace {
+constexpr double kMaxMagnitude = 1e15;
+}  // namespace
+
 double readNumber(const YAML::Node& node, const Source& file) {
     if (!node.IsScalar())
         fail(node, file, fmt::format("expected a number, got {}", describe(node)));
@@ -198,6 +202,9 @@ double readNumber(const YAML::Node& node, const Source& file) {
     if (!YAML::convert<double>::decode(node, value))
         fail(node, file, fmt::format("expected a number, got '{}'", text));
     if (!std::isfinite(value)) fail(node, file, fmt::format("'{}' is not a finite number", text));
+    // The renderer computes in float: squares and products of larger values would overflow.
+    if (std::fabs(value) > kMaxMagnitude)
+        fail(node, file, fmt::format("'{}' is too large (at most 1e15 in magnitude)", text));
     return value;
 }
 

@@ -84,8 +84,11 @@ std::optional<Invalid> check(const DepthCue& cue) {
                      nonNegative("color", cue.color)}) {
         if (bad) return bad;
     }
-    if (!std::isfinite(cue.frontScale)) return Invalid{"sf", "sf must be finite"};
-    if (!std::isfinite(cue.backScale)) return Invalid{"sb", "sb must be finite"};
+    // s0 blends I with Idc: the scale factors are weights in [0, 1].
+    if (!(cue.frontScale >= 0.0 && cue.frontScale <= 1.0))
+        return Invalid{"sf", fmt::format("sf must be in [0, 1] (got {})", cue.frontScale)};
+    if (!(cue.backScale >= 0.0 && cue.backScale <= 1.0))
+        return Invalid{"sb", fmt::format("sb must be in [0, 1] (got {})", cue.backScale)};
     if (!(cue.back > cue.front))
         return Invalid{
             "back", fmt::format("back ({}) must be greater than front ({})", cue.back, cue.front)};
