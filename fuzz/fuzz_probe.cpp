@@ -12,7 +12,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
         const illum::Probe probe = illum::loadProbeString(text, "fuzz.yaml");
         if (probe.sweep && probe.sweep->samples > 10000) return 0;  // time, not a finding
-        (void)illum::probeJson(probe).dump();
+        (void)illum::dumpJson(illum::probeJson(probe));
     } catch (const illum::Error&) {
     }
     return 0;

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Every file of tests/bad-inputs/ through the command line (`illum eval` for probe-*, else
-# `illum render`): its exit code and first line of messages exactly as EXPECTED lists them
+# Every file of tests/bad-inputs/ through the command line (`illum eval --json` for
+# probe-json-*, `illum eval` for probe-*, else `illum render`): its exit code and first line of messages exactly as EXPECTED lists them
 # (file, exit code, message, tab-separated); never a crash (a signal) or a hang (20 s), and
 # no output file when it fails.
 #   tests/bad_inputs.sh ILLUM tests/bad-inputs
@@ -15,6 +15,7 @@ count=0
 while IFS=$'\t' read -r file code message; do
     count=$((count + 1))
     case $file in
+        probe-json-*) args=(eval "$file" --json) ;;
         probe-*) args=(eval "$file") ;;
         *) args=(render "$file" -q -o "$out/out.png") ;;
     esac

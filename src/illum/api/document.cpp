@@ -136,13 +136,12 @@ std::string SceneDocument::explainText(int x, int y, std::optional<int> width,
 
 std::string SceneDocument::explainJson(int x, int y, std::optional<int> width,
                                        std::optional<int> height) const {
-    return explanationJson(state_->scene->description(),
-                           explainPixel(*state_->scene, x, y, width, height))
-        .dump(2);
+    return dumpJson(explanationJson(state_->scene->description(),
+                                    explainPixel(*state_->scene, x, y, width, height)));
 }
 
 std::string evaluateProbe(const std::string& probe, const std::string& name) {
-    return probeJson(loadProbeString(probe, name)).dump(2);
+    return dumpJson(probeJson(loadProbeString(probe, name)));
 }
 
 }  // namespace illum

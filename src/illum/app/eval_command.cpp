@@ -382,14 +382,14 @@ int runEval(const EvalFlags& f) {
             }
         }
         if (f.json) {
-            fmt::print("{}\n", sweepFindingsJson(result).dump(2));
+            fmt::print("{}\n", dumpJson(sweepFindingsJson(result)));
         } else {
             printSweepTable(probe, result);
         }
     } else {
         const std::vector<PointResult> results = evaluate(probe);
         if (f.json) {
-            fmt::print("{}\n", evaluationJson(results).dump(2));
+            fmt::print("{}\n", dumpJson(evaluationJson(results)));
         } else {
             printTable(probe, results);
         }

@@ -9,6 +9,7 @@
 
 #include "illum/app/exit_codes.h"
 #include "illum/app/scene_loading.h"
+#include "illum/io/breakdown_json.h"
 #include "illum/render/explain.h"
 #include "illum/render/explain_format.h"
 
@@ -64,7 +65,7 @@ int runExplain(const ExplainFlags& f) {
         const Scene scene(std::move(*description));
         const PixelExplanation e = explainPixel(scene, x, y);
         if (f.json) {
-            fmt::print("{}\n", explanationJson(scene.description(), e).dump(2));
+            fmt::print("{}\n", dumpJson(explanationJson(scene.description(), e)));
         } else {
             fmt::print("{}", explanationText(scene.description(), e));
         }

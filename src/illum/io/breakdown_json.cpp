@@ -4,6 +4,10 @@
 
 namespace illum {
 
+std::string dumpJson(const nlohmann::json& j, int indent) {
+    return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 nlohmann::json toJson(const Vec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
 
 nlohmann::json toJson(const LightTerms& t) {

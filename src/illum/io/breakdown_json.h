@@ -3,11 +3,17 @@
 // The shading breakdown as JSON, the one shape shared by `illum eval --json`, `illum explain
 // --json` and the viewer's API (docs/model.md, "JSON output").
 
+#include <string>
+
 #include <nlohmann/json.hpp>
 
 #include "illum/shading/probe.h"
 
 namespace illum {
+
+/// `j` as text, `indent` spaces deep (−1: one line). Strings from input files (point and
+/// material names) may hold invalid UTF-8: such bytes become U+FFFD instead of an exception.
+std::string dumpJson(const nlohmann::json& j, int indent = 2);
 
 nlohmann::json toJson(const Vec3& v);
 /// {"d", "f_att", "spot", "N.L", "R.V", "N.H", "L", "R", "H", "diffuse", "specular"};

@@ -10,13 +10,14 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "illum/io/breakdown_json.h"
 #include "illum/io/scene_yaml.h"
 
 namespace illum {
 
 namespace {
 
-std::string quoted(const std::string& s) { return nlohmann::json(s).dump(); }
+std::string quoted(const std::string& s) { return dumpJson(nlohmann::json(s), -1); }
 
 std::string vec(const Vec3& v) { return fmt::format("[{}, {}, {}]", v.x, v.y, v.z); }
 
