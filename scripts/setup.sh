@@ -10,6 +10,7 @@
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+caller=$PWD  # the main job writes its image where the user ran the script
 cd "$here"
 mode=${1:-run}
 
@@ -48,6 +49,7 @@ case "$mode" in
         cmake --preset release >/dev/null
         cmake --build --preset release
         shift || true
+        cd "$caller"
         exec "$here/scripts/main-job.sh" "$here/build/release/illum" "$@"
         ;;
     test)
