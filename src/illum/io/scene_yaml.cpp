@@ -158,12 +158,20 @@ glm::dmat4 readTransform(const YAML::Node& node, const Source& file) {
     return m;
 }
 
-int readMaterialRef(const MapReader& map, const SceneDescription& scene, const Source& file) {
-    if (!map.has("material")) return -1;
-    const YAML::Node node = map.get("material");
-    const std::string name = readString(node, file);
+// The index of the material called `name`, or −1.
+int materialIndex(const SceneDescription& scene, const std::string& name) {
     const auto it = std::find(scene.materialNames.begin(), scene.materialNames.end(), name);
-    if (it != scene.materialNames.end()) return static_cast<int>(it - scene.materialNames.begin());
+    return it == scene.materialNames.end() ? -1
+                                           : static_cast<int>(it - scene.materialNames.begin());
+}
+
+// The material `key` names, or −1 without the key; an undefined name is an error.
+int readMaterialRef(const MapReader& map, const SceneDescription& scene, const Source& file,
+                    const char* key = "material") {
+    if (!map.has(key)) return -1;
+    const YAML::Node node = map.get(key);
+    const std::string name = readString(node, file);
+    if (const int index = materialIndex(scene, name); index >= 0) return index;
     const std::string suggestion = closestMatch(name, scene.materialNames);
     if (!suggestion.empty())
         fail(node, file,
@@ -185,9 +193,8 @@ std::string resolvePath(const Source& file, const std::string& path) {
 
 // The shared default material: a plain white diffuse one.
 int defaultMaterial(SceneDescription& scene) {
-    const auto it = std::find(scene.materialNames.begin(), scene.materialNames.end(), "(default)");
-    if (it != scene.materialNames.end()) return static_cast<int>(it - scene.materialNames.begin());
-    return scene.addMaterial("(default)", Material{});
+    const int index = materialIndex(scene, "(default)");
+    return index >= 0 ? index : scene.addMaterial("(default)", Material{});
 }
 
 ShadingMode readShadingMode(const YAML::Node& node, const Source& file) {
@@ -371,27 +378,19 @@ ObjectDescription readObject(const YAML::Node& node, SceneDescription& scene, co
         object.transform = object.transform * placement;
         if (map.has("shading")) object.shading = readShadingMode(map.get("shading"), file);
         object.material = readMaterialRef(map, scene, file);
-        int fallback = -1;
-        if (map.has("default_material")) {
-            const YAML::Node at = map.get("default_material");
-            const std::string name = readString(at, file);
-            const auto it = std::find(scene.materialNames.begin(), scene.materialNames.end(), name);
-            if (it == scene.materialNames.end())
-                fail(at, file, fmt::format("undefined material '{}'", name));
-            fallback = static_cast<int>(it - scene.materialNames.begin());
-        }
+        const int fallback = readMaterialRef(map, scene, file, "default_material");
         // Each group's material: the object's, else a scene material of the group's name,
         // else the MTL's, else default_material, else the default.
         for (const std::string& group : object.mesh->groups) {
             int m = object.material;
             if (m < 0 && !group.empty()) {
-                const auto it =
-                    std::find(scene.materialNames.begin(), scene.materialNames.end(), group);
-                if (it != scene.materialNames.end()) {
-                    m = static_cast<int>(it - scene.materialNames.begin());
-                } else if (obj) {
-                    for (const ObjMaterial& om : obj->materials)
-                        if (om.name == group) m = scene.addMaterial(om.name, om.material, om.maps);
+                m = materialIndex(scene, group);
+                if (m < 0 && obj) {
+                    for (const ObjMaterial& om : obj->materials) {
+                        if (om.name != group) continue;
+                        m = scene.addMaterial(om.name, om.material, om.maps);
+                        break;  // the first of a name defined twice
+                    }
                 }
                 if (m < 0) {
                     // At the OBJ's usemtl line.
