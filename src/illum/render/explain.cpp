@@ -6,6 +6,7 @@
 #include "illum/render/hit.h"
 #include "illum/scene/scene_data.h"
 #include "illum/shading/depth_cue.h"
+#include "illum/shading/terms_core.h"
 #include "illum/util/error.h"
 
 namespace illum {
@@ -107,7 +108,7 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y, std::optional<in
         const Vec3 through = glm::normalize(direction);
         e.behind =
             context.traceSecondary(h.hitPoint + context.offset() * through, through, 1, shadowRays);
-        e.composite = e.factors.opacity * e.composite + (1.0 - e.factors.opacity) * e.behind;
+        e.composite = dissolveT(e.factors.opacity, e.composite, e.behind);
     }
     e.afterDepthCue = e.composite;
     if (d.depthCue) {

@@ -27,6 +27,30 @@ std::vector<Rgb>& secondaryVisibility() {
 }
 constexpr int kPacket = 16;
 
+// One ray from `origin` along `direction` to `tfar`, for rtcOccluded1 or rtcIntersect1.
+void setRay(RTCRay& ray, const Vec3& origin, const Vec3& direction, float tfar) {
+    ray.org_x = static_cast<float>(origin.x);
+    ray.org_y = static_cast<float>(origin.y);
+    ray.org_z = static_cast<float>(origin.z);
+    ray.dir_x = static_cast<float>(direction.x);
+    ray.dir_y = static_cast<float>(direction.y);
+    ray.dir_z = static_cast<float>(direction.z);
+    ray.tnear = 0.0f;
+    ray.tfar = tfar;
+    ray.time = 0.0f;
+    ray.mask = 0xFFFFFFFFu;
+    ray.id = 0;
+    ray.flags = 0;
+}
+
+RTCRayHit rayHit(const Vec3& origin, const Vec3& direction, float tfar) {
+    RTCRayHit rh;
+    setRay(rh.ray, origin, direction, tfar);
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    return rh;
+}
+
 }  // namespace
 
 LaneGeometry geometryOf(const detail::SceneData& d, unsigned geomID, unsigned primID, float u,
@@ -317,18 +341,7 @@ Rgb ShadingContext::lightVisibility(const Vec3& position, const Vec3& normal, co
     rtcInitIntersectContext(&ictx);
     if (!data_.anyTransparent) {
         RTCRay shadow;
-        shadow.org_x = static_cast<float>(origin.x);
-        shadow.org_y = static_cast<float>(origin.y);
-        shadow.org_z = static_cast<float>(origin.z);
-        shadow.dir_x = static_cast<float>(toLight.x);
-        shadow.dir_y = static_cast<float>(toLight.y);
-        shadow.dir_z = static_cast<float>(toLight.z);
-        shadow.tnear = 0.0f;
-        shadow.tfar = static_cast<float>(distance - offset_);
-        shadow.time = 0.0f;
-        shadow.mask = 0xFFFFFFFFu;
-        shadow.id = 0;
-        shadow.flags = 0;
+        setRay(shadow, origin, toLight, static_cast<float>(distance - offset_));
         rtcOccluded1(data_.scene, &ictx, &shadow);
         ++shadowRays;
         return Rgb(shadow.tfar < 0.0f ? 0.0 : 1.0);  // Embree sets tfar = −inf when occluded
@@ -339,28 +352,13 @@ Rgb ShadingContext::lightVisibility(const Vec3& position, const Vec3& normal, co
     double left = distance - offset_;
     constexpr int kMaxSurfaces = 64;
     for (int i = 0; i < kMaxSurfaces && left > 0.0; ++i) {
-        RTCRayHit rh;
-        rh.ray.org_x = static_cast<float>(origin.x);
-        rh.ray.org_y = static_cast<float>(origin.y);
-        rh.ray.org_z = static_cast<float>(origin.z);
-        rh.ray.dir_x = static_cast<float>(toLight.x);
-        rh.ray.dir_y = static_cast<float>(toLight.y);
-        rh.ray.dir_z = static_cast<float>(toLight.z);
-        rh.ray.tnear = 0.0f;
-        rh.ray.tfar = static_cast<float>(std::min(left, 3.0e38));
-        rh.ray.time = 0.0f;
-        rh.ray.mask = 0xFFFFFFFFu;
-        rh.ray.id = 0;
-        rh.ray.flags = 0;
-        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-        rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+        RTCRayHit rh = rayHit(origin, toLight, static_cast<float>(std::min(left, 3.0e38)));
         rtcIntersect1(data_.scene, &ictx, &rh);
         ++shadowRays;
         if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return through;
         const LaneGeometry g = geometryOf(data_, rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v);
-        const Material& m = data_.description.materials[g.material];
-        const double alpha = factorsAt(g).opacity;
-        through *= (1.0 - alpha) + alpha * m.transmission * m.transmissionColor;
+        through *=
+            shadowTransmittance(data_.description.materials[g.material], factorsAt(g).opacity);
         if (through == Rgb(0.0)) return through;
         const double t = static_cast<double>(rh.ray.tfar);
         origin += (t + offset_) * toLight;
@@ -556,8 +554,7 @@ ShadingContext::FourResult ShadingContext::shadeFour(const V3<Float4>& o, const 
         // SPEC: local + kr·I(reflected) + kt·I(transmitted); a dissolved surface blends that
         // with what lies behind it, d·(...) + (1 − d)·I(behind); then depth cueing.
         V3<Float4> composite = sums.total + r.reflected + r.transmitted;
-        if (dissolved)
-            composite = opacity * composite + (broadcast<Float4>(1.0) - opacity) * behind;
+        if (dissolved) composite = dissolveT(opacity, composite, behind);
         r.color = d.depthCue ? applyDepthCueT(composite, r.s0, d.depthCue->color) : composite;
     }
     return r;
@@ -608,21 +605,7 @@ ShadingContext::SecondaryTerms ShadingContext::secondaryTerms(
 Rgb ShadingContext::traceSecondary(const Vec3& origin, const Vec3& direction, int depth,
                                    std::uint64_t& rays) const {
     const SceneDescription& d = data_.description;
-    RTCRayHit rh;
-    rh.ray.org_x = static_cast<float>(origin.x);
-    rh.ray.org_y = static_cast<float>(origin.y);
-    rh.ray.org_z = static_cast<float>(origin.z);
-    rh.ray.dir_x = static_cast<float>(direction.x);
-    rh.ray.dir_y = static_cast<float>(direction.y);
-    rh.ray.dir_z = static_cast<float>(direction.z);
-    rh.ray.tnear = 0.0f;
-    rh.ray.tfar = std::numeric_limits<float>::infinity();
-    rh.ray.time = 0.0f;
-    rh.ray.mask = 0xFFFFFFFFu;
-    rh.ray.id = 0;
-    rh.ray.flags = 0;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    RTCRayHit rh = rayHit(origin, direction, std::numeric_limits<float>::infinity());
     RTCIntersectContext ictx;
     rtcInitIntersectContext(&ictx);
     rtcIntersect1(data_.scene, &ictx, &rh);
@@ -652,8 +635,9 @@ Rgb ShadingContext::traceSecondary(const Vec3& origin, const Vec3& direction, in
         }
         const double alpha = factorsAt(g).opacity;
         if (alpha < 1.0)
-            color = alpha * color + (1.0 - alpha) * traceSecondary(h.hitPoint + offset_ * direction,
-                                                                   direction, depth + 1, rays);
+            color = dissolveT(
+                alpha, color,
+                traceSecondary(h.hitPoint + offset_ * direction, direction, depth + 1, rays));
     }
     return color;
 }

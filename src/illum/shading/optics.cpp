@@ -30,4 +30,8 @@ SecondaryWeights secondaryWeights(const Material& m, bool totalInternalReflectio
     return {m.reflection, m.transmission * m.transmissionColor};
 }
 
+Rgb shadowTransmittance(const Material& m, double opacity) {
+    return (1.0 - opacity) + opacity * m.transmission * m.transmissionColor;
+}
+
 }  // namespace illum

@@ -35,4 +35,8 @@ struct SecondaryWeights {
 SecondaryWeights secondaryWeights(const Material& material, bool totalInternalReflection,
                                   double fresnel = 0.0);
 
+/// What a surface of `material` with opacity d = `opacity` lets through to a shadow ray
+/// (no bending, no caustics): (1 − d) + d·kt·Tc; 0 for an opaque, non-transmitting one.
+Rgb shadowTransmittance(const Material& material, double opacity);
+
 }  // namespace illum

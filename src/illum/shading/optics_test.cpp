@@ -96,5 +96,17 @@ TEST(SecondaryWeights, SchlickSplitsKrPlusKtOnlyWhenAsked) {
     EXPECT_NEAR(secondaryWeights(glass, true, 0.3).reflected.r, 1.0, 1e-15);  // TIR
 }
 
+TEST(ShadowTransmittance, KtTimesTcThroughGlassAndOneMinusDThroughADissolve) {
+    Material glass;
+    glass.transmission = Rgb(0.5);
+    glass.transmissionColor = Rgb(1.0, 0.5, 0.25);
+    const Rgb t = shadowTransmittance(glass, 1.0);
+    EXPECT_NEAR(t.r, 0.5, 1e-15);
+    EXPECT_NEAR(t.b, 0.125, 1e-15);
+    EXPECT_EQ(shadowTransmittance(Material{}, 1.0), Rgb(0.0));  // opaque
+    // d = 0.25 of a non-transmitting surface: 0.75 gets through.
+    EXPECT_NEAR(shadowTransmittance(Material{}, 0.25).g, 0.75, 1e-15);
+}
+
 }  // namespace
 }  // namespace illum
