@@ -88,24 +88,9 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-    const int attributes[] = {OSMESA_FORMAT,
-                              OSMESA_RGBA,
-                              OSMESA_DEPTH_BITS,
-                              24,
-                              OSMESA_PROFILE,
-                              OSMESA_CORE_PROFILE,
-                              OSMESA_CONTEXT_MAJOR_VERSION,
-                              4,
-                              OSMESA_CONTEXT_MINOR_VERSION,
-                              5,
-                              0};
-    OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
-    if (!context) {
-        std::fprintf(stderr, "OSMesa: cannot create a GL 4.5 core context\n");
-        return 1;
-    }
-    std::vector<unsigned char> buffer(static_cast<size_t>(kWidth) * kHeight * 4);
-    if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, kWidth, kHeight)) return 1;
+    std::vector<unsigned char> buffer;
+    OSMesaContext context = peer::makeContext(buffer, kWidth, kHeight);
+    if (!context) return 1;
 
     // A UV sphere: 64 segments around, 32 rings, as indexed triangles.
     const int segments = 64, rings = 32;
@@ -201,17 +186,7 @@ int main(int argc, char** argv) {
         }
         glFinish();
     };
-    frame();  // warm-up: shader JIT, buffer set-up (the only frame with --frames 0)
-    std::vector<double> times;
-    for (int i = 0; i < frames; ++i) {
-        const auto start = std::chrono::steady_clock::now();
-        frame();
-        times.push_back(
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                .count());
-    }
-    std::sort(times.begin(), times.end());
-    if (!times.empty()) std::printf("render_ms=%.2f\n", times[times.size() / 2]);
+    peer::timeFrames(frame, frames);
     if (output) {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
         glReadPixels(0, 0, kWidth, kHeight, GL_RGBA, GL_UNSIGNED_BYTE, buffer.data());

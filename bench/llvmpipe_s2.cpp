@@ -133,21 +133,9 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "llvmpipe_s2: cannot read the OBJ\n");
         return 1;
     }
-    const int attributes[] = {OSMESA_FORMAT,
-                              OSMESA_RGBA,
-                              OSMESA_DEPTH_BITS,
-                              24,
-                              OSMESA_PROFILE,
-                              OSMESA_CORE_PROFILE,
-                              OSMESA_CONTEXT_MAJOR_VERSION,
-                              4,
-                              OSMESA_CONTEXT_MINOR_VERSION,
-                              5,
-                              0};
-    OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
+    std::vector<unsigned char> buffer;
+    OSMesaContext context = peer::makeContext(buffer, kWidth, kHeight);
     if (!context) return 1;
-    std::vector<unsigned char> buffer(static_cast<size_t>(kWidth) * kHeight * 4);
-    if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, kWidth, kHeight)) return 1;
 
     GLuint vao = 0, buffers[3] = {};
     glGenVertexArrays(1, &vao);
@@ -192,17 +180,7 @@ int main(int argc, char** argv) {
                        nullptr);
         glFinish();
     };
-    frame();
-    std::vector<double> times;
-    for (int i = 0; i < frames; ++i) {
-        const auto start = std::chrono::steady_clock::now();
-        frame();
-        times.push_back(
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                .count());
-    }
-    std::sort(times.begin(), times.end());
-    if (!times.empty()) std::printf("render_ms=%.2f\n", times[times.size() / 2]);
+    peer::timeFrames(frame, frames);
     if (output) {
         glReadPixels(0, 0, kWidth, kHeight, GL_RGBA, GL_UNSIGNED_BYTE, buffer.data());
         peer::writePng(buffer, kWidth, kHeight, output);

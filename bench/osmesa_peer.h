@@ -6,7 +6,11 @@
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <GL/osmesa.h>
 #include <spng.h>
+
+#include <algorithm>
+#include <chrono>
 
 #include <cstdio>
 #include <cstdlib>
@@ -53,6 +57,49 @@ inline void writePng(const std::vector<unsigned char>& rgba, int width, int heig
     spng_encode_image(ctx, rgb.data(), rgb.size(), SPNG_FMT_PNG, SPNG_ENCODE_FINALIZE);
     spng_ctx_free(ctx);
     std::fclose(f);
+}
+
+// A GL 4.5 core context rendering into `buffer` (RGBA, width × height); null on failure.
+inline OSMesaContext makeContext(std::vector<unsigned char>& buffer, int width, int height) {
+    const int attributes[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS,
+                              24,
+                              OSMESA_PROFILE,
+                              OSMESA_CORE_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION,
+                              4,
+                              OSMESA_CONTEXT_MINOR_VERSION,
+                              5,
+                              0};
+    OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
+    if (!context) {
+        std::fprintf(stderr, "OSMesa: cannot create a GL 4.5 core context\n");
+        return nullptr;
+    }
+    buffer.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4, 0);
+    if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, width, height)) {
+        OSMesaDestroyContext(context);
+        return nullptr;
+    }
+    return context;
+}
+
+// One warm-up frame (shader JIT, buffer set-up: the only one with frames = 0), then `frames`
+// timed ones; prints "render_ms=<median>".
+template <typename Frame>
+void timeFrames(Frame&& frame, int frames) {
+    frame();
+    std::vector<double> times;
+    for (int i = 0; i < frames; ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        frame();
+        times.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count());
+    }
+    std::sort(times.begin(), times.end());
+    if (!times.empty()) std::printf("render_ms=%.2f\n", times[times.size() / 2]);
 }
 
 }  // namespace peer
