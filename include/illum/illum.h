@@ -25,6 +25,13 @@
 
 namespace illum {
 
+class Scene;
+class SceneDocument;
+namespace detail {
+/// The built scene behind a document (in-tree users: the viewer's server).
+const Scene& sceneOf(const SceneDocument& document);
+}  // namespace detail
+
 /// Linear RGB floats (depth cueing included, unclamped), three per pixel, rows from the top.
 /// The pixels are the renderer's own buffer, shared (copies of a FloatImage share them; a
 /// NumPy array from the Python module keeps them alive without copying).
@@ -78,6 +85,16 @@ class SceneDocument {
     void set(const std::string& path, const std::string& value);
     /// The overrides set so far, "path=value", in order.
     const std::vector<std::string>& overrides() const;
+    /// The same source with exactly `overrides` ("path=value", in order) instead of this
+    /// document's: a viewer's current edits. The built geometry is shared, not built again,
+    /// where the objects stay as they are (edits of materials, lights, the model, the camera
+    /// or the output); throws Error as `set` does.
+    SceneDocument withOverrides(std::vector<std::string> overrides) const;
+    /// The scene file with the overrides applied, as YAML that `illum render` renders to the
+    /// same image from wherever it is saved (mesh and texture paths made absolute).
+    std::string yaml() const;
+    /// True when this document and `other` share one built geometry.
+    bool sharesGeometryWith(const SceneDocument& other) const;
 
     int width() const;    ///< the scene's output.width
     int height() const;   ///< the scene's output.height
@@ -97,6 +114,7 @@ class SceneDocument {
                             std::optional<int> height = {}) const;
 
   private:
+    friend const Scene& detail::sceneOf(const SceneDocument&);
     struct State;
     explicit SceneDocument(std::shared_ptr<const State> state);
     std::shared_ptr<const State> state_;

@@ -23,9 +23,11 @@ struct SceneDocument::State {
     std::vector<std::string> overrides;
     std::shared_ptr<const Scene> scene;
 
-    // Loads and builds the scene with `overrides`.
+    // Loads and builds the scene with `overrides`, sharing `reuse`'s geometry where the
+    // objects are the same.
     static std::shared_ptr<const State> make(Kind kind, std::string source, std::string name,
-                                             std::vector<std::string> overrides) {
+                                             std::vector<std::string> overrides,
+                                             const Scene* reuse = nullptr) {
         auto state = std::make_shared<State>();
         state->kind = kind;
         state->source = std::move(source);
@@ -44,8 +46,21 @@ struct SceneDocument::State {
                 d = loadSceneString(defaultSceneText(), "phong-grid.yaml", state->overrides);
                 break;
         }
-        state->scene = std::make_shared<const Scene>(std::move(d));
+        state->scene = std::make_shared<const Scene>(std::move(d), reuse);
         return state;
+    }
+
+    std::string yaml() const {
+        switch (kind) {
+            case Kind::file:
+                return isObjPath(source) ? exportObjScene(source, "", overrides)
+                                         : exportSceneFile(source, overrides);
+            case Kind::text:
+                return exportSceneString(source, name, overrides);
+            case Kind::lecture:
+                break;
+        }
+        return exportSceneString(defaultSceneText(), "phong-grid.yaml", overrides);
     }
 };
 
@@ -67,8 +82,22 @@ void SceneDocument::set(const std::string& path, const std::string& value) {
     std::vector<std::string> overrides = state_->overrides;
     overrides.push_back(path + "=" + value);
     // Built in full before it replaces the current state: a bad value leaves it as it was.
-    state_ = State::make(state_->kind, state_->source, state_->name, std::move(overrides));
+    state_ = State::make(state_->kind, state_->source, state_->name, std::move(overrides),
+                         state_->scene.get());
 }
+
+SceneDocument SceneDocument::withOverrides(std::vector<std::string> overrides) const {
+    return SceneDocument(State::make(state_->kind, state_->source, state_->name,
+                                     std::move(overrides), state_->scene.get()));
+}
+
+std::string SceneDocument::yaml() const { return state_->yaml(); }
+
+bool SceneDocument::sharesGeometryWith(const SceneDocument& other) const {
+    return state_->scene->sharesGeometryWith(*other.state_->scene);
+}
+
+const Scene& detail::sceneOf(const SceneDocument& document) { return *document.state_->scene; }
 
 const std::vector<std::string>& SceneDocument::overrides() const { return state_->overrides; }
 

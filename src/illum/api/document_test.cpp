@@ -84,5 +84,97 @@ TEST(SceneDocument, EvaluateProbeIsIllumEval) {
     EXPECT_NEAR(j["points"][0]["I"][0].get<double>(), 0.55 + 0.5 * std::pow(0.5, 13.5), 1e-12);
 }
 
+// Pixels of `doc` at 48×27, and those of a scene built from scratch with the same overrides.
+bool sameAsFreshBuild(const SceneDocument& doc, const std::string& text) {
+    RenderSettings small;
+    small.width = 48;
+    small.height = 27;
+    const Rendering r = doc.render(small);
+    std::vector<std::string> overrides = doc.overrides();
+    overrides.insert(overrides.end(), {"output.width=48", "output.height=27"});
+    const Image fresh = render(Scene(loadSceneString(text, "fresh.yaml", overrides)));
+    return r.image.size() == fresh.pixels.size() &&
+           std::equal(r.image.data(), r.image.data() + r.image.size(), fresh.pixels.data());
+}
+
+TEST(SceneDocument, EditsOfMaterialsLightsAndCameraShareTheBuiltGeometry) {
+    const std::string text = R"(
+camera: {eye: [0, 2, 10], look_at: [0, 0, 0]}
+lights: [{position: [5, 5, 5]}]
+materials: {shiny: {kd: 0.5, ks: 0.5, n: 20}, glass: {kd: 0.1, kt: 0.8, ior: 1.5}}
+objects:
+  - {type: sphere, center: [-1, 0, 0], radius: 1, material: shiny}
+  - {type: icosphere, subdivisions: 2, center: [1.5, 0, 0], material: glass}
+  - {type: box, min: [-3, -2, -2], max: [3, -1.5, 2], material: shiny}
+model: {shadows: true}
+)";
+    const SceneDocument base = SceneDocument::parse(text, "edits.yaml");
+    // Each of these keeps the objects: the new document shares the BVH and renders what a
+    // fresh build of the same overrides renders.
+    for (const std::vector<std::string>& edit : std::vector<std::vector<std::string>>{
+             {"materials.shiny.n=200", "materials.glass.kt=0.3"},
+             {"lights.0.position=[-5, 5, 5]", "lights.0.intensity=[1, 0.5, 0.5]"},
+             {"camera.eye=[3, 3, 9]"},
+             {"model.specular=blinn", "model.shadows=false", "depth_cue={front: 8, back: 14}"},
+             {"output.samples=4"}}) {
+        const SceneDocument edited = base.withOverrides(edit);
+        EXPECT_TRUE(edited.sharesGeometryWith(base)) << edit[0];
+        EXPECT_TRUE(sameAsFreshBuild(edited, text)) << edit[0];
+    }
+    // Edits of objects, or of the shading mode meshes are built for, build it again.
+    for (const char* edit :
+         {"objects.0.radius=0.5", "objects.2.material=glass", "model.shading=gouraud"}) {
+        const SceneDocument edited = base.withOverrides({std::string(edit)});
+        EXPECT_FALSE(edited.sharesGeometryWith(base)) << edit;
+        EXPECT_TRUE(sameAsFreshBuild(edited, text)) << edit;
+    }
+    // A bad edit throws and names itself.
+    try {
+        (void)base.withOverrides({"materials.shiny.kd=-1"});
+        ADD_FAILURE() << "expected an error";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.location().file, "--set materials.shiny.kd=-1");
+    }
+}
+
+TEST(SceneDocument, PlanesAreBuiltAgainWhenTheEyeChangesTheScale) {
+    const std::string text = R"(
+camera: {eye: [0, 1, 6], look_at: [0, 0, 0]}
+lights: [{position: [3, 4, 5]}]
+objects:
+  - {type: sphere, center: [0, 0, 0], radius: 1}
+  - {type: plane, point: [0, -1, 0], normal: [0, 1, 0]}
+)";
+    const SceneDocument base = SceneDocument::parse(text, "plane.yaml");
+    // Inside the sphere's box the eye leaves the scale alone.
+    const SceneDocument near = base.withOverrides({"camera.eye=[0, 1, 0.5]"});
+    const SceneDocument far = base.withOverrides({"camera.eye=[0, 30, 60]"});
+    EXPECT_FALSE(far.sharesGeometryWith(base));
+    EXPECT_TRUE(sameAsFreshBuild(far, text));
+    EXPECT_TRUE(sameAsFreshBuild(near, text));
+}
+
+TEST(SceneDocument, YamlRendersTheSameSceneFromAnywhere) {
+    SceneDocument doc = SceneDocument::open(ILLUM_SOURCE_DIR "/examples/obj/illum-models.yaml");
+    doc.set("lights.1.intensity", "0.6");
+    doc.set("camera.fov_y", "40");
+    const std::string text = doc.yaml();
+    // Paths are absolute, so the text loads from another folder.
+    EXPECT_NE(text.find(ILLUM_SOURCE_DIR "/examples/obj/illum-models.obj"), std::string::npos)
+        << text;
+    const SceneDocument copy = SceneDocument::parse(text, "/tmp/elsewhere/exported.yaml");
+    RenderSettings small;
+    small.width = 64;
+    small.height = 36;
+    const Rendering a = doc.render(small);
+    const Rendering b = copy.render(small);
+    ASSERT_EQ(a.image.size(), b.image.size());
+    EXPECT_TRUE(std::equal(a.image.data(), a.image.data() + a.image.size(), b.image.data()));
+    // The lecture's grid exports its overrides.
+    SceneDocument grid = SceneDocument::lecture();
+    grid.set("materials.n27-ks050.n", "123");
+    EXPECT_NE(grid.yaml().find("123"), std::string::npos);
+    EXPECT_EQ(SceneDocument::parse(grid.yaml()).withOverrides({}).overrides().size(), 0u);
+}
 }  // namespace
 }  // namespace illum

@@ -116,4 +116,10 @@ SceneDescription loadObjScene(const std::string& objPath, const std::string& ove
     return loadSceneWithDefaults(objSceneText(objPath, *model), objPath, overlayPath, overrides);
 }
 
+std::string exportObjScene(const std::string& objPath, const std::string& overlayPath,
+                           const std::vector<std::string>& overrides) {
+    const std::shared_ptr<const ObjModel> model = loadObjCached(objPath);
+    return exportSceneWithDefaults(objSceneText(objPath, *model), objPath, overlayPath, overrides);
+}
+
 }  // namespace illum

@@ -21,6 +21,10 @@ SceneDescription loadObjScene(const std::string& objPath, const std::string& ove
                               const std::vector<std::string>& overrides = {});
 
 /// True for a path ending in .obj (any case).
+/// The generated scene (under the overlay, with the overrides) as YAML text (exportSceneString).
+std::string exportObjScene(const std::string& objPath, const std::string& overlayPath,
+                           const std::vector<std::string>& overrides = {});
+
 bool isObjPath(const std::string& path);
 
 }  // namespace illum

@@ -517,24 +517,77 @@ SceneDescription readScene(const YAML::Node& root, const Source& file) {
 
 std::string stem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
 
+// Mesh files and textures as absolute paths, resolved as the loader resolves them, so that
+// the exported text loads the same files from wherever it is saved.
+void absolutePaths(const YAML::Node& root, const Source& file) {
+    const auto absolute = [&](YAML::Node node) {
+        if (node.IsScalar())
+            node = std::filesystem::absolute(resolvePath(file, node.Scalar()))
+                       .lexically_normal()
+                       .string();
+    };
+    if (!root.IsMap()) return;
+    const YAML::Node objects = root["objects"];
+    if (objects && objects.IsSequence())
+        for (const YAML::Node& o : objects)
+            if (o.IsMap() && o["file"]) absolute(o["file"]);
+    const YAML::Node materials = root["materials"];
+    if (materials && materials.IsMap())
+        for (const auto& entry : materials) {
+            if (!entry.second.IsMap()) continue;
+            for (const auto& key : entry.second)
+                if (key.first.IsScalar() && key.first.Scalar().rfind("map_", 0) == 0)
+                    absolute(key.second);
+        }
+}
+
+std::string exportTree(const YAML::Node& root, const Source& file) {
+    for (int i = 0; i < static_cast<int>(file.overrides.size()); ++i) applyOverride(root, file, i);
+    absolutePaths(root, file);
+    YAML::Emitter out;
+    out << root;
+    return std::string(out.c_str()) + "\n";
+}
+
+std::string readText(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(SourceLocation{path, 0, 0}, "cannot open the scene file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+Source textSource(const std::string& text, const std::string& name,
+                  const std::vector<std::string>& overrides) {
+    Source source(name);
+    source.lineCount = countLines(text);
+    source.overrides = overrides;
+    return source;
+}
+
 }  // namespace
 
 SceneDescription loadSceneString(const std::string& text, const std::string& name,
                                  const std::vector<std::string>& overrides) {
-    Source source(name);
-    source.lineCount = countLines(text);
-    source.overrides = overrides;
+    const Source source = textSource(text, name, overrides);
     SceneDescription scene = readScene(loadString(text, name), source);
     scene.name = stem(name);
     return scene;
 }
 
 SceneDescription loadSceneFile(const std::string& path, const std::vector<std::string>& overrides) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(SourceLocation{path, 0, 0}, "cannot open the scene file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return loadSceneString(text.str(), path, overrides);
+    return loadSceneString(readText(path), path, overrides);
+}
+
+std::string exportSceneString(const std::string& text, const std::string& name,
+                              const std::vector<std::string>& overrides) {
+    const YAML::Node root = loadString(text, name);
+    if (root.IsNull()) fail(root, name, "the scene is empty");
+    return exportTree(root, textSource(text, name, overrides));
+}
+
+std::string exportSceneFile(const std::string& path, const std::vector<std::string>& overrides) {
+    return exportSceneString(readText(path), path, overrides);
 }
 
 namespace {
@@ -556,22 +609,13 @@ void mergeDefaults(YAML::Node target, const YAML::Node& defaults, bool top) {
     }
 }
 
-}  // namespace
-
-SceneDescription loadSceneWithDefaults(const std::string& defaults, const std::string& defaultsName,
-                                       const std::string& overlayPath,
-                                       const std::vector<std::string>& overrides) {
-    std::string text;
-    if (!overlayPath.empty()) {
-        std::ifstream in(overlayPath, std::ios::binary);
-        if (!in) throw Error(SourceLocation{overlayPath, 0, 0}, "cannot open the scene file");
-        std::ostringstream all;
-        all << in.rdbuf();
-        text = all.str();
-    }
-    Source source(overlayPath.empty() ? defaultsName : overlayPath);
-    source.lineCount = countLines(text);
-    source.overrides = overrides;
+// The overlay merged over the generated defaults, and the source its marks refer to.
+std::pair<YAML::Node, Source> withDefaults(const std::string& defaults,
+                                           const std::string& defaultsName,
+                                           const std::string& overlayPath,
+                                           const std::vector<std::string>& overrides) {
+    const std::string text = overlayPath.empty() ? std::string() : readText(overlayPath);
+    Source source = textSource(text, overlayPath.empty() ? defaultsName : overlayPath, overrides);
     source.defaultsLine = source.lineCount + static_cast<int>(overrides.size());
     source.defaultsName = defaultsName;
     YAML::Node root =
@@ -581,9 +625,25 @@ SceneDescription loadSceneWithDefaults(const std::string& defaults, const std::s
     const YAML::Node generated = loadString(
         std::string(static_cast<std::size_t>(source.defaultsLine), '\n') + defaults, defaultsName);
     mergeDefaults(root, generated, true);
+    return {root, source};
+}
+
+}  // namespace
+
+SceneDescription loadSceneWithDefaults(const std::string& defaults, const std::string& defaultsName,
+                                       const std::string& overlayPath,
+                                       const std::vector<std::string>& overrides) {
+    const auto [root, source] = withDefaults(defaults, defaultsName, overlayPath, overrides);
     SceneDescription scene = readScene(root, source);
     scene.name = stem(defaultsName);
     return scene;
+}
+
+std::string exportSceneWithDefaults(const std::string& defaults, const std::string& defaultsName,
+                                    const std::string& overlayPath,
+                                    const std::vector<std::string>& overrides) {
+    const auto [root, source] = withDefaults(defaults, defaultsName, overlayPath, overrides);
+    return exportTree(root, source);
 }
 
 bool isOverrideError(const Error& error) { return error.location().file.rfind("--set ", 0) == 0; }

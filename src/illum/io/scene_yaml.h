@@ -26,6 +26,19 @@ SceneDescription loadSceneWithDefaults(const std::string& defaults, const std::s
                                        const std::string& overlayPath,
                                        const std::vector<std::string>& overrides = {});
 
+/// The scene as YAML text with `overrides` applied and relative file paths (meshes, textures)
+/// made absolute: text that loads to the same scene from wherever it is saved (a viewer's
+/// "download the scene"). Checks only the syntax and the overrides' paths; load the result to
+/// validate it.
+std::string exportSceneString(const std::string& text, const std::string& name,
+                              const std::vector<std::string>& overrides = {});
+std::string exportSceneFile(const std::string& path,
+                            const std::vector<std::string>& overrides = {});
+/// The same for loadSceneWithDefaults.
+std::string exportSceneWithDefaults(const std::string& defaults, const std::string& defaultsName,
+                                    const std::string& overlayPath,
+                                    const std::vector<std::string>& overrides = {});
+
 /// True when `error` was caused by an override (a usage error rather than a bad file).
 bool isOverrideError(const Error& error);
 

@@ -10,13 +10,13 @@ std::vector<std::uint8_t> blockCoverage(const detail::SceneData& data, const Cam
     const int bw = (width + block - 1) / block;
     const int bh = (height + block - 1) / block;
     std::vector<std::uint8_t> covered(static_cast<std::size_t>(bw) * bh, 0);
-    if (data.unbounded) {
+    if (data.geometry->unbounded) {
         std::fill(covered.begin(), covered.end(), 1);
         return covered;
     }
     const double w = camera.halfWidth();
     const double h = camera.halfHeight();
-    for (const auto& [center, radius] : data.bounds) {
+    for (const auto& [center, radius] : data.geometry->bounds) {
         const Vec3 q = center - camera.eye();
         const double x = glm::dot(q, camera.right());
         const double y = glm::dot(q, camera.up());

@@ -43,7 +43,7 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y, std::optional<in
     valid[0] = -1;
     RTCIntersectContext ictx;
     rtcInitIntersectContext(&ictx);
-    rtcIntersect16(valid, data.scene, &ictx, &packet);
+    rtcIntersect16(valid, data.geometry->scene, &ictx, &packet);
     PacketOutput out;
     const Rgb miss = context.missColor();
     out.setMiss(0, miss, d.depthCue.has_value());
@@ -70,8 +70,8 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y, std::optional<in
     const SurfaceHit h =
         context.surfaceHit(origin, direction, static_cast<double>(packet.ray.tfar[0]), g);
     e.surface = {h.position, h.normal};
-    e.shading =
-        g.mesh >= 0 ? data.meshes[static_cast<std::size_t>(g.mesh)].mode : ShadingMode::phong;
+    e.shading = g.mesh >= 0 ? data.geometry->meshes[static_cast<std::size_t>(g.mesh)].mode
+                            : ShadingMode::phong;
     e.isMesh = g.mesh >= 0;
     e.barycentric = {1.0 - g.b1 - g.b2, g.b1, g.b2};
     e.distance = glm::length(h.hitPoint - e.ray.origin);

@@ -61,29 +61,29 @@ LaneGeometry geometryOf(const detail::SceneData& d, unsigned geomID, unsigned pr
         g.ny = g.gy = static_cast<float>(n.y);
         g.nz = g.gz = static_cast<float>(n.z);
     };
-    switch (d.kindOfGeometry[geomID]) {
+    switch (d.geometry->kindOfGeometry[geomID]) {
         case detail::GeometryKind::spheres:
-            g.material = d.spheres.material[primID];
-            g.object = d.spheres.object[primID];
+            g.material = d.geometry->spheres.material[primID];
+            g.object = d.geometry->spheres.object[primID];
             g.sphere = true;
-            g.cx = d.spheres.centerX[primID];
-            g.cy = d.spheres.centerY[primID];
-            g.cz = d.spheres.centerZ[primID];
-            g.radius = d.spheres.radius[primID];
+            g.cx = d.geometry->spheres.centerX[primID];
+            g.cy = d.geometry->spheres.centerY[primID];
+            g.cz = d.geometry->spheres.centerZ[primID];
+            g.radius = d.geometry->spheres.radius[primID];
             break;
         case detail::GeometryKind::planes:
-            g.material = d.planes.material[primID];
-            g.object = d.planes.object[primID];
-            setNormal(d.planes.normal[primID]);
+            g.material = d.geometry->planes.material[primID];
+            g.object = d.geometry->planes.object[primID];
+            setNormal(d.geometry->planes.normal[primID]);
             break;
         case detail::GeometryKind::triangles:
-            g.material = d.triangles.material[primID];
-            g.object = d.triangles.object[primID];
-            setNormal(d.triangles.faceNormal[primID]);
+            g.material = d.geometry->triangles.material[primID];
+            g.object = d.geometry->triangles.object[primID];
+            setNormal(d.geometry->triangles.faceNormal[primID]);
             break;
         case detail::GeometryKind::mesh: {
-            const int index = d.meshOfGeometry[geomID];
-            const detail::MeshSet& m = d.meshes[static_cast<std::size_t>(index)];
+            const int index = d.geometry->meshOfGeometry[geomID];
+            const detail::MeshSet& m = d.geometry->meshes[static_cast<std::size_t>(index)];
             g.mesh = index;
             g.primitive = primID;
             g.material = m.materialOf(primID);
@@ -183,9 +183,9 @@ ShadingContext::ShadingContext(const detail::SceneData& data, const Camera& came
       offset_(kRelativeOffset * data.scale) {
     // Gouraud: the model at every vertex of such meshes, once per frame, lit from both sides.
     const SceneDescription& d = data.description;
-    gouraud_.resize(data.meshes.size());
-    for (std::size_t i = 0; i < data.meshes.size(); ++i) {
-        const detail::MeshSet& m = data.meshes[i];
+    gouraud_.resize(data.geometry->meshes.size());
+    for (std::size_t i = 0; i < data.geometry->meshes.size(); ++i) {
+        const detail::MeshSet& m = data.geometry->meshes[i];
         if (m.mode != ShadingMode::gouraud) continue;
         std::vector<float>& out = gouraud_[i];
         out.assign(18 * m.vertexCount, 0.0f);
@@ -229,7 +229,7 @@ const float* ShadingContext::gouraudTerms(int mesh, std::uint32_t vertex, bool f
 
 Vec3 ShadingContext::shadowOrigin(const LaneGeometry& g, const Vec3& p, const Vec3& facing) const {
     if (g.mesh < 0 || g.flat || glm::dot(facing, Vec3(g.gx, g.gy, g.gz)) < 0.0) return p;
-    const detail::MeshSet& m = data_.meshes[static_cast<std::size_t>(g.mesh)];
+    const detail::MeshSet& m = data_.geometry->meshes[static_cast<std::size_t>(g.mesh)];
     const std::uint32_t* t = m.indices + 3 * static_cast<std::size_t>(g.primitive);
     const double w[3] = {1.0 - g.b1 - g.b2, g.b1, g.b2};
     // Each vertex's tangent plane, p projected onto it, blended with the barycentrics.
@@ -295,7 +295,7 @@ Breakdown ShadingContext::localTerms(const SurfaceHit& hit, const Vec3& toViewer
     Breakdown b;
     if (g.gouraud) {
         // Gouraud: the vertex terms, interpolated with the hit's barycentrics.
-        const detail::MeshSet& mesh = data_.meshes[static_cast<std::size_t>(g.mesh)];
+        const detail::MeshSet& mesh = data_.geometry->meshes[static_cast<std::size_t>(g.mesh)];
         const std::uint32_t* t = mesh.indices + 3 * static_cast<std::size_t>(g.primitive);
         const bool front = glm::dot(Vec3(g.gx, g.gy, g.gz), hit.direction) <= 0.0;
         const double w[3] = {1.0 - g.b1 - g.b2, g.b1, g.b2};
@@ -342,7 +342,7 @@ Rgb ShadingContext::lightVisibility(const Vec3& position, const Vec3& normal, co
     if (!data_.anyTransparent) {
         RTCRay shadow;
         setRay(shadow, origin, toLight, static_cast<float>(distance - offset_));
-        rtcOccluded1(data_.scene, &ictx, &shadow);
+        rtcOccluded1(data_.geometry->scene, &ictx, &shadow);
         ++shadowRays;
         return Rgb(shadow.tfar < 0.0f ? 0.0 : 1.0);  // Embree sets tfar = −inf when occluded
     }
@@ -353,7 +353,7 @@ Rgb ShadingContext::lightVisibility(const Vec3& position, const Vec3& normal, co
     constexpr int kMaxSurfaces = 64;
     for (int i = 0; i < kMaxSurfaces && left > 0.0; ++i) {
         RTCRayHit rh = rayHit(origin, toLight, static_cast<float>(std::min(left, 3.0e38)));
-        rtcIntersect1(data_.scene, &ictx, &rh);
+        rtcIntersect1(data_.geometry->scene, &ictx, &rh);
         ++shadowRays;
         if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return through;
         const LaneGeometry g = geometryOf(data_, rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v);
@@ -403,7 +403,8 @@ ShadingContext::FourResult ShadingContext::shadeFour(const V3<Float4>& o, const 
         // Gouraud: the vertex terms of the frame, interpolated (no per-pixel model).
         for (int k = 0; k < active; ++k) {
             const LaneGeometry& lane = *g.lanes[k];
-            const detail::MeshSet& mesh = data_.meshes[static_cast<std::size_t>(lane.mesh)];
+            const detail::MeshSet& mesh =
+                data_.geometry->meshes[static_cast<std::size_t>(lane.mesh)];
             const std::uint32_t* tri = mesh.indices + 3 * static_cast<std::size_t>(lane.primitive);
             const bool front = lane.gx * dir.x[k] + lane.gy * dir.y[k] + lane.gz * dir.z[k] <= 0.0f;
             const float w[3] = {1.0f - lane.b1 - lane.b2, lane.b1, lane.b2};
@@ -608,7 +609,7 @@ Rgb ShadingContext::traceSecondary(const Vec3& origin, const Vec3& direction, in
     RTCRayHit rh = rayHit(origin, direction, std::numeric_limits<float>::infinity());
     RTCIntersectContext ictx;
     rtcInitIntersectContext(&ictx);
-    rtcIntersect1(data_.scene, &ictx, &rh);
+    rtcIntersect1(data_.geometry->scene, &ictx, &rh);
     ++rays;
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return miss_;
     const LaneGeometry g = geometryOf(data_, rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v);
@@ -682,7 +683,7 @@ void ShadingContext::shadePacket(const RTCRayHit16& packet, const int* valid, Pa
     const unsigned geom0 = packet.hit.geomID[0];
     const unsigned prim0 = packet.hit.primID[0];
     bool uniform = geom0 != RTC_INVALID_GEOMETRY_ID &&
-                   data_.kindOfGeometry[geom0] != detail::GeometryKind::mesh;
+                   data_.geometry->kindOfGeometry[geom0] != detail::GeometryKind::mesh;
     for (int lane = 0; lane < kPacket && uniform; ++lane)
         uniform =
             valid[lane] && packet.hit.geomID[lane] == geom0 && packet.hit.primID[lane] == prim0;

@@ -205,7 +205,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                                             &packet.ray.dir_z[l]);
                         }
                         resetPacketHits(packet);
-                        rtcIntersect16(valid, data.scene, &ictx, &packet);
+                        rtcIntersect16(valid, data.geometry->scene, &ictx, &packet);
                         std::memcpy(out.value, missed.value, sizeof(float) * kLanes * channels);
                         context.shadePacket(packet, valid, out, shadowRays);
                         for (int c = 0; c < channels; ++c)

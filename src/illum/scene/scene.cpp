@@ -20,7 +20,7 @@ namespace illum {
 
 namespace detail {
 
-SceneData::~SceneData() {
+Geometry::~Geometry() {
     if (scene) rtcReleaseScene(scene);
     if (device) rtcReleaseDevice(device);
 }
@@ -29,6 +29,7 @@ SceneData::~SceneData() {
 
 namespace {
 
+using detail::Geometry;
 using detail::GeometryKind;
 using detail::PlaneSet;
 using detail::SceneData;
@@ -267,9 +268,62 @@ void checkEmbree(RTCDevice device, const char* what) {
 
 }  // namespace
 
-Scene::Scene(SceneDescription description) : data_(std::make_unique<SceneData>()) {
-    SceneData& d = *data_;
-    d.description = std::move(description);
+namespace {
+
+// The size of the finite objects and of their coordinates, the eye included.
+double sceneScale(const Geometry& g, const Vec3& eye) {
+    const Vec3 lo = glm::min(g.lo, eye);
+    const Vec3 hi = glm::max(g.hi, eye);
+    // Ray offsets scale with the scene: its size, or the size of its coordinates where those
+    // are larger (float positions far from the origin are coarser), never a fixed epsilon.
+    const double extent =
+        std::max({glm::length(hi - lo), std::abs(lo.x), std::abs(lo.y), std::abs(lo.z),
+                  std::abs(hi.x), std::abs(hi.y), std::abs(hi.z)});
+    return extent > 0.0 && std::isfinite(extent) ? extent : 1.0;
+}
+
+bool texturedGroups(const SceneDescription& s, const std::vector<int>& groups, int material) {
+    const auto textured = [&](int g) {
+        return static_cast<std::size_t>(g) < s.materialMaps.size() && s.materialMaps[g].any();
+    };
+    if (groups.empty()) return textured(material);
+    return std::any_of(groups.begin(), groups.end(), textured);
+}
+
+// The same triangles: one mesh (an OBJ read once), or equal data (a procedural shape or an
+// inline mesh generated again; comparing costs far less than building its BVH).
+bool sameMesh(const std::shared_ptr<const TriangleMesh>& a,
+              const std::shared_ptr<const TriangleMesh>& b) {
+    if (a == b) return true;
+    if (!a || !b) return false;
+    return a->positions == b->positions && a->normals == b->normals && a->uvs == b->uvs &&
+           a->indices == b->indices && a->faceGroup == b->faceGroup;
+}
+
+// True when `b`'s objects build the same geometry as `a`'s: the same shapes, materials,
+// meshes, shading modes and textured flags.
+bool sameObjects(const SceneDescription& a, const SceneDescription& b) {
+    if (a.objects.size() != b.objects.size()) return false;
+    for (std::size_t i = 0; i < a.objects.size(); ++i) {
+        const ObjectDescription& x = a.objects[i];
+        const ObjectDescription& y = b.objects[i];
+        if (x.type != y.type || x.material != y.material || x.center != y.center ||
+            x.radius != y.radius || x.point != y.point || x.normal != y.normal || x.min != y.min ||
+            x.max != y.max || x.transform != y.transform || !sameMesh(x.mesh, y.mesh) ||
+            x.groupMaterials != y.groupMaterials)
+            return false;
+        if (x.type == ObjectType::mesh &&
+            (x.shading.value_or(a.shading) != y.shading.value_or(b.shading) ||
+             texturedGroups(a, x.groupMaterials, x.material) !=
+                 texturedGroups(b, y.groupMaterials, y.material)))
+            return false;
+    }
+    return true;
+}
+
+std::shared_ptr<const Geometry> buildGeometry(const SceneDescription& description) {
+    auto built = std::make_shared<Geometry>();
+    Geometry& d = *built;
     d.device = rtcNewDevice("verbose=0");
     if (!d.device) throw Error("cannot create the Embree device");
     rtcSetDeviceErrorFunction(d.device, errorCallback, nullptr);
@@ -282,9 +336,8 @@ Scene::Scene(SceneDescription description) : data_(std::make_unique<SceneData>()
         lo = glm::min(lo, p);
         hi = glm::max(hi, p);
     };
-    grow(d.description.camera.eye);
-    for (std::size_t index = 0; index < d.description.objects.size(); ++index) {
-        const ObjectDescription& o = d.description.objects[index];
+    for (std::size_t index = 0; index < description.objects.size(); ++index) {
+        const ObjectDescription& o = description.objects[index];
         const auto object = static_cast<int>(index);
         switch (o.type) {
             case ObjectType::sphere:
@@ -313,7 +366,7 @@ Scene::Scene(SceneDescription description) : data_(std::make_unique<SceneData>()
                 detail::MeshSet m;
                 m.source = o.mesh;
                 m.object = object;
-                m.mode = o.shading.value_or(d.description.shading);
+                m.mode = o.shading.value_or(description.shading);
                 m.groupMaterials = o.groupMaterials;
                 if (m.groupMaterials.empty()) m.groupMaterials.push_back(o.material);
                 m.mirrored = glm::determinant(glm::dmat3(o.transform)) < 0.0;
@@ -323,8 +376,8 @@ Scene::Scene(SceneDescription description) : data_(std::make_unique<SceneData>()
                 m.uvs = o.mesh->uvs.empty() ? nullptr : o.mesh->uvs.data();
                 for (int g : m.groupMaterials)
                     m.textured = m.textured ||
-                                 (static_cast<std::size_t>(g) < d.description.materialMaps.size() &&
-                                  d.description.materialMaps[g].any());
+                                 (static_cast<std::size_t>(g) < description.materialMaps.size() &&
+                                  description.materialMaps[g].any());
                 d.meshes.push_back(std::move(m));
                 break;
             }
@@ -386,7 +439,7 @@ Scene::Scene(SceneDescription description) : data_(std::make_unique<SceneData>()
     std::size_t meshTriangles = 0;
     for (std::size_t i = 0; i < d.meshes.size(); ++i) {
         detail::MeshSet& m = d.meshes[i];
-        const ObjectDescription& o = d.description.objects[m.object];
+        const ObjectDescription& o = description.objects[m.object];
         meshTriangles += m.triangleCount;
         RTCGeometry g = rtcNewGeometry(d.device, RTC_GEOMETRY_TYPE_TRIANGLE);
         // Embree's own vertex buffer (it pads it), filled in world space.
@@ -452,20 +505,36 @@ Scene::Scene(SceneDescription description) : data_(std::make_unique<SceneData>()
         if (d.meshOfGeometry.size() <= id) d.meshOfGeometry.resize(id + 1, -1);
         d.meshOfGeometry[id] = static_cast<int>(i);
     }
-    // Ray offsets scale with the scene: its size, or the size of its coordinates where those
-    // are larger (float positions far from the origin are coarser), never a fixed epsilon.
-    const double extent =
-        std::max({glm::length(hi - lo), std::abs(lo.x), std::abs(lo.y), std::abs(lo.z),
-                  std::abs(hi.x), std::abs(hi.y), std::abs(hi.z)});
-    d.scale = extent > 0.0 && std::isfinite(extent) ? extent : 1.0;
-    d.planes.extent = static_cast<float>(1e4 * d.scale);
+    d.lo = lo;
+    d.hi = hi;
+    d.builtScale = sceneScale(d, description.camera.eye);
+    d.planes.extent = static_cast<float>(1e4 * d.builtScale);
     // Big meshes: the faster build (HIGH's spatial splits cost seconds for 10⁶ triangles and
     // gain little for primary rays).
     if (meshTriangles > 200000) rtcSetSceneBuildQuality(d.scene, RTC_BUILD_QUALITY_MEDIUM);
-    for (const Material& m : d.description.materials)
-        d.anyTransparent = d.anyTransparent || m.transmission != Rgb(0.0) || m.opacity < 1.0;
     rtcCommitScene(d.scene);
     checkEmbree(d.device, "build the scene");
+    return built;
+}
+
+}  // namespace
+
+Scene::Scene(SceneDescription description, const Scene* reuse)
+    : data_(std::make_unique<SceneData>()) {
+    SceneData& d = *data_;
+    d.description = std::move(description);
+    if (reuse && sameObjects(reuse->description(), d.description)) {
+        const std::shared_ptr<const Geometry>& shared = reuse->data().geometry;
+        // Planes were cut at the extent of the scale they were built for: an eye that changes
+        // the scale changes them, so they are built again.
+        if (shared->planes.point.empty() ||
+            sceneScale(*shared, d.description.camera.eye) == shared->builtScale)
+            d.geometry = shared;
+    }
+    if (!d.geometry) d.geometry = buildGeometry(d.description);
+    d.scale = sceneScale(*d.geometry, d.description.camera.eye);
+    for (const Material& m : d.description.materials)
+        d.anyTransparent = d.anyTransparent || m.transmission != Rgb(0.0) || m.opacity < 1.0;
 }
 
 Scene::~Scene() = default;
@@ -473,5 +542,9 @@ Scene::Scene(Scene&&) noexcept = default;
 Scene& Scene::operator=(Scene&&) noexcept = default;
 
 const SceneDescription& Scene::description() const { return data_->description; }
+
+bool Scene::sharesGeometryWith(const Scene& other) const {
+    return data_->geometry == other.data_->geometry;
+}
 
 }  // namespace illum

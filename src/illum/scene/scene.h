@@ -5,6 +5,7 @@
 // it. Embree stays behind the pimpl.
 
 #include <memory>
+#include <utility>
 
 #include "illum/scene/scene_description.h"
 
@@ -18,7 +19,11 @@ class Scene {
   public:
     /// Builds `description`; throws Error (with the object's position) for what only building
     /// finds, such as a degenerate box.
-    explicit Scene(SceneDescription description);
+    explicit Scene(SceneDescription description) : Scene(std::move(description), nullptr) {}
+    /// The same, sharing `reuse`'s acceleration structure where `description`'s objects are
+    /// the same as its (edits of materials, lights, camera, model or output): the result is
+    /// the same scene as a fresh build, without building Embree's BVH again.
+    Scene(SceneDescription description, const Scene* reuse);
     ~Scene();
     Scene(Scene&&) noexcept;
     Scene& operator=(Scene&&) noexcept;
@@ -26,6 +31,8 @@ class Scene {
     Scene& operator=(const Scene&) = delete;
 
     const SceneDescription& description() const;
+    /// True when this scene and `other` share one built geometry (for tests and benchmarks).
+    bool sharesGeometryWith(const Scene& other) const;
     /// The internals, for the render module.
     const detail::SceneData& data() const { return *data_; }
 

@@ -85,8 +85,10 @@ struct MeshSet {
 
 enum class GeometryKind { spheres, planes, triangles, mesh };
 
-struct SceneData {
-    SceneDescription description;
+/// What the objects alone decide: Embree's device and scene, and the arrays its callbacks and
+/// the shading code read. Immutable once built; scenes whose objects are the same share it, so
+/// that editing a material, a light, the camera or the output rebuilds no BVH.
+struct Geometry {
     RTCDevice device = nullptr;
     RTCScene scene = nullptr;
     SphereSet spheres;
@@ -95,18 +97,25 @@ struct SceneData {
     std::vector<MeshSet> meshes;
     std::vector<GeometryKind> kindOfGeometry;  ///< indexed by Embree geomID
     std::vector<int> meshOfGeometry;           ///< indexed by Embree geomID: into meshes, or −1
-    bool anyTransparent =
-        false;  ///< some material has kt or opacity < 1 (shadow rays look through)
     /// A bounding sphere (centre, radius) per finite object, for screen-space culling.
     std::vector<std::pair<Vec3, double>> bounds;
-    bool unbounded = false;  ///< an infinite plane: every pixel may hit something
+    bool unbounded = false;   ///< an infinite plane: every pixel may hit something
+    Vec3 lo{0.0}, hi{0.0};    ///< the finite objects' box (lo > hi: none)
+    double builtScale = 1.0;  ///< the scale the planes' extent was built for
+
+    Geometry() = default;
+    Geometry(const Geometry&) = delete;
+    Geometry& operator=(const Geometry&) = delete;
+    ~Geometry();
+};
+
+struct SceneData {
+    SceneDescription description;
+    std::shared_ptr<const Geometry> geometry;
+    bool anyTransparent =
+        false;  ///< some material has kt or opacity < 1 (shadow rays look through)
     double scale =
         1.0;  ///< size of the finite part of the scene (and its coordinates), for offsets
-
-    SceneData() = default;
-    SceneData(const SceneData&) = delete;
-    SceneData& operator=(const SceneData&) = delete;
-    ~SceneData();
 };
 
 }  // namespace illum::detail
