@@ -3,7 +3,8 @@
 # those missing), configures and builds, then runs the main job or the whole test suite.
 #
 #   scripts/setup.sh run    # build (release) and render the lecture's main figure
-#   scripts/setup.sh test   # build (ci preset, warnings as errors) and run every test
+#   scripts/setup.sh test   # build (ci preset, warnings as errors) and run every test, then
+#                           # the same under ASan + UBSan (clang-14) and 30 s of each fuzzer
 #   scripts/setup.sh bench  # also install the peers (POV-Ray, OSMesa) and run bench/run-s1.sh
 #
 # Idempotent: a second run installs nothing and rebuilds only what changed.
@@ -23,6 +24,7 @@ packages=(
     libcpp-httplib-dev
     pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
     clang-format clang-tidy
+    clang-14 libclang-rt-14-dev
 )
 
 if [ "$mode" = bench ]; then
@@ -56,6 +58,12 @@ case "$mode" in
         cmake --preset ci
         cmake --build --preset ci
         ctest --preset ci
+        # The suite again under AddressSanitizer (leaks checked) and UBSan; the same build
+        # holds the fuzz targets, each run briefly on its seeds (fuzz/run.sh).
+        cmake --preset asan
+        cmake --build --preset asan
+        ctest --preset asan
+        "$here/fuzz/run.sh" "$here/build/asan" "${ILLUM_FUZZ_SECONDS:-30}"
         ;;
     bench)
         cmake --preset release >/dev/null
