@@ -26,6 +26,7 @@ find_package(OpenEXR REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(tinyobjloader REQUIRED)
 
 # Compile settings live on INTERFACE targets, never on global flags (pbrt's pbrt_warnings/pbrt_opt).

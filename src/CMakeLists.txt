@@ -70,8 +70,24 @@ add_library(illum::illum_static ALIAS illum)
 add_library(illum_internal INTERFACE)
 target_link_libraries(illum_internal INTERFACE illum illum_options ${ILLUM_PRIVATE_DEPS})
 
+# The viewer (`illum serve`): the JSON API and its HTTP server, with the page of web/ built in.
+# Kept out of libillum so that the library does not depend on cpp-httplib.
+set(ILLUM_WEB_FILES ${PROJECT_SOURCE_DIR}/web/index.html ${PROJECT_SOURCE_DIR}/web/app.js
+    ${PROJECT_SOURCE_DIR}/web/style.css)
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/generated/web_assets.cpp
+    COMMAND ${CMAKE_COMMAND} -DOUTPUT=${PROJECT_BINARY_DIR}/generated/web_assets.cpp
+            "-DFILES=${ILLUM_WEB_FILES}" -P ${PROJECT_SOURCE_DIR}/cmake/embed_web.cmake
+    DEPENDS ${ILLUM_WEB_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_web.cmake
+    COMMENT "Embedding the viewer's page (web/)" VERBATIM)
+add_library(illum_serve STATIC
+    illum/serve/viewer_api.cpp
+    illum/serve/server.cpp
+    ${PROJECT_BINARY_DIR}/generated/web_assets.cpp)
+target_link_libraries(illum_serve PUBLIC illum_internal PkgConfig::HTTPLIB PRIVATE illum_warnings)
+
 add_executable(illum_cli
     illum/app/main.cpp
+    illum/app/serve_command.cpp
     illum/app/cli.cpp
     illum/app/eval_command.cpp
     illum/app/flag_values.cpp
@@ -80,4 +96,4 @@ add_executable(illum_cli
     illum/app/scene_loading.cpp
 )
 set_target_properties(illum_cli PROPERTIES OUTPUT_NAME illum RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(illum_cli PRIVATE illum_internal CLI11::CLI11 illum_warnings)
+target_link_libraries(illum_cli PRIVATE illum_internal illum_serve CLI11::CLI11 illum_warnings)

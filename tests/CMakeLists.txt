@@ -20,10 +20,11 @@ add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/io/obj_reader_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/explain_cli_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/eval_cli_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/serve/viewer_api_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/testing/run_command.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/testing/png.cpp
 )
-target_link_libraries(illum_tests PRIVATE illum_internal GTest::gtest_main PkgConfig::SPNG OpenEXR::OpenEXR
+target_link_libraries(illum_tests PRIVATE illum_internal illum_serve GTest::gtest_main PkgConfig::SPNG OpenEXR::OpenEXR
     illum_warnings)
 target_compile_definitions(illum_tests PRIVATE
     ILLUM_CLI_PATH="$<TARGET_FILE:illum_cli>"
@@ -70,3 +71,14 @@ endif()
 add_test(NAME bad-inputs
     COMMAND ${PROJECT_SOURCE_DIR}/tests/bad_inputs.sh $<TARGET_FILE:illum_cli>
             ${PROJECT_SOURCE_DIR}/tests/bad-inputs)
+
+# The browser viewer end to end: playwright-core (npm ci --prefix tests/web, which
+# scripts/setup.sh test runs) driving Debian's /usr/bin/chromium against `illum serve`.
+find_program(ILLUM_NODE node)
+if(ILLUM_NODE)
+    add_test(NAME web.viewer
+        COMMAND ${ILLUM_NODE} --test ${PROJECT_SOURCE_DIR}/tests/web/viewer.test.mjs
+        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests/web)
+    set_tests_properties(web.viewer PROPERTIES TIMEOUT 300
+        ENVIRONMENT "ILLUM_CLI=$<TARGET_FILE:illum_cli>")
+endif()

@@ -9,6 +9,7 @@
 #include "illum/app/exit_codes.h"
 #include "illum/app/explain_command.h"
 #include "illum/app/render_command.h"
+#include "illum/app/serve_command.h"
 #include "illum/version.h"
 
 namespace illum::app {
@@ -26,6 +27,8 @@ int run(int argc, char** argv) {
     CLI::App* renderCmd = addRenderCommand(app, renderFlags);
     ExplainFlags explainFlags;
     CLI::App* explainCmd = addExplainCommand(app, explainFlags);
+    ServeFlags serveFlags;
+    CLI::App* serveCmd = addServeCommand(app, serveFlags);
 
     try {
         app.parse(argc, argv);
@@ -37,6 +40,7 @@ int run(int argc, char** argv) {
     if (eval->parsed()) return runEval(evalFlags);
     if (renderCmd->parsed()) return runRender(renderFlags);
     if (explainCmd->parsed()) return runExplain(explainFlags);
+    if (serveCmd->parsed()) return runServe(serveFlags);
     return kExitUsage;
 }
 

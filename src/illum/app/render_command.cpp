@@ -128,21 +128,6 @@ std::string aovPath(const std::string& output, const std::string& name, const st
     return (p.parent_path() / (p.stem().string() + "." + name + "." + ext)).string();
 }
 
-// 8-bit AOVs of data rather than colour are written linearly and mapped into [0, 1]: normals
-// as (N + 1)/2, depth divided by the farthest depth in the image.
-void pngReady(Aov aov, Image& image, Encoding& encoding) {
-    if (aov == Aov::normal) {
-        for (float& v : image.pixels) v = 0.5f * (v + 1.0f);
-    } else if (aov == Aov::depth) {
-        float farthest = 0.0f;
-        for (float v : image.pixels) farthest = std::max(farthest, v);
-        if (farthest > 0.0f)
-            for (float& v : image.pixels) v /= farthest;
-    }
-    if (aov == Aov::normal || aov == Aov::depth || aov == Aov::s0 || aov == Aov::nDotL)
-        encoding = Encoding::linear;
-}
-
 // Ctrl-C and SIGTERM during a render: the handler only raises the renderer's cancel flag
 // (lock-free, so async-signal-safe); the render stops at the next tile and nothing is
 // written under the output name.
@@ -285,7 +270,7 @@ int runRender(const RenderFlags& f) {
             for (std::size_t i = 0; i < aovs.size(); ++i) {
                 Image& aov = aovImages[i];
                 Encoding aovEncoding = encoding;
-                if (f.aovFormat == "png") pngReady(aovs[i], aov, aovEncoding);
+                if (f.aovFormat == "png") prepareAovForPng(aovs[i], aov, aovEncoding);
                 writeImage(aov, aovPath(output, aovName(aovs[i]), f.aovFormat), aovEncoding);
             }
         }

@@ -66,8 +66,10 @@ void writeBytes(const std::string& path, const void* data, std::size_t size,
         throw Error(SourceLocation{target, 0, 0}, "cannot write: disk full?");
 }
 
-void encodePng(const std::vector<std::uint8_t>& rgb, int width, int height, bool srgb,
-               const std::string& path, const std::string& target) {
+// The PNG file's bytes, from malloc (spng's buffer).
+std::unique_ptr<void, decltype(&std::free)> encodePngBuffer(const std::vector<std::uint8_t>& rgb,
+                                                            int width, int height, bool srgb,
+                                                            std::size_t& length) {
     std::unique_ptr<spng_ctx, decltype(&spng_ctx_free)> ctx(spng_ctx_new(SPNG_CTX_ENCODER),
                                                             spng_ctx_free);
     if (!ctx) throw Error("cannot create a PNG encoder");
@@ -85,11 +87,16 @@ void encodePng(const std::vector<std::uint8_t>& rgb, int width, int height, bool
     int err =
         spng_encode_image(ctx.get(), rgb.data(), rgb.size(), SPNG_FMT_PNG, SPNG_ENCODE_FINALIZE);
     if (err) throw Error(fmt::format("PNG encoding failed: {}", spng_strerror(err)));
-    std::size_t length = 0;
     void* png = spng_get_png_buffer(ctx.get(), &length, &err);
     if (!png || err) throw Error(fmt::format("PNG encoding failed: {}", spng_strerror(err)));
-    std::unique_ptr<void, decltype(&std::free)> owned(png, std::free);
-    writeBytes(path, png, length, target);
+    return {png, std::free};
+}
+
+void encodePng(const std::vector<std::uint8_t>& rgb, int width, int height, bool srgb,
+               const std::string& path, const std::string& target) {
+    std::size_t length = 0;
+    const auto png = encodePngBuffer(rgb, width, height, srgb, length);
+    writeBytes(path, png.get(), length, target);
 }
 
 void writePng(const Image& image, const std::string& path, Encoding encoding,
@@ -203,6 +210,26 @@ void writePng8(const std::vector<std::uint8_t>& rgb, int width, int height, cons
     AtomicFile file(path);
     encodePng(rgb, width, height, srgb, file.temp(), path);
     file.commit();
+}
+
+std::string pngBytes(const Image& image, Encoding encoding) {
+    std::size_t length = 0;
+    const auto png = encodePngBuffer(toRgb8(image, encoding), image.width, image.height,
+                                     encoding == Encoding::srgb, length);
+    return std::string(static_cast<const char*>(png.get()), length);
+}
+
+void prepareAovForPng(Aov aov, Image& image, Encoding& encoding) {
+    if (aov == Aov::normal) {
+        for (float& v : image.pixels) v = 0.5f * (v + 1.0f);
+    } else if (aov == Aov::depth) {
+        float farthest = 0.0f;
+        for (float v : image.pixels) farthest = std::max(farthest, v);
+        if (farthest > 0.0f)
+            for (float& v : image.pixels) v /= farthest;
+    }
+    if (aov == Aov::normal || aov == Aov::depth || aov == Aov::s0 || aov == Aov::nDotL)
+        encoding = Encoding::linear;
 }
 
 Image readPfm(const std::string& path) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "illum/render/image.h"
+#include "illum/render/renderer.h"
 #include "illum/scene/scene_description.h"
 
 namespace illum {
@@ -39,6 +40,13 @@ void writeExrLayers(const std::vector<std::pair<std::string, const Image*>>& lay
 /// Writes 8-bit RGB rows (top first) as a PNG at `path`, atomically, tagged sRGB if `srgb`.
 void writePng8(const std::vector<std::uint8_t>& rgb, int width, int height, const std::string& path,
                bool srgb);
+
+/// The PNG file writeImage would write, as bytes (a viewer's response).
+std::string pngBytes(const Image& image, Encoding encoding);
+
+/// 8-bit AOVs of data rather than colour are written linearly and mapped into [0, 1]: normals
+/// as (N + 1)/2, depth divided by the farthest depth in the image.
+void prepareAovForPng(Aov aov, Image& image, Encoding& encoding);
 
 /// Reads a .pfm written by writeImage (for tests and tools).
 Image readPfm(const std::string& path);

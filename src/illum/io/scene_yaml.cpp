@@ -508,7 +508,7 @@ SceneDescription readScene(const YAML::Node& root, const Source& file) {
         for (const YAML::Node& o : objects) scene.objects.push_back(readObject(o, scene, file));
     }
     if (map.has("model")) readModel(map.get("model"), scene, file);
-    if (map.has("depth_cue")) {
+    if (map.has("depth_cue") && !map.get("depth_cue").IsNull()) {
         scene.depthCue = readDepthCue(map.get("depth_cue"), file);
     }
     if (map.has("output")) scene.output = readOutput(map.get("output"), file);

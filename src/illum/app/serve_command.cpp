@@ -1,0 +1,105 @@
+#include "illum/app/serve_command.h"
+
+#include <pthread.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "illum/app/exit_codes.h"
+#include "illum/serve/server.h"
+
+namespace illum::app {
+
+CLI::App* addServeCommand(CLI::App& app, ServeFlags& f) {
+    CLI::App* cmd = app.add_subcommand(
+        "serve",
+        "The interactive viewer: serves a page with the rendered image, a slider for every\n"
+        "coefficient, click-to-explain and downloads; prints its URL. Ctrl-C stops it.\n"
+        "Examples:\n"
+        "  illum serve                                   # the lecture's sphere grid\n"
+        "  illum serve examples/lecture/depth-cue.yaml --port 8081\n"
+        "  illum serve model.obj --host 0.0.0.0          # reachable from other machines");
+    cmd->add_option("scene", f.scene,
+                    "Scene file (YAML) or a Wavefront OBJ model; none: the lecture's sphere grid");
+    cmd->add_option("--set", f.overrides,
+                    "Override a scene value before serving, key.path=value (repeatable)");
+    cmd->add_option("--host", f.host, "Address to listen on (default 127.0.0.1: this machine only)")
+        ->capture_default_str();
+    cmd->add_option("--port", f.port, "Port to listen on; 0 picks a free one")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 65535));
+    cmd->add_option("--max-size", f.maxSize, "The largest width or height the page may ask for")
+        ->capture_default_str()
+        ->check(CLI::Range(16, 16384));
+    return cmd;
+}
+
+int runServe(const ServeFlags& f) {
+    std::optional<SceneDocument> doc;
+    try {
+        doc = f.scene.empty() ? SceneDocument::lecture() : SceneDocument::open(f.scene);
+        for (const std::string& o : f.overrides) {
+            const std::size_t eq = o.find('=');
+            if (eq == std::string::npos || eq == 0) {
+                fmt::print(stderr,
+                           "illum serve: error: --set {}: expected key.path=value, e.g. "
+                           "materials.shiny.n=200\n",
+                           o);
+                return kExitUsage;
+            }
+            doc->set(o.substr(0, eq), o.substr(eq + 1));
+        }
+    } catch (const Error& e) {
+        fmt::print(stderr, "{}\n", e.what());
+        return e.location().file.rfind("--set ", 0) == 0 ? kExitUsage : kExitBadInput;
+    }
+    for (const std::string& w : doc->warnings()) fmt::print(stderr, "{}\n", w);
+
+    // SIGINT and SIGTERM go to one thread that stops the server; the others never see them.
+    sigset_t stopSignals;
+    sigemptyset(&stopSignals);
+    sigaddset(&stopSignals, SIGINT);
+    sigaddset(&stopSignals, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &stopSignals, nullptr);
+
+    ServeOptions options;
+    options.host = f.host;
+    options.port = f.port;
+    options.limits.maxSide = f.maxSize;
+    ViewerServer server(std::move(*doc), options);
+    int port = 0;
+    try {
+        port = server.bind();
+    } catch (const Error& e) {
+        fmt::print(stderr, "illum serve: error: {}\n", e.message());
+        return kExitOutput;
+    }
+    if (!isLoopback(f.host))
+        fmt::print(stderr,
+                   "illum serve: warning: listening on {}: anyone who can reach this machine "
+                   "can use the viewer (and its CPU)\n",
+                   f.host);
+    const std::string shown = f.host.find(':') != std::string::npos ? "[" + f.host + "]" : f.host;
+    fmt::print("illum serve: http://{}:{}/  (Ctrl-C to stop)\n", shown, port);
+    std::fflush(stdout);
+
+    std::atomic<int> received{0};
+    std::thread waiter([&] {
+        int signal = 0;
+        sigwait(&stopSignals, &signal);
+        received = signal;
+        server.stop();
+    });
+    server.run();
+    // Stopped other than by a signal (the socket failed): release the waiting thread.
+    if (received == 0) pthread_kill(waiter.native_handle(), SIGTERM);
+    waiter.join();
+    fmt::print(stderr, "illum serve: stopped\n");
+    return kExitOk;
+}
+
+}  // namespace illum::app

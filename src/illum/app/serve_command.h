@@ -1,0 +1,23 @@
+#pragma once
+
+// `illum serve`: the interactive viewer in the browser (docs/serve.md).
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace illum::app {
+
+struct ServeFlags {
+    std::string scene;  ///< empty: the lecture's sphere grid; or an .obj
+    std::vector<std::string> overrides;
+    std::string host = "127.0.0.1";
+    int port = 8080;
+    int maxSize = 4096;
+};
+
+CLI::App* addServeCommand(CLI::App& app, ServeFlags& flags);
+int runServe(const ServeFlags& flags);
+
+}  // namespace illum::app

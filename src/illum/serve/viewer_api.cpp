@@ -1,0 +1,458 @@
+#include "illum/serve/viewer_api.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <set>
+
+#include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
+
+#include "illum/io/image_io.h"
+#include "illum/io/scene_yaml.h"
+#include "illum/render/renderer.h"
+#include "illum/scene/scene.h"
+#include "illum/scene/scene_data.h"
+
+namespace illum {
+
+using nlohmann::json;
+
+namespace {
+
+// A request the API refuses: the HTTP status and the JSON body {error, message, path?}.
+struct Failure {
+    int status;
+    json body;
+};
+
+[[noreturn]] void refuse(int status, const std::string& message, const std::string& path = {}) {
+    json body = {{"error", message}, {"message", message}};
+    if (!path.empty()) body["path"] = path;
+    throw Failure{status, std::move(body)};
+}
+
+// An Error from the model: 400 with its message; an override's names the override's path,
+// so that the page can show it beside the control that made it.
+Failure fromError(const Error& e) {
+    json body = {{"error", e.what()}, {"message", e.message()}};
+    if (isOverrideError(e)) {
+        const std::string& spec = e.location().file;  // "--set path=value"
+        const std::size_t eq = spec.find('=');
+        body["path"] = spec.substr(6, eq == std::string::npos ? std::string::npos : eq - 6);
+    }
+    return Failure{400, std::move(body)};
+}
+
+ApiReply jsonReply(int status, const json& body) {
+    ApiReply r;
+    r.status = status;
+    r.body = body.dump(-1, ' ', false, json::error_handler_t::replace);
+    return r;
+}
+
+json rgb(const Rgb& c) { return json::array({c.r, c.g, c.b}); }
+json vec(const Vec3& v) { return json::array({v.x, v.y, v.z}); }
+
+const char* attenuationName(AttenuationMode mode) {
+    switch (mode) {
+        case AttenuationMode::none:
+            return "none";
+        case AttenuationMode::linear:
+            return "linear";
+        case AttenuationMode::quadratic:
+            return "quadratic";
+        case AttenuationMode::polynomial:
+            return "polynomial";
+    }
+    return "none";
+}
+
+const char* lightTypeName(LightType type) {
+    switch (type) {
+        case LightType::point:
+            return "point";
+        case LightType::directional:
+            return "directional";
+        case LightType::spot:
+            return "spot";
+    }
+    return "point";
+}
+
+// The scene as the page's controls need it: every value with the path `--set` reaches it by.
+json describe(const Scene& scene) {
+    const SceneDescription& d = scene.description();
+    json materials = json::array();
+    for (std::size_t i = 0; i < d.materials.size(); ++i) {
+        const Material& m = d.materials[i];
+        const std::string& name = d.materialNames[i];
+        materials.push_back({{"name", name},
+                             {"path", "materials." + name},
+                             // A dot in the name cannot be reached by a path.
+                             {"editable", name.find('.') == std::string::npos && !name.empty()},
+                             {"ka", rgb(m.ambient)},
+                             {"kd", rgb(m.diffuse)},
+                             {"ks", rgb(m.specular)},
+                             {"n", rgb(m.shininess)},
+                             {"color", rgb(m.diffuseColor)},
+                             {"specular_color", rgb(m.specularColor)},
+                             {"kr", rgb(m.reflection)},
+                             {"kt", rgb(m.transmission)},
+                             {"ior", m.ior},
+                             {"opacity", m.opacity}});
+    }
+    json lights = json::array();
+    for (std::size_t i = 0; i < d.lights.size(); ++i) {
+        const Light& l = d.lights[i];
+        json light = {{"path", fmt::format("lights.{}", i)},
+                      {"type", lightTypeName(l.type)},
+                      {"intensity", rgb(l.intensity)},
+                      {"attenuation", attenuationName(l.attenuation)},
+                      {"kc", l.constant},
+                      {"kl", l.linear},
+                      {"kq", l.quadratic}};
+        if (l.type != LightType::directional) light["position"] = vec(l.position);
+        if (l.type != LightType::point) light["direction"] = vec(l.direction);
+        if (l.type == LightType::spot) {
+            light["cutoff"] = l.cutoffDegrees;
+            light["exponent"] = l.spotExponent;
+        }
+        lights.push_back(std::move(light));
+    }
+    json terms = json::array();
+    if (d.model.ambient) terms.push_back("ambient");
+    if (d.model.diffuse) terms.push_back("diffuse");
+    if (d.model.specular) terms.push_back("specular");
+    const CameraDescription& c = d.camera;
+    json depthCue = nullptr;
+    if (d.depthCue)
+        depthCue = {{"front", d.depthCue->front},      {"back", d.depthCue->back},
+                    {"sf", d.depthCue->frontScale},    {"sb", d.depthCue->backScale},
+                    {"color", rgb(d.depthCue->color)}, {"radial", d.depthCue->radial}};
+    // Where the objects are, for the orbit's centre and the lights' slider ranges.
+    const detail::Geometry& g = *scene.data().geometry;
+    Vec3 center = c.lookAt;
+    double radius = 0.5 * glm::length(c.eye - c.lookAt);
+    if (g.lo.x <= g.hi.x) {
+        center = 0.5 * (g.lo + g.hi);
+        radius = std::max(0.5 * glm::length(g.hi - g.lo), 1e-6);
+    }
+    json aovs = json::array();
+    for (Aov a : {Aov::ambient, Aov::diffuse, Aov::specular, Aov::reflected, Aov::transmitted,
+                  Aov::normal, Aov::depth, Aov::s0, Aov::nDotL})
+        aovs.push_back(aovName(a));
+    json warnings = json::array();
+    for (const Warning& w : d.warnings) warnings.push_back(toString(w));
+    return {{"name", d.name},
+            {"materials", std::move(materials)},
+            {"lights", std::move(lights)},
+            {"ambient", rgb(d.ambient)},
+            {"background", rgb(d.background)},
+            {"model",
+             {{"specular", d.model.specularModel == SpecularModel::blinn ? "blinn" : "phong"},
+              {"viewer", d.infiniteViewer ? "infinite" : "local"},
+              {"shading", shadingModeName(d.shading)},
+              {"terms", std::move(terms)},
+              {"shadows", d.shadows},
+              {"max_depth", d.maxDepth}}},
+            {"camera",
+             {{"type", c.orthographic ? "orthographic" : "perspective"},
+              {"eye", vec(c.eye)},
+              {"look_at", vec(c.lookAt)},
+              {"up", vec(c.up)},
+              {"fov_y", c.fovY},
+              {"height", c.height}}},
+            {"depth_cue", std::move(depthCue)},
+            {"output",
+             {{"width", d.output.width},
+              {"height", d.output.height},
+              {"samples", d.output.samples},
+              {"encoding", d.output.encoding == Encoding::srgb ? "srgb" : "linear"}}},
+            {"bounds", {{"center", vec(center)}, {"radius", radius}}},
+            {"meshes",
+             std::any_of(d.objects.begin(), d.objects.end(),
+                         [](const ObjectDescription& o) { return o.type == ObjectType::mesh; })},
+            {"aovs", std::move(aovs)},
+            {"warnings", std::move(warnings)}};
+}
+
+std::optional<int> readSize(const json& request, const char* key, int low, int high) {
+    const auto it = request.find(key);
+    if (it == request.end() || it->is_null()) return std::nullopt;
+    if (!it->is_number_integer()) refuse(400, fmt::format("'{}' must be an integer", key), key);
+    const auto v = it->get<long long>();
+    if (v < low || v > high)
+        refuse(400, fmt::format("'{}' must be in [{}, {}] (got {})", key, low, high, v), key);
+    return static_cast<int>(v);
+}
+
+}  // namespace
+
+struct ViewerApi::Request {
+    std::vector<std::string> overrides;  ///< "path=value", value as YAML
+    std::optional<int> width, height, samples;
+    std::string view = "image";
+    std::string channel;
+    std::uint64_t seq = 0;  ///< the page's request number on its channel (0: arrival order)
+    int x = 0, y = 0;
+};
+
+ViewerApi::ViewerApi(SceneDocument scene, ViewerLimits limits)
+    : base_(std::move(scene)), limits_(limits), last_(base_) {
+    sceneJson_ =
+        describe(detail::sceneOf(base_)).dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+ViewerApi::Request ViewerApi::parse(const std::string& body, bool image, bool pixel) const {
+    json request;
+    try {
+        request = json::parse(body);
+    } catch (const json::parse_error& e) {
+        refuse(400, fmt::format("the request is not JSON: {}", e.what()));
+    }
+    if (!request.is_object()) refuse(400, "the request must be a JSON object");
+    std::set<std::string> known = {"overrides"};
+    if (image) known.insert({"width", "height", "samples", "view", "channel", "seq"});
+    if (pixel) known.insert({"x", "y", "width", "height"});
+    for (const auto& [key, value] : request.items())
+        if (!known.count(key)) {
+            std::string list;
+            for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+            refuse(400, fmt::format("unknown field '{}' (expected {})", key, list), key);
+        }
+    Request r;
+    if (const auto it = request.find("overrides"); it != request.end()) {
+        if (!it->is_array()) refuse(400, "'overrides' must be a list of [path, value] pairs");
+        if (it->size() > static_cast<std::size_t>(limits_.maxOverrides))
+            refuse(400, fmt::format("at most {} overrides", limits_.maxOverrides));
+        for (const json& entry : *it) {
+            if (!entry.is_array() || entry.size() != 2 || !entry[0].is_string())
+                refuse(400, "each override must be [path, value], the path a string");
+            const std::string path = entry[0].get<std::string>();
+            if (path.empty() || path.find_first_of("=\n\r") != std::string::npos)
+                refuse(400, fmt::format("bad override path '{}'", path), path);
+            // JSON is YAML's flow syntax: the value goes to the loader as it came.
+            r.overrides.push_back(path + "=" +
+                                  entry[1].dump(-1, ' ', false, json::error_handler_t::replace));
+        }
+    }
+    if (image || pixel) {
+        r.width = readSize(request, "width", 1, limits_.maxSide);
+        r.height = readSize(request, "height", 1, limits_.maxSide);
+    }
+    if (image) {
+        r.samples = readSize(request, "samples", 1, limits_.maxSamples);
+        if (const auto it = request.find("view"); it != request.end()) {
+            if (!it->is_string()) refuse(400, "'view' must be a string", "view");
+            r.view = it->get<std::string>();
+            if (r.view != "image" && !parseAov(r.view))
+                refuse(400,
+                       fmt::format("unknown view '{}' (expected image, ambient, diffuse, "
+                                   "specular, reflected, transmitted, normal, depth, s0 or "
+                                   "n_dot_l)",
+                                   r.view),
+                       "view");
+        }
+        if (const auto it = request.find("channel"); it != request.end()) {
+            if (!it->is_string() || it->get<std::string>().size() > 64)
+                refuse(400, "'channel' must be a string of at most 64 characters", "channel");
+            r.channel = it->get<std::string>();
+        }
+        if (const auto it = request.find("seq"); it != request.end()) {
+            if (!it->is_number_unsigned()) refuse(400, "'seq' must be a whole number", "seq");
+            r.seq = it->get<std::uint64_t>();
+        }
+    }
+    if (pixel) {
+        for (const char* key : {"x", "y"}) {
+            const auto it = request.find(key);
+            if (it == request.end() || !it->is_number_integer())
+                refuse(400, fmt::format("'{}' must be an integer pixel coordinate", key), key);
+        }
+        const auto x = request["x"].get<long long>();
+        const auto y = request["y"].get<long long>();
+        if (x < 0 || y < 0 || x > limits_.maxSide || y > limits_.maxSide)
+            refuse(400, fmt::format("pixel ({}, {}) is outside the image", x, y));
+        r.x = static_cast<int>(x);
+        r.y = static_cast<int>(y);
+    }
+    return r;
+}
+
+SceneDocument ViewerApi::documentFor(const Request& request) {
+    SceneDocument previous = [&] {
+        const std::lock_guard<std::mutex> lock(cacheMutex_);
+        return last_;
+    }();
+    try {
+        // The page's edits go on top of the overrides the server was started with.
+        std::vector<std::string> all = base_.overrides();
+        all.insert(all.end(), request.overrides.begin(), request.overrides.end());
+        SceneDocument doc = previous.withOverrides(std::move(all));
+        const std::lock_guard<std::mutex> lock(cacheMutex_);
+        last_ = doc;
+        return doc;
+    } catch (const Error& e) {
+        throw fromError(e);
+    }
+}
+
+ApiReply ViewerApi::scene() const {
+    ApiReply r;
+    r.body = sceneJson_;
+    return r;
+}
+
+ApiReply ViewerApi::render(const std::string& body) {
+    try {
+        return renderRequest(parse(body, true, false));
+    } catch (const Failure& f) {
+        return jsonReply(f.status, f.body);
+    }
+}
+
+ApiReply ViewerApi::renderRequest(const Request& request) {
+    const auto cancel = std::make_shared<std::atomic<bool>>(false);
+    if (!request.channel.empty()) {
+        {
+            const std::lock_guard<std::mutex> lock(channelMutex_);
+            if (!channels_.count(request.channel) &&
+                channels_.size() >= static_cast<std::size_t>(limits_.maxChannels))
+                refuse(400, fmt::format("at most {} channels", limits_.maxChannels), "channel");
+            Channel& c = channels_[request.channel];
+            // Requests can arrive out of order (each on its own connection): one older than
+            // the newest seen is dropped, and never cancels a newer one.
+            if (request.seq != 0 && request.seq <= c.latest) {
+                ++rendersCancelled_;
+                return jsonReply(409, {{"error", "superseded by a newer request"},
+                                       {"message", "superseded by a newer request"}});
+            }
+            if (c.cancel) c.cancel->store(true);
+            c.cancel = cancel;
+            c.latest = request.seq != 0 ? request.seq : c.latest + 1;
+        }
+        // Wake a superseded request waiting for the renderer, so that it leaves.
+        const std::lock_guard<std::mutex> lock(slotMutex_);
+        slotFree_.notify_all();
+    }
+    const auto superseded = [&] {
+        ++rendersCancelled_;
+        return jsonReply(409, {{"error", "superseded by a newer request"},
+                               {"message", "superseded by a newer request"}});
+    };
+    const SceneDocument doc = documentFor(request);
+    const Scene& scene = detail::sceneOf(doc);
+    const int width = request.width.value_or(doc.width());
+    const int height = request.height.value_or(doc.height());
+    if (width > limits_.maxSide || height > limits_.maxSide)
+        refuse(400, fmt::format("the viewer renders at most {0}×{0} (the scene asks {1}×{2}); "
+                                "give width and height",
+                                limits_.maxSide, width, height));
+    if (request.samples.value_or(doc.samples()) > limits_.maxSamples)
+        refuse(400,
+               fmt::format("the viewer renders at most {} samples per pixel", limits_.maxSamples));
+    {
+        std::unique_lock<std::mutex> lock(slotMutex_);
+        if (waiting_ >= limits_.maxWaiting) refuse(503, "busy: too many renders waiting");
+        ++waiting_;
+        slotFree_.wait(lock, [&] { return !rendering_ || cancel->load(); });
+        --waiting_;
+        if (cancel->load()) return superseded();
+        rendering_ = true;
+    }
+    struct Release {
+        ViewerApi& api;
+        ~Release() {
+            const std::lock_guard<std::mutex> lock(api.slotMutex_);
+            api.rendering_ = false;
+            api.slotFree_.notify_all();
+        }
+    } release{*this};
+
+    RenderOptions options;
+    options.width = width;
+    options.height = height;
+    options.samples = request.samples;
+    options.cancel = cancel.get();
+    std::optional<Aov> aov;
+    if (request.view != "image") {
+        aov = parseAov(request.view);
+        options.aovs = {*aov};
+    }
+    Image image;
+    std::vector<Image> aovImages;
+    RenderStats stats;
+    try {
+        renderInto(scene, image, options, &stats, aov ? &aovImages : nullptr);
+    } catch (const Error& e) {
+        if (cancel->load()) return superseded();
+        throw fromError(e);
+    }
+    ++rendersDone_;
+    Encoding encoding = scene.description().output.encoding;
+    Image& shown = aov ? aovImages.front() : image;
+    if (aov) prepareAovForPng(*aov, shown, encoding);
+    ApiReply r;
+    r.contentType = "image/png";
+    r.body = pngBytes(shown, encoding);
+    r.headers = {
+        {"X-Illum-Render-Ms", fmt::format("{:.2f}", 1e3 * stats.seconds)},
+        {"X-Illum-Width", std::to_string(width)},
+        {"X-Illum-Height", std::to_string(height)},
+        {"X-Illum-Geometry", scene.sharesGeometryWith(detail::sceneOf(base_)) ? "shared" : "built"},
+        {"Cache-Control", "no-store"}};
+    return r;
+}
+
+ApiReply ViewerApi::explain(const std::string& body) {
+    try {
+        const Request request = parse(body, false, true);
+        const SceneDocument doc = documentFor(request);
+        try {
+            const std::string text =
+                doc.explainText(request.x, request.y, request.width, request.height);
+            const json breakdown =
+                json::parse(doc.explainJson(request.x, request.y, request.width, request.height));
+            return jsonReply(200, {{"text", text}, {"breakdown", breakdown}});
+        } catch (const Error& e) {
+            throw fromError(e);
+        }
+    } catch (const Failure& f) {
+        return jsonReply(f.status, f.body);
+    }
+}
+
+ApiReply ViewerApi::exportScene(const std::string& body) {
+    try {
+        const Request request = parse(body, false, false);
+        const SceneDocument doc = documentFor(request);  // only a valid scene is exported
+        ApiReply r;
+        r.contentType = "text/yaml; charset=utf-8";
+        try {
+            r.body =
+                "# Edited in illum serve: `illum render` on this file renders what the "
+                "viewer showed.\n" +
+                doc.yaml();
+        } catch (const Error& e) {
+            throw fromError(e);
+        }
+        std::string name = detail::sceneOf(doc).description().name;
+        // A file name for the header: letters, digits, '-', '_' and '.' only.
+        for (char& ch : name)
+            if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_' &&
+                ch != '.')
+                ch = '_';
+        r.headers = {{"Content-Disposition", fmt::format("attachment; filename=\"{}-edited.yaml\"",
+                                                         name.empty() ? "scene" : name)}};
+        return r;
+    } catch (const Failure& f) {
+        return jsonReply(f.status, f.body);
+    }
+}
+
+}  // namespace illum

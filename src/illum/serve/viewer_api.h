@@ -1,0 +1,91 @@
+#pragma once
+
+// The browser viewer's JSON API (docs/serve.md), apart from HTTP so that it can be tested
+// without sockets: every call takes a request body and returns a status, a content type and a
+// body. The page keeps its edits as a list of overrides ("path", JSON value) on the scene it
+// was given; each request carries the whole list, so requests are independent and the newest
+// one can overtake the others.
+
+#include <atomic>
+#include <condition_variable>
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "illum/illum.h"
+
+namespace illum {
+
+struct ViewerLimits {
+    int maxSide = 4096;       ///< width and height, each
+    int maxSamples = 64;      ///< per pixel
+    int maxOverrides = 1024;  ///< entries in one request
+    int maxWaiting = 32;      ///< renders queued behind the running one; more get 503
+    int maxChannels = 64;     ///< distinct `channel` names remembered
+};
+
+struct ApiReply {
+    int status = 200;
+    std::string contentType = "application/json";
+    std::string body;
+    std::vector<std::pair<std::string, std::string>> headers;
+};
+
+class ViewerApi {
+  public:
+    ViewerApi(SceneDocument scene, ViewerLimits limits = {});
+
+    /// GET /api/scene: the scene as data (materials, lights, model, camera, depth cue, output,
+    /// bounds, AOV names, warnings) with the override path of every value.
+    ApiReply scene() const;
+    /// POST /api/render {overrides, width?, height?, samples?, view?, channel?, seq?}: a PNG.
+    /// A newer request on the same channel (a higher `seq`, or a later arrival without one)
+    /// cancels an older one still rendering or waiting, and an older one arriving late is
+    /// dropped: both get 409.
+    ApiReply render(const std::string& body);
+    /// POST /api/explain {overrides, x, y, width?, height?}: {text, breakdown} as
+    /// `illum explain` and `illum explain --json` give them for that pixel.
+    ApiReply explain(const std::string& body);
+    /// POST /api/export {overrides}: the edited scene as YAML (`illum render` renders it to the
+    /// same image).
+    ApiReply exportScene(const std::string& body);
+
+    /// Renders run one at a time (each uses every core); these count them.
+    std::uint64_t rendersDone() const { return rendersDone_.load(); }
+    std::uint64_t rendersCancelled() const { return rendersCancelled_.load(); }
+
+  private:
+    struct Request;
+    Request parse(const std::string& body, bool image, bool pixel) const;
+    SceneDocument documentFor(const Request& request);
+    ApiReply renderRequest(const Request& request);
+
+    SceneDocument base_;
+    ViewerLimits limits_;
+    std::string sceneJson_;
+
+    std::mutex cacheMutex_;
+    SceneDocument last_;  ///< the latest document built, whose geometry the next one may share
+
+    struct Channel {
+        std::uint64_t latest = 0;  ///< the newest request's seq
+        std::shared_ptr<std::atomic<bool>> cancel;
+    };
+    std::mutex channelMutex_;
+    std::map<std::string, Channel> channels_;
+
+    std::mutex slotMutex_;
+    std::condition_variable slotFree_;
+    bool rendering_ = false;
+    int waiting_ = 0;
+
+    std::atomic<std::uint64_t> rendersDone_{0};
+    std::atomic<std::uint64_t> rendersCancelled_{0};
+};
+
+}  // namespace illum

@@ -1,0 +1,216 @@
+// The viewer's API (viewer_api.h) and its HTTP server: responses against the library's own
+// renders and explanations, refusals of bad requests, newest-wins cancellation, and 100
+// concurrent renders over loopback.
+
+#include <httplib.h>
+
+#include <atomic>
+#include <chrono>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include "illum/io/image_io.h"
+#include "illum/io/scene_yaml.h"
+#include "illum/render/explain.h"
+#include "illum/render/renderer.h"
+#include "illum/serve/server.h"
+
+namespace illum {
+namespace {
+
+using nlohmann::json;
+
+// The PNG `illum render --set ... -o x.png` writes for the grid with these overrides.
+std::string expectedPng(const std::vector<std::string>& overrides) {
+    const Scene scene(loadSceneString(defaultSceneText(), "phong-grid.yaml", overrides));
+    return pngBytes(render(scene), scene.description().output.encoding);
+}
+
+std::string request(const json& overrides, int width, int height, const char* extra = nullptr) {
+    json r = {{"overrides", overrides}, {"width", width}, {"height", height}};
+    if (extra) r.update(json::parse(extra));
+    return r.dump();
+}
+
+TEST(ViewerApi, SceneListsEveryControlWithItsPath) {
+    ViewerApi api(SceneDocument::lecture());
+    const json scene = json::parse(api.scene().body);
+    ASSERT_EQ(scene["materials"].size(), 15u);  // the grid's 5 × 3
+    const json& m = scene["materials"][0];
+    EXPECT_EQ(m["path"], "materials." + m["name"].get<std::string>());
+    EXPECT_TRUE(m["editable"]);
+    for (const char* key : {"ka", "kd", "ks", "n", "color", "specular_color"})
+        EXPECT_EQ(m[key].size(), 3u) << key;
+    EXPECT_EQ(scene["lights"][0]["path"], "lights.0");
+    EXPECT_EQ(scene["model"]["specular"], "phong");
+    EXPECT_EQ(scene["output"]["width"], 1920);
+    EXPECT_TRUE(scene["depth_cue"].is_null());
+    EXPECT_EQ(scene["aovs"].size(), 9u);
+    EXPECT_GT(scene["bounds"]["radius"].get<double>(), 1.0);
+}
+
+TEST(ViewerApi, RenderIsTheCommandLinesPngAndMaterialEditsKeepTheBvh) {
+    ViewerApi api(SceneDocument::lecture());
+    const json edits =
+        json::array({json::array({"materials.n27-ks050.n", 200}),
+                     json::array({"lights.0.intensity", json::array({1, 0.5, 0.5})})});
+    const ApiReply r = api.render(request(edits, 96, 54));
+    ASSERT_EQ(r.status, 200) << r.body;
+    EXPECT_EQ(r.contentType, "image/png");
+    EXPECT_EQ(r.body, expectedPng({"materials.n27-ks050.n=200", "lights.0.intensity=[1,0.5,0.5]",
+                                   "output.width=96", "output.height=54"}));
+    bool shared = false;
+    for (const auto& [name, value] : r.headers)
+        if (name == "X-Illum-Geometry") shared = value == "shared";
+    EXPECT_TRUE(shared);
+    // An AOV view is that AOV's PNG.
+    const ApiReply spec = api.render(request(json::array(), 32, 18, R"({"view": "specular"})"));
+    ASSERT_EQ(spec.status, 200) << spec.body;
+    EXPECT_NE(spec.body, api.render(request(json::array(), 32, 18)).body);
+}
+
+TEST(ViewerApi, BadRequestsAre400WithTheMessageAndThePath) {
+    ViewerApi api(SceneDocument::lecture());
+    const auto refused = [&](const std::string& body) {
+        const ApiReply r = api.render(body);
+        EXPECT_EQ(r.status, 400) << body;
+        return json::parse(r.body);
+    };
+    EXPECT_NE(refused("{not json").at("message").get<std::string>().find("not JSON"),
+              std::string::npos);
+    EXPECT_EQ(refused(R"({"overides": []})").at("path"), "overides");
+    EXPECT_EQ(refused(R"({"width": 100000})").at("path"), "width");
+    EXPECT_EQ(refused(R"({"width": "wide"})").at("path"), "width");
+    EXPECT_EQ(refused(R"({"view": "shiny"})").at("path"), "view");
+    EXPECT_EQ(refused(R"({"overrides": [["a=b", 1]]})").at("path"), "a=b");
+    EXPECT_EQ(refused(R"([1, 2])").at("message"), "the request must be a JSON object");
+    // A value the model rejects names its override; the message is the CLI's.
+    const json bad = refused(R"({"overrides": [["materials.n27-ks050.kd", -1]], "width": 8})");
+    EXPECT_EQ(bad.at("path"), "materials.n27-ks050.kd");
+    EXPECT_NE(bad.at("message").get<std::string>().find("kd must be >= 0"), std::string::npos);
+    // The scene's own 1920×1080 is fine; a 5000-pixel scene needs a size.
+    EXPECT_EQ(api.render(R"({"overrides": [["output.width", 5000]]})").status, 400);
+    // And the API still works.
+    EXPECT_EQ(api.render(request(json::array(), 8, 8)).status, 200);
+}
+
+TEST(ViewerApi, ExplainIsIllumExplainAndExportRendersTheSameImage) {
+    ViewerApi api(SceneDocument::lecture());
+    const json edits = json::array({json::array({"materials.n27-ks050.ks", 0.9}),
+                                    json::array({"camera.eye", json::array({1, 2, 20})})});
+    const ApiReply e = api.explain(
+        json{{"overrides", edits}, {"x", 50}, {"y", 30}, {"width", 192}, {"height", 108}}.dump());
+    ASSERT_EQ(e.status, 200) << e.body;
+    SceneDocument doc = SceneDocument::lecture();
+    doc.set("materials.n27-ks050.ks", "0.9");
+    doc.set("camera.eye", "[1, 2, 20]");
+    EXPECT_EQ(json::parse(e.body)["text"], doc.explainText(50, 30, 192, 108));
+    EXPECT_EQ(json::parse(e.body)["breakdown"], json::parse(doc.explainJson(50, 30, 192, 108)));
+    EXPECT_EQ(api.explain(R"({"x": 5000, "y": 1})").status, 400);
+
+    const ApiReply y = api.exportScene(json{{"overrides", edits}}.dump());
+    ASSERT_EQ(y.status, 200) << y.body;
+    const Scene exported(
+        loadSceneString(y.body, "exported.yaml", {"output.width=64", "output.height=36"}));
+    const Scene direct(loadSceneString(defaultSceneText(), "phong-grid.yaml",
+                                       {"materials.n27-ks050.ks=0.9", "camera.eye=[1,2,20]",
+                                        "output.width=64", "output.height=36"}));
+    EXPECT_EQ(render(exported).pixels, render(direct).pixels);
+    EXPECT_EQ(api.exportScene(R"({"overrides": [["model.specular", "shiny"]]})").status, 400);
+}
+
+TEST(ViewerApi, ANewerRequestOnAChannelCancelsTheOlder) {
+    ViewerApi api(SceneDocument::lecture());
+    ApiReply slow;
+    std::thread first([&] {
+        slow = api.render(request(json::array(), 4096, 4096, R"({"samples": 64, "channel": "v"})"));
+    });
+    // Let it start rendering (it takes seconds), then overtake it.
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    const ApiReply fast = api.render(request(json::array(), 16, 9, R"({"channel": "v"})"));
+    first.join();
+    EXPECT_EQ(slow.status, 409) << slow.body;
+    EXPECT_EQ(fast.status, 200);
+    EXPECT_EQ(api.rendersCancelled(), 1u);
+    // Numbered requests: one older than the newest seen is dropped however late it comes.
+    EXPECT_EQ(api.render(request(json::array(), 16, 9, R"({"channel": "w", "seq": 5})")).status,
+              200);
+    EXPECT_EQ(api.render(request(json::array(), 16, 9, R"({"channel": "w", "seq": 3})")).status,
+              409);
+    EXPECT_EQ(api.render(request(json::array(), 16, 9, R"({"channel": "w", "seq": 6})")).status,
+              200);
+}
+
+// The resident set's peak, in MiB (Linux).
+double peakMiB() {
+    std::ifstream status("/proc/self/status");
+    for (std::string line; std::getline(status, line);)
+        if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+    return 0.0;
+}
+
+TEST(ViewerServer, ServesThePageRefusesBadRequestsAndSurvivesAHundredRenders) {
+    ServeOptions options;
+    options.port = 0;
+    options.maxBody = 64 * 1024;
+    ViewerServer server(SceneDocument::lecture(), options);
+    const int port = server.bind();
+    std::thread serving([&] { server.run(); });
+    httplib::Client client("127.0.0.1", port);
+    client.set_read_timeout(60, 0);
+
+    const auto page = client.Get("/");
+    ASSERT_TRUE(page);
+    EXPECT_EQ(page->status, 200);
+    EXPECT_NE(page->body.find("<script type=\"module\" src=\"app.js\">"), std::string::npos);
+    EXPECT_EQ(client.Get("/app.js")->status, 200);
+    // Only the embedded files: no path reaches the filesystem.
+    for (const char* path :
+         {"/../CMakeLists.txt", "/%2e%2e/CMakeLists.txt", "/etc/passwd", "/CMakeLists.txt"})
+        EXPECT_EQ(client.Get(path)->status, 404) << path;
+    EXPECT_EQ(client.Post("/api/render", "{bad", "application/json")->status, 400);
+    EXPECT_EQ(client.Post("/api/render", std::string(100 * 1024, ' '), "application/json")->status,
+              413);
+    EXPECT_EQ(client.Post("/api/nothing", "{}", "application/json")->status, 404);
+
+    // 100 clients at once: each gets its image (or 503 when too many wait), none crashes it.
+    const double before = peakMiB();
+    std::atomic<int> ok{0}, busy{0}, other{0};
+    std::vector<std::thread> clients;
+    for (int i = 0; i < 100; ++i)
+        clients.emplace_back([&, i] {
+            httplib::Client c("127.0.0.1", port);
+            c.set_read_timeout(120, 0);
+            const json body = {
+                {"overrides", json::array({json::array({"materials.n27-ks050.n", 1 + i})})},
+                {"width", 320},
+                {"height", 180}};
+            const auto r = c.Post("/api/render", body.dump(), "application/json");
+            if (r && r->status == 200 && r->body.rfind("\x89PNG", 0) == 0)
+                ++ok;
+            else if (r && r->status == 503)
+                ++busy;
+            else
+                ++other;
+        });
+    for (std::thread& t : clients) t.join();
+    EXPECT_EQ(other.load(), 0);
+    EXPECT_EQ(ok.load() + busy.load(), 100);
+    EXPECT_GT(ok.load(), 8);
+    // Renders run one at a time; the queue is bounded: memory stays small.
+    EXPECT_LT(peakMiB() - before, 512.0);
+    const auto after = client.Get("/api/scene");
+    ASSERT_TRUE(after);
+    EXPECT_EQ(after->status, 200);
+    server.stop();
+    serving.join();
+}
+
+}  // namespace
+}  // namespace illum

@@ -1,0 +1,624 @@
+// The viewer's page: controls generated from /api/scene, every edit kept as an override
+// ("path", value) and sent whole with each request (docs/serve.md). During a drag the page
+// asks for a preview (at most 960×540, 1 sample); when the control is let go, the full image.
+// The newest request wins: a preview in flight is let finish and the latest state sent after
+// it (never a queue), anything else in flight is aborted (the server cancels it too).
+
+const $ = (id) => document.getElementById(id);
+const PREVIEW_PIXELS = 960 * 540;
+
+const state = {
+  scene: null,
+  edits: new Map(),     // path -> JSON value, in the order set
+  good: new Map(),      // the edits of the last image that rendered
+  view: 'image',
+  lastFull: null,       // {blob, width, height, view} of the last full image
+  shown: null,          // {width, height, preview} of the image on screen
+  pixel: null,          // the explained pixel {x, y}
+  roundTrips: [],       // ms from request sent to image decoded, previews and full
+};
+window.illum = state;   // for tests and the latency benchmark
+
+// ---- edits -----------------------------------------------------------------------------------
+
+function setEdit(path, value, kind = 'full') {
+  for (const key of [...state.edits.keys()])
+    if (key === path || key.startsWith(path + '.')) state.edits.delete(key);
+  state.edits.set(path, value);
+  clearError(path);
+  schedule(kind);
+}
+
+function overrides() { return [...state.edits.entries()]; }
+
+function current(path, fallback) {
+  return state.edits.has(path) ? state.edits.get(path) : fallback;
+}
+
+// ---- rendering -------------------------------------------------------------------------------
+
+const render = { inflight: null, kind: null, pending: null, seq: 0 };
+
+function fullSize() {
+  const o = state.scene.output;
+  return {
+    width: current('output.width', o.width),
+    height: current('output.height', o.height),
+    samples: current('output.samples', o.samples),
+  };
+}
+
+function requestSize(kind) {
+  const full = fullSize();
+  if (kind !== 'preview') return full;
+  const k = Math.min(1, Math.sqrt(PREVIEW_PIXELS / (full.width * full.height)));
+  return { width: Math.max(1, Math.round(full.width * k)),
+           height: Math.max(1, Math.round(full.height * k)), samples: 1 };
+}
+
+function schedule(kind) {
+  if (render.inflight) {
+    if (kind === 'preview' && render.kind === 'preview') { render.pending = 'preview'; return; }
+    render.inflight.abort();
+  }
+  render.pending = null;
+  start(kind);
+}
+
+async function start(kind) {
+  const controller = new AbortController();
+  render.inflight = controller;
+  render.kind = kind;
+  const size = requestSize(kind);
+  const sent = overrides();
+  const body = { overrides: sent, ...size, view: state.view, channel: 'view', seq: ++render.seq };
+  const t0 = performance.now();
+  try {
+    const res = await fetch('api/render', {
+      method: 'POST', body: JSON.stringify(body), signal: controller.signal,
+      headers: { 'Content-Type': 'application/json' },
+    });
+    if (res.status === 409) return;  // overtaken by a newer request
+    if (!res.ok) {
+      rejected(await res.json(), sent);
+      return;
+    }
+    const blob = await res.blob();
+    const url = URL.createObjectURL(blob);
+    const img = $('image');
+    const old = img.src;
+    img.src = url;
+    await img.decode();
+    if (old.startsWith('blob:')) URL.revokeObjectURL(old);
+    const ms = performance.now() - t0;
+    state.roundTrips.push({ kind, ms, width: size.width, height: size.height });
+    state.good = new Map(sent);
+    state.shown = { width: size.width, height: size.height, preview: kind === 'preview' };
+    if (kind !== 'preview')
+      state.lastFull = { blob, width: size.width, height: size.height, view: state.view };
+    $('status').textContent =
+      `${size.width}×${size.height}, ${size.samples} spp: render ` +
+      `${res.headers.get('X-Illum-Render-Ms')} ms, round trip ${ms.toFixed(1)} ms` +
+      (kind === 'preview' ? ' (preview)' : '');
+    document.body.dataset.rendered = String(state.roundTrips.length);
+    if (kind !== 'preview' && state.pixel) explain(state.pixel.x, state.pixel.y, false);
+  } catch (e) {
+    if (e.name !== 'AbortError') $('status').textContent = `error: ${e.message}`;
+  } finally {
+    if (render.inflight === controller) {
+      render.inflight = null;
+      if (render.pending) { const next = render.pending; render.pending = null; start(next); }
+    }
+  }
+}
+
+// A value the model rejects: the message beside its control; the edit goes back to its last
+// good value, so the other controls keep working and the last good image stays.
+function rejected(error, sent) {
+  const path = error.path;
+  $('status').textContent = `error: ${error.message}`;
+  if (!path) return;
+  if (state.edits.has(path) && new Map(sent).get(path) === state.edits.get(path)) {
+    if (state.good.has(path)) state.edits.set(path, state.good.get(path));
+    else state.edits.delete(path);
+  }
+  showError(path, error.message);
+}
+
+function showError(path, message) {
+  const row = document.querySelector(`[data-path="${CSS.escape(path)}"]`) ||
+              document.querySelector(`[data-paths~="${CSS.escape(path)}"]`);
+  const target = row || $('controls');
+  let box = target.querySelector(':scope > .error');
+  if (!box) { box = document.createElement('div'); box.className = 'error'; target.append(box); }
+  box.textContent = message;
+  box.dataset.errorFor = path;
+  target.classList.add('invalid');
+}
+
+function clearError(path) {
+  for (const box of document.querySelectorAll('.error')) {
+    if (box.dataset.errorFor === path || box.parentElement.dataset.path === path) {
+      box.parentElement.classList.remove('invalid');
+      box.remove();
+    }
+  }
+}
+
+// ---- controls --------------------------------------------------------------------------------
+
+const fmt = (v) => (Math.abs(v) >= 100 ? v.toFixed(0) : Math.abs(v) >= 10 ? v.toFixed(1)
+                                                                          : v.toFixed(3));
+const maxOf = (rgb) => Math.max(rgb[0], rgb[1], rgb[2]);
+const uniform = (rgb) => rgb[0] === rgb[1] && rgb[1] === rgb[2];
+
+function section(title, parent, open = false) {
+  const d = document.createElement('details');
+  d.open = open;
+  const s = document.createElement('summary');
+  s.textContent = title;
+  d.append(s);
+  parent.append(d);
+  return d;
+}
+
+function row(parent, label, path) {
+  const r = document.createElement('div');
+  r.className = 'row';
+  if (path) r.dataset.path = path;
+  const l = document.createElement('label');
+  l.textContent = label;
+  l.title = path || label;
+  r.append(l);
+  parent.append(r);
+  return r;
+}
+
+// A slider with a number box. `toSlider`/`fromSlider` map values onto the slider's 0..1000
+// (logarithmic for n); `send` turns the number into the override's value.
+function slider(parent, label, path, value, { min = 0, max = 1, log = false, send = (v) => v } = {}) {
+  const r = row(parent, label, path);
+  const range = document.createElement('input');
+  range.type = 'range';
+  range.min = 0; range.max = 1000; range.step = 1;
+  const box = document.createElement('input');
+  box.type = 'number';
+  box.step = 'any';
+  const lo = log ? Math.log10(Math.max(min, 1e-6)) : min;
+  const hi = log ? Math.log10(max) : max;
+  const toSlider = (v) => {
+    const t = ((log ? Math.log10(Math.max(v, 1e-6)) : v) - lo) / (hi - lo);
+    return Math.round(1000 * Math.min(1, Math.max(0, t)));
+  };
+  const fromSlider = (p) => {
+    const t = lo + (p / 1000) * (hi - lo);
+    return log ? 10 ** t : t;
+  };
+  range.value = toSlider(value);
+  box.value = fmt(value);
+  range.setAttribute('aria-label', label);
+  box.setAttribute('aria-label', `${label} value`);
+  range.addEventListener('input', () => {
+    const v = Number(fmt(fromSlider(Number(range.value))));
+    box.value = v;
+    setEdit(path, send(v), 'preview');
+  });
+  range.addEventListener('change', () => schedule('full'));
+  box.addEventListener('change', () => {
+    const v = Number(box.value);
+    if (box.value.trim() === '' || !Number.isFinite(v)) {
+      showError(path, 'not a number');
+      return;
+    }
+    range.value = toSlider(v);
+    setEdit(path, send(v), 'full');
+  });
+  r.append(range, box);
+  return r;
+}
+
+// A coefficient that may be RGB: the slider moves its largest channel, the others in proportion.
+function coefficient(parent, label, path, rgb, opts = {}) {
+  const base = rgb.slice();
+  const top = maxOf(base);
+  const send = uniform(base) || top === 0 ? (v) => v : (v) => base.map((c) => (c * v) / top);
+  return slider(parent, label + (uniform(base) ? '' : ' (RGB)'), path, top, { ...opts, send });
+}
+
+function toHex(rgb) {
+  return '#' + rgb.map((c) => Math.round(255 * Math.min(1, Math.max(0, c)))
+    .toString(16).padStart(2, '0')).join('');
+}
+function fromHex(hex) {
+  return [1, 3, 5].map((i) => Number((parseInt(hex.slice(i, i + 2), 16) / 255).toFixed(4)));
+}
+
+function colour(parent, label, path, rgb, onChange) {
+  const r = row(parent, label, path);
+  const input = document.createElement('input');
+  input.type = 'color';
+  input.className = 'wide';
+  input.value = toHex(rgb);
+  input.setAttribute('aria-label', label);
+  input.addEventListener('input', () => (onChange ? onChange(fromHex(input.value), 'preview')
+                                                  : setEdit(path, fromHex(input.value), 'preview')));
+  input.addEventListener('change', () => schedule('full'));
+  r.append(input);
+  return r;
+}
+
+function choice(parent, label, path, value, options, onChange) {
+  const r = row(parent, label, path);
+  const select = document.createElement('select');
+  for (const o of options) select.append(new Option(o, o, false, o === value));
+  select.setAttribute('aria-label', label);
+  select.addEventListener('change', () =>
+    (onChange ? onChange(select.value) : setEdit(path, select.value, 'full')));
+  r.append(select);
+  return r;
+}
+
+function checkbox(parent, label, path, value, onChange) {
+  const r = row(parent, label, path);
+  const input = document.createElement('input');
+  input.type = 'checkbox';
+  input.checked = value;
+  input.setAttribute('aria-label', label);
+  input.addEventListener('change', () =>
+    (onChange ? onChange(input.checked) : setEdit(path, input.checked, 'full')));
+  r.append(input);
+  return input;
+}
+
+function buildControls(scene) {
+  const root = $('controls');
+  root.replaceChildren();
+  const size = Math.max(scene.bounds.radius, 1e-3);
+  const c = scene.bounds.center;
+
+  const image = section('Image', root, true);
+  const out = scene.output;
+  const sizeBox = (label, key, value) => {
+    const r = row(image, label, `output.${key}`);
+    const box = document.createElement('input');
+    box.type = 'number';
+    box.min = 1; box.max = 4096; box.value = value;
+    box.className = 'wide';
+    box.setAttribute('aria-label', label);
+    box.addEventListener('change', () => setEdit(`output.${key}`, Number(box.value), 'full'));
+    r.append(box);
+  };
+  sizeBox('width', 'width', out.width);
+  sizeBox('height', 'height', out.height);
+  choice(image, 'samples', 'output.samples', String(out.samples), ['1', '4', '9', '16', '25', '64'],
+         (v) => setEdit('output.samples', Number(v), 'full'));
+
+  const model = section('Model', root, true);
+  choice(model, 'specular', 'model.specular', scene.model.specular, ['phong', 'blinn']);
+  choice(model, 'viewer', 'model.viewer', scene.model.viewer, ['local', 'infinite']);
+  choice(model, 'shading', 'model.shading', scene.model.shading, ['flat', 'gouraud', 'phong']);
+  const terms = {};
+  const sendTerms = () =>
+    setEdit('model.terms', ['ambient', 'diffuse', 'specular'].filter((t) => terms[t].checked), 'full');
+  for (const t of ['ambient', 'diffuse', 'specular'])
+    terms[t] = checkbox(model, t, `model.terms`, scene.model.terms.includes(t), sendTerms);
+  checkbox(model, 'shadows', 'model.shadows', scene.model.shadows);
+  slider(model, 'max depth', 'model.max_depth', scene.model.max_depth,
+         { min: 0, max: 16, send: (v) => Math.round(v) });
+  coefficient(model, 'Ia', 'ambient', scene.ambient, { min: 0, max: 2 });
+
+  const lights = section(`Lights (${scene.lights.length})`, root, true);
+  scene.lights.forEach((l, i) => {
+    const box = section(`light ${i}: ${l.type}`, lights, i === 0);
+    const vector = (key, v, range) => ['x', 'y', 'z'].forEach((axis, k) => {
+      slider(box, `${key} ${axis}`, `${l.path}.${key}`, v[k], {
+        min: range[k][0], max: range[k][1],
+        send: (x) => { const p = current(`${l.path}.${key}`, v).slice(); p[k] = x; return p; },
+      });
+    });
+    if (l.position)
+      vector('position', l.position,
+             [0, 1, 2].map((k) => [Math.min(c[k] - 4 * size, l.position[k]),
+                                   Math.max(c[k] + 4 * size, l.position[k])]));
+    if (l.direction) vector('direction', l.direction, [[-1, 1], [-1, 1], [-1, 1]]);
+    const top = maxOf(l.intensity) || 1;
+    let tint = l.intensity.map((x) => x / top);
+    let strength = maxOf(l.intensity);
+    const sendIntensity = (kind) => setEdit(`${l.path}.intensity`,
+                                            tint.map((x) => Number((x * strength).toFixed(5))), kind);
+    slider(box, 'intensity', `${l.path}.intensity`, strength, {
+      min: 0, max: Math.max(2, 2 * strength),
+      send: (v) => { strength = v; return tint.map((x) => Number((x * v).toFixed(5))); },
+    });
+    colour(box, 'colour', `${l.path}.intensity`, tint, (rgb, kind) => { tint = rgb; sendIntensity(kind); });
+    if (l.type !== 'directional') {
+      choice(box, 'f_att', `${l.path}.attenuation`, l.attenuation,
+             ['none', 'linear', 'quadratic', 'polynomial']);
+      slider(box, 'kc (c1)', `${l.path}.kc`, l.kc, { min: 0, max: 4 });
+      slider(box, 'kl (c2)', `${l.path}.kl`, l.kl, { min: 0, max: 1 });
+      slider(box, 'kq (c3)', `${l.path}.kq`, l.kq, { min: 0, max: 0.5 });
+    }
+  });
+
+  const materials = section(`Materials (${scene.materials.length})`, root, true);
+  scene.materials.forEach((m, i) => {
+    const box = section(m.name, materials, i === 0 || scene.materials.length <= 3);
+    box.dataset.material = m.name;
+    if (!m.editable) {
+      const r = row(box, '', null);
+      r.querySelector('label').textContent = 'its name has a dot: not editable';
+      return;
+    }
+    coefficient(box, 'ka', `${m.path}.ka`, m.ka);
+    coefficient(box, 'kd', `${m.path}.kd`, m.kd);
+    coefficient(box, 'ks', `${m.path}.ks`, m.ks);
+    coefficient(box, 'n', `${m.path}.n`, m.n, { min: 1, max: 1000, log: true });
+    colour(box, 'Od', `${m.path}.color`, m.color);
+    colour(box, 'Os', `${m.path}.specular_color`, m.specular_color);
+    coefficient(box, 'kr', `${m.path}.kr`, m.kr);
+    coefficient(box, 'kt', `${m.path}.kt`, m.kt);
+    slider(box, 'ior (ηr)', `${m.path}.ior`, m.ior, { min: 1, max: 2.5 });
+  });
+
+  const cue = section('Depth cue', root, scene.depth_cue !== null);
+  const dc = scene.depth_cue ||
+             { front: 0, back: Math.max(1, 4 * size), sf: 1, sb: 0, color: [0, 0, 0], radial: false };
+  const cueValues = { ...dc };
+  const enabled = checkbox(cue, 'on', 'depth_cue', scene.depth_cue !== null, () => sendCue('full'));
+  const sendCue = (kind) => setEdit('depth_cue', enabled.checked
+    ? { front: cueValues.front, back: cueValues.back, sf: cueValues.sf, sb: cueValues.sb,
+        color: cueValues.color, radial: cueValues.radial }
+    : null, kind);
+  const cueSlider = (key, label, max) => {
+    const r = slider(cue, label, 'depth_cue', dc[key], { min: 0, max });
+    r.removeAttribute('data-path');
+    r.dataset.paths = `depth_cue depth_cue.${key}`;
+    const [range, box] = r.querySelectorAll('input');
+    const update = (kind, v) => { cueValues[key] = v; if (enabled.checked) sendCue(kind); };
+    // Replace the generic handlers: the whole mapping is sent.
+    const range2 = range.cloneNode(); range.replaceWith(range2);
+    const box2 = box.cloneNode(); box.replaceWith(box2);
+    box2.value = fmt(dc[key]);
+    range2.value = range.value;
+    range2.addEventListener('input', () => {
+      const v = Number(fmt((Number(range2.value) / 1000) * max));
+      box2.value = v;
+      update('preview', v);
+    });
+    range2.addEventListener('change', () => schedule('full'));
+    box2.addEventListener('change', () => { range2.value = Math.round(1000 * Number(box2.value) / max); update('full', Number(box2.value)); });
+  };
+  const far = Math.max(dc.back * 2, 8 * size);
+  cueSlider('front', 'front', far);
+  cueSlider('back', 'back', far);
+  cueSlider('sf', 'sf', 1);
+  cueSlider('sb', 'sb', 1);
+  colour(cue, 'Idc', 'depth_cue.color', dc.color, (rgb, kind) => {
+    cueValues.color = rgb;
+    if (enabled.checked) sendCue(kind);
+  });
+
+  const cam = section('Camera', root, false);
+  if (scene.camera.type === 'perspective')
+    slider(cam, 'fov y', 'camera.fov_y', scene.camera.fov_y, { min: 5, max: 120 });
+  else slider(cam, 'height', 'camera.height', scene.camera.height, { min: 0.1, max: 10 * size });
+}
+
+// ---- camera: orbit, pan, zoom ----------------------------------------------------------------
+
+const sub = (a, b) => a.map((x, i) => x - b[i]);
+const add = (a, b) => a.map((x, i) => x + b[i]);
+const scale = (a, s) => a.map((x) => x * s);
+const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+const norm = (a) => scale(a, 1 / Math.hypot(...a));
+const round6 = (a) => a.map((x) => Number(x.toFixed(6)));
+
+function rotate(v, axis, angle) {  // Rodrigues
+  const k = norm(axis);
+  const c = Math.cos(angle), s = Math.sin(angle);
+  return add(add(scale(v, c), scale(cross(k, v), s)), scale(k, dot(k, v) * (1 - c)));
+}
+
+function camera() {
+  const cam = state.scene.camera;
+  return { eye: current('camera.eye', cam.eye), at: current('camera.look_at', cam.look_at),
+           up: cam.up };
+}
+
+function setCamera(eye, at, kind) {
+  state.edits.delete('camera.eye');
+  state.edits.delete('camera.look_at');
+  state.edits.set('camera.eye', round6(eye));
+  state.edits.set('camera.look_at', round6(at));
+  schedule(kind);
+}
+
+function orbit(dx, dy) {
+  const { eye, at, up } = camera();
+  let offset = sub(eye, at);
+  offset = rotate(offset, up, -dx * 0.008);
+  const right = cross(offset, up);
+  const next = rotate(offset, right, dy * 0.008);
+  // Not over the pole: the camera's up would be parallel to its view.
+  if (Math.abs(dot(norm(next), norm(up))) < 0.995) offset = next;
+  setCamera(add(at, offset), at, 'preview');
+}
+
+function pan(dx, dy) {
+  const { eye, at, up } = camera();
+  const forward = sub(at, eye);
+  const distance = Math.hypot(...forward);
+  const right = norm(cross(forward, up));
+  const upv = norm(cross(right, forward));
+  const fov = current('camera.fov_y', state.scene.camera.fov_y) * Math.PI / 180;
+  const perPixel = (2 * distance * Math.tan(fov / 2)) / $('image').clientHeight;
+  const move = add(scale(right, -dx * perPixel), scale(upv, dy * perPixel));
+  setCamera(add(eye, move), add(at, move), 'preview');
+}
+
+function zoom(factor, kind) {
+  const { eye, at } = camera();
+  if (state.scene.camera.type === 'orthographic') {
+    setEdit('camera.height', Number((current('camera.height', state.scene.camera.height) * factor)
+      .toFixed(6)), kind);
+    return;
+  }
+  setCamera(add(at, scale(sub(eye, at), factor)), at, kind);
+}
+
+function pointerControls() {
+  const img = $('image');
+  let drag = null;
+  img.addEventListener('contextmenu', (e) => e.preventDefault());
+  img.addEventListener('pointerdown', (e) => {
+    drag = { x: e.clientX, y: e.clientY, x0: e.clientX, y0: e.clientY, moved: false,
+             pan: e.shiftKey || e.button === 2 };
+    img.setPointerCapture(e.pointerId);
+  });
+  img.addEventListener('pointermove', (e) => {
+    if (!drag) return;
+    const dx = e.clientX - drag.x, dy = e.clientY - drag.y;
+    if (!drag.moved && Math.hypot(e.clientX - drag.x0, e.clientY - drag.y0) < 4) return;
+    drag.moved = true;
+    drag.x = e.clientX; drag.y = e.clientY;
+    if (drag.pan) pan(dx, dy); else orbit(dx, dy);
+  });
+  img.addEventListener('pointerup', (e) => {
+    if (!drag) return;
+    const wasDrag = drag.moved;
+    drag = null;
+    if (wasDrag) { schedule('full'); return; }
+    const rect = img.getBoundingClientRect();
+    const full = fullSize();
+    const x = Math.floor(((e.clientX - rect.left) / rect.width) * full.width);
+    const y = Math.floor(((e.clientY - rect.top) / rect.height) * full.height);
+    if (x >= 0 && y >= 0 && x < full.width && y < full.height) explain(x, y, true);
+  });
+  let wheelTimer = 0;
+  img.addEventListener('wheel', (e) => {
+    e.preventDefault();
+    zoom(Math.exp(e.deltaY * 0.001), 'preview');
+    clearTimeout(wheelTimer);
+    wheelTimer = setTimeout(() => schedule('full'), 200);
+  }, { passive: false });
+}
+
+// ---- explain and the row plot ----------------------------------------------------------------
+
+async function explain(x, y, fresh) {
+  state.pixel = { x, y };
+  const full = fullSize();
+  $('pixel').textContent = `(${x}, ${y}) of ${full.width}×${full.height}`;
+  const marker = $('marker');
+  marker.hidden = false;
+  marker.style.left = `${((x + 0.5) / full.width) * 100}%`;
+  marker.style.top = `${((y + 0.5) / full.height) * 100}%`;
+  const res = await fetch('api/explain', {
+    method: 'POST', headers: { 'Content-Type': 'application/json' },
+    body: JSON.stringify({ overrides: [...state.good.entries()], x, y, width: full.width,
+                           height: full.height }),
+  });
+  const answer = await res.json();
+  $('explain').textContent = res.ok ? answer.text : `error: ${answer.message}`;
+  document.body.dataset.explained = `${x},${y}`;
+  if (fresh || !state.shown?.preview) plotRow(y / full.height);
+}
+
+function plotRow(v) {
+  const img = $('image');
+  if (!img.naturalWidth) return;
+  const w = img.naturalWidth, h = img.naturalHeight;
+  const row = Math.min(h - 1, Math.floor(v * h));
+  const canvas = new OffscreenCanvas(w, 1);
+  const g = canvas.getContext('2d');
+  g.drawImage(img, 0, row, w, 1, 0, 0, w, 1);
+  const data = g.getImageData(0, 0, w, 1).data;
+  const srgb = state.scene.output.encoding === 'srgb' && state.view === 'image';
+  const decode = (c) => {
+    const s = c / 255;
+    if (!srgb) return s;
+    return s <= 0.04045 ? s / 12.92 : ((s + 0.055) / 1.055) ** 2.4;
+  };
+  const values = [];
+  for (let i = 0; i < w; ++i)
+    values.push(0.2126 * decode(data[4 * i]) + 0.7152 * decode(data[4 * i + 1]) +
+                0.0722 * decode(data[4 * i + 2]));
+  const plot = $('row-plot');
+  const ctx = plot.getContext('2d');
+  const W = plot.width, H = plot.height, pad = 24;
+  ctx.fillStyle = '#111'; ctx.fillRect(0, 0, W, H);
+  ctx.strokeStyle = '#444'; ctx.strokeRect(pad, 6, W - pad - 6, H - pad - 6);
+  ctx.fillStyle = '#9aa0aa'; ctx.font = '11px sans-serif';
+  ctx.fillText('1', 8, 12); ctx.fillText('0', 8, H - pad);
+  ctx.fillText(`luminance along row ${state.pixel ? state.pixel.y : ''} (linear, clamped)`, pad + 4, H - 6);
+  ctx.strokeStyle = '#6cb4ff'; ctx.beginPath();
+  values.forEach((val, i) => {
+    const px = pad + (i / Math.max(1, w - 1)) * (W - pad - 6);
+    const py = H - pad - Math.min(1, val) * (H - pad - 12);
+    if (i === 0) ctx.moveTo(px, py); else ctx.lineTo(px, py);
+  });
+  ctx.stroke();
+  if (state.pixel) {
+    const full = fullSize();
+    const px = pad + (state.pixel.x / Math.max(1, full.width - 1)) * (W - pad - 6);
+    ctx.strokeStyle = '#ff0'; ctx.beginPath(); ctx.moveTo(px, 6); ctx.lineTo(px, H - pad); ctx.stroke();
+  }
+  state.rowProfile = values;
+}
+
+// ---- downloads -------------------------------------------------------------------------------
+
+function save(blob, name) {
+  const a = document.createElement('a');
+  a.href = URL.createObjectURL(blob);
+  a.download = name;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(a.href), 10000);
+}
+
+async function downloadPng() {
+  const body = { overrides: [...state.good.entries()], ...fullSize(), view: state.view };
+  const res = await fetch('api/render', { method: 'POST', body: JSON.stringify(body),
+                                          headers: { 'Content-Type': 'application/json' } });
+  if (!res.ok) { $('status').textContent = `error: ${(await res.json()).message}`; return; }
+  save(await res.blob(), `${state.scene.name || 'scene'}${state.view === 'image' ? '' : '.' + state.view}.png`);
+}
+
+async function downloadYaml() {
+  const res = await fetch('api/export', { method: 'POST',
+    headers: { 'Content-Type': 'application/json' },
+    body: JSON.stringify({ overrides: [...state.good.entries()] }) });
+  if (!res.ok) { $('status').textContent = `error: ${(await res.json()).message}`; return; }
+  save(await res.blob(), `${state.scene.name || 'scene'}-edited.yaml`);
+}
+
+// ---- start -----------------------------------------------------------------------------------
+
+async function main() {
+  const res = await fetch('api/scene');
+  state.scene = await res.json();
+  $('scene-name').textContent = state.scene.name;
+  const view = $('view');
+  for (const a of state.scene.aovs) view.append(new Option(a, a));
+  view.addEventListener('change', () => { state.view = view.value; schedule('full'); });
+  $('reset-camera').addEventListener('click', () => {
+    state.edits.delete('camera.eye');
+    state.edits.delete('camera.look_at');
+    state.edits.delete('camera.height');
+    schedule('full');
+  });
+  $('download-png').addEventListener('click', downloadPng);
+  $('download-yaml').addEventListener('click', downloadYaml);
+  if (state.scene.warnings.length) {
+    $('warnings').hidden = false;
+    $('warnings').textContent = state.scene.warnings.join('\n');
+  }
+  buildControls(state.scene);
+  pointerControls();
+  schedule('full');
+}
+
+main();
