@@ -25,6 +25,7 @@ packages=(
     pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
     clang-format clang-tidy
     clang-14 libclang-rt-14-dev
+    nodejs chromium
 )
 
 if [ "$mode" = bench ]; then
@@ -37,6 +38,10 @@ for p in "${packages[@]}"; do
         missing+=("$p")
     fi
 done
+# npm: Debian's package, unless a Node.js that bundles its own is installed already.
+if ! command -v npm >/dev/null 2>&1; then
+    missing+=(npm)
+fi
 if [ ${#missing[@]} -gt 0 ]; then
     echo "setup: installing ${missing[*]}" >&2
     sudo=()
@@ -55,6 +60,9 @@ case "$mode" in
         exec "$here/scripts/main-job.sh" "$here/build/release/illum" "$@"
         ;;
     test)
+        # playwright-core for the viewer's browser tests (pinned in tests/web/package-lock.json;
+        # it drives /usr/bin/chromium and downloads no browser).
+        npm ci --prefix tests/web --no-audit --no-fund --loglevel=error
         cmake --preset ci
         cmake --build --preset ci
         ctest --preset ci
@@ -66,6 +74,7 @@ case "$mode" in
         "$here/fuzz/run.sh" "$here/build/asan" "${ILLUM_FUZZ_SECONDS:-30}"
         ;;
     bench)
+        npm ci --prefix tests/web --no-audit --no-fund --loglevel=error
         cmake --preset release >/dev/null
         cmake --build --preset release
         shift || true

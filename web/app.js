@@ -71,7 +71,12 @@ async function start(kind) {
   render.kind = kind;
   const size = requestSize(kind);
   const sent = overrides();
-  const body = { overrides: sent, ...size, view: state.view, channel: 'view', seq: ++render.seq };
+  // Live frames come as a fast PNG (zlib's fastest level: a tenth of raw RGBA's bytes, which
+  // cost more to move through the browser than to decode); the full image as the PNG that
+  // `illum render` writes.
+  const format = kind === 'preview' ? 'png-fast' : 'png';
+  const body = { overrides: sent, ...size, view: state.view, channel: 'view', seq: ++render.seq,
+                 format };
   const t0 = performance.now();
   try {
     const res = await fetch('api/render', {
@@ -83,15 +88,31 @@ async function start(kind) {
       rejected(await res.json(), sent);
       return;
     }
-    const blob = await res.blob();
-    const url = URL.createObjectURL(blob);
-    const img = $('image');
-    const old = img.src;
-    img.src = url;
-    await img.decode();
-    if (old.startsWith('blob:')) URL.revokeObjectURL(old);
+    const canvas = $('image');
+    const ctx = canvas.getContext('2d');
+    let blob = null;
+    const tHeaders = performance.now();
+    if (format === 'rgba') {
+      const bytes = new Uint8ClampedArray(await res.arrayBuffer());
+      if (controller.signal.aborted) return;
+      // Resizing a canvas reallocates it: only when the size changes.
+      if (canvas.width !== size.width) canvas.width = size.width;
+      if (canvas.height !== size.height) canvas.height = size.height;
+      ctx.putImageData(new ImageData(bytes, size.width, size.height), 0, 0);
+    } else {
+      blob = await res.blob();
+      const bitmap = await createImageBitmap(blob);
+      if (controller.signal.aborted) return;
+      if (canvas.width !== bitmap.width) canvas.width = bitmap.width;
+      if (canvas.height !== bitmap.height) canvas.height = bitmap.height;
+      ctx.drawImage(bitmap, 0, 0);
+      bitmap.close();
+    }
     const ms = performance.now() - t0;
-    state.roundTrips.push({ kind, ms, width: size.width, height: size.height });
+    state.roundTrips.push({ kind, ms, width: size.width, height: size.height,
+                            response: tHeaders - t0,
+                            server: ['Scene', 'Render', 'Encode'].reduce(
+                              (sum, k) => sum + Number(res.headers.get(`X-Illum-${k}-Ms`)), 0) });
     state.good = new Map(sent);
     state.shown = { width: size.width, height: size.height, preview: kind === 'preview' };
     if (kind !== 'preview')
@@ -101,6 +122,7 @@ async function start(kind) {
       `${res.headers.get('X-Illum-Render-Ms')} ms, round trip ${ms.toFixed(1)} ms` +
       (kind === 'preview' ? ' (preview)' : '');
     document.body.dataset.rendered = String(state.roundTrips.length);
+    document.dispatchEvent(new CustomEvent('illum:frame', { detail: kind }));
     if (kind !== 'preview' && state.pixel) explain(state.pixel.x, state.pixel.y, false);
   } catch (e) {
     if (e.name !== 'AbortError') $('status').textContent = `error: ${e.message}`;
@@ -468,7 +490,7 @@ function zoom(factor, kind) {
 }
 
 function pointerControls() {
-  const img = $('image');
+  const img = $('image');  // the canvas
   let drag = null;
   img.addEventListener('contextmenu', (e) => e.preventDefault());
   img.addEventListener('pointerdown', (e) => {
@@ -526,14 +548,10 @@ async function explain(x, y, fresh) {
 }
 
 function plotRow(v) {
-  const img = $('image');
-  if (!img.naturalWidth) return;
-  const w = img.naturalWidth, h = img.naturalHeight;
+  const canvas = $('image');
+  const w = canvas.width, h = canvas.height;
   const row = Math.min(h - 1, Math.floor(v * h));
-  const canvas = new OffscreenCanvas(w, 1);
-  const g = canvas.getContext('2d');
-  g.drawImage(img, 0, row, w, 1, 0, 0, w, 1);
-  const data = g.getImageData(0, 0, w, 1).data;
+  const data = canvas.getContext('2d').getImageData(0, row, w, 1).data;
   const srgb = state.scene.output.encoding === 'srgb' && state.view === 'image';
   const decode = (c) => {
     const s = c / 255;

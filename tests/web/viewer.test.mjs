@@ -57,15 +57,12 @@ async function rendered(n) {
   }, n, { timeout: 30000 });
 }
 
-// The image on screen as RGBA bytes, with its size.
+// The image on screen (a canvas) as RGBA bytes, with its size.
 function pixels() {
   return page.evaluate(() => {
-    const img = document.getElementById('image');
-    const c = new OffscreenCanvas(img.naturalWidth, img.naturalHeight);
-    const g = c.getContext('2d');
-    g.drawImage(img, 0, 0);
-    return { w: img.naturalWidth, h: img.naturalHeight,
-             data: Array.from(g.getImageData(0, 0, img.naturalWidth, img.naturalHeight).data) };
+    const c = document.getElementById('image');
+    return { w: c.width, h: c.height,
+             data: Array.from(c.getContext('2d').getImageData(0, 0, c.width, c.height).data) };
   });
 }
 

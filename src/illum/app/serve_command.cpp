@@ -1,5 +1,6 @@
 #include "illum/app/serve_command.h"
 
+#include <malloc.h>
 #include <pthread.h>
 
 #include <atomic>
@@ -58,6 +59,12 @@ int runServe(const ServeFlags& f) {
         return e.location().file.rfind("--set ", 0) == 0 ? kExitUsage : kExitBadInput;
     }
     for (const std::string& w : doc->warnings()) fmt::print(stderr, "{}\n", w);
+
+    // Frame after frame allocates the same large buffers (image, 8-bit copy, PNG): keep freed
+    // memory in the heap rather than returning it, so that no frame pays for page faults.
+    mallopt(M_ARENA_MAX, 1);  // one heap for every thread: a frame reuses the last one's memory
+    mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    mallopt(M_TRIM_THRESHOLD, 512 << 20);
 
     // SIGINT and SIGTERM go to one thread that stops the server; the others never see them.
     sigset_t stopSignals;

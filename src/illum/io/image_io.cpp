@@ -55,6 +55,36 @@ std::uint8_t encodeChannel(float value, Encoding encoding, const std::array<doub
     return static_cast<std::uint8_t>(std::upper_bound(t.begin(), t.end(), value) - t.begin());
 }
 
+// The sRGB code of every float in (0, 1) by its top bits: floats sharing their bits above the
+// 15 lowest get one code, unless a threshold falls among them (−1: search). The same codes as
+// encodeChannel, without its search for all but 1 in 128 buckets.
+constexpr int kBucketShift = 15;
+constexpr std::uint32_t kOneBits = 0x3F800000u;  // 1.0f
+
+const std::vector<std::int16_t>& srgbBuckets() {
+    static const std::vector<std::int16_t> buckets = [] {
+        const auto& t = srgbThresholds();
+        std::vector<std::int16_t> b(kOneBits >> kBucketShift);
+        for (std::uint32_t i = 0; i < b.size(); ++i) {
+            const auto lo = std::bit_cast<float>(i << kBucketShift);
+            const auto hi = std::bit_cast<float>(((i + 1) << kBucketShift) - 1);
+            const std::uint8_t a = encodeChannel(lo, Encoding::srgb, t);
+            b[i] = a == encodeChannel(hi, Encoding::srgb, t) ? a : std::int16_t{-1};
+        }
+        return b;
+    }();
+    return buckets;
+}
+
+std::uint8_t encodeChannelFast(float value, Encoding encoding, const std::array<double, 255>& t,
+                               const std::vector<std::int16_t>& buckets) {
+    if (encoding == Encoding::srgb && value > 0.0f && value < 1.0f) {
+        const std::int16_t code = buckets[std::bit_cast<std::uint32_t>(value) >> kBucketShift];
+        if (code >= 0) return static_cast<std::uint8_t>(code);
+    }
+    return encodeChannel(value, encoding, t);
+}
+
 void writeBytes(const std::string& path, const void* data, std::size_t size,
                 const std::string& target) {
     std::FILE* f = std::fopen(path.c_str(), "wb");
@@ -69,14 +99,17 @@ void writeBytes(const std::string& path, const void* data, std::size_t size,
 // The PNG file's bytes, from malloc (spng's buffer).
 std::unique_ptr<void, decltype(&std::free)> encodePngBuffer(const std::vector<std::uint8_t>& rgb,
                                                             int width, int height, bool srgb,
-                                                            std::size_t& length) {
+                                                            std::size_t& length,
+                                                            bool fast = false) {
     std::unique_ptr<spng_ctx, decltype(&spng_ctx_free)> ctx(spng_ctx_new(SPNG_CTX_ENCODER),
                                                             spng_ctx_free);
     if (!ctx) throw Error("cannot create a PNG encoder");
     spng_set_option(ctx.get(), SPNG_ENCODE_TO_BUFFER, 1);
     // Rendered images are smooth and mostly flat: fast zlib levels lose little size.
-    spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, 2);
-    spng_set_option(ctx.get(), SPNG_FILTER_CHOICE, SPNG_FILTER_CHOICE_SUB | SPNG_FILTER_CHOICE_UP);
+    // `fast` (a viewer's live frames): zlib's fastest level, no filtering.
+    spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, fast ? 1 : 2);
+    spng_set_option(ctx.get(), SPNG_FILTER_CHOICE,
+                    fast ? SPNG_DISABLE_FILTERING : SPNG_FILTER_CHOICE_SUB | SPNG_FILTER_CHOICE_UP);
     spng_ihdr ihdr{};
     ihdr.width = static_cast<std::uint32_t>(width);
     ihdr.height = static_cast<std::uint32_t>(height);
@@ -172,10 +205,11 @@ double srgbEncode(double c) {
 std::vector<std::uint8_t> toRgb8(const Image& image, Encoding encoding) {
     std::vector<std::uint8_t> out(image.pixels.size());
     const auto& t = srgbThresholds();
+    const auto& buckets = srgbBuckets();
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, image.pixels.size(), 1 << 16),
                       [&](const tbb::blocked_range<std::size_t>& r) {
                           for (std::size_t i = r.begin(); i != r.end(); ++i)
-                              out[i] = encodeChannel(image.pixels[i], encoding, t);
+                              out[i] = encodeChannelFast(image.pixels[i], encoding, t, buckets);
                       });
     return out;
 }
@@ -212,10 +246,10 @@ void writePng8(const std::vector<std::uint8_t>& rgb, int width, int height, cons
     file.commit();
 }
 
-std::string pngBytes(const Image& image, Encoding encoding) {
+std::string pngBytes(const Image& image, Encoding encoding, bool fast) {
     std::size_t length = 0;
     const auto png = encodePngBuffer(toRgb8(image, encoding), image.width, image.height,
-                                     encoding == Encoding::srgb, length);
+                                     encoding == Encoding::srgb, length, fast);
     return std::string(static_cast<const char*>(png.get()), length);
 }
 

@@ -41,8 +41,9 @@ void writeExrLayers(const std::vector<std::pair<std::string, const Image*>>& lay
 void writePng8(const std::vector<std::uint8_t>& rgb, int width, int height, const std::string& path,
                bool srgb);
 
-/// The PNG file writeImage would write, as bytes (a viewer's response).
-std::string pngBytes(const Image& image, Encoding encoding);
+/// The PNG file writeImage would write, as bytes (a viewer's response); `fast`: the same
+/// pixels, compressed less (a viewer's live frames).
+std::string pngBytes(const Image& image, Encoding encoding, bool fast = false);
 
 /// 8-bit AOVs of data rather than colour are written linearly and mapped into [0, 1]: normals
 /// as (N + 1)/2, depth divided by the farthest depth in the image.

@@ -9,6 +9,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include <bit>
+#include <cstdint>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "illum/testing/png.h"
@@ -43,6 +47,36 @@ TEST(ImageIo, SrgbEncodingRoundsTheTransferFunction) {
         EXPECT_EQ(rgb[3 * static_cast<std::size_t>(i)], static_cast<int>(std::lround(255.0 * s)))
             << values[i];
     }
+}
+
+TEST(ImageIo, SrgbCodesOfEveryFloatRangeMatchTheFunction) {
+    // The encoder's table of float buckets must give exactly round(255·srgb(c)): a float
+    // every 37 bit patterns over (0, 1), and the floats either side of each code's threshold.
+    std::vector<float> values;
+    for (std::uint32_t bits = 1; bits < 0x3F800000u; bits += 37)
+        values.push_back(std::bit_cast<float>(bits));
+    for (int v = 1; v <= 255; ++v) {
+        const double s = (v - 0.5) / 255.0;
+        const auto t =
+            static_cast<float>(s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4));
+        for (float f = std::nextafter(t, 0.0f), k = 0; k < 3; ++k, f = std::nextafter(f, 1.0f))
+            values.push_back(f);
+    }
+    Image image(static_cast<int>(values.size()), 1);
+    for (std::size_t i = 0; i < values.size(); ++i)
+        image.pixels[3 * i] = image.pixels[3 * i + 1] = image.pixels[3 * i + 2] = values[i];
+    const auto rgb = toRgb8(image, Encoding::srgb);
+    int wrong = 0;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        const double c = values[i];
+        const double s = c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+        const long expected = std::lround(255.0 * s);
+        // Exactly halfway (to double precision) either rounding is the function's.
+        if (std::abs(255.0 * s - std::floor(255.0 * s) - 0.5) < 1e-9) continue;
+        if (rgb[3 * i] != expected && ++wrong < 5)
+            ADD_FAILURE() << values[i] << " → " << int(rgb[3 * i]);
+    }
+    EXPECT_EQ(wrong, 0);
 }
 
 TEST(ImageIo, LinearEncodingClampsAndScales) {

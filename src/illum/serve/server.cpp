@@ -49,6 +49,11 @@ ViewerServer::ViewerServer(SceneDocument scene, ServeOptions options)
         return new httplib::ThreadPool(static_cast<std::size_t>(threads));
     };
     http.set_payload_max_length(impl_->options.maxBody);
+    // Headers and body go out in separate writes: without TCP_NODELAY, Nagle holds the body
+    // until the browser's delayed ACK of the headers (tens of milliseconds per frame).
+    http.set_tcp_nodelay(true);
+    // A page sends frame after frame on one connection: keep it (httplib closes it after 5).
+    http.set_keep_alive_max_count(100000);
     http.set_default_headers({{"X-Content-Type-Options", "nosniff"},
                               {"Content-Security-Policy",
                                "default-src 'self'; img-src 'self' blob: data:; "

@@ -199,6 +199,8 @@ struct ViewerApi::Request {
     std::string view = "image";
     std::string channel;
     std::uint64_t seq = 0;  ///< the page's request number on its channel (0: arrival order)
+    bool rgba = false;      ///< raw 8-bit RGBA rows instead of a PNG
+    bool fastPng = false;   ///< the PNG compressed less (live frames)
     int x = 0, y = 0;
 };
 
@@ -217,7 +219,7 @@ ViewerApi::Request ViewerApi::parse(const std::string& body, bool image, bool pi
     }
     if (!request.is_object()) refuse(400, "the request must be a JSON object");
     std::set<std::string> known = {"overrides"};
-    if (image) known.insert({"width", "height", "samples", "view", "channel", "seq"});
+    if (image) known.insert({"width", "height", "samples", "view", "channel", "seq", "format"});
     if (pixel) known.insert({"x", "y", "width", "height"});
     for (const auto& [key, value] : request.items())
         if (!known.count(key)) {
@@ -262,6 +264,12 @@ ViewerApi::Request ViewerApi::parse(const std::string& body, bool image, bool pi
             if (!it->is_string() || it->get<std::string>().size() > 64)
                 refuse(400, "'channel' must be a string of at most 64 characters", "channel");
             r.channel = it->get<std::string>();
+        }
+        if (const auto it = request.find("format"); it != request.end()) {
+            if (!it->is_string() || (*it != "png" && *it != "png-fast" && *it != "rgba"))
+                refuse(400, "'format' must be \"png\", \"png-fast\" or \"rgba\"", "format");
+            r.rgba = *it == "rgba";
+            r.fastPng = *it == "png-fast";
         }
         if (const auto it = request.find("seq"); it != request.end()) {
             if (!it->is_number_unsigned()) refuse(400, "'seq' must be a whole number", "seq");
@@ -345,8 +353,14 @@ ApiReply ViewerApi::renderRequest(const Request& request) {
         return jsonReply(409, {{"error", "superseded by a newer request"},
                                {"message", "superseded by a newer request"}});
     };
+    using Clock = std::chrono::steady_clock;
+    const auto ms = [](Clock::time_point from) {
+        return std::chrono::duration<double, std::milli>(Clock::now() - from).count();
+    };
+    const Clock::time_point loading = Clock::now();
     const SceneDocument doc = documentFor(request);
     const Scene& scene = detail::sceneOf(doc);
+    const double sceneMs = ms(loading);
     const int width = request.width.value_or(doc.width());
     const int height = request.height.value_or(doc.height());
     if (width > limits_.maxSide || height > limits_.maxSide)
@@ -398,10 +412,27 @@ ApiReply ViewerApi::renderRequest(const Request& request) {
     Image& shown = aov ? aovImages.front() : image;
     if (aov) prepareAovForPng(*aov, shown, encoding);
     ApiReply r;
-    r.contentType = "image/png";
-    r.body = pngBytes(shown, encoding);
+    r.contentType = request.rgba ? "application/octet-stream" : "image/png";
+    const Clock::time_point encoding0 = Clock::now();
+    if (request.rgba) {
+        // The PNG's pixels, as the page's canvas takes them: no encoding here, no decoding
+        // there.
+        const std::vector<std::uint8_t> rgb = toRgb8(shown, encoding);
+        r.body.resize(rgb.size() / 3 * 4);
+        for (std::size_t p = 0, q = 0; p < rgb.size(); p += 3, q += 4) {
+            r.body[q] = static_cast<char>(rgb[p]);
+            r.body[q + 1] = static_cast<char>(rgb[p + 1]);
+            r.body[q + 2] = static_cast<char>(rgb[p + 2]);
+            r.body[q + 3] = static_cast<char>(255);
+        }
+    } else {
+        r.body = pngBytes(shown, encoding, request.fastPng);
+    }
+    const double encodeMs = ms(encoding0);
     r.headers = {
         {"X-Illum-Render-Ms", fmt::format("{:.2f}", 1e3 * stats.seconds)},
+        {"X-Illum-Scene-Ms", fmt::format("{:.2f}", sceneMs)},
+        {"X-Illum-Encode-Ms", fmt::format("{:.2f}", encodeMs)},
         {"X-Illum-Width", std::to_string(width)},
         {"X-Illum-Height", std::to_string(height)},
         {"X-Illum-Geometry", scene.sharesGeometryWith(detail::sceneOf(base_)) ? "shared" : "built"},

@@ -43,7 +43,8 @@ class ViewerApi {
     /// GET /api/scene: the scene as data (materials, lights, model, camera, depth cue, output,
     /// bounds, AOV names, warnings) with the override path of every value.
     ApiReply scene() const;
-    /// POST /api/render {overrides, width?, height?, samples?, view?, channel?, seq?}: a PNG.
+    /// POST /api/render {overrides, width?, height?, samples?, view?, channel?, seq?, format?}:
+    /// a PNG, or with format "rgba" its pixels as raw 8-bit RGBA rows (live frames).
     /// A newer request on the same channel (a higher `seq`, or a later arrival without one)
     /// cancels an older one still rendering or waiting, and an older one arriving late is
     /// dropped: both get 409.

@@ -20,6 +20,7 @@
 #include "illum/render/explain.h"
 #include "illum/render/renderer.h"
 #include "illum/serve/server.h"
+#include "illum/testing/png.h"
 
 namespace illum {
 namespace {
@@ -69,6 +70,19 @@ TEST(ViewerApi, RenderIsTheCommandLinesPngAndMaterialEditsKeepTheBvh) {
     for (const auto& [name, value] : r.headers)
         if (name == "X-Illum-Geometry") shared = value == "shared";
     EXPECT_TRUE(shared);
+    // Live frames: raw RGBA, or a PNG compressed less, of the same pixels.
+    const ApiReply rgba = api.render(request(edits, 96, 54, R"({"format": "rgba"})"));
+    ASSERT_EQ(rgba.status, 200) << rgba.body;
+    EXPECT_EQ(rgba.body.size(), 96u * 54u * 4u);
+    const ApiReply fast = api.render(request(edits, 96, 54, R"({"format": "png-fast"})"));
+    ASSERT_EQ(fast.status, 200) << fast.body;
+    const std::string path = ::testing::TempDir() + "fast.png";
+    std::ofstream(path, std::ios::binary) << fast.body;
+    const illum::testing::Rgb8Image decoded = illum::testing::readPng(path);
+    ASSERT_EQ(decoded.rgb.size(), 96u * 54u * 3u);
+    for (std::size_t p = 0; p < 96u * 54u; ++p)
+        for (int c = 0; c < 3; ++c)
+            ASSERT_EQ(decoded.rgb[3 * p + c], static_cast<std::uint8_t>(rgba.body[4 * p + c])) << p;
     // An AOV view is that AOV's PNG.
     const ApiReply spec = api.render(request(json::array(), 32, 18, R"({"view": "specular"})"));
     ASSERT_EQ(spec.status, 200) << spec.body;

@@ -1,0 +1,67 @@
+// The viewer's round trip for a slider move (issue #7): `illum serve` on the sphere grid at
+// 960×540, 1 sample; the page's own clock from the request sent to the image decoded, over
+// MOVES slider moves of one material's n, each waiting for its image. Prints the median, the
+// 90th percentile and, measured in the same run, the server's time for those requests (scene,
+// render and encoding, from its response headers): the round trip as a ratio of it.
+//   node bench/serve_latency.mjs build/release/illum [MOVES] [--fill]
+// playwright-core comes from tests/web (npm ci --prefix tests/web); the browser is Debian's.
+import { spawn } from 'node:child_process';
+import { createRequire } from 'node:module';
+
+const require = createRequire(new URL('../tests/web/package.json', import.meta.url));
+const { chromium } = require('playwright-core');
+const cli = process.argv[2] || 'build/release/illum';
+const moves = Number(process.argv.slice(3).find((a) => /^\d+$/.test(a)) || 100);
+
+const server = spawn(cli, ['serve', '--port', '0', '--set', 'output.width=960',
+                           '--set', 'output.height=540', '--set', 'output.samples=1'],
+                     { stdio: ['ignore', 'pipe', 'inherit'] });
+const url = await new Promise((resolve) => {
+  let out = '';
+  server.stdout.on('data', (d) => {
+    out += d;
+    const m = out.match(/http:\/\/[^\s]+\//);
+    if (m) resolve(m[0]);
+  });
+});
+const browser = await chromium.launch({ executablePath: '/usr/bin/chromium',
+                                        args: ['--headless', '--no-sandbox', '--disable-gpu'] });
+const page = await browser.newPage({ viewport: { width: 1600, height: 900 } });
+await page.goto(url);
+await page.waitForFunction(() => window.illum.roundTrips.length >= 1);
+await page.evaluate(() => { for (const d of document.querySelectorAll('details')) d.open = true; });
+const range = page.locator('[data-path="materials.n27-ks050.n"] input[type=range]');
+// Each move waits for its frame through the page's own event: no polling that would take CPU
+// from the page and the server. `input` events as a drag of the slider sends them (the
+// default), or Playwright's fill() on the slider (--fill: its actionability checks run in the
+// page too, and cost the server CPU).
+const fill = process.argv.includes('--fill');
+for (let i = 0; i < moves; ++i) {
+  const frame = page.evaluate(() => new Promise((resolve) =>
+    document.addEventListener('illum:frame', resolve, { once: true })));
+  const value = String(300 + (i % 2 ? 1 : -1) * (50 + (i % 50)));
+  if (fill) {
+    await range.fill(value);
+  } else {
+    await page.evaluate((v) => {
+      const r = document.querySelector('[data-path="materials.n27-ks050.n"] input[type=range]');
+      r.value = v;
+      r.dispatchEvent(new Event('input', { bubbles: true }));
+    }, value);
+  }
+  await frame;
+}
+const frames = await page.evaluate(() => window.illum.roundTrips.slice(1));
+const trips = frames.map((t) => t.ms);
+const serverMs = frames.map((t) => t.server);
+await browser.close();
+server.kill('SIGTERM');
+
+const sorted = (a) => [...a].sort((x, y) => x - y);
+const quantile = (a, q) => sorted(a)[Math.min(a.length - 1, Math.floor(q * a.length))];
+const median = quantile(trips, 0.5);
+const serverMedian = quantile(serverMs, 0.5);
+console.log(`slider round trip at 960x540, 1 spp, ${trips.length} moves${fill ? ' (fill)' : ''}: median ${median.toFixed(1)} ms, ` +
+            `p90 ${quantile(trips, 0.9).toFixed(1)} ms (${(1000 / median).toFixed(0)} updates/s); ` +
+            `server (scene + render + pixels) median ${serverMedian.toFixed(1)} ms: the round trip is ` +
+            `${(median / serverMedian).toFixed(2)}x the server's time`);
