@@ -5,7 +5,8 @@
 #   scripts/setup.sh run    # build (release) and render the lecture's main figure
 #   scripts/setup.sh test   # build (ci preset, warnings as errors) and run every test, then
 #                           # the same under ASan + UBSan (clang-14) and 30 s of each fuzzer
-#   scripts/setup.sh bench  # also install the peers (POV-Ray, OSMesa) and run bench/run-s1.sh
+#   scripts/setup.sh bench  # also install the peers (POV-Ray, OSMesa); run bench/run-s1.sh,
+#                           # run-s2.sh and the viewer's latency (serve_latency.mjs)
 #
 # Idempotent: a second run installs nothing and rebuilds only what changed.
 set -euo pipefail
@@ -79,7 +80,8 @@ case "$mode" in
         cmake --build --preset release
         shift || true
         "$here/bench/run-s1.sh" "$here/build/release" "$@"
-        exec "$here/bench/run-s2.sh" "$here/build/release" "$@"
+        "$here/bench/run-s2.sh" "$here/build/release" "$@"
+        exec node "$here/bench/serve_latency.mjs" "$here/build/release/illum" 100
         ;;
     *)
         echo "usage: scripts/setup.sh run|test|bench" >&2

@@ -13,11 +13,11 @@ _illum() {
     local i
     for ((i = 1; i < cword; ++i)); do
         case ${words[i]} in
-            render | explain | eval) command=${words[i]}; break ;;
+            render | explain | eval | serve) command=${words[i]}; break ;;
         esac
     done
     if [ -z "$command" ]; then
-        mapfile -t COMPREPLY < <(compgen -W "render explain eval --help --version" -- "$cur")
+        mapfile -t COMPREPLY < <(compgen -W "render explain eval serve --help --version" -- "$cur")
         return
     fi
     case $prev in
@@ -42,7 +42,7 @@ _illum() {
             ;;
         --set | --width | --height | --samples | --threads | --max-size | --max-memory | --pixel | --point | --normal | \
             --viewer | --viewer-direction | --light | --light-direction | --ka | --kd | --ks | \
-            --n | --od | --os | --ia | --ip | --kc | --kl | --kq | --sweep-light | --sweep-viewer)
+            --n | --od | --os | --ia | --ip | --kc | --kl | --kq | --sweep-light | --sweep-viewer | --port | --host)
             return
             ;;
     esac
@@ -50,6 +50,7 @@ _illum() {
     case $command in
         render) flags="-o --output --set --width --height --samples --scene --threads -q --quiet --aov --aov-format --aov-layers --only --max-size --max-memory --allow-long --help" ;;
         explain) flags="--pixel --json --set --width --height --samples --scene --help" ;;
+        serve) flags="--port --host --set --max-size --help" ;;
         eval) flags="--point --normal --viewer --viewer-direction --light --light-direction --ka --kd --ks --n --od --os --ia --ip --specular --attenuation --kc --kl --kq --sweep-light --sweep-viewer --samples --plot --json --help" ;;
     esac
     if [[ $cur == -* ]]; then
