@@ -178,6 +178,30 @@ void expectStopsOn(const char* signal, int code) {
 TEST(RenderCli, CtrlCStopsWithinASecondAndWritesNothing) { expectStopsOn("INT", 130); }
 TEST(RenderCli, SigtermStopsWithinASecondAndWritesNothing) { expectStopsOn("TERM", 143); }
 
+// `illum serve` in the background of a script (which ignores SIGINT there, as `&` does)
+// stops on Ctrl-C and SIGTERM with exit 0; a port already taken is exit 3.
+TEST(ServeCli, StopsOnSignalsAndReportsAPortInUse) {
+    for (const char* signal : {"INT", "TERM"}) {
+        const std::string script = fmt::format(
+            "{} serve --port 0 > /dev/null & pid=$!; sleep 1; kill -{} $pid; wait $pid; "
+            "echo $?",
+            ILLUM_CLI_PATH, signal);
+        const auto r = testing::runCommand("bash -c '" + script + "'");
+        EXPECT_EQ(r.out, "0\n") << signal << r.err;
+        EXPECT_NE(r.err.find("illum serve: stopped"), std::string::npos) << r.err;
+    }
+    const std::string taken = fmt::format(
+        "{0} serve --port 0 > url & pid=$!; sleep 1; port=$(sed -n "
+        "\"s/.*:\\([0-9]*\\)\\/.*/\\1/p\" url); "
+        "{0} serve --port $port; echo $?; kill $pid; wait $pid",
+        ILLUM_CLI_PATH);
+    const auto r =
+        testing::runCommand("cd " + ::testing::TempDir() + " && bash -c '" + taken + "'");
+    EXPECT_EQ(r.out, "3\n") << r.err;
+    EXPECT_NE(r.err.find("illum serve: error: cannot listen on 127.0.0.1:"), std::string::npos)
+        << r.err;
+}
+
 TEST(RenderCli, LimitsRefuseBeforeAllocating) {
     const std::string out = temp("limited.png");
     fs::remove(out);

@@ -40,6 +40,20 @@ CLI::App* addServeCommand(CLI::App& app, ServeFlags& f) {
 }
 
 int runServe(const ServeFlags& f) {
+    // SIGINT and SIGTERM go to one thread that stops the server; the others never see them.
+    // Blocked first, before loading starts oneTBB's threads, which inherit the mask.
+    sigset_t stopSignals;
+    sigemptyset(&stopSignals);
+    sigaddset(&stopSignals, SIGINT);
+    sigaddset(&stopSignals, SIGTERM);
+    // A handler, so that a signal ignored by inheritance (a job started with `&` from a
+    // script ignores SIGINT) is still delivered; blocked, it waits for sigtimedwait.
+    struct sigaction action {};
+    action.sa_handler = [](int) {};
+    sigaction(SIGINT, &action, nullptr);
+    sigaction(SIGTERM, &action, nullptr);
+    pthread_sigmask(SIG_BLOCK, &stopSignals, nullptr);
+
     std::optional<SceneDocument> doc;
     try {
         doc = f.scene.empty() ? SceneDocument::lecture() : SceneDocument::open(f.scene);
@@ -66,13 +80,6 @@ int runServe(const ServeFlags& f) {
     mallopt(M_MMAP_THRESHOLD, 256 << 20);
     mallopt(M_TRIM_THRESHOLD, 512 << 20);
 
-    // SIGINT and SIGTERM go to one thread that stops the server; the others never see them.
-    sigset_t stopSignals;
-    sigemptyset(&stopSignals);
-    sigaddset(&stopSignals, SIGINT);
-    sigaddset(&stopSignals, SIGTERM);
-    pthread_sigmask(SIG_BLOCK, &stopSignals, nullptr);
-
     ServeOptions options;
     options.host = f.host;
     options.port = f.port;
@@ -94,16 +101,19 @@ int runServe(const ServeFlags& f) {
     fmt::print("illum serve: http://{}:{}/  (Ctrl-C to stop)\n", shown, port);
     std::fflush(stdout);
 
-    std::atomic<int> received{0};
+    // Waits for a stop signal, checking now and then whether the server ended by itself.
+    std::atomic<bool> ended{false};
     std::thread waiter([&] {
-        int signal = 0;
-        sigwait(&stopSignals, &signal);
-        received = signal;
-        server.stop();
+        const timespec tick{0, 200'000'000};
+        while (!ended) {
+            if (sigtimedwait(&stopSignals, nullptr, &tick) > 0) {
+                server.stop();
+                return;
+            }
+        }
     });
     server.run();
-    // Stopped other than by a signal (the socket failed): release the waiting thread.
-    if (received == 0) pthread_kill(waiter.native_handle(), SIGTERM);
+    ended = true;
     waiter.join();
     fmt::print(stderr, "illum serve: stopped\n");
     return kExitOk;

@@ -69,7 +69,8 @@ const std::vector<std::int16_t>& srgbBuckets() {
             const auto lo = std::bit_cast<float>(i << kBucketShift);
             const auto hi = std::bit_cast<float>(((i + 1) << kBucketShift) - 1);
             const std::uint8_t a = encodeChannel(lo, Encoding::srgb, t);
-            b[i] = a == encodeChannel(hi, Encoding::srgb, t) ? a : std::int16_t{-1};
+            b[i] = a == encodeChannel(hi, Encoding::srgb, t) ? static_cast<std::int16_t>(a)
+                                                             : std::int16_t{-1};
         }
         return b;
     }();

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <httplib.h>
+#include <sys/socket.h>
 
 #include <exception>
 #include <string_view>
@@ -54,6 +55,12 @@ ViewerServer::ViewerServer(SceneDocument scene, ServeOptions options)
     http.set_tcp_nodelay(true);
     // A page sends frame after frame on one connection: keep it (httplib closes it after 5).
     http.set_keep_alive_max_count(100000);
+    // SO_REUSEADDR (a restart binds at once) but not httplib's default SO_REUSEPORT, with which
+    // a second `illum serve` on the same port would bind too and split the requests.
+    http.set_socket_options([](socket_t sock) {
+        int yes = 1;
+        setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
+    });
     http.set_default_headers({{"X-Content-Type-Options", "nosniff"},
                               {"Content-Security-Policy",
                                "default-src 'self'; img-src 'self' blob: data:; "
@@ -80,7 +87,7 @@ ViewerServer::ViewerServer(SceneDocument scene, ServeOptions options)
         send(res, api.exportScene(req.body));
     });
     http.set_exception_handler(
-        [](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
+        [](const httplib::Request&, httplib::Response& res, const std::exception_ptr& ep) {
             std::string what = "internal error";
             try {
                 if (ep) std::rethrow_exception(ep);
