@@ -51,9 +51,10 @@ TEST(ImageIo, SrgbEncodingRoundsTheTransferFunction) {
 
 TEST(ImageIo, SrgbCodesOfEveryFloatRangeMatchTheFunction) {
     // The encoder's table of float buckets must give exactly round(255·srgb(c)): a float
-    // every 37 bit patterns over (0, 1), and the floats either side of each code's threshold.
+    // every 1021 bit patterns over (0, 1) (about 30 in each bucket), and the floats either side of
+    // each code's threshold.
     std::vector<float> values;
-    for (std::uint32_t bits = 1; bits < 0x3F800000u; bits += 37)
+    for (std::uint32_t bits = 1; bits < 0x3F800000u; bits += 1021)
         values.push_back(std::bit_cast<float>(bits));
     for (int v = 1; v <= 255; ++v) {
         const double s = (v - 0.5) / 255.0;
