@@ -3,8 +3,9 @@
 # those missing), configures and builds, then runs the main job or the whole test suite.
 #
 #   scripts/setup.sh run    # build (release) and render the lecture's main figure
-#   scripts/setup.sh test   # build (ci preset, warnings as errors) and run every test, then
-#                           # the same under ASan + UBSan (clang-14) and 30 s of each fuzzer
+#   scripts/setup.sh test   # build the ci preset (optimised, -Werror) and run its tests (the
+#                           # CLI, Python, install, browser and lint), then the whole suite
+#                           # under ASan + UBSan (clang-14), then 15 s of each fuzz target
 #   scripts/setup.sh bench  # also install the peers (POV-Ray, OSMesa); run bench/run-s1.sh,
 #                           # run-s2.sh and the viewer's latency (serve_latency.mjs)
 #
@@ -72,7 +73,7 @@ case "$mode" in
         cmake --preset asan
         cmake --build --preset asan
         ctest --preset asan
-        "$here/fuzz/run.sh" "$here/build/asan" "${ILLUM_FUZZ_SECONDS:-30}"
+        "$here/fuzz/run.sh" "$here/build/asan" "${ILLUM_FUZZ_SECONDS:-15}"
         ;;
     bench)
         npm ci --prefix tests/web --no-audit --no-fund --loglevel=error

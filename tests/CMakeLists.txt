@@ -1,4 +1,7 @@
-# Unit tests sit beside the code as *_test.cpp and link only into this binary.
+# Unit tests sit beside the code as *_test.cpp and link only into this binary. CI builds them
+# in the asan preset (they run there under ASan + UBSan) and not again in the ci preset.
+option(ILLUM_BUILD_UNIT_TESTS "Build and run the gtest unit tests (illum_tests)" ON)
+if(ILLUM_BUILD_UNIT_TESTS)
 add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/shading/terms_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/shading/optics_test.cpp
@@ -31,6 +34,7 @@ target_compile_definitions(illum_tests PRIVATE
     ILLUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(illum_tests illum_cli)
 gtest_discover_tests(illum_tests DISCOVERY_TIMEOUT 60)
+endif()
 
 # Lint: the sources are clang-format clean and clang-tidy clean (naming, bugprone, performance).
 if(CLANG_FORMAT AND ILLUM_LINT_TESTS)
@@ -74,8 +78,9 @@ add_test(NAME bad-inputs
 
 # The browser viewer end to end: playwright-core (npm ci --prefix tests/web, which
 # scripts/setup.sh test runs) driving Debian's /usr/bin/chromium against `illum serve`.
+# Not under the sanitizers: it tests the page, and the server's own tests run there.
 find_program(ILLUM_NODE node)
-if(ILLUM_NODE)
+if(ILLUM_NODE AND NOT ILLUM_SANITIZE)
     add_test(NAME web.viewer
         COMMAND ${ILLUM_NODE} --test ${PROJECT_SOURCE_DIR}/tests/web/viewer.test.mjs
         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests/web)

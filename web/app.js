@@ -169,8 +169,9 @@ function clearError(path) {
 
 // ---- controls --------------------------------------------------------------------------------
 
-const fmt = (v) => (Math.abs(v) >= 100 ? v.toFixed(0) : Math.abs(v) >= 10 ? v.toFixed(1)
-                                                                          : v.toFixed(3));
+const fmt = (v) => (Number.isInteger(v) ? String(v)
+                   : Math.abs(v) >= 100 ? v.toFixed(0)
+                   : Math.abs(v) >= 10 ? v.toFixed(1) : v.toFixed(3));
 const maxOf = (rgb) => Math.max(rgb[0], rgb[1], rgb[2]);
 const uniform = (rgb) => rgb[0] === rgb[1] && rgb[1] === rgb[2];
 
@@ -198,7 +199,10 @@ function row(parent, label, path) {
 
 // A slider with a number box. `toSlider`/`fromSlider` map values onto the slider's 0..1000
 // (logarithmic for n); `send` turns the number into the override's value.
-function slider(parent, label, path, value, { min = 0, max = 1, log = false, send = (v) => v } = {}) {
+// `onValue(v, kind)` instead of an edit of `path`: controls that send a whole mapping.
+function slider(parent, label, path, value,
+                { min = 0, max = 1, log = false, send = (v) => v, onValue = null } = {}) {
+  const apply = onValue || ((v, kind) => setEdit(path, send(v), kind));
   const r = row(parent, label, path);
   const range = document.createElement('input');
   range.type = 'range';
@@ -223,7 +227,7 @@ function slider(parent, label, path, value, { min = 0, max = 1, log = false, sen
   range.addEventListener('input', () => {
     const v = Number(fmt(fromSlider(Number(range.value))));
     box.value = v;
-    setEdit(path, send(v), 'preview');
+    apply(v, 'preview');
   });
   range.addEventListener('change', () => schedule('full'));
   box.addEventListener('change', () => {
@@ -233,7 +237,7 @@ function slider(parent, label, path, value, { min = 0, max = 1, log = false, sen
       return;
     }
     range.value = toSlider(v);
-    setEdit(path, send(v), 'full');
+    apply(v, 'full');
   });
   r.append(range, box);
   return r;
@@ -392,23 +396,12 @@ function buildControls(scene) {
         color: cueValues.color, radial: cueValues.radial }
     : null, kind);
   const cueSlider = (key, label, max) => {
-    const r = slider(cue, label, 'depth_cue', dc[key], { min: 0, max });
+    const r = slider(cue, label, 'depth_cue', dc[key], {
+      min: 0, max,
+      onValue: (v, kind) => { cueValues[key] = v; if (enabled.checked) sendCue(kind); },
+    });
     r.removeAttribute('data-path');
     r.dataset.paths = `depth_cue depth_cue.${key}`;
-    const [range, box] = r.querySelectorAll('input');
-    const update = (kind, v) => { cueValues[key] = v; if (enabled.checked) sendCue(kind); };
-    // Replace the generic handlers: the whole mapping is sent.
-    const range2 = range.cloneNode(); range.replaceWith(range2);
-    const box2 = box.cloneNode(); box.replaceWith(box2);
-    box2.value = fmt(dc[key]);
-    range2.value = range.value;
-    range2.addEventListener('input', () => {
-      const v = Number(fmt((Number(range2.value) / 1000) * max));
-      box2.value = v;
-      update('preview', v);
-    });
-    range2.addEventListener('change', () => schedule('full'));
-    box2.addEventListener('change', () => { range2.value = Math.round(1000 * Number(box2.value) / max); update('full', Number(box2.value)); });
   };
   const far = Math.max(dc.back * 2, 8 * size);
   cueSlider('front', 'front', far);
