@@ -5,10 +5,11 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${1:?usage: scripts/tidy.sh BUILD_DIR}
 cd "$root"
-# The library, the command line and the bindings; the tests (*_test.cpp) are held to the same
-# warnings (-Werror) but not linted, to keep CI within its time.
+# The library, the command line, the viewer and the bindings; the tests (*_test.cpp and the
+# helpers in src/illum/testing/) build with the same -Werror but are not linted, to keep CI
+# within its time.
 mapfile -t files < <( (git ls-files 'src/*.cpp' 'python/*.cpp' 2>/dev/null ||
-    find src python -name '*.cpp') | grep -v '_test\.cpp$')
+    find src python -name '*.cpp') | grep -v -e '_test\.cpp$' -e '^src/illum/testing/')
 jobs=$(nproc 2>/dev/null || echo 2)
 printf '%s\n' "${files[@]}" |
     xargs -P "$jobs" -n 4 clang-tidy -p "$build" --quiet --extra-arg=-Wno-unknown-warning-option 2>&1 |
