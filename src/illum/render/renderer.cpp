@@ -53,10 +53,8 @@ const char* aovName(Aov aov) {
 }
 
 std::optional<Aov> parseAov(std::string_view name) {
-    for (Aov a : {Aov::ambient, Aov::diffuse, Aov::specular, Aov::reflected, Aov::transmitted,
-                  Aov::normal, Aov::depth, Aov::s0, Aov::nDotL}) {
+    for (Aov a : kAllAovs)
         if (name == aovName(a)) return a;
-    }
     return std::nullopt;
 }
 

@@ -3,6 +3,7 @@
 // Rendering a built scene into a linear float image: primary rays in Embree packets, tiles in
 // parallel on oneTBB. The image is the same, bit for bit, for any thread count.
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -21,6 +22,11 @@ namespace illum {
 /// first light; reflected and transmitted kr·I(reflected) and kt·Tc·I(transmitted). Misses
 /// give 0 (s0: 0 under depth cueing, else 1).
 enum class Aov { ambient, diffuse, specular, reflected, transmitted, normal, depth, s0, nDotL };
+
+/// Every AOV, in the enum's order.
+inline constexpr std::array<Aov, 9> kAllAovs = {Aov::ambient,   Aov::diffuse,     Aov::specular,
+                                                Aov::reflected, Aov::transmitted, Aov::normal,
+                                                Aov::depth,     Aov::s0,          Aov::nDotL};
 
 /// The AOV's name in flags and file names: ambient, …, n_dot_l.
 const char* aovName(Aov aov);

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "illum/io/image_io.h"
+#include "illum/io/model_yaml.h"
 #include "illum/io/scene_yaml.h"
 #include "illum/render/renderer.h"
 #include "illum/scene/scene.h"
@@ -58,32 +59,6 @@ ApiReply jsonReply(int status, const json& body) {
 json rgb(const Rgb& c) { return json::array({c.r, c.g, c.b}); }
 json vec(const Vec3& v) { return json::array({v.x, v.y, v.z}); }
 
-const char* attenuationName(AttenuationMode mode) {
-    switch (mode) {
-        case AttenuationMode::none:
-            return "none";
-        case AttenuationMode::linear:
-            return "linear";
-        case AttenuationMode::quadratic:
-            return "quadratic";
-        case AttenuationMode::polynomial:
-            return "polynomial";
-    }
-    return "none";
-}
-
-const char* lightTypeName(LightType type) {
-    switch (type) {
-        case LightType::point:
-            return "point";
-        case LightType::directional:
-            return "directional";
-        case LightType::spot:
-            return "spot";
-    }
-    return "point";
-}
-
 // The scene as the page's controls need it: every value with the path `--set` reaches it by.
 json describe(const Scene& scene) {
     const SceneDescription& d = scene.description();
@@ -110,9 +85,9 @@ json describe(const Scene& scene) {
     for (std::size_t i = 0; i < d.lights.size(); ++i) {
         const Light& l = d.lights[i];
         json light = {{"path", fmt::format("lights.{}", i)},
-                      {"type", lightTypeName(l.type)},
+                      {"type", yaml::lightTypeName(l.type)},
                       {"intensity", rgb(l.intensity)},
-                      {"attenuation", attenuationName(l.attenuation)},
+                      {"attenuation", yaml::attenuationName(l.attenuation)},
                       {"kc", l.constant},
                       {"kl", l.linear},
                       {"kq", l.quadratic}};
@@ -143,9 +118,7 @@ json describe(const Scene& scene) {
         radius = std::max(0.5 * glm::length(g.hi - g.lo), 1e-6);
     }
     json aovs = json::array();
-    for (Aov a : {Aov::ambient, Aov::diffuse, Aov::specular, Aov::reflected, Aov::transmitted,
-                  Aov::normal, Aov::depth, Aov::s0, Aov::nDotL})
-        aovs.push_back(aovName(a));
+    for (Aov a : kAllAovs) aovs.push_back(aovName(a));
     json warnings = json::array();
     for (const Warning& w : d.warnings) warnings.push_back(toString(w));
     return {{"name", d.name},
@@ -407,7 +380,6 @@ ApiReply ViewerApi::renderRequest(const Request& request) {
         if (cancel->load()) return superseded();
         throw fromError(e);
     }
-    ++rendersDone_;
     Encoding encoding = scene.description().output.encoding;
     Image& shown = aov ? aovImages.front() : image;
     if (aov) prepareAovForPng(*aov, shown, encoding);

@@ -56,8 +56,7 @@ class ViewerApi {
     /// same image).
     ApiReply exportScene(const std::string& body);
 
-    /// Renders run one at a time (each uses every core); these count them.
-    std::uint64_t rendersDone() const { return rendersDone_.load(); }
+    /// Renders cancelled or dropped because a newer request overtook them.
     std::uint64_t rendersCancelled() const { return rendersCancelled_.load(); }
 
   private:
@@ -85,7 +84,6 @@ class ViewerApi {
     bool rendering_ = false;
     int waiting_ = 0;
 
-    std::atomic<std::uint64_t> rendersDone_{0};
     std::atomic<std::uint64_t> rendersCancelled_{0};
 };
 
