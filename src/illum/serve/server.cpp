@@ -23,6 +23,14 @@ struct ViewerServer::Impl {
     ServeOptions options;
     ViewerApi api;
     httplib::Server http;
+    socket_t socket = INVALID_SOCKET;  ///< the listening socket, once bound
+
+    // Debian's cpp-httplib listens with a backlog of 5, its compile-time default: a burst of
+    // connections (a class opening the page at once) overflows it and some are reset. Listening
+    // again on the bound socket raises it.
+    void widenBacklog() const {
+        if (socket != INVALID_SOCKET) ::listen(socket, SOMAXCONN);
+    }
 };
 
 namespace {
@@ -57,9 +65,10 @@ ViewerServer::ViewerServer(SceneDocument scene, ServeOptions options)
     http.set_keep_alive_max_count(100000);
     // SO_REUSEADDR (a restart binds at once) but not httplib's default SO_REUSEPORT, with which
     // a second `illum serve` on the same port would bind too and split the requests.
-    http.set_socket_options([](socket_t sock) {
+    http.set_socket_options([impl = impl_.get()](socket_t sock) {
         int yes = 1;
         setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
+        impl->socket = sock;  // the last one tried is the one bound
     });
     http.set_default_headers({{"X-Content-Type-Options", "nosniff"},
                               {"Content-Security-Policy",
@@ -114,6 +123,7 @@ int ViewerServer::bind() {
     if (o.port == 0) {
         const int port = impl_->http.bind_to_any_port(o.host);
         if (port <= 0) throw Error(fmt::format("cannot listen on {} (any port)", o.host));
+        impl_->widenBacklog();
         return port;
     }
     if (!impl_->http.bind_to_port(o.host, o.port))
@@ -121,6 +131,7 @@ int ViewerServer::bind() {
             fmt::format("cannot listen on {}:{} (in use, or not an address of this "
                         "machine; --port 0 picks a free port)",
                         o.host, o.port));
+    impl_->widenBacklog();
     return o.port;
 }
 
