@@ -48,7 +48,7 @@ run() {  # run TARGET: SECONDS of fuzzing; prints one line, the log on a finding
     echo "fuzz: $t ${seconds}s, ${execs:-?} executions, no finding"
 }
 
-jobs=$(nproc 2>/dev/null || echo 2)
+jobs=${ILLUM_FUZZ_JOBS:-$(nproc 2>/dev/null || echo 2)}  # targets at once
 pids=() failed=0
 for t in "${targets[@]}"; do
     run "$t" &

@@ -73,7 +73,8 @@ case "$mode" in
         cmake --preset asan
         cmake --build --preset asan
         ctest --preset asan
-        "$here/fuzz/run.sh" "$here/build/asan" "${ILLUM_FUZZ_SECONDS:-15}"
+        # All five at once (each gets less of the 2 cores, the wall time stays 15 s).
+        ILLUM_FUZZ_JOBS=5 "$here/fuzz/run.sh" "$here/build/asan" "${ILLUM_FUZZ_SECONDS:-15}"
         ;;
     bench)
         npm ci --prefix tests/web --no-audit --no-fund --loglevel=error
