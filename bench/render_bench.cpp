@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "illum/io/image_io.h"
+#include "illum/output/image_io.h"
 #include "illum/io/obj_reader.h"
 #include "illum/io/obj_scene.h"
 #include "illum/io/scene_yaml.h"

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string>
 
-#include "illum/io/breakdown_json.h"
+#include "illum/output/breakdown_json.h"
 #include "illum/io/probe_yaml.h"
 #include "illum/util/error.h"
 

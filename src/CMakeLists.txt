@@ -5,51 +5,78 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${ILLUM_DEFAULT_S
 file(READ ${ILLUM_DEFAULT_SCENE_FILE} ILLUM_DEFAULT_SCENE)
 configure_file(illum/io/default_scene.cpp.in ${PROJECT_BINARY_DIR}/generated/default_scene.cpp @ONLY)
 
-set(ILLUM_LIBRARY_SOURCES
+# The library is made of layers, one CMake target per folder of src/illum/, each linking only
+# the layers below it (CONTRIBUTING.md, "Layers"). A layer sees the headers of the layers it
+# links and no others: its include root in the build tree, layers/NAME/illum/NAME, links to
+# src/illum/NAME, and src/ itself is on no layer's include path. So an include of a higher
+# layer (or of one not linked) does not build.
+set(ILLUM_PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp fmt::fmt embree TBB::tbb
+    PkgConfig::SPNG PkgConfig::STB OpenEXR::OpenEXR tinyobjloader::tinyobjloader)
+set(ILLUM_LAYERS)
+function(illum_layer name)
+    cmake_parse_arguments(L "" "" "SOURCES;LINKS" ${ARGN})
+    set(root ${PROJECT_BINARY_DIR}/layers/${name})
+    file(MAKE_DIRECTORY ${root}/illum)
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/illum/${name} ${root}/illum/${name} SYMBOLIC)
+    set(target illum_layer_${name})
+    if(L_SOURCES)
+        add_library(${target} OBJECT ${L_SOURCES})
+        set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+        target_include_directories(${target} PUBLIC ${root})
+        target_link_libraries(${target} PUBLIC glm::glm illum_options ${L_LINKS}
+            PRIVATE ${ILLUM_PRIVATE_DEPS} illum_warnings)
+        set(ILLUM_LAYERS ${ILLUM_LAYERS} ${target} PARENT_SCOPE)
+    else()
+        add_library(${target} INTERFACE)
+        target_include_directories(${target} INTERFACE ${root})
+        target_link_libraries(${target} INTERFACE glm::glm illum_options ${L_LINKS})
+    endif()
+endfunction()
+
+# Bottom to top; LINKS names the layers each one uses.
+illum_layer(util SOURCES
     illum/util/error.cpp
     illum/util/atomic_file.cpp
+    illum/util/file_text.cpp)
+target_include_directories(illum_layer_util PUBLIC ${PROJECT_BINARY_DIR}/generated)
+illum_layer(math LINKS illum_layer_util)
+illum_layer(shading LINKS illum_layer_math illum_layer_util SOURCES
     illum/shading/terms.cpp
     illum/shading/optics.cpp
     illum/shading/depth_cue.cpp
     illum/shading/validate.cpp
-    illum/shading/probe.cpp
-    illum/io/yaml_reader.cpp
-    illum/io/model_yaml.cpp
-    illum/io/probe_yaml.cpp
-    illum/io/breakdown_json.cpp
-    illum/io/scene_yaml.cpp
-    illum/io/image_io.cpp
-    illum/io/svg_plot.cpp
-    illum/io/obj_reader.cpp
-    illum/io/obj_scene.cpp
-    ${PROJECT_BINARY_DIR}/generated/default_scene.cpp
+    illum/shading/probe.cpp)
+illum_layer(image LINKS illum_layer_math illum_layer_util SOURCES
+    illum/image/image.cpp
+    illum/image/srgb.cpp)
+illum_layer(scene LINKS illum_layer_shading illum_layer_image SOURCES
     illum/scene/camera.cpp
     illum/scene/scene.cpp
     illum/scene/mesh.cpp
-    illum/scene/texture.cpp
-    illum/render/coverage.cpp
-    illum/render/image.cpp
-    illum/render/explain.cpp
-    illum/render/explain_format.cpp
-    illum/render/hit.cpp
-    illum/render/renderer.cpp
-    illum/render/limits.cpp
-    illum/api/document.cpp
-)
-# Compiled once (position-independent), linked into the static and the shared library.
-add_library(illum_objects OBJECT ${ILLUM_LIBRARY_SOURCES})
-set_target_properties(illum_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_include_directories(illum_objects PUBLIC
-    ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src ${PROJECT_BINARY_DIR}/generated)
-set(ILLUM_PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp fmt::fmt embree TBB::tbb
-    PkgConfig::SPNG PkgConfig::STB OpenEXR::OpenEXR tinyobjloader::tinyobjloader)
-target_link_libraries(illum_objects PUBLIC glm::glm illum_options ${ILLUM_PRIVATE_DEPS}
-    PRIVATE illum_warnings)
+    illum/scene/texture.cpp)
+include(illum/io/sources.cmake)
+illum_layer(io LINKS illum_layer_scene SOURCES ${ILLUM_IO_SOURCES}
+    ${PROJECT_BINARY_DIR}/generated/default_scene.cpp)
+include(illum/render/sources.cmake)
+illum_layer(render LINKS illum_layer_scene SOURCES ${ILLUM_RENDER_SOURCES})
+illum_layer(output LINKS illum_layer_render SOURCES
+    illum/output/image_io.cpp
+    illum/output/breakdown_json.cpp
+    illum/output/explain_format.cpp
+    illum/output/svg_plot.cpp)
+illum_layer(api LINKS illum_layer_io illum_layer_output SOURCES
+    illum/api/document.cpp)
+target_include_directories(illum_layer_api PUBLIC ${PROJECT_SOURCE_DIR}/include)
+
+set(ILLUM_LAYER_OBJECTS)
+foreach(layer ${ILLUM_LAYERS})
+    list(APPEND ILLUM_LAYER_OBJECTS $<TARGET_OBJECTS:${layer}>)
+endforeach()
 
 # The installed libraries (illum::illum shared, illum::illum_static): their interface is
 # include/illum/illum.h and what it includes; Embree, oneTBB and yaml-cpp stay private.
-add_library(illum STATIC $<TARGET_OBJECTS:illum_objects>)
-add_library(illum_shared SHARED $<TARGET_OBJECTS:illum_objects>)
+add_library(illum STATIC ${ILLUM_LAYER_OBJECTS})
+add_library(illum_shared SHARED ${ILLUM_LAYER_OBJECTS})
 foreach(lib illum illum_shared)
     target_include_directories(${lib} PUBLIC
         $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
@@ -65,9 +92,11 @@ set_target_properties(illum_shared PROPERTIES OUTPUT_NAME illum EXPORT_NAME illu
 add_library(illum::illum ALIAS illum_shared)
 add_library(illum::illum_static ALIAS illum)
 
-# In the tree: the static library with the internal headers and what they include (the
-# command line, the tests, the benchmarks).
+# In the tree: the static library with every layer's headers and what they include (the
+# command line and the viewer, on top of every layer; the tests, the benchmarks).
 add_library(illum_internal INTERFACE)
+target_include_directories(illum_internal INTERFACE
+    ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(illum_internal INTERFACE illum illum_options ${ILLUM_PRIVATE_DEPS})
 
 # The viewer (`illum serve`): the JSON API and its HTTP server, with the page of web/ built in.

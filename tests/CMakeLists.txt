@@ -11,7 +11,7 @@ add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/io/scene_yaml_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/render_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/golden_test.cpp
-    ${PROJECT_SOURCE_DIR}/src/illum/io/image_io_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/output/image_io_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/render_cli_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/explain_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/aov_test.cpp
@@ -19,7 +19,7 @@ add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/render/mesh_render_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/obj_scene_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/api/document_test.cpp
-    ${PROJECT_SOURCE_DIR}/src/illum/io/svg_plot_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/output/svg_plot_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/io/obj_reader_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/explain_cli_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/eval_cli_test.cpp

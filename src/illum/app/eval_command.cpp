@@ -9,10 +9,10 @@
 
 #include "illum/app/exit_codes.h"
 #include "illum/app/flag_values.h"
-#include "illum/io/breakdown_json.h"
+#include "illum/output/breakdown_json.h"
 #include "illum/io/model_yaml.h"
 #include "illum/io/probe_yaml.h"
-#include "illum/io/svg_plot.h"
+#include "illum/output/svg_plot.h"
 #include "illum/shading/validate.h"
 #include "illum/util/error.h"
 

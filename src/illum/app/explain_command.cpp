@@ -9,9 +9,9 @@
 
 #include "illum/app/exit_codes.h"
 #include "illum/app/scene_loading.h"
-#include "illum/io/breakdown_json.h"
+#include "illum/output/breakdown_json.h"
 #include "illum/render/explain.h"
-#include "illum/render/explain_format.h"
+#include "illum/output/explain_format.h"
 
 namespace illum::app {
 

@@ -8,7 +8,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "illum/io/image_io.h"
+#include "illum/io/pfm_reader.h"
+#include "illum/output/image_io.h"
 #include "illum/io/scene_yaml.h"
 #include "illum/render/renderer.h"
 #include "illum/testing/png.h"

@@ -15,7 +15,7 @@
 
 #include "illum/app/exit_codes.h"
 #include "illum/app/scene_loading.h"
-#include "illum/io/image_io.h"
+#include "illum/output/image_io.h"
 #include "illum/render/limits.h"
 #include "illum/render/renderer.h"
 #include "illum/scene/scene.h"

@@ -21,37 +21,8 @@ void checkAt(const MapReader& map, const T& value) {
 
 }  // namespace
 
-const char* attenuationName(AttenuationMode mode) {
-    switch (mode) {
-        case AttenuationMode::none:
-            return "none";
-        case AttenuationMode::linear:
-            return "linear";
-        case AttenuationMode::quadratic:
-            return "quadratic";
-        case AttenuationMode::polynomial:
-            return "polynomial";
-    }
-    return "";
-}
-
-const char* lightTypeName(LightType type) {
-    switch (type) {
-        case LightType::point:
-            return "point";
-        case LightType::directional:
-            return "directional";
-        case LightType::spot:
-            return "spot";
-    }
-    return "";
-}
-
 AttenuationMode parseAttenuation(const std::string& name) {
-    for (AttenuationMode m : {AttenuationMode::none, AttenuationMode::linear,
-                              AttenuationMode::quadratic, AttenuationMode::polynomial}) {
-        if (name == attenuationName(m)) return m;
-    }
+    if (const auto mode = enumFromName<AttenuationMode>(name)) return *mode;
     throw Error(
         fmt::format("unknown attenuation '{}' (expected none, linear, quadratic or "
                     "polynomial)",
@@ -59,8 +30,7 @@ AttenuationMode parseAttenuation(const std::string& name) {
 }
 
 SpecularModel parseSpecularModel(const std::string& name) {
-    if (name == "phong") return SpecularModel::phong;
-    if (name == "blinn") return SpecularModel::blinn;
+    if (const auto model = enumFromName<SpecularModel>(name)) return *model;
     throw Error(fmt::format("unknown specular model '{}' (expected phong or blinn)", name));
 }
 

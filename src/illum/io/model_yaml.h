@@ -32,10 +32,6 @@ void readModelOptions(const YAML::Node& node, const Source& file, ModelOptions& 
 /// {front, back, sf, sb, color, radial}.
 DepthCue readDepthCue(const YAML::Node& node, const Source& file);
 
-/// The names files and flags use: "none", "linear", …; "point", "directional", "spot".
-const char* attenuationName(AttenuationMode mode);
-const char* lightTypeName(LightType type);
-
 /// A light's attenuation mode by its name in files and flags.
 AttenuationMode parseAttenuation(const std::string& name);
 SpecularModel parseSpecularModel(const std::string& name);

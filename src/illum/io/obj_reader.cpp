@@ -1,5 +1,7 @@
 #include "illum/io/obj_reader.h"
 
+#include "illum/util/file_text.h"
+
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
@@ -332,22 +334,6 @@ class MappedFile {
     std::size_t size_ = 0;
 };
 
-std::string readText(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(SourceLocation{path, 0, 0}, "cannot open the file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
-std::string resolve(const std::string& folder, const std::string& relative) {
-    std::string r = relative;
-    std::replace(r.begin(), r.end(), '\\', '/');  // paths written on Windows
-    const std::filesystem::path p(r);
-    if (p.is_absolute() || folder.empty()) return p.string();
-    return (std::filesystem::path(folder) / p).lexically_normal().string();
-}
-
 // ---------------------------------------------------------------------------------------
 // MTL, through tinyobjloader, onto the lecture's model.
 
@@ -572,7 +558,7 @@ void readMtlString(const std::string& text, const std::string& name, const std::
                                  std::string& path) {
             if (file.empty()) return;
             const int line = lineOfKey(key);
-            path = resolve(folder, file);
+            path = resolveFilePath(folder, file);
             try {
                 map.texture = loadTexture(path);
             } catch (const Error& e) {
@@ -925,10 +911,10 @@ ObjModel parseObj(const char* data, std::size_t size, const std::string& name,
     // The material libraries.
     for (const Chunk& c : chunks) {
         for (const auto& [at, library] : c.mtllib) {
-            const std::string path = resolve(folder, library);
+            const std::string path = resolveFilePath(folder, library);
             std::string mtl;
             try {
-                mtl = readText(path);
+                mtl = readFileText(path);
             } catch (const Error&) {
                 model.warnings.push_back(
                     {where.at(at, false),

@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "illum/io/image_io.h"
+#include "illum/output/image_io.h"
 
 namespace illum {
 namespace {

@@ -10,14 +10,16 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "illum/io/breakdown_json.h"
 #include "illum/io/scene_yaml.h"
 
 namespace illum {
 
 namespace {
 
-std::string quoted(const std::string& s) { return dumpJson(nlohmann::json(s), -1); }
+// A YAML double-quoted scalar (JSON's string syntax is YAML's); invalid UTF-8 becomes U+FFFD.
+std::string quoted(const std::string& s) {
+    return nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
 
 std::string vec(const Vec3& v) { return fmt::format("[{}, {}, {}]", v.x, v.y, v.z); }
 

@@ -15,6 +15,7 @@
 #include "illum/io/model_yaml.h"
 #include "illum/io/obj_reader.h"
 #include "illum/io/yaml_reader.h"
+#include "illum/util/file_text.h"
 
 namespace illum {
 
@@ -185,10 +186,7 @@ std::string folderOf(const Source& file) {
 }
 
 std::string resolvePath(const Source& file, const std::string& path) {
-    const std::filesystem::path p(path);
-    if (p.is_absolute()) return p.string();
-    const std::string folder = folderOf(file);
-    return folder.empty() ? p.string() : (std::filesystem::path(folder) / p).string();
+    return resolveFilePath(folderOf(file), path);
 }
 
 // The shared default material: a plain white diffuse one.
@@ -549,14 +547,6 @@ std::string exportTree(const YAML::Node& root, const Source& file) {
     return std::string(out.c_str()) + "\n";
 }
 
-std::string readText(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(SourceLocation{path, 0, 0}, "cannot open the scene file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
 Source textSource(const std::string& text, const std::string& name,
                   const std::vector<std::string>& overrides) {
     Source source(name);
@@ -576,7 +566,7 @@ SceneDescription loadSceneString(const std::string& text, const std::string& nam
 }
 
 SceneDescription loadSceneFile(const std::string& path, const std::vector<std::string>& overrides) {
-    return loadSceneString(readText(path), path, overrides);
+    return loadSceneString(readFileText(path, "the scene file"), path, overrides);
 }
 
 std::string exportSceneString(const std::string& text, const std::string& name,
@@ -587,7 +577,7 @@ std::string exportSceneString(const std::string& text, const std::string& name,
 }
 
 std::string exportSceneFile(const std::string& path, const std::vector<std::string>& overrides) {
-    return exportSceneString(readText(path), path, overrides);
+    return exportSceneString(readFileText(path, "the scene file"), path, overrides);
 }
 
 namespace {
@@ -614,7 +604,7 @@ std::pair<YAML::Node, Source> withDefaults(const std::string& defaults,
                                            const std::string& defaultsName,
                                            const std::string& overlayPath,
                                            const std::vector<std::string>& overrides) {
-    const std::string text = overlayPath.empty() ? std::string() : readText(overlayPath);
+    const std::string text = overlayPath.empty() ? std::string() : readFileText(overlayPath, "the scene file");
     Source source = textSource(text, overlayPath.empty() ? defaultsName : overlayPath, overrides);
     source.defaultsLine = source.lineCount + static_cast<int>(overrides.size());
     source.defaultsName = defaultsName;

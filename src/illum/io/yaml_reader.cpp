@@ -1,5 +1,7 @@
 #include "illum/io/yaml_reader.h"
 
+#include "illum/util/file_text.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -125,11 +127,7 @@ YAML::Node loadOverride(const std::string& value, const Source& source, int inde
 }
 
 YAML::Node loadFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(SourceLocation{path, 0, 0}, "cannot open file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return loadString(text.str(), path);
+    return loadString(readFileText(path, "file"), path);
 }
 
 SourceLocation locate(const YAML::Node& node, const Source& file) {

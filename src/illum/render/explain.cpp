@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "illum/io/image_io.h"
+#include "illum/image/srgb.h"
 #include "illum/render/hit.h"
 #include "illum/scene/scene_data.h"
 #include "illum/shading/depth_cue.h"

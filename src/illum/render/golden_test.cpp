@@ -13,7 +13,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "illum/io/image_io.h"
+#include "illum/output/image_io.h"
 #include "illum/io/scene_yaml.h"
 #include "illum/render/renderer.h"
 #include "illum/testing/png.h"

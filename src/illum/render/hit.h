@@ -11,7 +11,7 @@
 
 #include "illum/scene/camera.h"
 #include "illum/scene/scene_data.h"
-#include "illum/shading/lanes.h"
+#include "illum/math/lanes.h"
 #include "illum/shading/terms.h"
 
 namespace illum {

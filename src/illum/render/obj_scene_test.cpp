@@ -10,7 +10,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "illum/io/image_io.h"
+#include "illum/output/image_io.h"
 #include "illum/io/obj_scene.h"
 #include "illum/io/scene_yaml.h"
 #include "illum/render/explain.h"
@@ -219,7 +219,7 @@ TEST_F(ObjScenes, ExplainOnAMeshEqualsTheRenderedPixel) {
                     EXPECT_EQ(static_cast<float>(e.final[c]), image.at(x, y)[c]) << mode;
                 if (!e.hit || !e.isMesh) continue;
                 ++hits;
-                EXPECT_EQ(shadingModeName(e.shading), std::string(mode));
+                EXPECT_EQ(std::string(nameOf(e.shading)), std::string(mode));
                 for (int c = 0; c < 3; ++c)
                     EXPECT_NEAR(e.afterDepthCue[c], e.final[c], 2e-5)
                         << mode << " " << x << "," << y;

@@ -28,36 +28,6 @@ constexpr int kLanes = kBlock * kBlock;
 
 }  // namespace
 
-const char* aovName(Aov aov) {
-    switch (aov) {
-        case Aov::ambient:
-            return "ambient";
-        case Aov::diffuse:
-            return "diffuse";
-        case Aov::specular:
-            return "specular";
-        case Aov::reflected:
-            return "reflected";
-        case Aov::transmitted:
-            return "transmitted";
-        case Aov::normal:
-            return "normal";
-        case Aov::depth:
-            return "depth";
-        case Aov::s0:
-            return "s0";
-        case Aov::nDotL:
-            return "n_dot_l";
-    }
-    return "";
-}
-
-std::optional<Aov> parseAov(std::string_view name) {
-    for (Aov a : kAllAovs)
-        if (name == aovName(a)) return a;
-    return std::nullopt;
-}
-
 namespace {
 
 // The first of PacketOutput's channels holding `aov`, and whether it is a scalar; −1 for the

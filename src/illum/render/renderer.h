@@ -11,27 +11,11 @@
 #include <string_view>
 #include <vector>
 
-#include "illum/render/image.h"
+#include "illum/image/aov.h"
+#include "illum/image/image.h"
 #include "illum/scene/scene.h"
 
 namespace illum {
-
-/// Per-term images (AOVs). ambient + diffuse + specular + reflected + transmitted is the image
-/// before depth cueing; `normal` is N facing the viewer; `depth` the distance along the view
-/// axis (radial under radial depth cueing); `s0` the depth-cue scale; `n_dot_l` N·L of the
-/// first light; reflected and transmitted kr·I(reflected) and kt·Tc·I(transmitted). Misses
-/// give 0 (s0: 0 under depth cueing, else 1).
-enum class Aov { ambient, diffuse, specular, reflected, transmitted, normal, depth, s0, nDotL };
-
-/// Every AOV, in the enum's order.
-inline constexpr std::array<Aov, 9> kAllAovs = {Aov::ambient,   Aov::diffuse,     Aov::specular,
-                                                Aov::reflected, Aov::transmitted, Aov::normal,
-                                                Aov::depth,     Aov::s0,          Aov::nDotL};
-
-/// The AOV's name in flags and file names: ambient, …, n_dot_l.
-const char* aovName(Aov aov);
-/// The AOV called `name`, if any.
-std::optional<Aov> parseAov(std::string_view name);
 
 struct RenderOptions {
     int threads = 0;  ///< 0: every core

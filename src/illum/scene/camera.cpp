@@ -4,7 +4,7 @@
 #include <cstring>
 #include <utility>
 
-#include "illum/shading/lanes.h"
+#include "illum/math/lanes.h"
 
 namespace illum {
 

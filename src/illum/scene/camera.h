@@ -4,7 +4,7 @@
 
 #include "illum/math/vec.h"
 #include "illum/scene/scene_description.h"
-#include "illum/shading/lanes.h"
+#include "illum/math/lanes.h"
 
 namespace illum {
 

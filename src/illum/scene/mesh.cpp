@@ -12,18 +12,6 @@
 
 namespace illum {
 
-const char* shadingModeName(ShadingMode mode) {
-    switch (mode) {
-        case ShadingMode::flat:
-            return "flat";
-        case ShadingMode::gouraud:
-            return "gouraud";
-        case ShadingMode::phong:
-            return "phong";
-    }
-    return "";
-}
-
 namespace {
 
 glm::dvec3 positionOf(const TriangleMesh& m, std::uint32_t v) {

@@ -4,16 +4,23 @@
 // shapes all produce one), and the computations on them that do not need Embree: vertex
 // normals with a crease angle, and the procedural shapes.
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "illum/util/enum_names.h"
 
 namespace illum {
 
 /// How a mesh is shaded (SPEC.md, "Shading modes for triangle meshes").
 enum class ShadingMode { flat, gouraud, phong };
 
-const char* shadingModeName(ShadingMode mode);
+template <>
+struct EnumNames<ShadingMode> {
+    static constexpr std::array<EnumName<ShadingMode>, 3> kTable = {
+        {{ShadingMode::flat, "flat"}, {ShadingMode::gouraud, "gouraud"}, {ShadingMode::phong, "phong"}}};
+};
 
 struct TriangleMesh {
     std::vector<float> positions;          ///< x, y, z per vertex

@@ -14,7 +14,7 @@
 #include <glm/matrix.hpp>
 
 #include "illum/scene/scene_data.h"
-#include "illum/shading/lanes.h"
+#include "illum/math/lanes.h"
 
 namespace illum {
 

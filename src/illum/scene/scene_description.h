@@ -11,6 +11,7 @@
 
 #include <glm/mat4x4.hpp>
 
+#include "illum/image/srgb.h"
 #include "illum/scene/mesh.h"
 #include "illum/scene/texture.h"
 #include "illum/shading/depth_cue.h"
@@ -47,8 +48,6 @@ struct ObjectDescription {
     std::optional<ShadingMode> shading;  ///< mesh: its own mode, else model.shading
     SourceLocation where;
 };
-
-enum class Encoding { srgb, linear };
 
 struct OutputSettings {
     int width = 1920;

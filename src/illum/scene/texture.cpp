@@ -4,23 +4,11 @@
 #include <array>
 #include <cmath>
 
+#include "illum/image/srgb.h"
+
 namespace illum {
 
 namespace {
-
-// sRGB → linear for the 256 byte values (IEC 61966-2-1).
-const std::array<float, 256>& srgbToLinear() {
-    static const std::array<float, 256> table = [] {
-        std::array<float, 256> t{};
-        for (int i = 0; i < 256; ++i) {
-            const double c = i / 255.0;
-            t[i] =
-                static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
-        }
-        return t;
-    }();
-    return table;
-}
 
 // The four texels around (u, v) and their bilinear weights, wrapping at the edges.
 struct Footprint {
@@ -64,7 +52,7 @@ void TextureMap::transform(float& u, float& v) const {
 glm::vec4 Texture::sample(float u, float v) const {
     if (width <= 0 || height <= 0 || !std::isfinite(u) || !std::isfinite(v)) return glm::vec4(1.0f);
     const Footprint f = footprint(*this, u, v);
-    const std::array<float, 256>& lin = srgbToLinear();
+    const std::array<float, 256>& lin = srgbDecodeTable();
     glm::vec4 s(0.0f);
     for (int k = 0; k < 4; ++k) {
         const std::uint8_t* p = &texels[f.at[k]];

@@ -12,7 +12,7 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
-#include "illum/io/image_io.h"
+#include "illum/output/image_io.h"
 #include "illum/io/model_yaml.h"
 #include "illum/io/scene_yaml.h"
 #include "illum/render/renderer.h"
@@ -85,9 +85,9 @@ json describe(const Scene& scene) {
     for (std::size_t i = 0; i < d.lights.size(); ++i) {
         const Light& l = d.lights[i];
         json light = {{"path", fmt::format("lights.{}", i)},
-                      {"type", yaml::lightTypeName(l.type)},
+                      {"type", std::string(nameOf(l.type))},
                       {"intensity", rgb(l.intensity)},
-                      {"attenuation", yaml::attenuationName(l.attenuation)},
+                      {"attenuation", std::string(nameOf(l.attenuation))},
                       {"kc", l.constant},
                       {"kl", l.linear},
                       {"kq", l.quadratic}};
@@ -129,7 +129,7 @@ json describe(const Scene& scene) {
             {"model",
              {{"specular", d.model.specularModel == SpecularModel::blinn ? "blinn" : "phong"},
               {"viewer", d.infiniteViewer ? "infinite" : "local"},
-              {"shading", shadingModeName(d.shading)},
+              {"shading", std::string(nameOf(d.shading))},
               {"terms", std::move(terms)},
               {"shadows", d.shadows},
               {"max_depth", d.maxDepth}}},

@@ -15,7 +15,7 @@
 
 #include <gtest/gtest.h>
 
-#include "illum/io/image_io.h"
+#include "illum/output/image_io.h"
 #include "illum/io/scene_yaml.h"
 #include "illum/render/explain.h"
 #include "illum/render/renderer.h"

@@ -3,7 +3,7 @@
 // Atmospheric attenuation, "depth cueing" (SPEC.md, "Atmospheric attenuation").
 
 #include "illum/math/vec.h"
-#include "illum/shading/lanes.h"
+#include "illum/math/lanes.h"
 
 namespace illum {
 

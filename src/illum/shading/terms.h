@@ -6,7 +6,10 @@
 
 #include <span>
 
+#include <array>
+
 #include "illum/math/vec.h"
+#include "illum/util/enum_names.h"
 
 namespace illum {
 
@@ -19,6 +22,37 @@ enum class FresnelMode { none, schlick };
 /// The specular coefficient: the constant ks, or the lecture's W(θ) as
 /// W(θ) = ks + (1 − ks)(1 − cos θ)^5 with θ the light's angle of incidence (cos θ = N·L).
 enum class SpecularWeight { constant, schlick };
+
+template <>
+struct EnumNames<SpecularModel> {
+    static constexpr std::array<EnumName<SpecularModel>, 2> kTable = {
+        {{SpecularModel::phong, "phong"}, {SpecularModel::blinn, "blinn"}}};
+};
+template <>
+struct EnumNames<AttenuationMode> {
+    static constexpr std::array<EnumName<AttenuationMode>, 4> kTable = {
+        {{AttenuationMode::none, "none"},
+         {AttenuationMode::linear, "linear"},
+         {AttenuationMode::quadratic, "quadratic"},
+         {AttenuationMode::polynomial, "polynomial"}}};
+};
+template <>
+struct EnumNames<LightType> {
+    static constexpr std::array<EnumName<LightType>, 3> kTable = {{{LightType::point, "point"},
+                                                                   {LightType::directional,
+                                                                    "directional"},
+                                                                   {LightType::spot, "spot"}}};
+};
+template <>
+struct EnumNames<FresnelMode> {
+    static constexpr std::array<EnumName<FresnelMode>, 2> kTable = {
+        {{FresnelMode::none, "none"}, {FresnelMode::schlick, "schlick"}}};
+};
+template <>
+struct EnumNames<SpecularWeight> {
+    static constexpr std::array<EnumName<SpecularWeight>, 2> kTable = {
+        {{SpecularWeight::constant, "constant"}, {SpecularWeight::schlick, "schlick"}}};
+};
 
 /// A material of the improved model: I = ka·Ia·Od + f_att·Ip·[kd·Od·(N·L) + ks·Os·(R·V)^n].
 /// Every coefficient is per channel; a scalar is the same value in every channel.

@@ -7,7 +7,7 @@
 #include <limits>
 #include <span>
 
-#include "illum/shading/lanes.h"
+#include "illum/math/lanes.h"
 #include "illum/shading/terms.h"
 
 namespace illum {

@@ -6,7 +6,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "illum/io/image_io.h"
+#include "illum/output/image_io.h"
 
 namespace illum::testing {
 

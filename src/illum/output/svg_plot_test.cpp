@@ -1,4 +1,4 @@
-#include "illum/io/svg_plot.h"
+#include "illum/output/svg_plot.h"
 
 #include <regex>
 #include <string>

@@ -1,4 +1,4 @@
-#include "illum/io/image_io.h"
+#include "illum/output/image_io.h"
 
 #include <unistd.h>
 
@@ -30,61 +30,6 @@ namespace illum {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Linear values where the 8-bit sRGB code steps from v − 1 to v, for v = 1..255.
-const std::array<double, 255>& srgbThresholds() {
-    static const std::array<double, 255> thresholds = [] {
-        std::array<double, 255> t{};
-        for (int v = 1; v <= 255; ++v) {
-            const double s = (v - 0.5) / 255.0;  // the sRGB value halfway between codes
-            t[v - 1] = s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4);
-        }
-        return t;
-    }();
-    return thresholds;
-}
-
-std::uint8_t encodeChannel(float value, Encoding encoding, const std::array<double, 255>& t) {
-    if (!(value > 0.0f)) return 0;  // also NaN
-    if (value >= 1.0f) return 255;
-    if (encoding == Encoding::linear) {
-        // value is in (0, 1): adding 0.5 and truncating rounds half up, without lround's call.
-        const float scaled = value * 255.0f + 0.5f;
-        return static_cast<std::uint8_t>(scaled);
-    }
-    return static_cast<std::uint8_t>(std::upper_bound(t.begin(), t.end(), value) - t.begin());
-}
-
-// The sRGB code of every float in (0, 1) by its top bits: floats sharing their bits above the
-// 15 lowest get one code, unless a threshold falls among them (−1: search). The same codes as
-// encodeChannel, without its search for all but 1 in 128 buckets.
-constexpr int kBucketShift = 15;
-constexpr std::uint32_t kOneBits = 0x3F800000u;  // 1.0f
-
-const std::vector<std::int16_t>& srgbBuckets() {
-    static const std::vector<std::int16_t> buckets = [] {
-        const auto& t = srgbThresholds();
-        std::vector<std::int16_t> b(kOneBits >> kBucketShift);
-        for (std::uint32_t i = 0; i < b.size(); ++i) {
-            const auto lo = std::bit_cast<float>(i << kBucketShift);
-            const auto hi = std::bit_cast<float>(((i + 1) << kBucketShift) - 1);
-            const std::uint8_t a = encodeChannel(lo, Encoding::srgb, t);
-            b[i] = a == encodeChannel(hi, Encoding::srgb, t) ? static_cast<std::int16_t>(a)
-                                                             : std::int16_t{-1};
-        }
-        return b;
-    }();
-    return buckets;
-}
-
-std::uint8_t encodeChannelFast(float value, Encoding encoding, const std::array<double, 255>& t,
-                               const std::vector<std::int16_t>& buckets) {
-    if (encoding == Encoding::srgb && value > 0.0f && value < 1.0f) {
-        const std::int16_t code = buckets[std::bit_cast<std::uint32_t>(value) >> kBucketShift];
-        if (code >= 0) return static_cast<std::uint8_t>(code);
-    }
-    return encodeChannel(value, encoding, t);
-}
 
 void writeBytes(const std::string& path, const void* data, std::size_t size,
                 const std::string& target) {
@@ -199,22 +144,6 @@ ImageFormat imageFormatFor(const std::string& path) {
     throw Error(fmt::format("'{}': unknown image format '{}' (use .png, .exr or .pfm)", path, ext));
 }
 
-double srgbEncode(double c) {
-    return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
-}
-
-std::vector<std::uint8_t> toRgb8(const Image& image, Encoding encoding) {
-    std::vector<std::uint8_t> out(image.pixels.size());
-    const auto& t = srgbThresholds();
-    const auto& buckets = srgbBuckets();
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, image.pixels.size(), 1 << 16),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                          for (std::size_t i = r.begin(); i != r.end(); ++i)
-                              out[i] = encodeChannelFast(image.pixels[i], encoding, t, buckets);
-                      });
-    return out;
-}
-
 void writeImage(const Image& image, const std::string& path, Encoding encoding) {
     const ImageFormat format = imageFormatFor(path);
     AtomicFile file(path);
@@ -265,23 +194,6 @@ void prepareAovForPng(Aov aov, Image& image, Encoding& encoding) {
     }
     if (aov == Aov::normal || aov == Aov::depth || aov == Aov::s0 || aov == Aov::nDotL)
         encoding = Encoding::linear;
-}
-
-Image readPfm(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::string magic;
-    int width = 0, height = 0;
-    double scale = 0.0;
-    in >> magic >> width >> height >> scale;
-    in.get();
-    if (!in || magic != "PF" || width <= 0 || height <= 0 || scale >= 0.0)
-        throw Error(SourceLocation{path, 0, 0}, "not a little-endian colour PFM");
-    Image image(width, height);
-    const std::size_t row = static_cast<std::size_t>(width) * 3 * sizeof(float);
-    for (int y = height - 1; y >= 0; --y)
-        in.read(reinterpret_cast<char*>(image.at(0, y)), static_cast<std::streamsize>(row));
-    if (!in) throw Error(SourceLocation{path, 0, 0}, "truncated PFM");
-    return image;
 }
 
 }  // namespace illum

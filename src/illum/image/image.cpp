@@ -1,4 +1,4 @@
-#include "illum/render/image.h"
+#include "illum/image/image.h"
 
 #include <sys/mman.h>
 

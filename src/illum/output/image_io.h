@@ -9,9 +9,9 @@
 #include <utility>
 #include <vector>
 
-#include "illum/render/image.h"
-#include "illum/render/renderer.h"
-#include "illum/scene/scene_description.h"
+#include "illum/image/aov.h"
+#include "illum/image/image.h"
+#include "illum/image/srgb.h"
 
 namespace illum {
 
@@ -20,13 +20,6 @@ enum class ImageFormat { png, exr, pfm };
 
 /// The format for `path`'s extension; throws Error for an unknown one.
 ImageFormat imageFormatFor(const std::string& path);
-
-/// 8-bit RGB: each channel clamped to [0, 1], then sRGB-encoded (IEC 61966-2-1) or scaled
-/// linearly, rounded to the nearest of 0..255.
-std::vector<std::uint8_t> toRgb8(const Image& image, Encoding encoding);
-
-/// The sRGB transfer function: 12.92c below 0.0031308, else 1.055c^(1/2.4) − 0.055.
-double srgbEncode(double linear);
 
 /// Writes `image` to `path` in the format its extension names; throws Error on failure, and
 /// then leaves nothing under `path` (a previous file there stays as it was).
@@ -48,8 +41,5 @@ std::string pngBytes(const Image& image, Encoding encoding, bool fast = false);
 /// 8-bit AOVs of data rather than colour are written linearly and mapped into [0, 1]: normals
 /// as (N + 1)/2, depth divided by the farthest depth in the image.
 void prepareAovForPng(Aov aov, Image& image, Encoding& encoding);
-
-/// Reads a .pfm written by writeImage (for tests and tools).
-Image readPfm(const std::string& path);
 
 }  // namespace illum

@@ -1,4 +1,4 @@
-#include "illum/io/breakdown_json.h"
+#include "illum/output/breakdown_json.h"
 
 #include <cmath>
 

@@ -1,12 +1,11 @@
-#include "illum/render/explain_format.h"
+#include "illum/output/explain_format.h"
 
 #include <cmath>
 #include <string>
 
 #include <fmt/format.h>
 
-#include "illum/io/breakdown_json.h"
-#include "illum/io/model_yaml.h"
+#include "illum/output/breakdown_json.h"
 #include "illum/shading/optics.h"
 
 namespace illum {
@@ -102,7 +101,7 @@ void printText(std::string& out, const SceneDescription& d, const PixelExplanati
                        d.materialNames[e.material], num(e.distance));
     if (e.isMesh) {
         out += fmt::format("  mesh triangle, {} shading, barycentric weights ({}, {}, {})\n",
-                           shadingModeName(e.shading), num(e.barycentric[0]), num(e.barycentric[1]),
+                           std::string(nameOf(e.shading)), num(e.barycentric[0]), num(e.barycentric[1]),
                            num(e.barycentric[2]));
         if (e.shading == ShadingMode::flat)
             out += fmt::format(
@@ -142,11 +141,11 @@ void printText(std::string& out, const SceneDescription& d, const PixelExplanati
         const LightTerms& t = e.lights[i];
         if (light.type == LightType::directional)
             out += fmt::format("light {} ({}, travelling along {}):\n", i + 1,
-                               yaml::lightTypeName(light.type), vec(light.direction));
+                               std::string(nameOf(light.type)), vec(light.direction));
         else
             out += fmt::format("light {} ({} at {}, attenuation {}):\n", i + 1,
-                               yaml::lightTypeName(light.type), vec(light.position),
-                               yaml::attenuationName(light.attenuation));
+                               std::string(nameOf(light.type)), vec(light.position),
+                               std::string(nameOf(light.attenuation)));
         out += fmt::format("  L = {}   d = {}\n", vec(t.toLight), num(t.distance));
         out += fmt::format("  {}\n", attenuationLine(light, t));
         out += fmt::format("  R = 2N(N·L) − L = {}   H = (L + V)/|L + V| = {}\n", vec(t.reflected),
@@ -303,7 +302,7 @@ nlohmann::json explanationJson(const SceneDescription& d, const PixelExplanation
     j["emission"] = toJson(e.breakdown.emission);
     j["local"] = toJson(e.breakdown.total);
     if (e.isMesh) {
-        j["shading"] = shadingModeName(e.shading);
+        j["shading"] = std::string(nameOf(e.shading));
         j["barycentric"] = {e.barycentric[0], e.barycentric[1], e.barycentric[2]};
     }
     j["maps"] = {{"ambient", toJson(e.factors.ambient)},
@@ -323,7 +322,7 @@ nlohmann::json explanationJson(const SceneDescription& d, const PixelExplanation
         nlohmann::json l = toJson(e.lights[i]);
         const Rgb& vis = e.visibility[i];
         l["visibility"] = vis.r == vis.g && vis.g == vis.b ? nlohmann::json(vis.r) : toJson(vis);
-        l["type"] = yaml::lightTypeName(d.lights[i].type);
+        l["type"] = std::string(nameOf(d.lights[i].type));
         j["lights"].push_back(l);
     }
     if (e.depth && e.depthCueScale)

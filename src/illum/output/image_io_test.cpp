@@ -1,4 +1,6 @@
-#include "illum/io/image_io.h"
+#include "illum/io/pfm_reader.h"
+#include "illum/output/image_io.h"
+#include "illum/util/error.h"
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>

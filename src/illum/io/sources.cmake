@@ -1,0 +1,9 @@
+# The readers' sources (the io layer, src/CMakeLists.txt).
+set(ILLUM_IO_SOURCES
+    illum/io/yaml_reader.cpp
+    illum/io/model_yaml.cpp
+    illum/io/probe_yaml.cpp
+    illum/io/scene_yaml.cpp
+    illum/io/obj_reader.cpp
+    illum/io/obj_scene.cpp
+    illum/io/pfm_reader.cpp)
