@@ -21,14 +21,14 @@ enum class Aov { ambient, diffuse, specular, reflected, transmitted, normal, dep
 template <>
 struct EnumNames<Aov> {
     static constexpr std::array<EnumName<Aov>, 9> kTable = {{{Aov::ambient, "ambient"},
-                                                            {Aov::diffuse, "diffuse"},
-                                                            {Aov::specular, "specular"},
-                                                            {Aov::reflected, "reflected"},
-                                                            {Aov::transmitted, "transmitted"},
-                                                            {Aov::normal, "normal"},
-                                                            {Aov::depth, "depth"},
-                                                            {Aov::s0, "s0"},
-                                                            {Aov::nDotL, "n_dot_l"}}};
+                                                             {Aov::diffuse, "diffuse"},
+                                                             {Aov::specular, "specular"},
+                                                             {Aov::reflected, "reflected"},
+                                                             {Aov::transmitted, "transmitted"},
+                                                             {Aov::normal, "normal"},
+                                                             {Aov::depth, "depth"},
+                                                             {Aov::s0, "s0"},
+                                                             {Aov::nDotL, "n_dot_l"}}};
 };
 
 /// Every AOV, in the enum's order.

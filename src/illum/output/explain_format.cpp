@@ -101,8 +101,8 @@ void printText(std::string& out, const SceneDescription& d, const PixelExplanati
                        d.materialNames[e.material], num(e.distance));
     if (e.isMesh) {
         out += fmt::format("  mesh triangle, {} shading, barycentric weights ({}, {}, {})\n",
-                           std::string(nameOf(e.shading)), num(e.barycentric[0]), num(e.barycentric[1]),
-                           num(e.barycentric[2]));
+                           std::string(nameOf(e.shading)), num(e.barycentric[0]),
+                           num(e.barycentric[1]), num(e.barycentric[2]));
         if (e.shading == ShadingMode::flat)
             out += fmt::format(
                 "  flat: the face is shaded once, at its centroid, with its face normal\n");

@@ -1,5 +1,5 @@
-#include "illum/io/pfm_reader.h"
 #include "illum/output/image_io.h"
+#include "illum/io/pfm_reader.h"
 #include "illum/util/error.h"
 
 #include <ImfChannelList.h>

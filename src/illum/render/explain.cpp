@@ -3,10 +3,10 @@
 #include <fmt/format.h>
 
 #include "illum/image/srgb.h"
-#include "illum/render/hit.h"
+#include "illum/render/integrator.h"
 #include "illum/scene/scene_data.h"
+#include "illum/shading/combine.h"
 #include "illum/shading/depth_cue.h"
-#include "illum/shading/terms_core.h"
 #include "illum/util/error.h"
 
 namespace illum {
@@ -68,7 +68,7 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y, std::optional<in
     const Vec3 origin(packet.ray.org_x[0], packet.ray.org_y[0], packet.ray.org_z[0]);
     const Vec3 direction(packet.ray.dir_x[0], packet.ray.dir_y[0], packet.ray.dir_z[0]);
     const SurfaceHit h =
-        context.surfaceHit(origin, direction, static_cast<double>(packet.ray.tfar[0]), g);
+        surfaceHitOf(origin, direction, static_cast<double>(packet.ray.tfar[0]), g);
     e.surface = {h.position, h.normal};
     e.shading = g.mesh >= 0 ? data.geometry->meshes[static_cast<std::size_t>(g.mesh)].mode
                             : ShadingMode::phong;
@@ -88,7 +88,6 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y, std::optional<in
     e.factors = context.factorsAt(g);
     e.breakdown =
         context.localTerms(h, Vec3(toViewer.x, toViewer.y, toViewer.z), e.visibility, e.lights);
-    e.composite = e.breakdown.total;
     const Material& m = d.materials[g.material];
     if (d.maxDepth >= 1 && (m.reflection != Rgb(0.0) || m.transmission != Rgb(0.0))) {
         const ShadingContext::SecondaryTerms st =
@@ -102,22 +101,25 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y, std::optional<in
         e.eta = st.eta;
         e.entering = st.entering;
         e.totalInternalReflection = st.totalInternalReflection;
-        e.composite += st.reflected + st.transmitted;
     }
-    if (d.maxDepth >= 1 && e.factors.opacity < 1.0) {
+    const bool dissolved = d.maxDepth >= 1 && e.factors.opacity < 1.0;
+    if (dissolved) {
         const Vec3 through = glm::normalize(direction);
         e.behind =
             context.traceSecondary(h.hitPoint + context.offset() * through, through, 1, shadowRays);
-        e.composite = dissolveT(e.factors.opacity, e.composite, e.behind);
     }
-    e.afterDepthCue = e.composite;
     if (d.depthCue) {
         const DepthCue& cue = *d.depthCue;
         const Vec3 fromEye = h.hitPoint - camera.eye();
         e.depth = cue.radial ? glm::length(fromEye) : glm::dot(fromEye, camera.forward());
         e.depthCueScale = depthCueScale(cue, *e.depth);
-        e.afterDepthCue = applyDepthCue(e.composite, *e.depthCueScale, cue.color);
     }
+    // The renderer's combining step, in double: SPEC §7.3 and §6.1.
+    const CombinedT<double> c =
+        combine(e.breakdown.total, e.reflected, e.transmitted, dissolved, e.factors.opacity,
+                e.behind, d.depthCue ? &*d.depthCue : nullptr, e.depthCueScale.value_or(1.0));
+    e.composite = toRgb(c.beforeDepthCue);
+    e.afterDepthCue = toRgb(c.color);
     return e;
 }
 

@@ -9,7 +9,7 @@
 #include <optional>
 #include <vector>
 
-#include "illum/render/hit.h"
+#include "illum/render/integrator.h"
 #include "illum/scene/camera.h"
 #include "illum/scene/scene.h"
 #include "illum/shading/terms.h"

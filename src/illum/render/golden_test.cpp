@@ -13,8 +13,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "illum/output/image_io.h"
 #include "illum/io/scene_yaml.h"
+#include "illum/output/image_io.h"
 #include "illum/render/renderer.h"
 #include "illum/testing/png.h"
 

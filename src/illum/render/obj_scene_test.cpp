@@ -10,9 +10,9 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "illum/output/image_io.h"
 #include "illum/io/obj_scene.h"
 #include "illum/io/scene_yaml.h"
+#include "illum/output/image_io.h"
 #include "illum/render/explain.h"
 #include "illum/render/renderer.h"
 

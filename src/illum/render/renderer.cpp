@@ -13,7 +13,7 @@
 #include <tbb/task_arena.h>
 
 #include "illum/render/coverage.h"
-#include "illum/render/hit.h"
+#include "illum/render/integrator.h"
 #include "illum/scene/camera.h"
 #include "illum/scene/scene_data.h"
 #include "illum/util/error.h"

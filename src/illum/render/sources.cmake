@@ -1,7 +1,13 @@
 # The integrator's and renderer's sources (the render layer, src/CMakeLists.txt).
 set(ILLUM_RENDER_SOURCES
+    illum/render/geometry.cpp
+    illum/render/integrator.cpp
+    illum/render/shadows.cpp
+    illum/render/gouraud.cpp
+    illum/render/shade_four.cpp
+    illum/render/whitted.cpp
+    illum/render/packet.cpp
     illum/render/coverage.cpp
     illum/render/explain.cpp
-    illum/render/hit.cpp
     illum/render/renderer.cpp
     illum/render/limits.cpp)

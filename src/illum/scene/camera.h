@@ -2,9 +2,9 @@
 
 // The pinhole (perspective) and orthographic cameras of SPEC.md, "Conventions".
 
+#include "illum/math/lanes.h"
 #include "illum/math/vec.h"
 #include "illum/scene/scene_description.h"
-#include "illum/math/lanes.h"
 
 namespace illum {
 

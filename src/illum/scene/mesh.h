@@ -19,7 +19,9 @@ enum class ShadingMode { flat, gouraud, phong };
 template <>
 struct EnumNames<ShadingMode> {
     static constexpr std::array<EnumName<ShadingMode>, 3> kTable = {
-        {{ShadingMode::flat, "flat"}, {ShadingMode::gouraud, "gouraud"}, {ShadingMode::phong, "phong"}}};
+        {{ShadingMode::flat, "flat"},
+         {ShadingMode::gouraud, "gouraud"},
+         {ShadingMode::phong, "phong"}}};
 };
 
 struct TriangleMesh {

@@ -13,8 +13,8 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
-#include "illum/scene/scene_data.h"
 #include "illum/math/lanes.h"
+#include "illum/scene/scene_data.h"
 
 namespace illum {
 

@@ -2,8 +2,8 @@
 
 // Atmospheric attenuation, "depth cueing" (SPEC.md, "Atmospheric attenuation").
 
-#include "illum/math/vec.h"
 #include "illum/math/lanes.h"
+#include "illum/math/vec.h"
 
 namespace illum {
 

@@ -30,6 +30,37 @@ SecondaryWeights secondaryWeights(const Material& m, bool totalInternalReflectio
     return {m.reflection, m.transmission * m.transmissionColor};
 }
 
+InterfaceRays interfaceRays(const Vec3& direction, const Vec3& outward, const Vec3& shadingOutward,
+                            const Material& m, double outsideIor) {
+    InterfaceRays r;
+    r.entering = glm::dot(direction, outward) < 0.0;
+    r.facing = r.entering ? shadingOutward : -shadingOutward;  // the incident side
+    if (glm::dot(r.facing, direction) > 0.0) r.facing = r.entering ? outward : -outward;
+    r.offsetSide = r.entering ? outward : -outward;
+    r.reflected = reflect(direction, r.facing);
+    const double etaI = r.entering ? outsideIor : m.ior;
+    const double etaR = r.entering ? m.ior : outsideIor;
+    const bool transmits = m.transmission != Rgb(0.0);
+    if (transmits) {
+        // SPEC §7.2: a ray leaving an object swaps ηi and ηr and flips N.
+        r.eta = etaI / etaR;
+        if (const auto t = refract(direction, r.facing, r.eta)) {
+            r.transmitted = glm::normalize(*t);
+        } else {
+            r.totalInternalReflection = true;
+        }
+    }
+    if (m.fresnel == FresnelMode::schlick) {
+        // SPEC §7.4: cos θ on the less dense side, the larger angle (θt when leaving glass).
+        double c = -glm::dot(direction, r.facing);
+        if (etaI > etaR && !r.totalInternalReflection && transmits)
+            c = -glm::dot(r.transmitted, r.facing);
+        r.fresnel = schlick(std::abs(c), etaI, etaR);
+    }
+    r.weights = secondaryWeights(m, r.totalInternalReflection, r.fresnel);
+    return r;
+}
+
 Rgb shadowTransmittance(const Material& m, double opacity) {
     return (1.0 - opacity) + opacity * m.transmission * m.transmissionColor;
 }

@@ -35,6 +35,32 @@ struct SecondaryWeights {
 SecondaryWeights secondaryWeights(const Material& material, bool totalInternalReflection,
                                   double fresnel = 0.0);
 
+/// What a ray meets at the surface of a material with kr or kt (SPEC §7.2–7.4): the side it
+/// comes from, the normal it sees, the mirror and the refracted directions and the weights of
+/// the rays that continue from there. The renderer traces those rays; this only decides them.
+struct InterfaceRays {
+    bool entering = true;   ///< the ray comes from outside (against the outward normal)
+    Vec3 facing{0.0};       ///< the normal on the incident side, that bends the rays
+    Vec3 offsetSide{0.0};   ///< the geometric normal on the incident side
+    Vec3 reflected{0.0};    ///< the mirror direction about `facing`
+    Vec3 transmitted{0.0};  ///< the refracted unit direction (kt > 0, no TIR), else 0
+    double eta = 1.0;       ///< ηi/ηr of the refraction (1 without kt)
+    bool totalInternalReflection = false;
+    double fresnel = 0.0;      ///< F(θ) under `fresnel: schlick`, else 0
+    SecondaryWeights weights;  ///< of the reflected and the transmitted ray
+};
+
+/// The interface a ray along unit `direction` meets on a surface of `material` whose outward
+/// geometric normal is `outward` and outward shading normal `shadingOutward` (a smooth mesh's
+/// interpolated one), with the outside medium of index `outsideIor`:
+/// - the side comes from the geometric normal, the bending from the shading normal (turned
+///   to the geometric one where it leans past the ray);
+/// - SPEC §7.2: entering, η = η_outside/η_material; leaving swaps ηi and ηr and flips N;
+/// - under Schlick, cos θ is taken on the less dense side (the larger of θi and θt), so that
+///   F reaches 1 at the critical angle.
+InterfaceRays interfaceRays(const Vec3& direction, const Vec3& outward, const Vec3& shadingOutward,
+                            const Material& material, double outsideIor);
+
 /// What a surface of `material` with opacity d = `opacity` lets through to a shadow ray
 /// (no bending, no caustics): (1 − d) + d·kt·Tc; 0 for an opaque, non-transmitting one.
 Rgb shadowTransmittance(const Material& material, double opacity);

@@ -38,10 +38,10 @@ struct EnumNames<AttenuationMode> {
 };
 template <>
 struct EnumNames<LightType> {
-    static constexpr std::array<EnumName<LightType>, 3> kTable = {{{LightType::point, "point"},
-                                                                   {LightType::directional,
-                                                                    "directional"},
-                                                                   {LightType::spot, "spot"}}};
+    static constexpr std::array<EnumName<LightType>, 3> kTable = {
+        {{LightType::point, "point"},
+         {LightType::directional, "directional"},
+         {LightType::spot, "spot"}}};
 };
 template <>
 struct EnumNames<FresnelMode> {

@@ -161,11 +161,4 @@ inline SumsT<Real> shadeT(const V3<Real>& p, const V3<Real>& n, const V3<Real>& 
     return s;
 }
 
-/// MTL's dissolve: a surface of opacity d shows d·I(surface) + (1 − d)·I(behind), the ray
-/// continued straight through.
-template <typename Real, typename Colour>
-inline Colour dissolveT(Real d, const Colour& surface, const Colour& behind) {
-    return d * surface + (broadcast<Real>(1.0) - d) * behind;
-}
-
 }  // namespace illum

@@ -1,0 +1,100 @@
+#pragma once
+
+// Where rays meet surfaces: the geometry of a hit read from the built scene's flat arrays by
+// Embree's ids, in the float the renderer's lanes use, and the hit in double precision that
+// secondary rays and `illum explain` shade. Internal to render.
+
+#include <cstdint>
+
+#include "illum/math/lanes.h"
+#include "illum/math/vec.h"
+#include "illum/scene/scene_data.h"
+
+namespace illum {
+
+/// Where a ray o + t·dir hit, with the unit normal facing the ray: a sphere (where `sphere`
+/// holds) gives hers as normalize(P − c), and P is moved back onto it (Embree's float t puts
+/// P off the surface by about 1e-6 of the ray's length, enough to bend a highlight of n = 200
+/// visibly); other surfaces carry a fixed shading normal, turned to the ray's side by their
+/// geometric normal (an interpolated mesh normal may lean past the silhouette). Written once
+/// for the renderer's four float lanes and for the double precision of `illum explain`.
+template <typename Real>
+struct HitGeometryT {
+    V3<Real> position;
+    V3<Real> normal;
+    V3<Real> direction;  ///< the ray's direction, unit length
+};
+
+template <typename Real, typename Mask>
+inline HitGeometryT<Real> hitGeometryT(const V3<Real>& o, const V3<Real>& dir, Real t, Mask sphere,
+                                       const V3<Real>& center, Real radius,
+                                       const V3<Real>& fixedNormal,
+                                       const V3<Real>& fixedGeometric) {
+    HitGeometryT<Real> h;
+    const V3<Real> p = o + t * dir;
+    h.direction = dir / sqrtOf(dot(dir, dir));
+    const V3<Real> fromCenter = p - center;
+    const Real length = sqrtOf(dot(fromCenter, fromCenter));
+    const V3<Real> radial = fromCenter / select(sphere, length, broadcast<Real>(1.0));
+    h.position = select3(sphere, center + radius * radial, p);
+    const V3<Real> n = select3(sphere, radial, fixedNormal);
+    const V3<Real> ng = select3(sphere, radial, fixedGeometric);
+    h.normal = select3(dot(ng, h.direction) > broadcast<Real>(0.0), -n, n);  // two-sided
+    return h;
+}
+
+/// What a hit lane needs before shading: its material, object, and either a sphere to take
+/// the normal from or a fixed normal; for meshes also the flat, Gouraud and texture data.
+struct LaneGeometry {
+    int material = 0;
+    int object = 0;  ///< index into SceneDescription::objects
+    bool sphere = false;
+    float cx = 0, cy = 0, cz = 0, radius = 0;  // sphere
+    float nx = 0, ny = 0, nz = 0;              ///< shading normal, outward (plane, box face, mesh)
+    float gx = 0, gy = 0, gz = 0;  ///< geometric normal, outward: which side a ray is on
+    bool flat = false;             ///< flat shading: shaded at the face centroid
+    float px = 0, py = 0, pz = 0;  // the centroid
+    int mesh = -1;                 ///< index into SceneData::meshes, or −1
+    unsigned primitive = 0;
+    float b1 = 0, b2 = 0;  ///< barycentrics of corners 1 and 2 (Embree's u, v)
+    bool gouraud = false;  ///< colours interpolated from the vertices
+    bool textured = false;
+    float u = 0, v = 0;  ///< texture coordinates (textured meshes)
+};
+
+/// The hit of primitive `primID` of geometry `geomID` at barycentrics (u, v); `ng` is
+/// Embree's geometric normal of the hit where the caller has it (saves reading the corners).
+LaneGeometry geometryOf(const detail::SceneData& data, unsigned geomID, unsigned primID,
+                        float u = 0.0f, float v = 0.0f, const float* ng = nullptr);
+
+/// The outward geometric normal at `position` on the surface `g` describes (for refraction:
+/// which side is inside).
+inline Vec3 outwardNormal(const LaneGeometry& g, const Vec3& position) {
+    return g.sphere ? glm::normalize(position - Vec3(g.cx, g.cy, g.cz)) : Vec3(g.gx, g.gy, g.gz);
+}
+
+/// The outward shading normal there (a mesh's interpolated normal).
+inline Vec3 outwardShadingNormal(const LaneGeometry& g, const Vec3& position) {
+    return g.sphere ? glm::normalize(position - Vec3(g.cx, g.cy, g.cz)) : Vec3(g.nx, g.ny, g.nz);
+}
+
+/// The unit direction from `origin` to the centroid of flat-shaded `g`: SPEC §8, a flat face
+/// is shaded at its centroid, L and V taken from there. Shared by both shading paths.
+inline Vec3 towardsCentroid(const LaneGeometry& g, const Vec3& origin) {
+    return safeNormalize(Vec3(g.px, g.py, g.pz) - origin);
+}
+
+/// A hit in double precision (secondary rays and `illum explain`).
+struct SurfaceHit {
+    LaneGeometry geometry;
+    Vec3 position{0.0};   ///< where it is shaded: the hit point, or the centroid (flat)
+    Vec3 hitPoint{0.0};   ///< where the ray met the surface
+    Vec3 normal{0.0};     ///< the shading normal, facing the ray's side
+    Vec3 direction{0.0};  ///< the ray's unit direction (towards the centroid, flat)
+};
+
+/// The hit of a ray o + t·dir (unit `dir`) on the surface `g`, in double (at the centroid for
+/// flat shading).
+SurfaceHit surfaceHitOf(const Vec3& origin, const Vec3& direction, double t, const LaneGeometry& g);
+
+}  // namespace illum
