@@ -5,6 +5,7 @@ if(ILLUM_BUILD_UNIT_TESTS)
 add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/shading/terms_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/shading/optics_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/shading/lanes_parity_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/shading/depth_cue_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/shading/probe_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/io/probe_yaml_test.cpp
