@@ -5,5 +5,11 @@ set(ILLUM_IO_SOURCES
     illum/io/probe_yaml.cpp
     illum/io/scene_yaml.cpp
     illum/io/obj_reader.cpp
+    illum/io/obj_tokenizer.cpp
+    illum/io/obj_statements.cpp
+    illum/io/obj_assembly.cpp
+    illum/io/mapped_file.cpp
+    illum/io/mtl_reader.cpp
+    illum/io/texture_cache.cpp
     illum/io/obj_scene.cpp
     illum/io/pfm_reader.cpp)

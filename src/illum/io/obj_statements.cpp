@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "illum/io/obj_statements.h"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+#include <tbb/parallel_for.h>
+
+#include "illum/io/mapped_file.h"
+
+namespace illum::obj {
+
+namespace {
+
+// One index of a face corner: 1-based, or negative counting back from the newest.
+// `slot` is 0, 1 or 2 for v, vt or vn; `localCount` the chunk's own elements of that kind.
+bool parseIndex(const char*& p, const char* end, std::size_t localCount, std::size_t slot,
+                Index& out, Chunk& chunk) {
+    const char* start = p;
+    std::int64_t raw = 0;
+    if (!readInteger(p, end, raw)) {
+        static constexpr const char* kExpected[3] = {"expected a vertex index",
+                                                     "expected a texture coordinate index",
+                                                     "expected a normal index"};
+        return fail(chunk.error, start, kExpected[slot]);
+    }
+    if (raw == 0) return fail(chunk.error, start, "OBJ indices start at 1; 0 is invalid");
+    if (raw > kMaxIndex || raw < -kMaxIndex)
+        return fail(chunk.error, start,
+                    "index out of range (illum reads up to 2,147,483,647 of each)");
+    if (raw > 0) {
+        out = static_cast<Index>(raw - 1);
+    } else {
+        // Resolved after all chunks are parsed; the corner that receives it is the next one
+        // stored.
+        chunk.relative.emplace_back(chunk.corners.size() + slot,
+                                    static_cast<std::int64_t>(localCount) + raw);
+        out = 0;
+    }
+    return true;
+}
+
+// f v1 v2 v3 ...: each corner v, v/vt, v//vn or v/vt/vn.
+bool parseFace(const char*& p, const char* end, const char* lineStart, Chunk& chunk) {
+    std::uint32_t corners = 0;
+    for (;;) {
+        skipSpaces(p, end);
+        if (atLineEnd(p, end)) break;
+        Index v = kMissing, vt = kMissing, vn = kMissing;
+        if (!parseIndex(p, end, chunk.v.size() / 3, 0, v, chunk)) return false;
+        if (p < end && *p == '/') {
+            ++p;
+            if (p < end && *p != '/') {
+                if (!parseIndex(p, end, chunk.vt.size() / 2, 1, vt, chunk)) return false;
+            }
+            if (p < end && *p == '/') {
+                ++p;
+                if (!parseIndex(p, end, chunk.vn.size() / 3, 2, vn, chunk)) return false;
+            }
+        }
+        if (!atTokenEnd(p, end))
+            return fail(chunk.error, p,
+                        "malformed face corner (expected v, v/vt, v//vn or v/vt/vn)");
+        chunk.corners.insert(chunk.corners.end(), {v, vt, vn});
+        ++corners;
+    }
+    if (corners < 3)
+        return fail(chunk.error, lineStart,
+                    fmt::format("a face needs at least 3 corners (got {})", corners));
+    chunk.faceSize.push_back(corners);
+    chunk.faceAt.push_back(static_cast<std::uint32_t>(lineStart - chunk.begin));
+    return true;
+}
+
+// vt u [v [w]]: v defaults to 0, w is ignored.
+void parseTexcoord(const char*& p, const char* end, Chunk& chunk) {
+    float u = 0.0f, v = 0.0f;
+    if (!readFloat(p, end, u, chunk.error)) return;
+    skipSpaces(p, end);
+    if (!atLineEnd(p, end) && !readFloat(p, end, v, chunk.error)) return;
+    chunk.vt.push_back(u);
+    chunk.vt.push_back(v);
+    std::vector<float> w;
+    readFloats(p, end, 0, 1, w, chunk.error);
+}
+
+void parseChunk(Chunk& chunk) {
+    const char* p = chunk.begin;
+    const char* end = chunk.end;
+    while (p < end && !chunk.error) {
+        const char* lineStart = p;
+        skipSpaces(p, end);
+        if (!atLineEnd(p, end)) {
+            const std::string_view key = word(p, end);
+            if (key == "v") {
+                readFloats(p, end, 3, 4, chunk.v, chunk.error);  // w or r g b ignored
+            } else if (key == "vn") {
+                readFloats(p, end, 3, 0, chunk.vn, chunk.error);
+            } else if (key == "vt") {
+                parseTexcoord(p, end, chunk);
+            } else if (key == "f") {
+                parseFace(p, end, lineStart, chunk);
+            } else if (key == "usemtl") {
+                chunk.usemtlAt.push_back(lineStart);
+                chunk.usemtl.emplace_back(chunk.faceSize.size(), restOfLine(p, end));
+            } else if (key == "mtllib") {
+                chunk.mtllib.emplace_back(lineStart, restOfLine(p, end));
+            } else if (key == "o" || key == "g" || key == "s") {
+                // Object and group names and smoothing groups: not needed (normals come from
+                // the file or the crease angle).
+            } else {
+                auto [it, added] = chunk.ignored.try_emplace(std::string(key), lineStart, 0);
+                ++it->second.second;
+            }
+        }
+        while (p < end && *p != '\n') ++p;
+        if (p < end) ++p;
+        ++chunk.lines;
+    }
+}
+
+}  // namespace
+
+std::vector<Chunk> readStatements(const char* data, std::size_t size, const std::string& name,
+                                  bool release) {
+    // Chunks of whole lines, about 1 MiB each.
+    constexpr std::size_t kChunk = std::size_t{1} << 20;
+    std::vector<Chunk> chunks;
+    for (std::size_t at = 0; at < size;) {
+        std::size_t stop = std::min(size, at + kChunk);
+        while (stop < size && data[stop - 1] != '\n') ++stop;
+        Chunk c;
+        c.begin = data + at;
+        c.end = data + stop;
+        chunks.push_back(std::move(c));
+        at = stop;
+    }
+    tbb::parallel_for(std::size_t{0}, chunks.size(), [&](std::size_t i) {
+        parseChunk(chunks[i]);
+        // Parsed text need not stay resident (the file is 3× the mesh it holds).
+        if (release) releasePages(chunks[i].begin, chunks[i].end);
+    });
+    for (const Chunk& c : chunks) {
+        if (c.error) throw Error(positionsOf(name, chunks).at(c.error->at), c.error->message);
+    }
+    return chunks;
+}
+
+Positions positionsOf(const std::string& name, const std::vector<Chunk>& chunks) {
+    std::vector<Positions::Piece> pieces;
+    pieces.reserve(chunks.size());
+    for (const Chunk& c : chunks) pieces.push_back({c.begin, c.lines});
+    return {name, pieces};
+}
+
+}  // namespace illum::obj

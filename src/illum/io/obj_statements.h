@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+// The OBJ reader's first stage (an internal header of the io layer): the text in chunks of
+// whole lines, each read in parallel into its statements — v, vt, vn, f, usemtl, mtllib, and
+// the keywords illum ignores. Indices stay as written (relative ones are noted for
+// resolveIndices, obj_assembly.h).
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "illum/io/obj_tokenizer.h"
+
+namespace illum::obj {
+
+/// Corner indices, 0-based; absent vt or vn are kMissing. 32 bits: the corner arrays are the
+/// parser's biggest (3 per corner).
+using Index = std::int32_t;
+constexpr Index kMissing = std::numeric_limits<Index>::min();
+constexpr std::int64_t kMaxIndex = std::numeric_limits<Index>::max();
+
+/// The statements of one chunk of whole lines, in the order written.
+struct Chunk {
+    const char* begin = nullptr;
+    const char* end = nullptr;
+    std::vector<float> v, vt, vn;
+    std::vector<Index> corners;  ///< v, vt, vn per corner
+    /// Negative (relative) indices: (position in `corners`, position among the chunk's own
+    /// elements), made absolute once the counts of the chunks before are known.
+    std::vector<std::pair<std::size_t, std::int64_t>> relative;
+    std::vector<std::uint32_t> faceSize;
+    std::vector<std::uint32_t> faceAt;  ///< offset of the face's line from `begin`
+    std::size_t lines = 0;
+    std::vector<std::pair<std::size_t, std::string>> usemtl;  ///< (local face, name)
+    std::vector<const char*> usemtlAt;                        ///< each one's line
+    std::vector<std::pair<const char*, std::string>> mtllib;
+    /// keyword → (its first line, count)
+    std::map<std::string, std::pair<const char*, std::size_t>> ignored;
+    std::optional<ParseError> error;
+};
+
+/// Reads the `size` bytes at `data` in chunks of about 1 MiB, in parallel; throws the first
+/// malformed statement's Error, at its position in `name`. `release`: the text is a file
+/// mapping whose parsed pages may be dropped (read back from the file if an error needs them).
+std::vector<Chunk> readStatements(const char* data, std::size_t size, const std::string& name,
+                                  bool release);
+
+/// Positions in `name` from pointers into the chunks' text.
+Positions positionsOf(const std::string& name, const std::vector<Chunk>& chunks);
+
+}  // namespace illum::obj

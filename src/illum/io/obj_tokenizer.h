@@ -1,0 +1,134 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+// The OBJ reader's tokenizer (an internal header of the io layer): a cursor `p` moving over
+// the text up to `end`, whole keywords, numbers, and positions in the file from pointers into
+// it. The cursor functions are inline: the statement loop calls them for every character of
+// a file that may hold millions of lines.
+
+#include <charconv>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include "illum/util/error.h"
+
+namespace illum::obj {
+
+/// A malformed statement: where in the text, and what is wrong.
+struct ParseError {
+    const char* at = nullptr;
+    std::string message;
+};
+
+/// Records `message` at `at` unless an earlier error is recorded; false, for `return fail(...)`.
+inline bool fail(std::optional<ParseError>& error, const char* at, std::string message) {
+    if (!error) error = ParseError{at, std::move(message)};
+    return false;
+}
+
+inline bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+
+inline void skipSpaces(const char*& p, const char* end) {
+    while (p < end && isSpace(*p)) ++p;
+}
+
+/// The end of the line's statement: the text's end, a newline or a comment.
+inline bool atLineEnd(const char* p, const char* end) {
+    return p >= end || *p == '\n' || *p == '#';
+}
+
+/// The end of a token: the statement's end or a space.
+inline bool atTokenEnd(const char* p, const char* end) { return atLineEnd(p, end) || isSpace(*p); }
+
+/// The whole word at `p` (up to a space or the line's end), so that keywords match whole:
+/// "vt" is never taken for "v".
+inline std::string_view word(const char*& p, const char* end) {
+    const char* start = p;
+    while (p < end && !isSpace(*p) && *p != '\n') ++p;
+    return {start, static_cast<std::size_t>(p - start)};
+}
+
+/// The rest of the line, trimmed (names of materials and libraries may contain spaces).
+inline std::string restOfLine(const char*& p, const char* end) {
+    skipSpaces(p, end);
+    const char* start = p;
+    while (p < end && *p != '\n') ++p;
+    const char* last = p;
+    while (last > start && isSpace(last[-1])) --last;
+    return {start, static_cast<std::size_t>(last - start)};
+}
+
+/// A finite number after optional spaces, ending where a token ends.
+inline bool readFloat(const char*& p, const char* end, float& out,
+                      std::optional<ParseError>& error) {
+    skipSpaces(p, end);
+    const char* start = p;
+    if (p < end && *p == '+') ++p;  // from_chars takes no '+'
+    const auto [next, ec] = std::from_chars(p, end, out);
+    if (ec != std::errc() || !atTokenEnd(next, end)) return fail(error, start, "expected a number");
+    if (!std::isfinite(out)) return fail(error, start, "the number must be finite");
+    p = next;
+    return true;
+}
+
+/// `count` numbers appended to `out`, then up to `optional` more read and dropped (vt's w,
+/// v's colour), then the line's end.
+inline bool readFloats(const char*& p, const char* end, int count, int optional,
+                       std::vector<float>& out, std::optional<ParseError>& error) {
+    for (int i = 0; i < count; ++i) {
+        float f = 0.0f;
+        if (!readFloat(p, end, f, error)) return false;
+        out.push_back(f);
+    }
+    for (int i = 0; i < optional; ++i) {
+        skipSpaces(p, end);
+        if (atLineEnd(p, end)) break;
+        float f = 0.0f;
+        if (!readFloat(p, end, f, error)) return false;
+    }
+    skipSpaces(p, end);
+    if (!atLineEnd(p, end)) return fail(error, p, "unexpected text after the numbers");
+    return true;
+}
+
+/// A whole number at `p` (no spaces skipped); false, with `p` unmoved, when there is none.
+inline bool readInteger(const char*& p, const char* end, std::int64_t& out) {
+    const auto [next, ec] = std::from_chars(p, end, out);
+    if (ec != std::errc()) return false;
+    p = next;
+    return true;
+}
+
+/// The position of corner `corner` (0-based) on the face line starting at `faceLine`, for
+/// errors found after the line was read.
+const char* cornerAt(const char* faceLine, const char* end, std::size_t corner);
+
+/// Positions in the file from pointers into it, through the line counts of the pieces it
+/// was read in (counting from the file's start would read all of it again).
+class Positions {
+  public:
+    struct Piece {
+        const char* begin;
+        std::size_t lines;  ///< the lines the piece holds
+    };
+    Positions(std::string name, const std::vector<Piece>& pieces);
+
+    /// file:line:col of `p` (`column` false: col 0); line 0 before the first piece.
+    SourceLocation at(const char* p, bool column = true) const;
+    /// The file's name, for diagnostics about the whole file.
+    const std::string& name() const { return name_; }
+
+  private:
+    std::string name_;
+    std::vector<const char*> begins_;
+    std::vector<std::size_t> firstLine_;
+};
+
+}  // namespace illum::obj
