@@ -1,7 +1,7 @@
-// In-process render timings (Google Benchmark): scene S1 of BENCH.md, the lecture's sphere
-// grid, at 1920×1080 with 1 and 4 samples per pixel, and the 8-bit/PNG stage alone; scene S2
-// (a 1,000,000-triangle mesh) loaded, built and rendered, from the files make_s2 writes into
-// $ILLUM_S2_DIR (bench/run-s2.sh sets it; the S2 benchmarks are skipped without it).
+// In-process render timings (Google Benchmark): scene S1 of bench/README.md, "Scenes", the
+// lecture's sphere grid, at 1920×1080 with 1 and 4 samples per pixel, and the 8-bit/PNG stage
+// alone; scene S2 (a 1,000,000-triangle mesh) loaded, built and rendered, from the files make_s2
+// writes into $ILLUM_S2_DIR (bench/run-s2.sh sets it; the S2 benchmarks are skipped without it).
 
 #include <benchmark/benchmark.h>
 
@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "illum/output/image_io.h"
 #include "illum/io/obj_reader.h"
 #include "illum/io/obj_scene.h"
 #include "illum/io/scene_yaml.h"
+#include "illum/output/image_io.h"
 #include "illum/render/renderer.h"
 #include "illum/scene/scene.h"
 

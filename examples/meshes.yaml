@@ -1,4 +1,4 @@
-# SPEC's three shading modes for triangle meshes on the same icosphere (80 faces), left to
+# The three shading modes (docs/model.md §8) for triangle meshes on the same icosphere (80 faces), left to
 # right: flat (one evaluation per face, at its centroid), Gouraud (the model at the vertices,
 # colours interpolated: the highlight is smeared and faceted) and Phong (normals interpolated,
 # the model per pixel). Below: a torus and a cube, procedural meshes, under Phong shading.

@@ -17,7 +17,7 @@ caller=$PWD  # the main job writes its image where the user ran the script
 cd "$here"
 mode=${1:-run}
 
-# The project's Debian packages (DESIGN.md, "Dependencies").
+# The project's Debian packages (README.md, "License"; CONTRIBUTING.md).
 packages=(
     g++ cmake ninja-build pkg-config
     libgtest-dev libgmock-dev libbenchmark-dev

@@ -106,7 +106,7 @@ TEST(Aov, NormalsAreUnitAndFaceTheViewer) {
             if (n == Rgb(0.0)) continue;
             ++hits;
             EXPECT_NEAR(glm::length(n), 1.0, 1e-5);
-            // N faces the pixel's centre ray (SPEC camera: eye (0, 0, 20), fov_y 23.141°).
+            // N faces the pixel's centre ray (SPEC §9.2, camera eye (0, 0, 20), fov_y 23.141°).
             const double h = std::tan(23.141 * M_PI / 360.0);
             const double w = h * 96.0 / 54.0;
             const Vec3 dir((2.0 * (x + 0.5) / 96 - 1.0) * w, (1.0 - 2.0 * (y + 0.5) / 54) * h,

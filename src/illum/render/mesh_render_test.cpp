@@ -1,4 +1,4 @@
-// Triangle meshes rendered flat, Gouraud and Phong (SPEC.md, "Shading modes"), against
+// Triangle meshes rendered flat, Gouraud and Phong (docs/model.md §8), against
 // colours this test works out itself: its own ray–triangle intersection (Möller–Trumbore)
 // over the mesh's triangles, its own Phong terms. The mesh's vertices come from the library
 // (makeIcosphere); the shading under test does not.
@@ -39,7 +39,7 @@ std::string sceneText(int subdivisions, const char* shading, const char* shape =
         shading, kSize, kSize);
 }
 
-// SPEC: ka·Ia·Od + f_att·Ip·[kd·Od·max(N·L, 0) + ks·Os·max(R·V, 0)^n], white, Ia = Ip = 1.
+// SPEC §3: ka·Ia·Od + f_att·Ip·[kd·Od·max(N·L, 0) + ks·Os·max(R·V, 0)^n], white, Ia = Ip = 1.
 double phong(const D3& p, const D3& n, const D3& v) {
     const D3 l = glm::normalize(kLight - p);
     const double nl = glm::dot(n, l);
@@ -51,7 +51,7 @@ double phong(const D3& p, const D3& n, const D3& v) {
     return i;
 }
 
-// The centre ray of pixel (x, y) (SPEC "Conventions").
+// The centre ray of pixel (x, y) (SPEC §9.2).
 D3 rayDirection(int x, int y) {
     const D3 f = glm::normalize(-kEye);
     const D3 r = glm::normalize(glm::cross(f, D3(0, 1, 0)));

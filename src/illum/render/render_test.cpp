@@ -1,5 +1,5 @@
 // Rendered pixels against colours the test works out itself, in double precision, from
-// SPEC.md: the camera ray, the hit point, and every term. Nothing here calls the shading
+// docs/model.md §9.2, §3: the camera ray, the hit point, all terms. Nothing here calls the shading
 // module.
 
 #include "illum/render/renderer.h"
@@ -27,7 +27,7 @@ D3 crossp(D3 a, D3 b) {
 }
 D3 unit(D3 a) { return (1.0 / std::sqrt(dotp(a, a))) * a; }
 
-// SPEC "Conventions": the ray through image position (px, py) of a W×H perspective camera.
+// SPEC §9.2: the ray through image position (px, py) of a W×H perspective camera.
 struct TestCamera {
     D3 eye, lookAt, up;
     double fovY;

@@ -1,6 +1,6 @@
 #pragma once
 
-// The pinhole (perspective) and orthographic cameras of SPEC.md, "Conventions".
+// The pinhole (perspective) and orthographic cameras of docs/model.md §9.
 
 #include "illum/math/lanes.h"
 #include "illum/math/vec.h"

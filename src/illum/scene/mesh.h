@@ -13,7 +13,7 @@
 
 namespace illum {
 
-/// How a mesh is shaded (SPEC.md, "Shading modes for triangle meshes").
+/// How a mesh is shaded (docs/model.md §8, "Shading modes for triangle meshes").
 enum class ShadingMode { flat, gouraud, phong };
 
 template <>

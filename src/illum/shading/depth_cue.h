@@ -1,6 +1,6 @@
 #pragma once
 
-// Atmospheric attenuation, "depth cueing" (SPEC.md, "Atmospheric attenuation").
+// Atmospheric attenuation, "depth cueing" (docs/model.md §6).
 
 #include "illum/math/lanes.h"
 #include "illum/math/vec.h"

@@ -1,6 +1,6 @@
 #pragma once
 
-// Mirror reflection and Snell refraction (SPEC.md, "Refraction and reflection").
+// Mirror reflection and Snell refraction (docs/model.md §7).
 
 #include <optional>
 
@@ -23,7 +23,7 @@ std::optional<Vec3> refract(const Vec3& d, const Vec3& n, double eta);
 /// `etaR`: F0 + (1 − F0)(1 − cos θ)^5 with F0 = ((ηi − ηr)/(ηi + ηr))², `cosIncidence` = cos θi.
 double schlick(double cosIncidence, double etaI, double etaR);
 
-/// The weights of the secondary rays in SPEC's local + kr·I(reflected) + kt·I(transmitted):
+/// The weights of the secondary rays (SPEC §7.3) in local + kr·I(reflected) + kt·I(transmitted):
 /// kr, and kt filtered by the transmission colour; on total internal reflection all of kt goes
 /// to the reflected ray and none is transmitted. Under `fresnel: schlick` (only when the
 /// material asks) the Fresnel factor `fresnel` = F(θ) splits them instead: (kr + kt)·F

@@ -33,7 +33,7 @@ Vec3 toViewer(const Viewer& viewer, const Vec3& point) {
 }
 
 Rgb ambientTerm(const Material& material, const Rgb& ambientIntensity) {
-    // SPEC: ambient — ka·Iaλ·Odλ (never attenuated)
+    // SPEC §3.1: ambient — ka·Iaλ·Odλ (never attenuated)
     return material.ambient * ambientIntensity * material.diffuseColor;
 }
 

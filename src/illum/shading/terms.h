@@ -1,6 +1,6 @@
 #pragma once
 
-// The lecture's local illumination model (SPEC.md, "Terms"), as pure functions.
+// The lecture's local illumination model (docs/model.md §3), as pure functions.
 // Nothing here knows about rays, files or threads: callers hand in a surface point, its
 // material, the lights and the viewer, and get back a breakdown of every term.
 
@@ -16,7 +16,7 @@ namespace illum {
 enum class SpecularModel { phong, blinn };
 enum class AttenuationMode { none, linear, quadratic, polynomial };
 enum class LightType { point, directional, spot };
-/// How the secondary-ray weights are chosen: SPEC's constants kr, kt, or Schlick's
+/// How the secondary-ray weights are chosen: constants kr, kt (SPEC §7.3), or Schlick's
 /// approximation of the Fresnel factor F(θ) = F0 + (1 − F0)(1 − cos θ)^5.
 enum class FresnelMode { none, schlick };
 /// The specular coefficient: the constant ks, or the lecture's W(θ) as
@@ -140,14 +140,14 @@ struct Breakdown {
 /// V at `point`: towards a local viewer, or −direction for an infinite one.
 Vec3 toViewer(const Viewer& viewer, const Vec3& point);
 
-/// SPEC: ambient = ka·Ia·Od (never attenuated).
+/// SPEC §3.1: ambient = ka·Ia·Od (never attenuated).
 Rgb ambientTerm(const Material& material, const Rgb& ambientIntensity);
 
-/// SPEC: f_att for a positional light at distance d (> 0): 1, 1/d, 1/d² or
+/// SPEC §4.1: f_att for a positional light at distance d (> 0): 1, 1/d, 1/d² or
 /// min(1, 1/(kc + kl·d + kq·d²)).
 double distanceAttenuation(const Light& light, double distance);
 
-/// SPEC: OpenGL's spot factor max(−L·S, 0)^exponent inside the cone, 0 outside; 1 for
+/// SPEC §4.3: OpenGL's spot factor max(−L·S, 0)^exponent inside the cone, 0 outside; 1 for
 /// lights that are not spots. `toLight` is L, unit length.
 double spotFactor(const Light& light, const Vec3& toLight);
 

@@ -37,7 +37,7 @@ inline V3<Real> specularWeightT(const Material& material, Real nDotL) {
     return ks + (broadcast3<Real>(Rgb(1.0)) - ks) * m5;
 }
 
-/// SPEC: f_att for a positional light at distance d (> 0).
+/// SPEC §4.1: f_att for a positional light at distance d (> 0).
 template <typename Real>
 inline Real distanceAttenuationT(const Light& light, Real d) {
     const Real one = broadcast<Real>(1.0);
@@ -57,7 +57,7 @@ inline Real distanceAttenuationT(const Light& light, Real d) {
     return one;
 }
 
-/// SPEC: OpenGL's spot factor max(−L·S, 0)^exponent inside the cone, 0 outside.
+/// SPEC §4.3: OpenGL's spot factor max(−L·S, 0)^exponent inside the cone, 0 outside.
 template <typename Real>
 inline Real spotFactorT(const Light& light, const V3<Real>& toLight) {
     // A cut-off of 180° is OpenGL's "no cone": the light shines everywhere, unweighted.
@@ -81,7 +81,7 @@ inline LightTermsT<Real> lightTermsT(const V3<Real>& p, const V3<Real>& n, const
     if (light.type == LightType::directional) {
         t.toLight = broadcast3<Real>(-safeNormalize(light.direction));
         t.distance = broadcast<Real>(std::numeric_limits<double>::infinity());
-        t.attenuation = broadcast<Real>(1.0);  // SPEC: directional lights have f_att = 1
+        t.attenuation = broadcast<Real>(1.0);  // SPEC §4.2: directional lights have f_att = 1
     } else {
         const V3<Real> offset = broadcast3<Real>(light.position) - p;
         t.distance = sqrtOf(dot(offset, offset));
@@ -94,12 +94,12 @@ inline LightTermsT<Real> lightTermsT(const V3<Real>& p, const V3<Real>& n, const
     const V3<Real>& l = t.toLight;
     const bool phong = specularModel == SpecularModel::phong;
     t.nDotL = dot(n, l);
-    t.reflected = (broadcast<Real>(2.0) * t.nDotL) * n - l;  // SPEC: R = 2N(N·L) − L
+    t.reflected = (broadcast<Real>(2.0) * t.nDotL) * n - l;  // SPEC §2: R = 2N(N·L) − L
     t.rDotV = dot(t.reflected, v);
     t.halfway = {zero, zero, zero};
     t.nDotH = zero;
     if (!phong || detail == Detail::full) {
-        const V3<Real> sum = l + v;  // SPEC: H = (L + V)/|L + V|, 0 where L = −V
+        const V3<Real> sum = l + v;  // SPEC §2: H = (L + V)/|L + V|, 0 where L = −V
         const Real length = sqrtOf(dot(sum, sum));
         const auto degenerate = length == zero;
         t.halfway = select3(degenerate, V3<Real>{zero, zero, zero},
@@ -107,13 +107,13 @@ inline LightTermsT<Real> lightTermsT(const V3<Real>& p, const V3<Real>& n, const
         t.nDotH = dot(n, t.halfway);
     }
 
-    // No diffuse where N·L ≤ 0 and, SPEC, no highlight from a light behind the surface.
+    // No diffuse where N·L ≤ 0 and, SPEC §3.3, no highlight from a light behind the surface.
     const auto lit = t.nDotL > zero;
     const V3<Real> incoming = t.attenuation * broadcast3<Real>(light.intensity) * visibility;
-    // SPEC: diffuse (Lambert) — f_att·Ipλ·kd·Odλ·max(N·L, 0)
+    // SPEC §3.2: diffuse (Lambert) — f_att·Ipλ·kd·Odλ·max(N·L, 0)
     const V3<Real> diffuse =
         incoming * broadcast3<Real>(material.diffuse * material.diffuseColor) * t.nDotL;
-    // SPEC: specular — Phong max(R·V, 0)^nλ or Blinn max(N·H, 0)^nλ, per-channel exponent.
+    // SPEC §3.3: specular — Phong max(R·V, 0)^nλ or Blinn max(N·H, 0)^nλ, per-channel exponent.
     const Real cosAlpha = maxOf(phong ? t.rDotV : t.nDotH, zero);
     const Rgb& e = material.shininess;
     V3<Real> highlight;
@@ -152,7 +152,7 @@ inline SumsT<Real> shadeT(const V3<Real>& p, const V3<Real>& n, const V3<Real>& 
         s.specular += t.specular;
         perLight(i, t);
     }
-    // SPEC: I = ambient + Σ_lights (diffuse + specular); plus MTL's Ke where a material has it.
+    // SPEC §3.4: I = ambient + Σ_lights (diffuse + specular); plus MTL's Ke if a material has it.
     s.total = s.ambient + s.diffuse + s.specular;
     if (material.emission != Rgb(0.0)) {
         s.emission = broadcast3<Real>(material.emission);

@@ -1,4 +1,4 @@
-// Every expected value here is worked out by hand from SPEC.md, in double precision, without
+// Every expected value is worked out by hand from docs/model.md §2–4, in double precision, without
 // calling the function under test.
 
 #include "illum/shading/terms.h"
