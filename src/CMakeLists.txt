@@ -52,6 +52,7 @@ illum_layer(image LINKS illum_layer_math illum_layer_util SOURCES
 illum_layer(scene LINKS illum_layer_shading illum_layer_image SOURCES
     illum/scene/camera.cpp
     illum/scene/scene.cpp
+    illum/scene/analytic_shapes.cpp
     illum/scene/mesh.cpp
     illum/scene/texture.cpp)
 include(illum/io/sources.cmake)

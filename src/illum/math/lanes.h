@@ -94,6 +94,14 @@ inline V3<Real> broadcast3(const Triple& t) {
     return {broadcast<Real>(t[0]), broadcast<Real>(t[1]), broadcast<Real>(t[2])};
 }
 
+/// Sets lane `k` of `v` to the triple `t` (an Rgb, a Vec3 or three floats), rounded to float.
+template <typename Triple>
+inline void setLane(V3<Float4>& v, int k, const Triple& t) {
+    v.x[k] = static_cast<float>(t[0]);
+    v.y[k] = static_cast<float>(t[1]);
+    v.z[k] = static_cast<float>(t[2]);
+}
+
 template <typename Real, typename M>
 inline V3<Real> select3(M m, const V3<Real>& a, const V3<Real>& b) {
     return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)};

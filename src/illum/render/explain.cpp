@@ -90,17 +90,10 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y, std::optional<in
         context.localTerms(h, Vec3(toViewer.x, toViewer.y, toViewer.z), e.visibility, e.lights);
     const Material& m = d.materials[g.material];
     if (d.maxDepth >= 1 && (m.reflection != Rgb(0.0) || m.transmission != Rgb(0.0))) {
-        const ShadingContext::SecondaryTerms st =
+        static_cast<SecondaryTerms&>(e) =
             context.secondaryTerms(h.position, outwardNormal(g, h.position), h.direction, m, 1,
                                    shadowRays, outwardShadingNormal(g, h.position));
         e.secondary = true;
-        e.reflected = st.reflected;
-        e.transmitted = st.transmitted;
-        e.reflectedDirection = st.reflectedDirection;
-        e.transmittedDirection = st.transmittedDirection;
-        e.eta = st.eta;
-        e.entering = st.entering;
-        e.totalInternalReflection = st.totalInternalReflection;
     }
     const bool dissolved = d.maxDepth >= 1 && e.factors.opacity < 1.0;
     if (dissolved) {

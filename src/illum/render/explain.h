@@ -16,7 +16,11 @@
 
 namespace illum {
 
-struct PixelExplanation {
+/// What `illum explain` reports of one pixel. Its mirror and glass part (depth-1 rays, where
+/// the material has kr or kt and `secondary` holds) is the integrator's SecondaryTerms:
+/// reflected (kr·I(reflected ray), plus kt's share on total reflection), transmitted
+/// (kt·Tc·I(transmitted ray)), their directions, η = ηi/ηr, entering, totalInternalReflection.
+struct PixelExplanation : SecondaryTerms {
     int x = 0;
     int y = 0;
     int width = 0;  ///< the image size the pixel is of
@@ -35,16 +39,8 @@ struct PixelExplanation {
     std::array<double, 3> barycentric{};       ///< the hit's weights of the triangle's corners
     /// The material maps' factors at the hit and the opacity d (1 without maps).
     SurfaceFactors factors;
-    Rgb behind{0.0};  ///< what a dissolved surface (d < 1) lets through
-    /// Mirror and glass terms (depth-1 rays), when the material has kr or kt.
-    bool secondary = false;
-    Rgb reflected{0.0};    ///< kr·I(reflected ray) (plus kt's share on total reflection)
-    Rgb transmitted{0.0};  ///< kt·Tc·I(transmitted ray)
-    Vec3 reflectedDirection{0.0};
-    Vec3 transmittedDirection{0.0};
-    double eta = 1.0;  ///< ηi/ηr of the refraction
-    bool entering = true;
-    bool totalInternalReflection = false;
+    Rgb behind{0.0};                      ///< what a dissolved surface (d < 1) lets through
+    bool secondary = false;               ///< the material has kr or kt: the SecondaryTerms are set
     Rgb composite{0.0};                   ///< the local I + reflected + transmitted
     std::optional<double> depth;          ///< the depth used for depth cueing
     std::optional<double> depthCueScale;  ///< s0

@@ -38,6 +38,19 @@ struct SurfaceFactors {
     double opacity = 1.0;
 };
 
+/// The mirror and glass part of a hit: kr·I(reflected) and kt·Tc·I(transmitted), traced
+/// to model.max_depth (Whitted). On total internal reflection the transmitted weight goes
+/// to the reflected ray.
+struct SecondaryTerms {
+    Rgb reflected{0.0};
+    Rgb transmitted{0.0};
+    Vec3 reflectedDirection{0.0};
+    Vec3 transmittedDirection{0.0};
+    double eta = 1.0;  ///< ηi/ηr used for the refracted ray
+    bool entering = true;
+    bool totalInternalReflection = false;
+};
+
 /// Everything per frame that shading a hit needs, hoisted out of the pixel loop.
 class ShadingContext {
   public:
@@ -104,19 +117,6 @@ class ShadingContext {
     struct FourResult {
         V3<Float4> color, ambient, diffuse, specular, normal, reflected, transmitted;
         Float4 depth, s0, nDotL;
-    };
-
-    /// The mirror and glass part of a hit: kr·I(reflected) and kt·Tc·I(transmitted), traced
-    /// to model.max_depth (Whitted). On total internal reflection the transmitted weight goes
-    /// to the reflected ray.
-    struct SecondaryTerms {
-        Rgb reflected{0.0};
-        Rgb transmitted{0.0};
-        Vec3 reflectedDirection{0.0};
-        Vec3 transmittedDirection{0.0};
-        double eta = 1.0;  ///< ηi/ηr used for the refracted ray
-        bool entering = true;
-        bool totalInternalReflection = false;
     };
 
     /// SecondaryTerms of a hit at `position` of a material with kr or kt, reached by a ray

@@ -25,9 +25,7 @@ ShadingContext::FourResult ShadingContext::shadeFour(const V3<Float4>& o, const 
             hit.position.x[k] = lane->px;
             hit.position.y[k] = lane->py;
             hit.position.z[k] = lane->pz;
-            hit.direction.x[k] = static_cast<float>(to.x);
-            hit.direction.y[k] = static_cast<float>(to.y);
-            hit.direction.z[k] = static_cast<float>(to.z);
+            setLane(hit.direction, k, to);
         }
     }
     const V3<Float4>& p = hit.position;
@@ -44,16 +42,10 @@ ShadingContext::FourResult ShadingContext::shadeFour(const V3<Float4>& o, const 
         for (int k = 0; k < active; ++k) {
             const LaneGeometry& lane = *g.lanes[k];
             const bool front = lane.gx * dir.x[k] + lane.gy * dir.y[k] + lane.gz * dir.z[k] <= 0.0f;
-            const GouraudTermsT<float> v = gouraud_->interpolate<float>(lane, front);
-            sums.ambient.x[k] = v.ambient[0];
-            sums.ambient.y[k] = v.ambient[1];
-            sums.ambient.z[k] = v.ambient[2];
-            sums.diffuse.x[k] = v.diffuse[0];
-            sums.diffuse.y[k] = v.diffuse[1];
-            sums.diffuse.z[k] = v.diffuse[2];
-            sums.specular.x[k] = v.specular[0];
-            sums.specular.y[k] = v.specular[1];
-            sums.specular.z[k] = v.specular[2];
+            const GouraudTermsT<float> terms = gouraud_->interpolate<float>(lane, front);
+            setLane(sums.ambient, k, terms.ambient);
+            setLane(sums.diffuse, k, terms.diffuse);
+            setLane(sums.specular, k, terms.specular);
         }
         if (m.emission != Rgb(0.0)) sums.emission = broadcast3<Float4>(m.emission);
         sums.total = sums.ambient + sums.diffuse + sums.specular + sums.emission;
@@ -86,9 +78,7 @@ ShadingContext::FourResult ShadingContext::shadeFour(const V3<Float4>& o, const 
             V3<Float4> f{};
             for (int k = 0; k < kLanes4; ++k) {
                 const Rgb& c = visibility[k * lightCount + light];
-                f.x[k] = static_cast<float>(c.r);
-                f.y[k] = static_cast<float>(c.g);
-                f.z[k] = static_cast<float>(c.b);
+                setLane(f, k, c);
             }
             return f;
         };
@@ -104,18 +94,10 @@ ShadingContext::FourResult ShadingContext::shadeFour(const V3<Float4>& o, const 
         V3<Float4> fa = broadcast3<Float4>(Rgb(1.0)), fd = fa, fs = fa, fe = fa;
         for (int k = 0; k < active; ++k) {
             const SurfaceFactors f = factorsAt(*g.lanes[k]);
-            fa.x[k] = static_cast<float>(f.ambient.r);
-            fa.y[k] = static_cast<float>(f.ambient.g);
-            fa.z[k] = static_cast<float>(f.ambient.b);
-            fd.x[k] = static_cast<float>(f.diffuse.r);
-            fd.y[k] = static_cast<float>(f.diffuse.g);
-            fd.z[k] = static_cast<float>(f.diffuse.b);
-            fs.x[k] = static_cast<float>(f.specular.r);
-            fs.y[k] = static_cast<float>(f.specular.g);
-            fs.z[k] = static_cast<float>(f.specular.b);
-            fe.x[k] = static_cast<float>(f.emission.r);
-            fe.y[k] = static_cast<float>(f.emission.g);
-            fe.z[k] = static_cast<float>(f.emission.b);
+            setLane(fa, k, f.ambient);
+            setLane(fd, k, f.diffuse);
+            setLane(fs, k, f.specular);
+            setLane(fe, k, f.emission);
             opacity[k] = static_cast<float>(f.opacity);
         }
         sums.ambient = sums.ambient * fa;
@@ -166,21 +148,15 @@ ShadingContext::FourResult ShadingContext::shadeFour(const V3<Float4>& o, const 
             if (secondary) {
                 const SecondaryTerms st =
                     secondaryTerms(position, outward, direction, m, 1, shadowRays, shadingOutward);
-                r.reflected.x[k] = static_cast<float>(st.reflected.r);
-                r.reflected.y[k] = static_cast<float>(st.reflected.g);
-                r.reflected.z[k] = static_cast<float>(st.reflected.b);
-                r.transmitted.x[k] = static_cast<float>(st.transmitted.r);
-                r.transmitted.y[k] = static_cast<float>(st.transmitted.g);
-                r.transmitted.z[k] = static_cast<float>(st.transmitted.b);
+                setLane(r.reflected, k, st.reflected);
+                setLane(r.transmitted, k, st.transmitted);
             }
             if (opacity[k] < 1.0f) {
                 // MTL's dissolve: what lies behind, along the same ray.
                 const Vec3 through = Vec3(dir.x[k], dir.y[k], dir.z[k]) /
                                      glm::length(Vec3(dir.x[k], dir.y[k], dir.z[k]));
                 const Rgb c = traceSecondary(point + offset_ * through, through, 1, shadowRays);
-                behind.x[k] = static_cast<float>(c.r);
-                behind.y[k] = static_cast<float>(c.g);
-                behind.z[k] = static_cast<float>(c.b);
+                setLane(behind, k, c);
             }
         }
     }

@@ -19,9 +19,10 @@ std::vector<Rgb>& secondaryVisibility() {
 
 }  // namespace
 
-ShadingContext::SecondaryTerms ShadingContext::secondaryTerms(
-    const Vec3& position, const Vec3& outward, const Vec3& direction, const Material& m, int depth,
-    std::uint64_t& rays, const Vec3& shadingOutward) const {
+SecondaryTerms ShadingContext::secondaryTerms(const Vec3& position, const Vec3& outward,
+                                              const Vec3& direction, const Material& m, int depth,
+                                              std::uint64_t& rays,
+                                              const Vec3& shadingOutward) const {
     // SPEC §7.2–7.4: the interface decides the rays and their weights; they are traced here.
     const InterfaceRays ir =
         interfaceRays(direction, outward, shadingOutward, m, data_.description.ior);
