@@ -65,7 +65,8 @@ install(TARGETS illum illum_shared EXPORT illumTargets
     INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES include/illum/illum.h ${PROJECT_BINARY_DIR}/generated/illum/version.h
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/illum)
-install(FILES src/illum/util/error.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/illum/util)
+install(FILES src/illum/util/error.h src/illum/util/enum_names.h
+    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/illum/util)
 install(FILES src/illum/math/vec.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/illum/math)
 install(FILES src/illum/shading/terms.h src/illum/shading/optics.h
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/illum/shading)
