@@ -6,13 +6,15 @@
 #include <map>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "illum/app/exit_codes.h"
 #include "illum/app/flag_values.h"
-#include "illum/output/breakdown_json.h"
 #include "illum/io/model_yaml.h"
 #include "illum/io/probe_yaml.h"
+#include "illum/output/breakdown_json.h"
 #include "illum/output/svg_plot.h"
+#include "illum/shading/terms.h"
 #include "illum/shading/validate.h"
 #include "illum/util/error.h"
 
@@ -45,11 +47,14 @@ CLI::App* addEvalCommand(CLI::App& app, EvalFlags& f) {
     cmd->add_option("--ip", f.ip,
                     "Light intensity Ip: S or R,G,B, once for every light or once per light "
                     "(default 1)");
-    cmd->add_option("--specular", f.specular, "Specular model: phong (R.V)^n or blinn (N.H)^n")
-        ->check(CLI::IsMember({"phong", "blinn"}));
+    cmd->add_option("--specular", f.specular,
+                    fmt::format("Specular model: {} (R.V)^n or {} (N.H)^n",
+                                nameOf(SpecularModel::phong), nameOf(SpecularModel::blinn)))
+        ->check(CLI::IsMember(namesOf<SpecularModel>()));
     cmd->add_option("--attenuation", f.attenuation,
-                    "Distance attenuation of positional lights: none|linear|quadratic|polynomial")
-        ->check(CLI::IsMember({"none", "linear", "quadratic", "polynomial"}));
+                    fmt::format("Distance attenuation of positional lights: {}",
+                                fmt::join(namesOf<AttenuationMode>(), "|")))
+        ->check(CLI::IsMember(namesOf<AttenuationMode>()));
     cmd->add_option("--kc", f.kc, "Polynomial attenuation constant kc (default 1)");
     cmd->add_option("--kl", f.kl, "Polynomial attenuation linear kl (default 0)");
     cmd->add_option("--kq", f.kq, "Polynomial attenuation quadratic kq (default 0)");
@@ -175,11 +180,12 @@ void applyFlags(const EvalFlags& f, Probe& probe) {
             probe.lights[i].intensity = parseRgb(f.ip[f.ip.size() == 1 ? 0 : i], "--ip");
     }
     const bool polynomialFlags = !f.kc.empty() || !f.kl.empty() || !f.kq.empty();
-    if (polynomialFlags && f.attenuation != "polynomial")
+    const std::string_view polynomial = nameOf(AttenuationMode::polynomial);
+    if (polynomialFlags && f.attenuation != polynomial)
         throw FlagError{!f.kc.empty()   ? "--kc"
                         : !f.kl.empty() ? "--kl"
                                         : "--kq",
-                        "only applies with --attenuation polynomial"};
+                        fmt::format("only applies with --attenuation {}", polynomial)};
     for (Light& light : probe.lights) {
         if (light.type == LightType::directional) continue;
         if (!f.attenuation.empty()) light.attenuation = yaml::parseAttenuation(f.attenuation);
@@ -231,19 +237,25 @@ std::string intensity(const Rgb& c) {
     return vec(c);
 }
 
-const char* attenuationFormula(const Light& light) {
-    if (light.type == LightType::directional) return "1 (directional)";
+// f_att's formula, then the light type or attenuation mode it comes from in parentheses.
+std::string attenuationFormula(const Light& light) {
+    if (light.type == LightType::directional) return fmt::format("1 ({})", nameOf(light.type));
+    const char* formula = "";
     switch (light.attenuation) {
         case AttenuationMode::none:
-            return "1 (none)";
+            formula = "1";
+            break;
         case AttenuationMode::linear:
-            return "1/d (linear)";
+            formula = "1/d";
+            break;
         case AttenuationMode::quadratic:
-            return "1/d^2 (quadratic)";
+            formula = "1/d^2";
+            break;
         case AttenuationMode::polynomial:
-            return "min(1, 1/(kc + kl d + kq d^2)) (polynomial)";
+            formula = "min(1, 1/(kc + kl d + kq d^2))";
+            break;
     }
-    return "";
+    return fmt::format("{} ({})", formula, nameOf(light.attenuation));
 }
 
 std::string pointTitle(const ProbePoint& p, std::size_t index) {
@@ -263,11 +275,11 @@ void printTable(const Probe& probe, const std::vector<PointResult>& results) {
             const Light& light = probe.lights[j];
             const LightTerms& t = r.lights[j];
             if (light.type == LightType::directional) {
-                fmt::print("  light {}: directional, travelling along {}\n", j + 1,
+                fmt::print("  light {}: {}, travelling along {}\n", j + 1, nameOf(light.type),
                            vec(light.direction));
             } else {
-                fmt::print("  light {}: {} at {}\n", j + 1,
-                           light.type == LightType::spot ? "spot" : "point", vec(light.position));
+                fmt::print("  light {}: {} at {}\n", j + 1, nameOf(light.type),
+                           vec(light.position));
             }
             fmt::print("    d = {}   f_att = {} = {}\n",
                        std::isfinite(t.distance) ? num(t.distance) : std::string("inf"),

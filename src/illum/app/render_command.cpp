@@ -12,9 +12,11 @@
 #include <thread>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "illum/app/exit_codes.h"
 #include "illum/app/scene_loading.h"
+#include "illum/image/aov.h"
 #include "illum/output/image_io.h"
 #include "illum/render/limits.h"
 #include "illum/render/renderer.h"
@@ -60,9 +62,9 @@ CLI::App* addRenderCommand(CLI::App& app, RenderFlags& f) {
         ->check(CLI::Range(1, 1024));
     cmd->add_flag("-q,--quiet", f.quiet, "No progress bar and no closing line");
     cmd->add_option("--aov", f.aovs,
-                    "Per-term images beside the main one, comma-separated: ambient, diffuse, "
-                    "specular, reflected, transmitted, normal, depth, s0, n_dot_l "
-                    "(out.png -> out.diffuse.exr, ...)");
+                    fmt::format("Per-term images beside the main one, comma-separated: {} "
+                                "(out.png -> out.diffuse.exr, ...)",
+                                fmt::join(namesOf<Aov>(), ", ")));
     cmd->add_option("--aov-format", f.aovFormat,
                     "Format of the AOV images: exr (default), png, pfm")
         ->check(CLI::IsMember({"exr", "png", "pfm"}));
@@ -171,11 +173,8 @@ int runRender(const RenderFlags& f) {
         for (std::string name; std::getline(list, name, ',');) {
             const auto aov = parseAov(name);
             if (!aov) {
-                fmt::print(stderr,
-                           "illum render: error: --aov: unknown AOV '{}' (expected ambient, "
-                           "diffuse, specular, reflected, transmitted, normal, depth, s0, "
-                           "n_dot_l)\n",
-                           name);
+                fmt::print(stderr, "illum render: error: --aov: unknown AOV '{}' (expected {})\n",
+                           name, fmt::join(namesOf<Aov>(), ", "));
                 return kExitUsage;
             }
             aovs.push_back(*aov);

@@ -23,15 +23,14 @@ void checkAt(const MapReader& map, const T& value) {
 
 AttenuationMode parseAttenuation(const std::string& name) {
     if (const auto mode = enumFromName<AttenuationMode>(name)) return *mode;
-    throw Error(
-        fmt::format("unknown attenuation '{}' (expected none, linear, quadratic or "
-                    "polynomial)",
-                    name));
+    throw Error(fmt::format("unknown attenuation '{}' (expected {})", name,
+                            nameList(namesOf<AttenuationMode>(), " or ")));
 }
 
 SpecularModel parseSpecularModel(const std::string& name) {
     if (const auto model = enumFromName<SpecularModel>(name)) return *model;
-    throw Error(fmt::format("unknown specular model '{}' (expected phong or blinn)", name));
+    throw Error(fmt::format("unknown specular model '{}' (expected {})", name,
+                            nameList(namesOf<SpecularModel>(), " or ")));
 }
 
 Material readMaterial(const YAML::Node& node, const Source& file,
@@ -65,15 +64,9 @@ Material readMaterial(const YAML::Node& node, const Source& file,
         m.transmissionColor = readRgb(map.get("transmission_color"), file);
     if (map.has("emission")) m.emission = readRgb(map.get("emission"), file);
     if (map.has("opacity")) m.opacity = readNumber(map.get("opacity"), file);
-    if (map.has("fresnel"))
-        m.fresnel = readChoice(map.get("fresnel"), file, {"none", "schlick"}) == "schlick"
-                        ? FresnelMode::schlick
-                        : FresnelMode::none;
+    if (map.has("fresnel")) m.fresnel = readEnum<FresnelMode>(map.get("fresnel"), file);
     if (map.has("specular_weight"))
-        m.specularWeight =
-            readChoice(map.get("specular_weight"), file, {"constant", "schlick"}) == "schlick"
-                ? SpecularWeight::schlick
-                : SpecularWeight::constant;
+        m.specularWeight = readEnum<SpecularWeight>(map.get("specular_weight"), file);
     checkAt(map, m);
     return m;
 }
@@ -81,34 +74,27 @@ Material readMaterial(const YAML::Node& node, const Source& file,
 Light readLight(const YAML::Node& node, const Source& file) {
     if (!node.IsMap()) fail(node, file, "a light must be a mapping");
     Light light;
-    const YAML::Node typeNode = node["type"];
-    const std::string type = typeNode ? readChoice(typeNode, file, {"point", "directional", "spot"})
-                                      : std::string("point");
+    if (const YAML::Node typeNode = node["type"]) light.type = readEnum<LightType>(typeNode, file);
     std::vector<std::string> allowed = {"type", "intensity"};
-    const char* what = "point light";
-    if (type == "point") {
-        light.type = LightType::point;
-        allowed.insert(allowed.end(), {"position", "attenuation", "kc", "kl", "kq"});
-    } else if (type == "directional") {
-        light.type = LightType::directional;
-        what = "directional light";
-        allowed.insert(allowed.end(), {"direction"});
-    } else {
-        light.type = LightType::spot;
-        what = "spot light";
-        allowed.insert(allowed.end(), {"position", "direction", "attenuation", "kc", "kl", "kq",
-                                       "cutoff", "exponent"});
+    switch (light.type) {
+        case LightType::point:
+            allowed.insert(allowed.end(), {"position", "attenuation", "kc", "kl", "kq"});
+            break;
+        case LightType::directional:
+            allowed.insert(allowed.end(), {"direction"});
+            break;
+        case LightType::spot:
+            allowed.insert(allowed.end(), {"position", "direction", "attenuation", "kc", "kl", "kq",
+                                           "cutoff", "exponent"});
+            break;
     }
-    const MapReader map(node, file, what, allowed);
+    const MapReader map(node, file, fmt::format("{} light", nameOf(light.type)), allowed);
     if (light.type != LightType::directional)
         light.position = readVec3(map.require("position"), file);
     if (light.type != LightType::point) light.direction = readVec3(map.require("direction"), file);
     if (map.has("intensity")) light.intensity = readRgb(map.get("intensity"), file);
-    if (map.has("attenuation")) {
-        const YAML::Node at = map.get("attenuation");
-        light.attenuation =
-            parseAttenuation(readChoice(at, file, {"none", "linear", "quadratic", "polynomial"}));
-    }
+    if (map.has("attenuation"))
+        light.attenuation = readEnum<AttenuationMode>(map.get("attenuation"), file);
     // kc, kl, kq describe the light even while another mode is chosen (a class flips modes
     // with --set lights.0.attenuation=...); only polynomial uses them.
     if (map.has("kc")) light.constant = readNumber(map.get("kc"), file);
@@ -124,9 +110,7 @@ Light readLight(const YAML::Node& node, const Source& file) {
 }
 
 void readModelOptions(const YAML::Node& node, const Source& file, ModelOptions& options) {
-    if (node["specular"])
-        options.specularModel =
-            parseSpecularModel(readChoice(node["specular"], file, {"phong", "blinn"}));
+    if (node["specular"]) options.specularModel = readEnum<SpecularModel>(node["specular"], file);
     if (const YAML::Node terms = node["terms"]) {
         if (!terms.IsSequence()) fail(terms, file, "terms must be a list, e.g. [ambient, diffuse]");
         options.ambient = options.diffuse = options.specular = false;

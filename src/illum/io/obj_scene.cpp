@@ -78,9 +78,11 @@ std::string objSceneText(const std::string& objPath, const ObjModel& model) {
                      vec(center), fovY);
     s += "ambient: 0.1\nbackground: [0.05, 0.055, 0.065]\n";
     s += "lights:\n";
-    s += fmt::format("  - {{type: point, position: {}, intensity: 0.75}}\n", vec(key));
-    s += fmt::format("  - {{type: point, position: {}, intensity: 0.35}}\n", vec(eye));
-    s += "model: {specular: blinn, viewer: local, shadows: true, max_depth: 5}\n";
+    const std::string_view point = nameOf(LightType::point);
+    s += fmt::format("  - {{type: {}, position: {}, intensity: 0.75}}\n", point, vec(key));
+    s += fmt::format("  - {{type: {}, position: {}, intensity: 0.35}}\n", point, vec(eye));
+    s += fmt::format("model: {{specular: {}, viewer: local, shadows: true, max_depth: 5}}\n",
+                     nameOf(SpecularModel::blinn));
     s += "materials:\n";
     s += "  illum-default: {ka: 1, kd: 0.72, ks: 0.25, n: 40, color: [0.85, 0.85, 0.82]}\n";
     for (const ObjMaterial& om : model.materials) {
@@ -95,7 +97,7 @@ std::string objSceneText(const std::string& objPath, const ObjModel& model) {
         if (m.ior != Material{}.ior) s += fmt::format(", ior: {}", m.ior);
         if (m.emission != Rgb(0.0)) s += fmt::format(", emission: {}", rgb(m.emission));
         if (m.opacity != 1.0) s += fmt::format(", opacity: {}", m.opacity);
-        if (m.fresnel == FresnelMode::schlick) s += ", fresnel: schlick";
+        if (m.fresnel != FresnelMode::none) s += fmt::format(", fresnel: {}", nameOf(m.fresnel));
         static constexpr const char* kMapKeys[5] = {"map_ka", "map_kd", "map_ks", "map_d",
                                                     "map_ke"};
         for (int i = 0; i < 5; ++i) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "illum/io/model_yaml.h"
 #include "illum/util/error.h"
 
 namespace illum {
@@ -88,6 +89,29 @@ TEST(ProbeYaml, LightAtAPointIsRejected) {
     EXPECT_EQ(diagnostic("points: [[0, 0, 0]]\nlights: [{position: [0, 0, 0]}]\n"
                          "viewer: {position: [0, 1, 1]}\n"),
               "probe.yaml:2:9: error: light 1 is at point 1 itself: L is undefined");
+}
+
+// The names of the flags' values, and the messages that list them, come from the enums' tables
+// in their order.
+TEST(ProbeYaml, NamesOfFlagValuesComeFromTheTables) {
+    EXPECT_EQ(yaml::parseAttenuation("polynomial"), AttenuationMode::polynomial);
+    EXPECT_EQ(yaml::parseSpecularModel("blinn"), SpecularModel::blinn);
+    const auto message = [](auto parse, const char* name) {
+        try {
+            parse(name);
+        } catch (const Error& e) {
+            return e.message();
+        }
+        return std::string();
+    };
+    EXPECT_EQ(message(yaml::parseAttenuation, "cubic"),
+              "unknown attenuation 'cubic' (expected none, linear, quadratic or polynomial)");
+    EXPECT_EQ(message(yaml::parseSpecularModel, "cook"),
+              "unknown specular model 'cook' (expected phong or blinn)");
+    EXPECT_EQ(yaml::nameList({"a", "b", "c"}), "a, b, c");
+    EXPECT_EQ(yaml::nameList({"a", "b", "c"}, " or "), "a, b or c");
+    EXPECT_EQ(yaml::nameList({"a"}, " or "), "a");
+    EXPECT_EQ(yaml::nameList({}, " or "), "");
 }
 
 }  // namespace

@@ -308,7 +308,7 @@ void readMeshObject(const YAML::Node& node, const std::string& type, SceneDescri
                              : finishedMesh(std::move(source.mesh), node, map, scene, file);
     if (map.has("transform")) object.transform = readTransform(map.get("transform"), file);
     object.transform = object.transform * source.placement;
-    if (map.has("shading")) object.shading = readShadingMode(map.get("shading"), file);
+    if (map.has("shading")) object.shading = readEnum<ShadingMode>(map.get("shading"), file);
     object.material = readMaterialRef(map, scene, file);
     const int fallback = readMaterialRef(map, scene, file, "default_material");
     assignGroupMaterials(object, source, fallback, scene);

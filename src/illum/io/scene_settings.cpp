@@ -20,12 +20,6 @@ constexpr int kMaxSamples = 1024;
 
 }  // namespace
 
-ShadingMode readShadingMode(const YAML::Node& node, const Source& file) {
-    const std::string mode = readChoice(node, file, {"flat", "gouraud", "phong"});
-    return mode == "flat" ? ShadingMode::flat
-                          : (mode == "gouraud" ? ShadingMode::gouraud : ShadingMode::phong);
-}
-
 CameraDescription readCamera(const YAML::Node& node, const Source& file) {
     const YAML::Node typeNode = node.IsMap() ? node["type"] : YAML::Node();
     const std::string type =
@@ -61,7 +55,7 @@ void readModel(const YAML::Node& node, SceneDescription& scene, const Source& fi
     const MapReader map(node, file, "model",
                         {"specular", "viewer", "terms", "shadows", "max_depth", "shading"});
     readModelOptions(node, file, scene.model);
-    if (map.has("shading")) scene.shading = readShadingMode(map.get("shading"), file);
+    if (map.has("shading")) scene.shading = readEnum<ShadingMode>(map.get("shading"), file);
     if (map.has("viewer"))
         scene.infiniteViewer =
             readChoice(map.get("viewer"), file, {"local", "infinite"}) == "infinite";
@@ -90,10 +84,7 @@ OutputSettings readOutput(const YAML::Node& node, const Source& file) {
                 fmt::format("samples must be a square k*k in [1, {}] (1, 4, 9, 16, ...), got {}",
                             kMaxSamples, out.samples));
     }
-    if (map.has("encoding"))
-        out.encoding = readChoice(map.get("encoding"), file, {"srgb", "linear"}) == "linear"
-                           ? Encoding::linear
-                           : Encoding::srgb;
+    if (map.has("encoding")) out.encoding = readEnum<Encoding>(map.get("encoding"), file);
     return out;
 }
 

@@ -29,9 +29,6 @@ int materialIndex(const SceneDescription& scene, const std::string& name);
 ObjectDescription readObject(const YAML::Node& node, SceneDescription& scene,
                              const yaml::Source& file);
 
-/// flat | gouraud | phong.
-ShadingMode readShadingMode(const YAML::Node& node, const yaml::Source& file);
-
 CameraDescription readCamera(const YAML::Node& node, const yaml::Source& file);
 /// The `model` mapping into `scene` (its options, shading, viewer, shadows, max_depth).
 void readModel(const YAML::Node& node, SceneDescription& scene, const yaml::Source& file);

@@ -249,4 +249,13 @@ std::string readChoice(const YAML::Node& node, const Source& file,
          fmt::format("unknown value '{}' (expected one of: {})", value, fmt::join(choices, ", ")));
 }
 
+std::string nameList(const std::vector<std::string>& names, std::string_view last) {
+    std::string list;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        if (i > 0) list += i + 1 == names.size() ? last : std::string_view(", ");
+        list += names[i];
+    }
+    return list;
+}
+
 }  // namespace illum::yaml

@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "illum/math/vec.h"
+#include "illum/util/enum_names.h"
 #include "illum/util/error.h"
 
 namespace illum::yaml {
@@ -82,5 +83,15 @@ Rgb readRgb(const YAML::Node& node, const Source& file);
 /// One of `choices`, with "did you mean" on a near miss.
 std::string readChoice(const YAML::Node& node, const Source& file,
                        const std::vector<std::string>& choices);
+/// One of the names of E's table (util/enum_names.h), as readChoice reads them (the
+/// message lists them in the table's order).
+template <typename E>
+E readEnum(const YAML::Node& node, const Source& file) {
+    return *enumFromName<E>(readChoice(node, file, namesOf<E>()));
+}
+
+/// `names` as a message lists them: "a, b, c", or with `last` before the last one
+/// ("a, b or c" for " or ").
+std::string nameList(const std::vector<std::string>& names, std::string_view last = ", ");
 
 }  // namespace illum::yaml

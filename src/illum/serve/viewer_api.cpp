@@ -12,9 +12,9 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
-#include "illum/output/image_io.h"
-#include "illum/io/model_yaml.h"
 #include "illum/io/scene_yaml.h"
+#include "illum/io/yaml_reader.h"
+#include "illum/output/image_io.h"
 #include "illum/render/renderer.h"
 #include "illum/scene/scene.h"
 #include "illum/scene/scene_data.h"
@@ -117,8 +117,6 @@ json describe(const Scene& scene) {
         center = 0.5 * (g.lo + g.hi);
         radius = std::max(0.5 * glm::length(g.hi - g.lo), 1e-6);
     }
-    json aovs = json::array();
-    for (Aov a : kAllAovs) aovs.push_back(aovName(a));
     json warnings = json::array();
     for (const Warning& w : d.warnings) warnings.push_back(toString(w));
     return {{"name", d.name},
@@ -127,7 +125,7 @@ json describe(const Scene& scene) {
             {"ambient", rgb(d.ambient)},
             {"background", rgb(d.background)},
             {"model",
-             {{"specular", d.model.specularModel == SpecularModel::blinn ? "blinn" : "phong"},
+             {{"specular", std::string(nameOf(d.model.specularModel))},
               {"viewer", d.infiniteViewer ? "infinite" : "local"},
               {"shading", std::string(nameOf(d.shading))},
               {"terms", std::move(terms)},
@@ -145,12 +143,12 @@ json describe(const Scene& scene) {
              {{"width", d.output.width},
               {"height", d.output.height},
               {"samples", d.output.samples},
-              {"encoding", d.output.encoding == Encoding::srgb ? "srgb" : "linear"}}},
+              {"encoding", std::string(nameOf(d.output.encoding))}}},
             {"bounds", {{"center", vec(center)}, {"radius", radius}}},
             {"meshes",
              std::any_of(d.objects.begin(), d.objects.end(),
                          [](const ObjectDescription& o) { return o.type == ObjectType::mesh; })},
-            {"aovs", std::move(aovs)},
+            {"aovs", namesOf<Aov>()},
             {"warnings", std::move(warnings)}};
 }
 
@@ -225,13 +223,14 @@ ViewerApi::Request ViewerApi::parse(const std::string& body, bool image, bool pi
         if (const auto it = request.find("view"); it != request.end()) {
             if (!it->is_string()) refuse(400, "'view' must be a string", "view");
             r.view = it->get<std::string>();
-            if (r.view != "image" && !parseAov(r.view))
+            if (r.view != "image" && !parseAov(r.view)) {
+                std::vector<std::string> views = namesOf<Aov>();
+                views.insert(views.begin(), "image");
                 refuse(400,
-                       fmt::format("unknown view '{}' (expected image, ambient, diffuse, "
-                                   "specular, reflected, transmitted, normal, depth, s0 or "
-                                   "n_dot_l)",
-                                   r.view),
+                       fmt::format("unknown view '{}' (expected {})", r.view,
+                                   yaml::nameList(views, " or ")),
                        "view");
+            }
         }
         if (const auto it = request.find("channel"); it != request.end()) {
             if (!it->is_string() || it->get<std::string>().size() > 64)
