@@ -13,7 +13,7 @@ const state = {
   good: new Map(),      // the edits of the last image that rendered
   view: 'image',
   lastFull: null,       // {blob, width, height, view} of the last full image
-  shown: null,          // {width, height, preview} of the image on screen
+  shown: null,          // {width, height, preview, srgb} of the image on screen
   pixel: null,          // the explained pixel {x, y}
   roundTrips: [],       // ms from request sent to image decoded, previews and full
 };
@@ -114,7 +114,9 @@ async function start(kind) {
                             server: ['Scene', 'Render', 'Encode'].reduce(
                               (sum, k) => sum + Number(res.headers.get(`X-Illum-${k}-Ms`)), 0) });
     state.good = new Map(sent);
-    state.shown = { width: size.width, height: size.height, preview: kind === 'preview' };
+    // The server says how the pixels are encoded (an AOV's may differ from the scene's).
+    state.shown = { width: size.width, height: size.height, preview: kind === 'preview',
+                    srgb: res.headers.get('X-Illum-Encoding') === 'srgb' };
     if (kind !== 'preview')
       state.lastFull = { blob, width: size.width, height: size.height, view: state.view };
     $('status').textContent =
@@ -320,9 +322,11 @@ function buildControls(scene) {
          (v) => setEdit('output.samples', Number(v), 'full'));
 
   const model = section('Model', root, true);
-  choice(model, 'specular', 'model.specular', scene.model.specular, ['phong', 'blinn']);
+  // The names of every choice come from the server (the enums' tables): none is spelled here.
+  const options = scene.options;
+  choice(model, 'specular', 'model.specular', scene.model.specular, options.specular);
   choice(model, 'viewer', 'model.viewer', scene.model.viewer, ['local', 'infinite']);
-  choice(model, 'shading', 'model.shading', scene.model.shading, ['flat', 'gouraud', 'phong']);
+  choice(model, 'shading', 'model.shading', scene.model.shading, options.shading);
   const terms = {};
   const sendTerms = () =>
     setEdit('model.terms', ['ambient', 'diffuse', 'specular'].filter((t) => terms[t].checked), 'full');
@@ -357,9 +361,8 @@ function buildControls(scene) {
       send: (v) => { strength = v; return tint.map((x) => Number((x * v).toFixed(5))); },
     });
     colour(box, 'colour', `${l.path}.intensity`, tint, (rgb, kind) => { tint = rgb; sendIntensity(kind); });
-    if (l.type !== 'directional') {
-      choice(box, 'f_att', `${l.path}.attenuation`, l.attenuation,
-             ['none', 'linear', 'quadratic', 'polynomial']);
+    if (l.position) {  // distance attenuation: for the lights that have a position
+      choice(box, 'f_att', `${l.path}.attenuation`, l.attenuation, options.attenuation);
       slider(box, 'kc (c1)', `${l.path}.kc`, l.kc, { min: 0, max: 4 });
       slider(box, 'kl (c2)', `${l.path}.kl`, l.kl, { min: 0, max: 1 });
       slider(box, 'kq (c3)', `${l.path}.kq`, l.kq, { min: 0, max: 0.5 });
@@ -545,12 +548,9 @@ function plotRow(v) {
   const w = canvas.width, h = canvas.height;
   const row = Math.min(h - 1, Math.floor(v * h));
   const data = canvas.getContext('2d').getImageData(0, row, w, 1).data;
-  const srgb = state.scene.output.encoding === 'srgb' && state.view === 'image';
-  const decode = (c) => {
-    const s = c / 255;
-    if (!srgb) return s;
-    return s <= 0.04045 ? s / 12.92 : ((s + 0.055) / 1.055) ** 2.4;
-  };
+  // sRGB decoded by the server's table (image/srgb.h), 8-bit code -> linear.
+  const table = state.scene.srgb_to_linear;
+  const decode = state.shown?.srgb ? (c) => table[c] : (c) => c / 255;
   const values = [];
   for (let i = 0; i < w; ++i)
     values.push(0.2126 * decode(data[4 * i]) + 0.7152 * decode(data[4 * i + 1]) +
@@ -613,7 +613,7 @@ async function main() {
   state.scene = await res.json();
   $('scene-name').textContent = state.scene.name;
   const view = $('view');
-  for (const a of state.scene.aovs) view.append(new Option(a, a));
+  for (const a of state.scene.options.aovs) view.append(new Option(a, a));
   view.addEventListener('change', () => { state.view = view.value; schedule('full'); });
   $('reset-camera').addEventListener('click', () => {
     state.edits.delete('camera.eye');

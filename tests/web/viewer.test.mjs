@@ -187,3 +187,31 @@ test('orbiting moves the camera and keeps the highlight edits', async () => {
   assert.equal(eye.length, 3);
   assert.ok(await page.evaluate(() => window.illum.good.has('materials.n27-ks050.n')));
 });
+
+test('the choices are the lists /api/scene sends', async () => {
+  const options = await page.evaluate(() => window.illum.scene.options);
+  const values = (selector) =>
+    page.locator(selector).evaluate((s) => [...s.options].map((o) => o.value));
+  assert.deepEqual(options.shading, ['flat', 'gouraud', 'phong']);
+  assert.deepEqual(await values('#view'), ['image', ...options.aovs]);
+  assert.deepEqual(await values('[data-path="model.specular"] select'), options.specular);
+  assert.deepEqual(await values('[data-path="model.shading"] select'), options.shading);
+  assert.deepEqual(await values('[data-path="lights.0.attenuation"] select'), options.attenuation);
+});
+
+test('the row plot decodes sRGB pixels with the table /api/scene sends', async () => {
+  // The grid is linear; an sRGB image, through an edit (the page sends its edits whole).
+  await page.evaluate(() => window.illum.edits.set('output.encoding', 'srgb'));
+  await slide('model.max_depth', 500);
+  await clickPixel(301, 230);
+  const profile = await page.evaluate(() => window.illum.rowProfile);
+  const table = await page.evaluate(() => window.illum.scene.srgb_to_linear);
+  const { w, data } = await pixels();
+  assert.equal(profile.length, w);
+  for (let x = 0; x < w; ++x) {
+    const i = 4 * (230 * w + x);
+    const expected = 0.2126 * table[data[i]] + 0.7152 * table[data[i + 1]] +
+                     0.0722 * table[data[i + 2]];
+    assert.ok(Math.abs(profile[x] - expected) < 1e-12, `x = ${x}: ${profile[x]} vs ${expected}`);
+  }
+});

@@ -12,6 +12,8 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
+#include "illum/image/aov.h"
+#include "illum/image/srgb.h"
 #include "illum/io/scene_yaml.h"
 #include "illum/io/yaml_reader.h"
 #include "illum/output/image_io.h"
@@ -58,6 +60,17 @@ ApiReply jsonReply(int status, const json& body) {
 
 json rgb(const Rgb& c) { return json::array({c.r, c.g, c.b}); }
 json vec(const Vec3& v) { return json::array({v.x, v.y, v.z}); }
+
+// The names each choice of the page offers, from the enums' tables (util/enum_names.h), in
+// their order: the page spells none of them.
+json options() {
+    return {{"specular", namesOf<SpecularModel>()},
+            {"shading", namesOf<ShadingMode>()},
+            {"attenuation", namesOf<AttenuationMode>()},
+            {"light_types", namesOf<LightType>()},
+            {"aovs", namesOf<Aov>()},
+            {"encoding", namesOf<Encoding>()}};
+}
 
 // The scene as the page's controls need it: every value with the path `--set` reaches it by.
 json describe(const Scene& scene) {
@@ -148,7 +161,8 @@ json describe(const Scene& scene) {
             {"meshes",
              std::any_of(d.objects.begin(), d.objects.end(),
                          [](const ObjectDescription& o) { return o.type == ObjectType::mesh; })},
-            {"aovs", namesOf<Aov>()},
+            {"options", options()},
+            {"srgb_to_linear", srgbDecodeTable()},
             {"warnings", std::move(warnings)}};
 }
 
@@ -402,6 +416,9 @@ ApiReply ViewerApi::renderRequest(const Request& request) {
     const double encodeMs = ms(encoding0);
     r.headers = {
         {"X-Illum-Render-Ms", fmt::format("{:.2f}", 1e3 * stats.seconds)},
+        // How the pixels are encoded (an AOV's may differ from the scene's), for the page's
+        // row plot, which decodes them with srgb_to_linear.
+        {"X-Illum-Encoding", std::string(nameOf(encoding))},
         {"X-Illum-Scene-Ms", fmt::format("{:.2f}", sceneMs)},
         {"X-Illum-Encode-Ms", fmt::format("{:.2f}", encodeMs)},
         {"X-Illum-Width", std::to_string(width)},

@@ -15,8 +15,8 @@
 
 #include <gtest/gtest.h>
 
-#include "illum/output/image_io.h"
 #include "illum/io/scene_yaml.h"
+#include "illum/output/image_io.h"
 #include "illum/render/explain.h"
 #include "illum/render/renderer.h"
 #include "illum/serve/server.h"
@@ -52,8 +52,48 @@ TEST(ViewerApi, SceneListsEveryControlWithItsPath) {
     EXPECT_EQ(scene["model"]["specular"], "phong");
     EXPECT_EQ(scene["output"]["width"], 1920);
     EXPECT_TRUE(scene["depth_cue"].is_null());
-    EXPECT_EQ(scene["aovs"].size(), 9u);
     EXPECT_GT(scene["bounds"]["radius"].get<double>(), 1.0);
+}
+
+TEST(ViewerApi, SceneSendsTheChoicesAndTheSrgbDecoding) {
+    ViewerApi api(SceneDocument::lecture());
+    const json scene = json::parse(api.scene().body);
+    // The names the page offers, in the order the scene format lists them.
+    const json& o = scene["options"];
+    EXPECT_EQ(o["specular"], json({"phong", "blinn"}));
+    EXPECT_EQ(o["shading"], json({"flat", "gouraud", "phong"}));
+    EXPECT_EQ(o["attenuation"], json({"none", "linear", "quadratic", "polynomial"}));
+    EXPECT_EQ(o["light_types"], json({"point", "directional", "spot"}));
+    EXPECT_EQ(o["aovs"], json({"ambient", "diffuse", "specular", "reflected", "transmitted",
+                               "normal", "depth", "s0", "n_dot_l"}));
+    EXPECT_EQ(o["encoding"], json({"srgb", "linear"}));
+    EXPECT_FALSE(scene.contains("aovs"));  // only under options
+    // 8-bit code → linear, docs/model.md §9.4: s/12.92 up to s = 0.04045, else
+    // ((s + 0.055)/1.055)^2.4.
+    const json& table = scene["srgb_to_linear"];
+    ASSERT_EQ(table.size(), 256u);
+    EXPECT_EQ(table[0].get<double>(), 0.0);
+    EXPECT_NEAR(table[10].get<double>(), (10.0 / 255.0) / 12.92, 1e-7);  // 0.0030353
+    EXPECT_NEAR(table[128].get<double>(), 0.2158605, 1e-6);              // (0.527925)^2.4
+    EXPECT_NEAR(table[255].get<double>(), 1.0, 1e-7);
+}
+
+TEST(ViewerApi, RenderSaysHowItsPixelsAreEncoded) {
+    ViewerApi api(SceneDocument::lecture());
+    const auto encoding = [&](const json& edits, const char* extra) {
+        const ApiReply r = api.render(request(edits, 32, 18, extra));
+        EXPECT_EQ(r.status, 200) << r.body;
+        for (const auto& [name, value] : r.headers)
+            if (name == "X-Illum-Encoding") return value;
+        return std::string("(none)");
+    };
+    const json srgb = json::array({json::array({"output.encoding", "srgb"})});
+    EXPECT_EQ(encoding(json::array(), nullptr), "linear");  // the grid's output.encoding
+    EXPECT_EQ(encoding(srgb, nullptr), "srgb");
+    EXPECT_EQ(encoding(srgb, R"({"view": "specular"})"), "srgb");
+    // As --aov-format png writes them: normal, depth, s0 and n_dot_l linear.
+    EXPECT_EQ(encoding(srgb, R"({"view": "normal"})"), "linear");
+    EXPECT_EQ(encoding(srgb, R"({"view": "n_dot_l", "format": "rgba"})"), "linear");
 }
 
 TEST(ViewerApi, RenderIsTheCommandLinesPngAndMaterialEditsKeepTheBvh) {
