@@ -10,8 +10,8 @@
 #include "illum/app/exit_codes.h"
 #include "illum/app/scene_loading.h"
 #include "illum/output/breakdown_json.h"
-#include "illum/render/explain.h"
 #include "illum/output/explain_format.h"
+#include "illum/render/explain.h"
 
 namespace illum::app {
 

@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 
 #include "illum/io/pfm_reader.h"
-#include "illum/output/image_io.h"
 #include "illum/io/scene_yaml.h"
+#include "illum/output/image_io.h"
 #include "illum/render/renderer.h"
 #include "illum/testing/png.h"
 #include "illum/testing/run_command.h"
