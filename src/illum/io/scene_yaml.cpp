@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // The scene reader's top level (scene_yaml.h): the scene mapping's keys in order, the
 // materials with their textures, and the entry points for files, text and generated
-// defaults under an overlay. Objects are read in scene_objects.cpp, the camera, model and
-// output in scene_settings.cpp, overrides and export in scene_overrides.cpp.
+// defaults under an overlay. Objects are read in scene_yaml_objects.cpp, the camera, model and
+// output in scene_yaml_settings.cpp, overrides and export in scene_yaml_overrides.cpp.
 
 #include "illum/io/scene_yaml.h"
 

@@ -2,8 +2,8 @@
 #pragma once
 
 // The pieces of the scene reader (an internal header of the io layer), shared by its files:
-// scene_objects.cpp (objects and shapes), scene_settings.cpp (camera, model, output),
-// scene_overrides.cpp (--set, defaults under an overlay, export) and scene_yaml.cpp (the
+// scene_yaml_objects.cpp (objects and shapes), scene_yaml_settings.cpp (camera, model, output),
+// scene_yaml_overrides.cpp (--set, defaults under an overlay, export) and scene_yaml.cpp (the
 // top-level loader, scene_yaml.h).
 
 #include <string>

@@ -4,9 +4,9 @@ set(ILLUM_IO_SOURCES
     illum/io/model_yaml.cpp
     illum/io/probe_yaml.cpp
     illum/io/scene_yaml.cpp
-    illum/io/scene_objects.cpp
-    illum/io/scene_settings.cpp
-    illum/io/scene_overrides.cpp
+    illum/io/scene_yaml_objects.cpp
+    illum/io/scene_yaml_settings.cpp
+    illum/io/scene_yaml_overrides.cpp
     illum/io/obj_reader.cpp
     illum/io/obj_tokenizer.cpp
     illum/io/obj_statements.cpp
