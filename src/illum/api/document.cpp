@@ -4,12 +4,12 @@
 #include <fmt/format.h>
 
 #include "illum/illum.h"
-#include "illum/output/breakdown_json.h"
 #include "illum/io/obj_scene.h"
 #include "illum/io/probe_yaml.h"
 #include "illum/io/scene_yaml.h"
-#include "illum/render/explain.h"
+#include "illum/output/breakdown_json.h"
 #include "illum/output/explain_format.h"
+#include "illum/render/explain.h"
 #include "illum/render/renderer.h"
 #include "illum/scene/scene.h"
 

@@ -1,7 +1,7 @@
 #pragma once
 
 // `illum eval` probe files: points on a surface, one material, lights, a viewer, and an
-// optional sweep (docs/model.md, "Probe files").
+// optional sweep (docs/model.md §10.4).
 
 #include <string>
 

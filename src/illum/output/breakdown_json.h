@@ -1,7 +1,7 @@
 #pragma once
 
 // The shading breakdown as JSON, the one shape shared by `illum eval --json`, `illum explain
-// --json` and the viewer's API (docs/model.md, "JSON output").
+// --json` and the viewer's API (docs/model.md §10.1).
 
 #include <string>
 

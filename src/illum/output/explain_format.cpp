@@ -73,6 +73,13 @@ std::string attenuationLine(const Light& light, const LightTerms& t) {
     return s + " = " + num(t.attenuation);
 }
 
+// The closing lines: the renderer's linear value and its 8-bit code in the scene's encoding.
+std::string finalLines(const SceneDescription& d, const PixelExplanation& e) {
+    return fmt::format("final (linear, as rendered) = {}\n8-bit ({}) = ({}, {}, {})\n",
+                       vec(e.final), nameOf(d.output.encoding), e.final8[0], e.final8[1],
+                       e.final8[2]);
+}
+
 void printSecondary(std::string& out, const SceneDescription& d, const PixelExplanation& e,
                     const Material& m);
 
@@ -88,10 +95,7 @@ void printText(std::string& out, const SceneDescription& d, const PixelExplanati
         else
             out += fmt::format("no hit: the ray leaves the scene and gets the background {}\n",
                                vec(d.background));
-        out += fmt::format("final (linear, as rendered) = {}\n", vec(e.final));
-        out += fmt::format("8-bit ({}) = ({}, {}, {})\n",
-                           d.output.encoding == Encoding::srgb ? "srgb" : "linear", e.final8[0],
-                           e.final8[1], e.final8[2]);
+        out += finalLines(d, e);
         return;
     }
     const ObjectDescription& o = d.objects[e.object];
@@ -266,10 +270,7 @@ void printSecondary(std::string& out, const SceneDescription& d, const PixelExpl
                                num(s0), num(e.composite[c]), num(1.0 - s0), num(cue.color[c]),
                                num(e.afterDepthCue[c]));
     }
-    out += fmt::format("final (linear, as rendered) = {}\n", vec(e.final));
-    out += fmt::format("8-bit ({}) = ({}, {}, {})\n",
-                       d.output.encoding == Encoding::srgb ? "srgb" : "linear", e.final8[0],
-                       e.final8[1], e.final8[2]);
+    out += finalLines(d, e);
 }
 
 }  // namespace
@@ -282,7 +283,7 @@ nlohmann::json explanationJson(const SceneDescription& d, const PixelExplanation
     j["hit"] = e.hit;
     j["final"] = toJson(e.final);
     j["final_8bit"] = {e.final8[0], e.final8[1], e.final8[2]};
-    j["encoding"] = d.output.encoding == Encoding::srgb ? "srgb" : "linear";
+    j["encoding"] = std::string(nameOf(d.output.encoding));
     if (!e.hit) {
         j["miss_color"] = toJson(d.depthCue ? d.depthCue->color : d.background);
         return j;
