@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Benchmarks: in-process timings (Google Benchmark) and the side-by-side peer comparison
 # (bench/run-s1.sh) described in bench/README.md.
 find_package(benchmark REQUIRED)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // What the OSMesa (llvmpipe) peers share: shader compilation and the PNG writer (the same

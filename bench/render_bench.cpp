@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // In-process render timings (Google Benchmark): scene S1 of bench/README.md, "Scenes", the
 // lecture's sphere grid, at 1920×1080 with 1 and 4 samples per pixel, and the 8-bit/PNG stage
 // alone; scene S2 (a 1,000,000-triangle mesh) loaded, built and rendered, from the files make_s2

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Scene S1 of bench/README.md, "Scenes" (the lecture's sphere grid) for POV-Ray 3.7, the peer in run-s1.sh.
 // Phong highlights (phong ks, phong_size n), ambient 0.1 with ambient light 1, diffuse 0.45,
 // one white point light (not `shadowless`: such lights make no highlights); +Q3 skips shadow

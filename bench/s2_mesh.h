@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Scene S2 of bench/README.md, "Scenes": a bumpy tube around a (2,3) torus knot, 2000 × 250 quads

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The viewer's round trip for a slider move (issue #7): `illum serve` on the sphere grid at
 // 960×540, 1 sample; the page's own clock from the request sent to the image decoded, over
 // MOVES slider moves of one material's n, each waiting for its image. Prints the median, the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Writes OUTPUT, a C++ source holding the files in FILES (a ;-list of paths) as byte arrays
 # for illum/serve/web_assets.h. Run at build time: cmake -DOUTPUT=... -DFILES=... -P this.
 set(body "")

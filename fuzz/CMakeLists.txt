@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # libFuzzer targets (fuzz/README.md): built by the `asan` preset with Debian's clang-14 and
 # libclang-rt-14-dev; the library is compiled with -fsanitize=fuzzer-no-link next to ASan and
 # UBSan (ILLUM_SANITIZE), each target links libFuzzer's main.

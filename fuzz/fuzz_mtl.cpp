@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: any bytes as an MTL library.
 #include <cstddef>
 #include <cstdint>

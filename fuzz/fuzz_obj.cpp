@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: any bytes as an OBJ file (and the normals it then needs); must end in a
 // model or an illum::Error, never a crash, a hang or a sanitizer report.
 #include <cstddef>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: any bytes as an `illum eval` probe file, evaluated (sweeps included).
 #include <cstddef>
 #include <cstdint>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: any bytes as a scene file, built and rendered at 8×6 (so that shading
 // sees whatever the loader accepted); no output pixel may be NaN.
 #include <cmath>

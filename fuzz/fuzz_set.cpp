@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: any bytes as `--set` overrides (one per line) on the lecture's sphere
 // grid, then built; errors must name the override.
 #include <cstddef>

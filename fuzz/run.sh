@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Runs each libFuzzer target for SECONDS on its seed corpus (fuzz/README.md): CI's short bounded
 # run (scripts/setup.sh test) or a long local one. Seeds: the examples, the bad-input corpus and
 # fuzz/seeds/<target>. A finding is copied to BUILD_DIR/fuzz-findings and fails the run.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The Python module `illum` (pybind11, NumPy): a package of python/illum/__init__.py over the
 # compiled _illum, built into ${PROJECT_BINARY_DIR}/python (importable from the build tree
 # with PYTHONPATH) and installed with the library. Built when Python and pybind11 are found.

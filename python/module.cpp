@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The compiled half of the Python module `illum` (python/illum/__init__.py is the other):
 // SceneDocument with NumPy float32 images that share the renderer's buffer, the explanations
 // and `illum eval` as JSON text, illum::Error as illum.Error. Rendering releases the GIL.

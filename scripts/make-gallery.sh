@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Renders every lecture scene (and the variants the lecture compares) into
 # examples/lecture/gallery/, for the gallery in examples/lecture/README.md.
 #   scripts/make-gallery.sh [PATH_TO_ILLUM]

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # One-stop set-up for a fresh Debian 12 machine: installs the project's Debian packages (only
 # those missing), configures and builds, then runs the main job or the whole test suite.
 #

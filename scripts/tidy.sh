@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # clang-tidy over the project's own sources, using the compile database of build dir $1.
 # Exits non-zero on any finding (.clang-tidy sets WarningsAsErrors).
 set -euo pipefail

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 configure_file(illum/version.h.in ${PROJECT_BINARY_DIR}/generated/illum/version.h @ONLY)
 # The lecture's sphere grid, embedded so that `illum render` with no scene renders it.
 set(ILLUM_DEFAULT_SCENE_FILE ${PROJECT_SOURCE_DIR}/examples/lecture/phong-grid.yaml)

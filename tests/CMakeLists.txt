@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Unit tests sit beside the code as *_test.cpp and link only into this binary. CI builds them
 # in the asan preset (they run there under ASan + UBSan) and not again in the ci preset.
 option(ILLUM_BUILD_UNIT_TESTS "Build and run the gtest unit tests (illum_tests)" ON)

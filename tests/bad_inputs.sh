@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Every file of tests/bad-inputs/ through the command line (`illum eval --json` for
 # probe-json-*, `illum eval` for probe-*, else `illum render`): its exit code and first line of messages exactly as EXPECTED lists them
 # (file, exit code, message, tab-separated); never a crash (a signal) or a hang (20 s), and

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # `cmake --install` into a scratch prefix, then what a user outside the tree does with it:
 # build examples/cpp against the CMake package, build it again with pkg-config, run both,
 # import the Python module from the prefix, and find the man page and bash completion.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # tests/layers.sh BUILD_DIR FROM:TO:VERDICT:HEADER...: builds every layer probe of
 # tests/CMakeLists.txt in one go (ninja -k 0). A probe whose verdict is "fails" (layer FROM
 # including a header of a layer it does not link) must fail to compile, because the header is

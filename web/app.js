@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The viewer's page: controls generated from /api/scene, every edit kept as an override
 // ("path", value) and sent whole with each request (docs/serve.md). During a drag the page
 // asks for a preview (at most 960×540, 1 sample); when the control is let go, the full image.

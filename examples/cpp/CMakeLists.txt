@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # A program outside illum's tree, built against the installed package:
 #   cmake -S examples/cpp -B build-example -DCMAKE_PREFIX_PATH=/where/illum/is/installed
 #   cmake --build build-example && build-example/lecture_grid grid.pfm

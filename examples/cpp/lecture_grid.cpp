@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Renders the lecture's sphere grid and prints why one pixel of its n = 27 highlight has its
 // colour. Build: see CMakeLists.txt beside this file.
 #include <cstdio>

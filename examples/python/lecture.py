@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The lecture's sphere grid from Python, and a row profile through its middle row of
 highlights: how wide the highlight is against n.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // The one include for programs that use illum as a library (docs/library.md): load a scene

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """illum from Python: the lecture's local illumination models, rendered with NumPy.
 
     import illum

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The Python module against the command line: the same floats, the same explanations and
 evaluations, errors as exceptions with their positions, and the GIL released while rendering.
 Run by ctest (python.pytest) with PYTHONPATH at the build tree's module and ILLUM_CLI at the

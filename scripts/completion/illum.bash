@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # bash completion for illum (installed as share/bash-completion/completions/illum).
 _illum() {
     local cur prev words cword

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // End-to-end tests of `illum serve`: playwright-core (tests/web/package.json) drives Debian's
 // chromium, never a downloaded browser. Run by ctest as web.viewer with ILLUM_CLI set.
 //   ILLUM_CLI=build/dev/illum node --test tests/web/viewer.test.mjs

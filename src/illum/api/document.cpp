@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The library's facade (include/illum/illum.h) over the scene loaders, the renderer and
 // the explanations.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The library facade (include/illum/illum.h) against the renderer it wraps.
 
 #include <nlohmann/json.hpp>

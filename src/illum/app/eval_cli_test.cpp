@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `illum eval` end to end: the JSON it prints and its error exits.
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // `illum eval`: the model at points given by hand, the lecture's exercise as a command.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // `illum explain`: why one pixel has its colour, every term with its numbers.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Values written on the command line: "X,Y,Z", a scalar or "R,G,B", "A:B" ranges.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `illum render` end to end: outputs, exit codes, and that nothing is written on errors.
 
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "illum/app/render_command.h"
 
 #include <unistd.h>

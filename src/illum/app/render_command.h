@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // `illum render`: a scene file (or the embedded sphere grid) to an image.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Loading the scene a command names, with its overrides, reporting errors with exit codes.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // The per-term images (AOVs) a render can make besides the colour, and their names.

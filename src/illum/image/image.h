@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // An image of linear float RGB, row-major from the top-left pixel.

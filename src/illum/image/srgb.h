@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // The sRGB transfer function (IEC 61966-2-1), written once: encoding linear intensity into

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // The lecture's model in YAML: materials, lights, model options and depth cueing, shared by

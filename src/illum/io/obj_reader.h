@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Wavefront OBJ meshes and their MTL materials (docs/obj-mtl.md). The OBJ reader is the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // OBJ and MTL files written by hand: every mapped key, the triangulation and index forms, and
 // each failure the reader must report with its position.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // The scene `illum render model.obj` renders without a scene file (docs/obj-mtl.md): the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // `illum eval` probe files: points on a surface, one material, lights, a viewer, and an

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Scene files (docs/scene-format.md): YAML into a validated SceneDescription, with

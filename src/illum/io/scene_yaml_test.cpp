@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "illum/io/scene_yaml.h"
 
 #include <cmath>

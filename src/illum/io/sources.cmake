@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The readers' sources (the io layer, src/CMakeLists.txt).
 set(ILLUM_IO_SOURCES
     illum/io/yaml_reader.cpp

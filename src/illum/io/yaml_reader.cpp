@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "illum/io/yaml_reader.h"
 
 #include "illum/util/file_text.h"

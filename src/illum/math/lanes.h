@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Four float lanes (one SSE register, the x86-64 baseline: no -march flag needed) for the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // The shading breakdown as JSON, the one shape shared by `illum eval --json`, `illum explain

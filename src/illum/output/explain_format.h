@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // A pixel's explanation as `illum explain` prints it: text in the lecture's notation with the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "illum/output/image_io.h"
 
 #include <unistd.h>

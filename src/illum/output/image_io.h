@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Writing images: .png (8-bit, clamped, sRGB or linear), .exr (OpenEXR, float) and .pfm

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // A small SVG line plot, written by the project: series of (x, y) points with marked maxima,

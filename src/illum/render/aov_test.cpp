@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Per-term images: they add up to the image, and each holds what it says.
 
 #include <cmath>

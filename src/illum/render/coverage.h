@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Screen-space culling: which blocks of pixels can see any object at all. Each finite

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Why a pixel has its colour: the shading module's full breakdown for the centre ray of one

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `explainPixel`: its numbers against values worked out by hand from docs/model.md (the
 // lecture's worked example, SPEC §11, with depth cueing, attenuation, a mirror, glass with and
 // without Schlick's factor, and a dissolved surface), and its final value against the rendered

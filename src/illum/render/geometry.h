@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Where rays meet surfaces: the geometry of a hit read from the built scene's flat arrays by

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Small golden images of the lecture's scenes (tests/golden/*.png, at most 128 pixels wide):
 // each scene is rendered at the golden's size and compared per channel with a tolerance, a cap
 // on the differing pixels and a bound on the signed mean error, never a checksum. A failure

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Gouraud shading's cache: the model evaluated at every vertex of the Gouraud-shaded meshes

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // The integrator's context: everything per frame that shading a hit needs, hoisted out of the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // What a render will cost, estimated before anything large is allocated: its memory (images,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Triangle meshes rendered flat, Gouraud and Phong (docs/model.md §8), against
 // colours this test works out itself: its own ray–triangle intersection (Möller–Trumbore)
 // over the mesh's triangles, its own Phong terms. The mesh's vertices come from the library

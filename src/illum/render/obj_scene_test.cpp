@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // OBJ models and the features they bring, end to end: textures seen through the renderer,
 // shadows through glass, ray offsets at very large and very small scales, and the generated
 // scene of `illum render model.obj` with its overlay.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Primary rays in Embree's packets of 16: their set-up, and the planes of values that shading

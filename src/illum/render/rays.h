@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Single rays for Embree (shadow, secondary and see-through rays). Internal to render.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Rendered pixels against colours the test works out itself, in double precision, from
 // docs/model.md §9.2, §3: the camera ray, the hit point, all terms. Nothing here calls the shading
 // module.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Rendering a built scene into a linear float image: primary rays in Embree packets, tiles in

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The integrator's and renderer's sources (the render layer, src/CMakeLists.txt).
 set(ILLUM_RENDER_SOURCES
     illum/render/geometry.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Mirrors and glass, end to end: a parallel-sided slab shifts what is behind it by the amount
 // Snell's law gives (worked out here by hand), and a mirror returns kr times what it sees.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Spheres and infinite planes as Embree user geometry: their bounds and exact ray

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Triangle meshes as plain data (the OBJ loader, inline scene meshes and the procedural

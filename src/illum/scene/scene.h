@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // A built scene: validated, converted to render-ready arrays, with its acceleration structure

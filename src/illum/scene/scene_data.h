@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Scene internals shared by the scene and render modules: Embree handles and flat arrays

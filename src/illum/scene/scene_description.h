@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // A scene as plain data: what the loaders produce and `buildScene` consumes. Values are

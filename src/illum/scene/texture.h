@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Image textures for OBJ/MTL maps (map_Ka, map_Kd, map_Ks, map_d): 8-bit RGBA texels, decoded

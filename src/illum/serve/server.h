@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // `illum serve`: the viewer's page and its JSON API (viewer_api.h) over HTTP (cpp-httplib).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // The browser viewer's JSON API (docs/serve.md), apart from HTTP so that it can be tested

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The viewer's API (viewer_api.h) and its HTTP server: responses against the library's own
 // renders and explanations, refusals of bad requests, newest-wins cancellation, and 100
 // concurrent renders over loopback.

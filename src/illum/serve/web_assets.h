@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // The viewer's page (web/), built into the binary by cmake/embed_web.cmake.

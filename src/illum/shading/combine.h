@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // The combining step, written once (SPEC §7.3, §6.1): what a ray sees at a hit is its local

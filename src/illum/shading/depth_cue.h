@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Atmospheric attenuation, "depth cueing" (docs/model.md §6).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The renderer shades four hits at once in float lanes (Float4), `eval` and `explain` one point
 // in double: both are instantiations of the same templates (terms_core.h, depth_cue.h,
 // combine.h). Here every term of the Float4 instantiation is compared with the double one, term

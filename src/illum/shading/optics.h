@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Mirror reflection and Snell refraction (docs/model.md §7).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Evaluating the model at points given by hand: the lecture's exercise. A probe holds one

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "illum/shading/terms.h"
 
 #include "illum/shading/terms_core.h"

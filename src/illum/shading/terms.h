@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // The lecture's local illumination model (docs/model.md §3), as pure functions.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // The model's formulas, written once as templates over the arithmetic type: `double` for the

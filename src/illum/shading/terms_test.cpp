@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every expected value is worked out by hand from docs/model.md §2–4, in double precision, without
 // calling the function under test.
 

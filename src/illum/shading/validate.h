@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // The model's value ranges, in one place. Loaders map the offending field back to its source

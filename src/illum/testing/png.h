@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Test helper: PNG files as 8-bit RGB (libspng), for golden images and CLI outputs.

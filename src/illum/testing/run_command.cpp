@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "illum/testing/run_command.h"
 
 #include <sys/wait.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "illum/util/atomic_file.h"
 
 #include <unistd.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // One name table per enum, value ↔ name: the parsers of scene and probe files, the printers

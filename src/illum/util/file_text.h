@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Files as text, and the paths written inside them: one reader and one resolver for every
