@@ -104,6 +104,7 @@ target_link_libraries(illum_internal INTERFACE illum illum_options ${ILLUM_PRIVA
 # The viewer (`illum serve`): the JSON API and its HTTP server, with the page of web/ built in.
 # Kept out of libillum so that the library does not depend on cpp-httplib.
 set(ILLUM_WEB_FILES ${PROJECT_SOURCE_DIR}/web/index.html ${PROJECT_SOURCE_DIR}/web/app.js
+    ${PROJECT_SOURCE_DIR}/web/widgets.js ${PROJECT_SOURCE_DIR}/web/camera.js
     ${PROJECT_SOURCE_DIR}/web/style.css)
 add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/generated/web_assets.cpp
     COMMAND ${CMAKE_COMMAND} -DOUTPUT=${PROJECT_BINARY_DIR}/generated/web_assets.cpp

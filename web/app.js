@@ -5,10 +5,13 @@
 // The newest request wins: a preview in flight is let finish and the latest state sent after
 // it (never a queue), anything else in flight is aborted (the server cancels it too).
 
-const $ = (id) => document.getElementById(id);
+import { pointerControls } from './camera.js';
+import { checkbox, choice, coefficient, colour, maxOf, row, section, slider } from './widgets.js';
+
+export const $ = (id) => document.getElementById(id);
 const PREVIEW_PIXELS = 960 * 540;
 
-const state = {
+export const state = {
   scene: null,
   edits: new Map(),     // path -> JSON value, in the order set
   good: new Map(),      // the edits of the last image that rendered
@@ -22,7 +25,7 @@ window.illum = state;   // for tests and the latency benchmark
 
 // ---- edits -----------------------------------------------------------------------------------
 
-function setEdit(path, value, kind = 'full') {
+export function setEdit(path, value, kind = 'full') {
   for (const key of [...state.edits.keys()])
     if (key === path || key.startsWith(path + '.')) state.edits.delete(key);
   state.edits.set(path, value);
@@ -32,7 +35,7 @@ function setEdit(path, value, kind = 'full') {
 
 function overrides() { return [...state.edits.entries()]; }
 
-function current(path, fallback) {
+export function current(path, fallback) {
   return state.edits.has(path) ? state.edits.get(path) : fallback;
 }
 
@@ -40,7 +43,7 @@ function current(path, fallback) {
 
 const render = { inflight: null, kind: null, pending: null, seq: 0 };
 
-function fullSize() {
+export function fullSize() {
   const o = state.scene.output;
   return {
     width: current('output.width', o.width),
@@ -57,7 +60,7 @@ function requestSize(kind) {
            height: Math.max(1, Math.round(full.height * k)), samples: 1 };
 }
 
-function schedule(kind) {
+export function schedule(kind) {
   if (render.inflight) {
     if (kind === 'preview' && render.kind === 'preview') { render.pending = 'preview'; return; }
     render.inflight.abort();
@@ -150,7 +153,7 @@ function rejected(error, sent) {
   showError(path, error.message);
 }
 
-function showError(path, message) {
+export function showError(path, message) {
   const row = document.querySelector(`[data-path="${CSS.escape(path)}"]`) ||
               document.querySelector(`[data-paths~="${CSS.escape(path)}"]`);
   const target = row || $('controls');
@@ -170,134 +173,7 @@ function clearError(path) {
   }
 }
 
-// ---- controls --------------------------------------------------------------------------------
-
-const fmt = (v) => (Number.isInteger(v) ? String(v)
-                   : Math.abs(v) >= 100 ? v.toFixed(0)
-                   : Math.abs(v) >= 10 ? v.toFixed(1) : v.toFixed(3));
-const maxOf = (rgb) => Math.max(rgb[0], rgb[1], rgb[2]);
-const uniform = (rgb) => rgb[0] === rgb[1] && rgb[1] === rgb[2];
-
-function section(title, parent, open = false) {
-  const d = document.createElement('details');
-  d.open = open;
-  const s = document.createElement('summary');
-  s.textContent = title;
-  d.append(s);
-  parent.append(d);
-  return d;
-}
-
-function row(parent, label, path) {
-  const r = document.createElement('div');
-  r.className = 'row';
-  if (path) r.dataset.path = path;
-  const l = document.createElement('label');
-  l.textContent = label;
-  l.title = path || label;
-  r.append(l);
-  parent.append(r);
-  return r;
-}
-
-// A slider with a number box. `toSlider`/`fromSlider` map values onto the slider's 0..1000
-// (logarithmic for n); `send` turns the number into the override's value.
-// `onValue(v, kind)` instead of an edit of `path`: controls that send a whole mapping.
-function slider(parent, label, path, value,
-                { min = 0, max = 1, log = false, send = (v) => v, onValue = null } = {}) {
-  const apply = onValue || ((v, kind) => setEdit(path, send(v), kind));
-  const r = row(parent, label, path);
-  const range = document.createElement('input');
-  range.type = 'range';
-  range.min = 0; range.max = 1000; range.step = 1;
-  const box = document.createElement('input');
-  box.type = 'number';
-  box.step = 'any';
-  const lo = log ? Math.log10(Math.max(min, 1e-6)) : min;
-  const hi = log ? Math.log10(max) : max;
-  const toSlider = (v) => {
-    const t = ((log ? Math.log10(Math.max(v, 1e-6)) : v) - lo) / (hi - lo);
-    return Math.round(1000 * Math.min(1, Math.max(0, t)));
-  };
-  const fromSlider = (p) => {
-    const t = lo + (p / 1000) * (hi - lo);
-    return log ? 10 ** t : t;
-  };
-  range.value = toSlider(value);
-  box.value = fmt(value);
-  range.setAttribute('aria-label', label);
-  box.setAttribute('aria-label', `${label} value`);
-  range.addEventListener('input', () => {
-    const v = Number(fmt(fromSlider(Number(range.value))));
-    box.value = v;
-    apply(v, 'preview');
-  });
-  range.addEventListener('change', () => schedule('full'));
-  box.addEventListener('change', () => {
-    const v = Number(box.value);
-    if (box.value.trim() === '' || !Number.isFinite(v)) {
-      showError(path, 'not a number');
-      return;
-    }
-    range.value = toSlider(v);
-    apply(v, 'full');
-  });
-  r.append(range, box);
-  return r;
-}
-
-// A coefficient that may be RGB: the slider moves its largest channel, the others in proportion.
-function coefficient(parent, label, path, rgb, opts = {}) {
-  const base = rgb.slice();
-  const top = maxOf(base);
-  const send = uniform(base) || top === 0 ? (v) => v : (v) => base.map((c) => (c * v) / top);
-  return slider(parent, label + (uniform(base) ? '' : ' (RGB)'), path, top, { ...opts, send });
-}
-
-function toHex(rgb) {
-  return '#' + rgb.map((c) => Math.round(255 * Math.min(1, Math.max(0, c)))
-    .toString(16).padStart(2, '0')).join('');
-}
-function fromHex(hex) {
-  return [1, 3, 5].map((i) => Number((parseInt(hex.slice(i, i + 2), 16) / 255).toFixed(4)));
-}
-
-function colour(parent, label, path, rgb, onChange) {
-  const r = row(parent, label, path);
-  const input = document.createElement('input');
-  input.type = 'color';
-  input.className = 'wide';
-  input.value = toHex(rgb);
-  input.setAttribute('aria-label', label);
-  input.addEventListener('input', () => (onChange ? onChange(fromHex(input.value), 'preview')
-                                                  : setEdit(path, fromHex(input.value), 'preview')));
-  input.addEventListener('change', () => schedule('full'));
-  r.append(input);
-  return r;
-}
-
-function choice(parent, label, path, value, options, onChange) {
-  const r = row(parent, label, path);
-  const select = document.createElement('select');
-  for (const o of options) select.append(new Option(o, o, false, o === value));
-  select.setAttribute('aria-label', label);
-  select.addEventListener('change', () =>
-    (onChange ? onChange(select.value) : setEdit(path, select.value, 'full')));
-  r.append(select);
-  return r;
-}
-
-function checkbox(parent, label, path, value, onChange) {
-  const r = row(parent, label, path);
-  const input = document.createElement('input');
-  input.type = 'checkbox';
-  input.checked = value;
-  input.setAttribute('aria-label', label);
-  input.addEventListener('change', () =>
-    (onChange ? onChange(input.checked) : setEdit(path, input.checked, 'full')));
-  r.append(input);
-  return input;
-}
+// ---- controls (the widgets are in widgets.js) ------------------------------------------
 
 function buildControls(scene) {
   const root = $('controls');
@@ -423,109 +299,9 @@ function buildControls(scene) {
   else slider(cam, 'height', 'camera.height', scene.camera.height, { min: 0.1, max: 10 * size });
 }
 
-// ---- camera: orbit, pan, zoom ----------------------------------------------------------------
-
-const sub = (a, b) => a.map((x, i) => x - b[i]);
-const add = (a, b) => a.map((x, i) => x + b[i]);
-const scale = (a, s) => a.map((x) => x * s);
-const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
-const norm = (a) => scale(a, 1 / Math.hypot(...a));
-const round6 = (a) => a.map((x) => Number(x.toFixed(6)));
-
-function rotate(v, axis, angle) {  // Rodrigues
-  const k = norm(axis);
-  const c = Math.cos(angle), s = Math.sin(angle);
-  return add(add(scale(v, c), scale(cross(k, v), s)), scale(k, dot(k, v) * (1 - c)));
-}
-
-function camera() {
-  const cam = state.scene.camera;
-  return { eye: current('camera.eye', cam.eye), at: current('camera.look_at', cam.look_at),
-           up: cam.up };
-}
-
-function setCamera(eye, at, kind) {
-  state.edits.delete('camera.eye');
-  state.edits.delete('camera.look_at');
-  state.edits.set('camera.eye', round6(eye));
-  state.edits.set('camera.look_at', round6(at));
-  schedule(kind);
-}
-
-function orbit(dx, dy) {
-  const { eye, at, up } = camera();
-  let offset = sub(eye, at);
-  offset = rotate(offset, up, -dx * 0.008);
-  const right = cross(offset, up);
-  const next = rotate(offset, right, dy * 0.008);
-  // Not over the pole: the camera's up would be parallel to its view.
-  if (Math.abs(dot(norm(next), norm(up))) < 0.995) offset = next;
-  setCamera(add(at, offset), at, 'preview');
-}
-
-function pan(dx, dy) {
-  const { eye, at, up } = camera();
-  const forward = sub(at, eye);
-  const distance = Math.hypot(...forward);
-  const right = norm(cross(forward, up));
-  const upv = norm(cross(right, forward));
-  const fov = current('camera.fov_y', state.scene.camera.fov_y) * Math.PI / 180;
-  const perPixel = (2 * distance * Math.tan(fov / 2)) / $('image').clientHeight;
-  const move = add(scale(right, -dx * perPixel), scale(upv, dy * perPixel));
-  setCamera(add(eye, move), add(at, move), 'preview');
-}
-
-function zoom(factor, kind) {
-  const { eye, at } = camera();
-  if (state.scene.camera.type === 'orthographic') {
-    setEdit('camera.height', Number((current('camera.height', state.scene.camera.height) * factor)
-      .toFixed(6)), kind);
-    return;
-  }
-  setCamera(add(at, scale(sub(eye, at), factor)), at, kind);
-}
-
-function pointerControls() {
-  const img = $('image');  // the canvas
-  let drag = null;
-  img.addEventListener('contextmenu', (e) => e.preventDefault());
-  img.addEventListener('pointerdown', (e) => {
-    drag = { x: e.clientX, y: e.clientY, x0: e.clientX, y0: e.clientY, moved: false,
-             pan: e.shiftKey || e.button === 2 };
-    img.setPointerCapture(e.pointerId);
-  });
-  img.addEventListener('pointermove', (e) => {
-    if (!drag) return;
-    const dx = e.clientX - drag.x, dy = e.clientY - drag.y;
-    if (!drag.moved && Math.hypot(e.clientX - drag.x0, e.clientY - drag.y0) < 4) return;
-    drag.moved = true;
-    drag.x = e.clientX; drag.y = e.clientY;
-    if (drag.pan) pan(dx, dy); else orbit(dx, dy);
-  });
-  img.addEventListener('pointerup', (e) => {
-    if (!drag) return;
-    const wasDrag = drag.moved;
-    drag = null;
-    if (wasDrag) { schedule('full'); return; }
-    const rect = img.getBoundingClientRect();
-    const full = fullSize();
-    const x = Math.floor(((e.clientX - rect.left) / rect.width) * full.width);
-    const y = Math.floor(((e.clientY - rect.top) / rect.height) * full.height);
-    if (x >= 0 && y >= 0 && x < full.width && y < full.height) explain(x, y, true);
-  });
-  let wheelTimer = 0;
-  img.addEventListener('wheel', (e) => {
-    e.preventDefault();
-    zoom(Math.exp(e.deltaY * 0.001), 'preview');
-    clearTimeout(wheelTimer);
-    wheelTimer = setTimeout(() => schedule('full'), 200);
-  }, { passive: false });
-}
-
 // ---- explain and the row plot ----------------------------------------------------------------
 
-async function explain(x, y, fresh) {
+export async function explain(x, y, fresh) {
   state.pixel = { x, y };
   const full = fullSize();
   $('pixel').textContent = `(${x}, ${y}) of ${full.width}×${full.height}`;
