@@ -22,10 +22,10 @@ namespace {
 namespace fs = std::filesystem;
 using testing::runIllum;
 
-std::string temp(const std::string& name) { return ::testing::TempDir() + name; }
+std::string cliTemp(const std::string& name) { return ::testing::TempDir() + name; }
 
 TEST(RenderCli, EmbeddedGridWithOverridesMatchesTheLibrary) {
-    const std::string out = temp("grid-cli.pfm");
+    const std::string out = cliTemp("grid-cli.pfm");
     fs::remove(out);
     const auto r = runIllum("render -o " + out + " --width 96 --height 54 --samples 4 --threads 2");
     ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -38,7 +38,7 @@ TEST(RenderCli, EmbeddedGridWithOverridesMatchesTheLibrary) {
 }
 
 TEST(RenderCli, DefaultOutputNameIsTheSceneName) {
-    const fs::path dir = temp("default-name");
+    const fs::path dir = cliTemp("default-name");
     fs::create_directories(dir);
     const auto r = testing::runCommand("cd " + dir.string() + " && " + ILLUM_CLI_PATH +
                                        " render --width 32 --height 18 -q");
@@ -52,7 +52,7 @@ TEST(RenderCli, EveryLectureSceneRenders) {
     for (const char* name :
          {"phong-grid", "ambient-only", "diffuse-only", "ambient-diffuse", "attenuation",
           "attenuation-faces", "phong-vs-blinn", "rgb", "depth-cue"}) {
-        const std::string out = temp(std::string(name) + ".png");
+        const std::string out = cliTemp(std::string(name) + ".png");
         const auto r = runIllum(std::string("render ") + ILLUM_SOURCE_DIR + "/examples/lecture/" +
                                 name + ".yaml -q --width 64 --height 36 -o " + out);
         EXPECT_EQ(r.exitCode, 0) << name << ": " << r.err;
@@ -61,9 +61,9 @@ TEST(RenderCli, EveryLectureSceneRenders) {
 }
 
 TEST(RenderCli, BadSceneExitsOneAndWritesNothing) {
-    const std::string scene = temp("bad.yaml");
+    const std::string scene = cliTemp("bad.yaml");
     std::ofstream(scene) << "materials:\n  m: {kd: -1}\n";
-    const std::string out = temp("bad-out.png");
+    const std::string out = cliTemp("bad-out.png");
     fs::remove(out);
     const auto r = runIllum("render " + scene + " -o " + out);
     EXPECT_EQ(r.exitCode, 1);
@@ -72,7 +72,7 @@ TEST(RenderCli, BadSceneExitsOneAndWritesNothing) {
 }
 
 TEST(RenderCli, BadOverrideExitsTwo) {
-    const std::string out = temp("override-out.png");
+    const std::string out = cliTemp("override-out.png");
     fs::remove(out);
     auto r = runIllum("render -o " + out + " --set materials.n3-ks010.n=-3");
     EXPECT_EQ(r.exitCode, 2);
@@ -89,10 +89,10 @@ TEST(RenderCli, BadOverrideExitsTwo) {
 }
 
 TEST(RenderCli, BadOutputs) {
-    auto r = runIllum("render -o " + temp("x.jpg"));
+    auto r = runIllum("render -o " + cliTemp("x.jpg"));
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("unknown image format '.jpg'"), std::string::npos) << r.err;
-    r = runIllum("render -o " + temp("no/such/dir/x.png"));
+    r = runIllum("render -o " + cliTemp("no/such/dir/x.png"));
     EXPECT_EQ(r.exitCode, 3);
     r = runIllum("render /no/such/scene.yaml");
     EXPECT_EQ(r.exitCode, 1);
@@ -101,14 +101,14 @@ TEST(RenderCli, BadOutputs) {
 
 TEST(RenderCli, AnObjModelRendersWithItsOwnScene) {
     const std::string model = std::string(ILLUM_SOURCE_DIR) + "/examples/obj/illum-models.obj";
-    const std::string out = temp("illum-models.png");
+    const std::string out = cliTemp("illum-models.png");
     fs::remove(out);
     auto r = runIllum("render " + model + " -q --width 64 --height 36 -o " + out);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_TRUE(r.err.empty()) << r.err;  // the example's MTL is fully supported
     EXPECT_EQ(testing::readPng(out).width, 64);
     // --scene overlays a scene file; --set reaches the MTL's materials by name.
-    const std::string overlay = temp("overlay.yaml");
+    const std::string overlay = cliTemp("overlay.yaml");
     std::ofstream(overlay) << "output: {width: 40, height: 20}\n";
     r = runIllum("render " + model + " -q --scene " + overlay + " --set materials.plastic.n=5 -o " +
                  out);
@@ -120,7 +120,7 @@ TEST(RenderCli, AnObjModelRendersWithItsOwnScene) {
 }
 
 TEST(RenderCli, ObjProblemsAreWarningsOrPositionedErrors) {
-    const std::string dir = temp("objcli");
+    const std::string dir = cliTemp("objcli");
     fs::create_directories(dir);
     std::ofstream(dir + "/warn.obj") << "mtllib missing.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
                                         "usemtl nothing\nf 1 2 3\n";
@@ -151,7 +151,7 @@ TEST(RenderCli, ObjProblemsAreWarningsOrPositionedErrors) {
 // A render long enough to interrupt (seconds), signalled after it has started: it must stop
 // within a second, exit 128 + the signal, and leave nothing under the output name.
 void expectStopsOn(const char* signal, int code) {
-    const std::string out = temp(std::string("interrupted-") + signal + ".png");
+    const std::string out = cliTemp(std::string("interrupted-") + signal + ".png");
     fs::remove(out);
     const std::string script = fmt::format(
         "{} render --width 4096 --height 4096 --samples 64 -q -o {} & pid=$!; sleep 0.7; "
@@ -205,7 +205,7 @@ TEST(ServeCli, StopsOnSignalsAndReportsAPortInUse) {
 }
 
 TEST(RenderCli, LimitsRefuseBeforeAllocating) {
-    const std::string out = temp("limited.png");
+    const std::string out = cliTemp("limited.png");
     fs::remove(out);
     // 1920×1080 needs about 36 MiB of images: refused under a 10 MiB limit.
     auto r = runIllum("render --width 1920 --height 1080 --max-memory 10 -o " + out);

@@ -10,7 +10,8 @@ namespace illum {
 namespace {
 
 // The diagnostic for a scene, or "" when it loads.
-std::string diagnostic(const std::string& text, const std::vector<std::string>& overrides = {}) {
+std::string sceneDiagnostic(const std::string& text,
+                            const std::vector<std::string>& overrides = {}) {
     try {
         loadSceneString(text, "scene.yaml", overrides);
     } catch (const Error& e) {
@@ -126,7 +127,7 @@ class SceneYamlErrors : public ::testing::TestWithParam<BadScene> {};
 
 TEST_P(SceneYamlErrors, NamesFileLineColumn) {
     const BadScene& bad = GetParam();
-    EXPECT_EQ(diagnostic(bad.text), positionOf(bad.text, bad.at) + ": error: " + bad.message);
+    EXPECT_EQ(sceneDiagnostic(bad.text), positionOf(bad.text, bad.at) + ": error: " + bad.message);
 }
 
 std::string badSceneName(const ::testing::TestParamInfo<BadScene>& info) { return info.param.name; }
@@ -199,21 +200,21 @@ TEST(SceneYaml, OverridesReplaceValues) {
 }
 
 TEST(SceneYaml, OverrideErrorsNameTheOverride) {
-    EXPECT_EQ(diagnostic(kMinimal, {"materials.shiny.n=-1"}),
+    EXPECT_EQ(sceneDiagnostic(kMinimal, {"materials.shiny.n=-1"}),
               "--set materials.shiny.n=-1:1:1: error: n must be >= 0 (got -1)");
-    EXPECT_EQ(diagnostic(kMinimal, {"objects.3.radius=2"}),
+    EXPECT_EQ(sceneDiagnostic(kMinimal, {"objects.3.radius=2"}),
               "--set objects.3.radius=2: error: 'objects' has 1 entries, numbered from 0; there "
               "is no '3'");
-    EXPECT_EQ(diagnostic(kMinimal, {"materials.shiny.shininess=3"}),
+    EXPECT_EQ(sceneDiagnostic(kMinimal, {"materials.shiny.shininess=3"}),
               "--set materials.shiny.shininess=3:1:1: error: unknown key 'shininess' in "
               "material (expected one of: ka, kd, ks, n, color, specular_color, kr, kt, ior, "
               "transmission_color, emission, opacity, fresnel, specular_weight, map_ka, map_kd, "
               "map_ks, map_d, map_ke)");
-    EXPECT_EQ(diagnostic(kMinimal, {"model.shadows=maybe"}),
+    EXPECT_EQ(sceneDiagnostic(kMinimal, {"model.shadows=maybe"}),
               "--set model.shadows=maybe:1:1: error: expected true or false, got 'maybe'");
-    EXPECT_EQ(diagnostic(kMinimal, {"novalue"}),
+    EXPECT_EQ(sceneDiagnostic(kMinimal, {"novalue"}),
               "--set novalue: error: expected key.path=value, e.g. materials.shiny.n=200");
-    EXPECT_EQ(diagnostic(kMinimal, {"output.width=[1, 2"}),
+    EXPECT_EQ(sceneDiagnostic(kMinimal, {"output.width=[1, 2"}),
               "--set output.width=[1, 2:1:1: error: end of sequence flow not found");
     try {
         loadSceneString(kMinimal, "scene.yaml", {"materials.shiny.n=-1"});

@@ -27,7 +27,7 @@ std::string num(double v) {
 }
 
 // A number as a factor in a formula: negatives in parentheses, "(−40)".
-std::string factor(double v) { return v < 0.0 ? "(" + num(v) + ")" : num(v); }
+std::string factor(double v) { return v < 0.0 ? fmt::format("({})", num(v)) : num(v); }
 
 std::string vec(const Vec3& v) { return fmt::format("({}, {}, {})", num(v.x), num(v.y), num(v.z)); }
 

@@ -97,7 +97,7 @@ D3 vertex(const TriangleMesh& m, std::uint32_t v, bool normal) {
     return {a[at], a[at + 1], a[at + 2]};
 }
 
-Image renderText(const std::string& text) {
+Image renderMeshText(const std::string& text) {
     return render(Scene(loadSceneString(text, "mesh.yaml")));
 }
 
@@ -128,7 +128,7 @@ int compareHits(const Image& image, const TriangleMesh& mesh, Expected&& expecte
 
 TEST(MeshShading, FlatIsOneColourPerFaceEvaluatedAtTheCentroid) {
     const TriangleMesh mesh = makeIcosphere(2);
-    const Image image = renderText(sceneText(2, "flat"));
+    const Image image = renderMeshText(sceneText(2, "flat"));
     const int compared = compareHits(
         image, mesh,
         [&](const MeshHit& h, const D3&) {
@@ -145,7 +145,7 @@ TEST(MeshShading, FlatIsOneColourPerFaceEvaluatedAtTheCentroid) {
 
 TEST(MeshShading, GouraudIsLinearBetweenTheVertexColours) {
     const TriangleMesh mesh = makeIcosphere(2);
-    const Image image = renderText(sceneText(2, "gouraud"));
+    const Image image = renderMeshText(sceneText(2, "gouraud"));
     const int compared = compareHits(
         image, mesh,
         [&](const MeshHit& h, const D3&) {
@@ -164,7 +164,7 @@ TEST(MeshShading, GouraudIsLinearBetweenTheVertexColours) {
 
 TEST(MeshShading, PhongInterpolatesNormalsPerPixel) {
     const TriangleMesh mesh = makeIcosphere(2);
-    const Image image = renderText(sceneText(2, "phong"));
+    const Image image = renderMeshText(sceneText(2, "phong"));
     const int compared = compareHits(
         image, mesh,
         [&](const MeshHit& h, const D3& d) {
@@ -180,10 +180,10 @@ TEST(MeshShading, PhongInterpolatesNormalsPerPixel) {
 }
 
 TEST(MeshShading, PhongApproachesTheAnalyticSphereAsSubdivisionGrows) {
-    const Image sphere = renderText(sceneText(0, "phong", "sphere"));
+    const Image sphere = renderMeshText(sceneText(0, "phong", "sphere"));
     double previous = 1e9;
     for (int s : {1, 2, 4}) {
-        const Image mesh = renderText(sceneText(s, "phong"));
+        const Image mesh = renderMeshText(sceneText(s, "phong"));
         double sum = 0.0;
         int n = 0;
         for (int y = 0; y < kSize; ++y)
@@ -203,8 +203,8 @@ TEST(MeshShading, ObjectShadingOverridesTheModel) {
     const std::string flatModel = sceneText(2, "flat");
     std::string perObject = flatModel;
     perObject.replace(perObject.find("subdivisions: 2, "), 17, "subdivisions: 2, shading: phong, ");
-    const Image a = renderText(perObject);
-    const Image b = renderText(sceneText(2, "phong"));
+    const Image a = renderMeshText(perObject);
+    const Image b = renderMeshText(sceneText(2, "phong"));
     EXPECT_EQ(a.pixels, b.pixels);
 }
 

@@ -8,27 +8,27 @@
 namespace illum {
 namespace {
 
-constexpr double kTol = 1e-12;
+constexpr double kOpticsTol = 1e-12;
 
 TEST(Reflect, MirrorsAboutTheNormal) {
     const Vec3 r = reflect(glm::normalize(Vec3(1, -1, 0)), Vec3(0, 1, 0));
-    EXPECT_NEAR(r.x, 1.0 / std::sqrt(2.0), kTol);
-    EXPECT_NEAR(r.y, 1.0 / std::sqrt(2.0), kTol);
-    EXPECT_NEAR(r.z, 0.0, kTol);
+    EXPECT_NEAR(r.x, 1.0 / std::sqrt(2.0), kOpticsTol);
+    EXPECT_NEAR(r.y, 1.0 / std::sqrt(2.0), kOpticsTol);
+    EXPECT_NEAR(r.z, 0.0, kOpticsTol);
 }
 
 TEST(Reflect, OfMinusLIsTheLecturesR) {
     // R = 2N(N·L) − L with N = +y, L = (0.6, 0.8, 0): R = (−0.6, 0.8, 0).
     const Vec3 r = reflect(-Vec3(0.6, 0.8, 0.0), Vec3(0, 1, 0));
-    EXPECT_NEAR(r.x, -0.6, kTol);
-    EXPECT_NEAR(r.y, 0.8, kTol);
+    EXPECT_NEAR(r.x, -0.6, kOpticsTol);
+    EXPECT_NEAR(r.y, 0.8, kOpticsTol);
 }
 
 TEST(Refract, NormalIncidenceGoesStraightThrough) {
     const auto t = refract(Vec3(0, -1, 0), Vec3(0, 1, 0), 1.0 / 1.5);
     ASSERT_TRUE(t);
-    EXPECT_NEAR(t->x, 0.0, kTol);
-    EXPECT_NEAR(t->y, -1.0, kTol);
+    EXPECT_NEAR(t->x, 0.0, kOpticsTol);
+    EXPECT_NEAR(t->y, -1.0, kOpticsTol);
 }
 
 TEST(Refract, ThirtyDegreesIntoGlass) {
@@ -36,9 +36,9 @@ TEST(Refract, ThirtyDegreesIntoGlass) {
     const Vec3 d(std::sin(M_PI / 6.0), -std::cos(M_PI / 6.0), 0.0);
     const auto t = refract(d, Vec3(0, 1, 0), 1.0 / 1.5);
     ASSERT_TRUE(t);
-    EXPECT_NEAR(t->x, 1.0 / 3.0, kTol);
-    EXPECT_NEAR(t->y, -std::sqrt(8.0 / 9.0), kTol);
-    EXPECT_NEAR(glm::length(*t), 1.0, kTol);
+    EXPECT_NEAR(t->x, 1.0 / 3.0, kOpticsTol);
+    EXPECT_NEAR(t->y, -std::sqrt(8.0 / 9.0), kOpticsTol);
+    EXPECT_NEAR(glm::length(*t), 1.0, kOpticsTol);
 }
 
 TEST(Refract, CriticalAngleLeavingGlass) {
