@@ -202,7 +202,7 @@ function buildControls(scene) {
   // The names of every choice come from the server (the enums' tables): none is spelled here.
   const options = scene.options;
   choice(model, 'specular', 'model.specular', scene.model.specular, options.specular);
-  choice(model, 'viewer', 'model.viewer', scene.model.viewer, ['local', 'infinite']);
+  choice(model, 'viewer', 'model.viewer', scene.model.viewer, options.viewer);
   choice(model, 'shading', 'model.shading', scene.model.shading, options.shading);
   const terms = {};
   const sendTerms = () =>

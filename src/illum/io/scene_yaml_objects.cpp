@@ -325,20 +325,31 @@ int materialIndex(const SceneDescription& scene, const std::string& name) {
 ObjectDescription readObject(const YAML::Node& node, SceneDescription& scene, const Source& file) {
     require(node.IsMap(), node, file, "an object must be a mapping");
     const YAML::Node typeNode = node["type"];
+    // The objects' types, then the generated shapes (meshes made from a few numbers).
+    static const std::vector<std::string> kTypes = [] {
+        std::vector<std::string> types = namesOf<ObjectType>();
+        types.insert(types.end(), {"icosphere", "torus", "cube"});
+        return types;
+    }();
     require(static_cast<bool>(typeNode), node, file,
-            "an object needs 'type' (sphere, plane, box, mesh, icosphere, torus, cube)");
-    const std::string type = readChoice(
-        typeNode, file, {"sphere", "plane", "box", "mesh", "icosphere", "torus", "cube"});
+            "an object needs 'type' (" + nameList(kTypes) + ")");
+    const std::string type = readChoice(typeNode, file, kTypes);
     ObjectDescription object;
     object.where = locate(node, file);
-    if (type == "sphere")
-        readSphere(node, scene, file, object);
-    else if (type == "plane")
-        readPlane(node, scene, file, object);
-    else if (type == "box")
-        readBox(node, scene, file, object);
-    else
-        readMeshObject(node, type, scene, file, object);
+    switch (enumFromName<ObjectType>(type).value_or(ObjectType::mesh)) {
+        case ObjectType::sphere:
+            readSphere(node, scene, file, object);
+            break;
+        case ObjectType::plane:
+            readPlane(node, scene, file, object);
+            break;
+        case ObjectType::box:
+            readBox(node, scene, file, object);
+            break;
+        case ObjectType::mesh:
+            readMeshObject(node, type, scene, file, object);
+            break;
+    }
     if (object.material < 0) object.material = defaultMaterial(scene);
     return object;
 }

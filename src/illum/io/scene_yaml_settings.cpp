@@ -22,10 +22,11 @@ constexpr int kMaxSamples = 1024;
 
 CameraDescription readCamera(const YAML::Node& node, const Source& file) {
     const YAML::Node typeNode = node.IsMap() ? node["type"] : YAML::Node();
-    const std::string type =
-        typeNode ? readChoice(typeNode, file, {"perspective", "orthographic"}) : "perspective";
+    const Projection projection =
+        typeNode ? readEnum<Projection>(typeNode, file) : Projection::perspective;
+    const std::string type(nameOf(projection));
     CameraDescription camera;
-    camera.orthographic = type == "orthographic";
+    camera.orthographic = projection == Projection::orthographic;
     const MapReader map(node, file, fmt::format("{} camera", type),
                         camera.orthographic
                             ? std::vector<std::string>{"type", "eye", "look_at", "up", "height"}
@@ -58,7 +59,7 @@ void readModel(const YAML::Node& node, SceneDescription& scene, const Source& fi
     if (map.has("shading")) scene.shading = readEnum<ShadingMode>(map.get("shading"), file);
     if (map.has("viewer"))
         scene.infiniteViewer =
-            readChoice(map.get("viewer"), file, {"local", "infinite"}) == "infinite";
+            readEnum<ViewerKind>(map.get("viewer"), file) == ViewerKind::infinite;
     if (map.has("shadows")) scene.shadows = readBool(map.get("shadows"), file);
     if (map.has("max_depth")) {
         scene.maxDepth = readInt(map.get("max_depth"), file);

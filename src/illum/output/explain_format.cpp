@@ -33,20 +33,6 @@ std::string vec(const Vec3& v) { return fmt::format("({}, {}, {})", num(v.x), nu
 
 const char* kChannel[3] = {"R", "G", "B"};
 
-const char* objectType(ObjectType t) {
-    switch (t) {
-        case ObjectType::sphere:
-            return "sphere";
-        case ObjectType::plane:
-            return "plane";
-        case ObjectType::box:
-            return "box";
-        case ObjectType::mesh:
-            return "mesh";
-    }
-    return "object";
-}
-
 // "f_att = <formula> = <numbers> = <value>" for one light.
 std::string attenuationLine(const Light& light, const LightTerms& t) {
     if (light.type == LightType::directional) return "f_att = 1 (a directional light)";
@@ -102,8 +88,8 @@ void printText(std::string& out, const SceneDescription& d, const PixelExplanati
     const ObjectDescription& o = d.objects[e.object];
     const Material& m = d.materials[e.material];
     out += fmt::format("hit: object {} ({}, {}:{}), material '{}', at distance t = {}\n", e.object,
-                       objectType(o.type), o.where.line, o.where.column,
-                       d.materialNames[e.material], num(e.distance));
+                       nameOf(o.type), o.where.line, o.where.column, d.materialNames[e.material],
+                       num(e.distance));
     if (e.isMesh) {
         out += fmt::format("  mesh triangle, {} shading, barycentric weights ({}, {}, {})\n",
                            std::string(nameOf(e.shading)), num(e.barycentric[0]),
@@ -290,7 +276,7 @@ nlohmann::json explanationJson(const SceneDescription& d, const PixelExplanation
         return j;
     }
     j["object"] = e.object;
-    j["object_type"] = objectType(d.objects[e.object].type);
+    j["object_type"] = std::string(nameOf(d.objects[e.object].type));
     j["material"] = d.materialNames[e.material];
     j["t"] = e.distance;
     j["point"] = toJson(e.surface.position);

@@ -5,6 +5,7 @@
 // already range-checked by the loader; each object keeps its source position for the errors
 // that only building can find.
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,9 +18,26 @@
 #include "illum/scene/texture.h"
 #include "illum/shading/depth_cue.h"
 #include "illum/shading/terms.h"
+#include "illum/util/enum_names.h"
 #include "illum/util/error.h"
 
 namespace illum {
+
+/// A camera's projection, as files and the viewer name it (CameraDescription::orthographic).
+enum class Projection { perspective, orthographic };
+template <>
+struct EnumNames<Projection> {
+    static constexpr std::array<EnumName<Projection>, 2> kTable = {
+        {{Projection::perspective, "perspective"}, {Projection::orthographic, "orthographic"}}};
+};
+
+/// The viewer of the model: at the eye, or infinitely far (SceneDescription::infiniteViewer).
+enum class ViewerKind { local, infinite };
+template <>
+struct EnumNames<ViewerKind> {
+    static constexpr std::array<EnumName<ViewerKind>, 2> kTable = {
+        {{ViewerKind::local, "local"}, {ViewerKind::infinite, "infinite"}}};
+};
 
 struct CameraDescription {
     bool orthographic = false;
@@ -31,6 +49,14 @@ struct CameraDescription {
 };
 
 enum class ObjectType { sphere, plane, box, mesh };
+
+template <>
+struct EnumNames<ObjectType> {
+    static constexpr std::array<EnumName<ObjectType>, 4> kTable = {{{ObjectType::sphere, "sphere"},
+                                                                    {ObjectType::plane, "plane"},
+                                                                    {ObjectType::box, "box"},
+                                                                    {ObjectType::mesh, "mesh"}}};
+};
 
 struct ObjectDescription {
     ObjectType type = ObjectType::sphere;

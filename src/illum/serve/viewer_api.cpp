@@ -70,7 +70,9 @@ json options() {
             {"attenuation", namesOf<AttenuationMode>()},
             {"light_types", namesOf<LightType>()},
             {"aovs", namesOf<Aov>()},
-            {"encoding", namesOf<Encoding>()}};
+            {"encoding", namesOf<Encoding>()},
+            {"viewer", namesOf<ViewerKind>()},
+            {"projection", namesOf<Projection>()}};
 }
 
 // The scene as the page's controls need it: every value with the path `--set` reaches it by.
@@ -140,13 +142,15 @@ json describe(const Scene& scene) {
             {"background", rgb(d.background)},
             {"model",
              {{"specular", std::string(nameOf(d.model.specularModel))},
-              {"viewer", d.infiniteViewer ? "infinite" : "local"},
+              {"viewer",
+               std::string(nameOf(d.infiniteViewer ? ViewerKind::infinite : ViewerKind::local))},
               {"shading", std::string(nameOf(d.shading))},
               {"terms", std::move(terms)},
               {"shadows", d.shadows},
               {"max_depth", d.maxDepth}}},
             {"camera",
-             {{"type", c.orthographic ? "orthographic" : "perspective"},
+             {{"type", std::string(nameOf(c.orthographic ? Projection::orthographic
+                                                         : Projection::perspective))},
               {"eye", vec(c.eye)},
               {"look_at", vec(c.lookAt)},
               {"up", vec(c.up)},

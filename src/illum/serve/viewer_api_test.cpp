@@ -68,6 +68,8 @@ TEST(ViewerApi, SceneSendsTheChoicesAndTheSrgbDecoding) {
     EXPECT_EQ(o["aovs"], json({"ambient", "diffuse", "specular", "reflected", "transmitted",
                                "normal", "depth", "s0", "n_dot_l"}));
     EXPECT_EQ(o["encoding"], json({"srgb", "linear"}));
+    EXPECT_EQ(o["viewer"], json({"local", "infinite"}));
+    EXPECT_EQ(o["projection"], json({"perspective", "orthographic"}));
     EXPECT_FALSE(scene.contains("aovs"));  // only under options
     // 8-bit code → linear, docs/model.md §9.4: s/12.92 up to s = 0.04045, else
     // ((s + 0.055)/1.055)^2.4.
