@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <string>
 
-#include "illum/output/breakdown_json.h"
 #include "illum/io/probe_yaml.h"
+#include "illum/output/breakdown_json.h"
 #include "illum/util/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
