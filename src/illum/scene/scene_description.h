@@ -73,6 +73,10 @@ struct ObjectDescription {
     /// mesh: the scene material of each of the mesh's groups (TriangleMesh::groups).
     std::vector<int> groupMaterials;
     std::optional<ShadingMode> shading;  ///< mesh: its own mode, else model.shading
+    /// Some of its values change over time (an animated scene, docs/animation.md): a mesh is
+    /// then built as an Embree instance of its own object-space BVH, so that a frame that
+    /// changes only its transform rebuilds the top level and not the mesh.
+    bool dynamic = false;
     SourceLocation where;
 };
 
