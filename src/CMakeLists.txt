@@ -12,7 +12,7 @@ configure_file(illum/io/default_scene.cpp.in ${PROJECT_BINARY_DIR}/generated/def
 # src/illum/NAME, and src/ itself is on no layer's include path. So an include of a higher
 # layer (or of one not linked) does not build.
 set(ILLUM_PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp fmt::fmt embree TBB::tbb
-    PkgConfig::SPNG PkgConfig::STB OpenEXR::OpenEXR tinyobjloader::tinyobjloader)
+    PkgConfig::SPNG PkgConfig::WEBP PkgConfig::STB OpenEXR::OpenEXR tinyobjloader::tinyobjloader)
 set(ILLUM_LAYERS)
 function(illum_layer name)
     cmake_parse_arguments(L "" "" "SOURCES;LINKS" ${ARGN})
@@ -65,7 +65,8 @@ illum_layer(output LINKS illum_layer_render SOURCES
     illum/output/image_io.cpp
     illum/output/breakdown_json.cpp
     illum/output/explain_format.cpp
-    illum/output/svg_plot.cpp)
+    illum/output/svg_plot.cpp
+    illum/output/video_writer.cpp)
 illum_layer(api LINKS illum_layer_io illum_layer_output SOURCES
     illum/api/document.cpp)
 target_include_directories(illum_layer_api PUBLIC ${PROJECT_SOURCE_DIR}/include)
@@ -105,7 +106,7 @@ target_link_libraries(illum_internal INTERFACE illum illum_options ${ILLUM_PRIVA
 # Kept out of libillum so that the library does not depend on cpp-httplib.
 set(ILLUM_WEB_FILES ${PROJECT_SOURCE_DIR}/web/index.html ${PROJECT_SOURCE_DIR}/web/app.js
     ${PROJECT_SOURCE_DIR}/web/widgets.js ${PROJECT_SOURCE_DIR}/web/camera.js
-    ${PROJECT_SOURCE_DIR}/web/style.css)
+    ${PROJECT_SOURCE_DIR}/web/timeline.js ${PROJECT_SOURCE_DIR}/web/style.css)
 add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/generated/web_assets.cpp
     COMMAND ${CMAKE_COMMAND} -DOUTPUT=${PROJECT_BINARY_DIR}/generated/web_assets.cpp
             "-DFILES=${ILLUM_WEB_FILES}" -P ${PROJECT_SOURCE_DIR}/cmake/embed_web.cmake
@@ -126,6 +127,9 @@ add_executable(illum_cli
     illum/app/render_command.cpp
     illum/app/explain_command.cpp
     illum/app/scene_loading.cpp
+    illum/app/render_parts.cpp
+    illum/app/render_frames.cpp
+    illum/app/frame_sequence.cpp
 )
 set_target_properties(illum_cli PROPERTIES OUTPUT_NAME illum RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(illum_cli PRIVATE illum_internal illum_serve CLI11::CLI11 illum_warnings)

@@ -11,6 +11,7 @@ add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/shading/probe_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/io/probe_yaml_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/io/scene_yaml_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/io/animated_scene_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/render_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/golden_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/output/image_io_test.cpp
@@ -19,9 +20,11 @@ add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/render/aov_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/whitted_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/mesh_render_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/scene/instancing_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/obj_scene_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/api/document_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/output/svg_plot_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/output/video_writer_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/io/obj_reader_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/explain_cli_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/eval_cli_test.cpp
@@ -29,7 +32,7 @@ add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/testing/run_command.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/testing/png.cpp
 )
-target_link_libraries(illum_tests PRIVATE illum_internal illum_serve GTest::gtest_main PkgConfig::SPNG OpenEXR::OpenEXR
+target_link_libraries(illum_tests PRIVATE illum_internal illum_serve GTest::gtest_main PkgConfig::SPNG PkgConfig::WEBP OpenEXR::OpenEXR
     illum_warnings)
 target_compile_definitions(illum_tests PRIVATE
     ILLUM_CLI_PATH="$<TARGET_FILE:illum_cli>"

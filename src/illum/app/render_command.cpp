@@ -16,9 +16,12 @@
 #include <fmt/ranges.h>
 
 #include "illum/app/exit_codes.h"
+#include "illum/app/frame_sequence.h"
+#include "illum/app/render_parts.h"
 #include "illum/app/scene_loading.h"
 #include "illum/image/aov.h"
 #include "illum/output/image_io.h"
+#include "illum/output/video_writer.h"
 #include "illum/render/limits.h"
 #include "illum/render/renderer.h"
 #include "illum/scene/scene.h"
@@ -86,164 +89,36 @@ CLI::App* addRenderCommand(CLI::App& app, RenderFlags& f) {
         ->check(CLI::PositiveNumber);
     cmd->add_flag("--allow-long", f.allowLong,
                   "Run a render estimated to take over an hour (refused otherwise)");
+    addTimeFlag(*cmd, f.scene);
+    cmd->add_option("--frames", f.frames,
+                    "Render frames A to B (inclusive) of an animation, every STEP-th: A:B[:STEP]")
+        ->type_name("A:B[:STEP]");
+    cmd->add_flag("--skip-existing", f.skipExisting,
+                  "Keep the frames already written (a stopped run resumes)");
+    cmd->add_option("--quality", f.quality,
+                    "Lossy video quality, 0-100 (default: lossless WebP; ffmpeg's default)")
+        ->check(CLI::Range(0, 100));
     return cmd;
 }
 
-namespace {
-
-class ProgressBar {
-  public:
-    explicit ProgressBar(bool enabled)
-        : enabled_(enabled && ::isatty(2)), start_(std::chrono::steady_clock::now()) {}
-    ~ProgressBar() {
-        if (shown_) std::fputs("\r\033[K", stderr);
-    }
-    ProgressBar(const ProgressBar&) = delete;
-    ProgressBar& operator=(const ProgressBar&) = delete;
-
-    void update(double fraction) {
-        if (!enabled_) return;
-        const double elapsed =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-        if (elapsed < 1.0 && !shown_) return;  // only for renders longer than about a second
-        shown_ = true;
-        const int width = 40;
-        const int filled = static_cast<int>(fraction * width);
-        const double eta = fraction > 0.0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
-        fmt::print(stderr, "\r[{:=<{}}{: <{}}] {:3.0f}%  {:.1f}s left", "", filled, "",
-                   width - filled, fraction * 100.0, eta);
-        std::fflush(stderr);
-    }
-
-  private:
-    bool enabled_;
-    bool shown_ = false;
-    std::chrono::steady_clock::time_point start_;
-};
-
-}  // namespace
+void addTimeFlag(CLI::App& cmd, SceneFlags& f) {
+    cmd.add_option_function<double>(
+           "--time", [&f](const double& t) { f.time = t; },
+           "The instant of an animated scene, in seconds (docs/animation.md)")
+        ->type_name("T");
+}
 
 namespace {
 
-// "out.png" + "diffuse" + "exr" → "out.diffuse.exr".
-std::string aovPath(const std::string& output, const std::string& name, const std::string& ext) {
-    const std::filesystem::path p(output);
-    return (p.parent_path() / (p.stem().string() + "." + name + "." + ext)).string();
-}
-
-// Ctrl-C and SIGTERM during a render: the handler only raises the renderer's cancel flag
-// (lock-free, so async-signal-safe); the render stops at the next tile and nothing is
-// written under the output name.
-std::atomic<bool> cancelRender{false};
-std::atomic<int> stopSignal{0};
-static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
-
-extern "C" void onStopSignal(int signal) {
-    stopSignal.store(signal);
-    cancelRender.store(true);
-}
-
-// Installs the handlers for its lifetime.
-class StopSignals {
-  public:
-    StopSignals() {
-        struct sigaction action {};
-        action.sa_handler = onStopSignal;
-        sigemptyset(&action.sa_mask);
-        sigaction(SIGINT, &action, &oldInt_);
-        sigaction(SIGTERM, &action, &oldTerm_);
-    }
-    ~StopSignals() {
-        sigaction(SIGINT, &oldInt_, nullptr);
-        sigaction(SIGTERM, &oldTerm_, nullptr);
-    }
-    StopSignals(const StopSignals&) = delete;
-    StopSignals& operator=(const StopSignals&) = delete;
-
-  private:
-    struct sigaction oldInt_ {};
-    struct sigaction oldTerm_ {};
-};
-
-}  // namespace
-
-int runRender(const RenderFlags& f) {
-    std::vector<Aov> aovs;
-    if (!f.aovs.empty()) {
-        std::stringstream list(f.aovs);
-        for (std::string name; std::getline(list, name, ',');) {
-            const auto aov = parseAov(name);
-            if (!aov) {
-                fmt::print(stderr, "illum render: error: --aov: unknown AOV '{}' (expected {})\n",
-                           name, fmt::join(namesOf<Aov>(), ", "));
-                return kExitUsage;
-            }
-            aovs.push_back(*aov);
-        }
-    }
-    if (f.aovLayers && aovs.empty()) {
-        fmt::print(stderr, "illum render: error: --aov-layers: needs --aov\n");
-        return kExitUsage;
-    }
-    SceneFlags sceneFlags = f.scene;
-    if (!f.only.empty()) sceneFlags.overrides.push_back("model.terms=[" + f.only + "]");
+// A still image: the scene at `--time` (0 without it) into `output`.
+int renderStill(const RenderFlags& f, const AnimatedScene& animated, const std::vector<Aov>& aovs,
+                const std::string& output) {
     int exitCode = kExitOk;
-    std::optional<SceneDescription> description = loadScene(sceneFlags, "render", exitCode);
+    std::optional<SceneDescription> description =
+        sceneAt(animated, f.scene, f.scene.time.value_or(0.0), "render", exitCode, true);
     if (!description) return exitCode;
-    const std::string output = f.output.empty() ? description->name + ".png" : f.output;
-    try {
-        imageFormatFor(output);
-    } catch (const Error& e) {
-        fmt::print(stderr, "illum render: error: -o: {}\n", e.message());
-        return kExitUsage;
-    }
-    const std::filesystem::path parent = std::filesystem::path(output).parent_path();
-    if (!parent.empty() && !std::filesystem::is_directory(parent)) {
-        fmt::print(stderr, "illum render: error: -o: the folder '{}' does not exist\n",
-                   parent.string());
-        return kExitOutput;
-    }
-    // Limits, before anything large is allocated (docs/errors.md, "Limits").
-    {
-        const OutputSettings& out = description->output;
-        if (out.width > f.maxSize || out.height > f.maxSize) {
-            fmt::print(stderr,
-                       "illum render: error: {}x{} pixels exceeds the largest side allowed, {} "
-                       "(--max-size to allow more)\n",
-                       out.width, out.height, f.maxSize);
-            return kExitUsage;
-        }
-        const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-        const int threads = f.threads > 0 ? f.threads : static_cast<int>(cores);
-        const ResourceEstimate cost =
-            estimateRender(*description, out.width, out.height, out.samples,
-                           static_cast<int>(aovs.size()), threads);
-        const double available = static_cast<double>(availableMemory());
-        const double limit = f.maxMemoryMiB ? *f.maxMemoryMiB * 1024.0 * 1024.0 : 0.8 * available;
-        if (limit > 0.0 && static_cast<double>(cost.bytes) > limit) {
-            fmt::print(stderr,
-                       "illum render: error: the render needs about {:.1f} MiB, more than the "
-                       "{:.1f} MiB {}\n",
-                       static_cast<double>(cost.bytes) / 1048576.0, limit / 1048576.0,
-                       f.maxMemoryMiB ? "--max-memory allows"
-                                      : "allowed (80% of the available memory; --max-memory "
-                                        "MIB to change)");
-            return kExitBadInput;
-        }
-        if (cost.seconds > 3600.0) {
-            const std::string estimate =
-                fmt::format("about {:.1f} hours ({:.3g} rays at most on {} threads)",
-                            cost.seconds / 3600.0, static_cast<double>(cost.rays), threads);
-            if (!f.allowLong) {
-                fmt::print(stderr,
-                           "illum render: error: the render could take {}; --allow-long runs "
-                           "it anyway (Ctrl-C stops it)\n",
-                           estimate);
-                return kExitUsage;
-            }
-            fmt::print(stderr, "illum render: this could take {}; Ctrl-C stops it\n", estimate);
-        }
-    }
+    if (const auto refused = checkLimits(*description, f, static_cast<int>(aovs.size()), 1))
+        return *refused;
     const Encoding encoding = description->output.encoding;
     const StopSignals signals;
     try {
@@ -260,20 +135,7 @@ int runRender(const RenderFlags& f) {
         renderInto(scene, image, options, &stats, &aovImages);
         if (cancelRender.load()) throw Error("interrupted");
         const auto writeStart = std::chrono::steady_clock::now();
-        writeImage(image, output, encoding);
-        if (f.aovLayers) {
-            std::vector<std::pair<std::string, const Image*>> layers{{"", &image}};
-            for (std::size_t i = 0; i < aovs.size(); ++i)
-                layers.emplace_back(aovName(aovs[i]), &aovImages[i]);
-            writeExrLayers(layers, aovPath(output, "aovs", "exr"));
-        } else {
-            for (std::size_t i = 0; i < aovs.size(); ++i) {
-                Image& aov = aovImages[i];
-                Encoding aovEncoding = encoding;
-                if (f.aovFormat == "png") prepareAovForPng(aovs[i], aov, aovEncoding);
-                writeImage(aov, aovPath(output, aovName(aovs[i]), f.aovFormat), aovEncoding);
-            }
-        }
+        writeImageAndAovs(image, aovImages, aovs, output, encoding, f);
         const double writeSeconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - writeStart).count();
         if (!f.quiet) {
@@ -287,16 +149,75 @@ int runRender(const RenderFlags& f) {
                 writeSeconds * 1e3, output);
         }
     } catch (const Error& e) {
-        if (cancelRender.load()) {
-            const int signal = stopSignal.load();
-            fmt::print(stderr, "\nillum render: {}: stopped, nothing written\n",
-                       signal == SIGTERM ? "terminated" : "interrupted");
-            return signal == SIGTERM ? kExitTerminated : kExitInterrupted;
-        }
+        if (cancelRender.load()) return stoppedExit("nothing written");
         fmt::print(stderr, "illum render: {}\n", e.what());
         return e.location().file == output ? kExitOutput : kExitBadInput;
     }
     return kExitOk;
+}
+
+}  // namespace
+
+int runRender(const RenderFlags& f) {
+    const std::optional<std::vector<Aov>> aovs = parseAovFlag(f.aovs);
+    if (!aovs) return kExitUsage;
+    if (f.aovLayers && aovs->empty()) {
+        fmt::print(stderr, "illum render: error: --aov-layers: needs --aov\n");
+        return kExitUsage;
+    }
+    SceneFlags sceneFlags = f.scene;
+    if (!f.only.empty()) sceneFlags.overrides.push_back("model.terms=[" + f.only + "]");
+    int exitCode = kExitOk;
+    const std::optional<AnimatedScene> scene = loadAnimatedScene(sceneFlags, "render", exitCode);
+    if (!scene) return exitCode;
+    // An animation's default is an animated WebP beside a still's PNG.
+    const std::string name =
+        std::filesystem::path(f.scene.scene.empty() ? "phong-grid.yaml" : f.scene.scene)
+            .stem()
+            .string();
+    const std::string output = !f.output.empty()
+                                   ? f.output
+                                   : name + (scene->animated() && !f.scene.time ? ".webp" : ".png");
+    const bool frames = isFramePattern(output) || videoFormatFor(output).has_value();
+    if (isFramePattern(output)) {
+        if (const std::string error = framePatternError(output); !error.empty()) {
+            fmt::print(stderr, "illum render: error: -o: {}\n", error);
+            return kExitUsage;
+        }
+    }
+    try {
+        imageFormatFor(isFramePattern(output) ? framePath(output, 0) : output);
+    } catch (const Error& e) {
+        if (!videoFormatFor(output)) {
+            fmt::print(stderr, "illum render: error: -o: {}\n", e.message());
+            return kExitUsage;
+        }
+    }
+    const std::filesystem::path parent = std::filesystem::path(output).parent_path();
+    if (!parent.empty() && !std::filesystem::is_directory(parent)) {
+        fmt::print(stderr, "illum render: error: -o: the folder '{}' does not exist\n",
+                   parent.string());
+        return kExitOutput;
+    }
+    const auto usage = [](const std::string& message) {
+        fmt::print(stderr, "illum render: error: {}\n", message);
+        return kExitUsage;
+    };
+    if (f.scene.time && frames)
+        return usage(
+            fmt::format("--time renders one instant: -o names one image, not '{}'", output));
+    if (!frames && (!f.frames.empty() || f.skipExisting))
+        return usage(fmt::format("{}: for frames (-o f-####.png) or a video (.webp, .mp4, .webm)",
+                                 f.frames.empty() ? "--skip-existing" : "--frames"));
+    if (f.quality && !videoFormatFor(output))
+        return usage("--quality: for a video (.webp, .mp4, .webm)");
+    if (!frames && scene->animated() && !f.scene.time)
+        return usage(fmt::format(
+            "-o '{}' is one image, and the scene is animated ({} frames): name frames with '#' "
+            "(f-####.png), a video (.webp, .mp4, .webm), or one instant with --time T",
+            output, scene->animation().frameCount()));
+    if (frames) return runFrames(f, *scene, *aovs, output);
+    return renderStill(f, *scene, *aovs, output);
 }
 
 }  // namespace illum::app

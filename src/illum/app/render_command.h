@@ -19,6 +19,7 @@ struct SceneFlags {
     std::optional<int> width;            ///< absent: the scene's own
     std::optional<int> height;
     std::optional<int> samples;
+    std::optional<double> time;  ///< --time: the instant of an animated scene (render, explain)
 };
 
 struct RenderFlags {
@@ -33,10 +34,15 @@ struct RenderFlags {
     int maxSize = 16384;                 ///< --max-size: the largest image side allowed
     std::optional<double> maxMemoryMiB;  ///< --max-memory; default: 80 % of the available
     bool allowLong = false;              ///< --allow-long: run renders estimated over an hour
+    std::string frames;                  ///< --frames A:B[:STEP]: some frames of an animation
+    bool skipExisting = false;           ///< --skip-existing: frames already written are kept
+    std::optional<int> quality;          ///< --quality: lossy video (0-100); lossless WebP else
 };
 
 /// Adds --set, --width, --height, --samples and the positional scene to `cmd`.
 void addSceneFlags(CLI::App& cmd, SceneFlags& flags);
+/// Adds --time T (an animated scene's instant) to `cmd`.
+void addTimeFlag(CLI::App& cmd, SceneFlags& flags);
 
 CLI::App* addRenderCommand(CLI::App& app, RenderFlags& flags);
 int runRender(const RenderFlags& flags);

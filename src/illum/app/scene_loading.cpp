@@ -14,58 +14,108 @@
 
 namespace illum::app {
 
-std::optional<SceneDescription> loadScene(const SceneFlags& flags, const char* command,
-                                          int& exitCode) {
+namespace {
+
+// What was approximated or ignored, once each.
+void printWarnings(const SceneDescription& scene) {
+    std::vector<std::string> seen;
+    for (const Warning& w : scene.warnings) {
+        std::string line = toString(w);
+        if (std::find(seen.begin(), seen.end(), line) != seen.end()) continue;
+        fmt::print(stderr, "{}\n", line);
+        seen.push_back(std::move(line));
+    }
+}
+
+}  // namespace
+
+namespace {
+
+// The overrides of `flags`: its --set, then --width, --height and --samples as overrides like
+// any other, validated the same way; `flagOf` maps each of the latter to its flag.
+std::vector<std::string> overridesOf(const SceneFlags& flags,
+                                     std::vector<std::pair<std::string, std::string>>* flagOf) {
     std::vector<std::string> overrides = flags.overrides;
-    // --width, --height and --samples are overrides like any other, validated the same way;
-    // their errors name the flag.
-    std::vector<std::pair<std::string, std::string>> flagOf;
     for (const auto& [flag, key, value] : {std::tuple{"--width", "output.width", flags.width},
                                            {"--height", "output.height", flags.height},
                                            {"--samples", "output.samples", flags.samples}}) {
         if (!value) continue;
         overrides.push_back(fmt::format("{}={}", key, *value));
-        flagOf.emplace_back("--set " + overrides.back(), flag);
+        if (flagOf) flagOf->emplace_back("--set " + overrides.back(), flag);
     }
-    try {
-        if (!flags.overlay.empty() && !isObjPath(flags.scene)) {
-            fmt::print(stderr,
-                       "illum {}: error: --scene: only with an OBJ model (the scene file is the "
-                       "positional argument otherwise)\n",
-                       command);
-            exitCode = kExitUsage;
-            return std::nullopt;
-        }
-        SceneDescription scene =
-            flags.scene.empty() ? loadSceneString(defaultSceneText(), "phong-grid.yaml", overrides)
-            : isObjPath(flags.scene) ? loadObjScene(flags.scene, flags.overlay, overrides)
-                                     : loadSceneFile(flags.scene, overrides);
-        // What was approximated or ignored, once each.
-        std::vector<std::string> seen;
-        for (const Warning& w : scene.warnings) {
-            std::string line = toString(w);
-            if (std::find(seen.begin(), seen.end(), line) != seen.end()) continue;
-            fmt::print(stderr, "{}\n", line);
-            seen.push_back(std::move(line));
-        }
-        return scene;
-    } catch (const Error& e) {
-        if (isOverrideError(e)) {
-            const auto it = std::find_if(flagOf.begin(), flagOf.end(), [&](const auto& f) {
-                return f.first == e.location().file;
-            });
-            if (it != flagOf.end()) {
-                fmt::print(stderr, "illum {}: error: {}: {}\n", command, it->second, e.message());
-            } else {
-                fmt::print(stderr, "illum {}: {}\n", command, e.what());
-            }
-            exitCode = kExitUsage;
-        } else {
-            fmt::print(stderr, "{}\n", e.what());
-            exitCode = kExitBadInput;
-        }
+    return overrides;
+}
+
+// Prints a loading error: one caused by an override (or a flag made one) is a usage error
+// naming it, any other the file's.
+int reportError(const Error& e, const SceneFlags& flags, const char* command) {
+    if (!isOverrideError(e)) {
+        fmt::print(stderr, "{}\n", e.what());
+        return kExitBadInput;
+    }
+    std::vector<std::pair<std::string, std::string>> flagOf;
+    (void)overridesOf(flags, &flagOf);
+    const auto it = std::find_if(flagOf.begin(), flagOf.end(),
+                                 [&](const auto& f) { return f.first == e.location().file; });
+    if (it != flagOf.end()) {
+        fmt::print(stderr, "illum {}: error: {}: {}\n", command, it->second, e.message());
+    } else {
+        fmt::print(stderr, "illum {}: {}\n", command, e.what());
+    }
+    return kExitUsage;
+}
+
+}  // namespace
+
+std::optional<AnimatedScene> loadAnimatedScene(const SceneFlags& flags, const char* command,
+                                               int& exitCode) {
+    if (!flags.overlay.empty() && !isObjPath(flags.scene)) {
+        fmt::print(stderr,
+                   "illum {}: error: --scene: only with an OBJ model (the scene file is the "
+                   "positional argument otherwise)\n",
+                   command);
+        exitCode = kExitUsage;
         return std::nullopt;
     }
+    const std::vector<std::string> overrides = overridesOf(flags, nullptr);
+    try {
+        return flags.scene.empty()
+                   ? AnimatedScene::fromString(defaultSceneText(), "phong-grid.yaml", overrides)
+               : isObjPath(flags.scene)
+                   ? loadAnimatedObjScene(flags.scene, flags.overlay, overrides)
+                   : AnimatedScene::fromFile(flags.scene, overrides);
+    } catch (const Error& e) {
+        exitCode = reportError(e, flags, command);
+        return std::nullopt;
+    }
+}
+
+std::optional<SceneDescription> sceneAt(const AnimatedScene& scene, const SceneFlags& flags,
+                                        double time, const char* command, int& exitCode,
+                                        bool warn) {
+    const AnimationSettings& a = scene.animation();
+    if (!(time >= 0.0 && time <= a.duration)) {
+        fmt::print(stderr, "illum {}: error: --time: {} s is outside {}\n", command, time,
+                   scene.animated() ? fmt::format("the animation, [0, {}] s", a.duration)
+                                    : std::string("a still scene (only 0)"));
+        exitCode = kExitUsage;
+        return std::nullopt;
+    }
+    try {
+        SceneDescription description = scene.at(time);
+        if (warn) printWarnings(description);
+        return description;
+    } catch (const Error& e) {
+        exitCode = reportError(e, flags, command);
+        return std::nullopt;
+    }
+}
+
+std::optional<SceneDescription> loadScene(const SceneFlags& flags, const char* command,
+                                          int& exitCode) {
+    const std::optional<AnimatedScene> scene = loadAnimatedScene(flags, command, exitCode);
+    if (!scene) return std::nullopt;
+    return sceneAt(*scene, flags, flags.time.value_or(0.0), command, exitCode, true);
 }
 
 }  // namespace illum::app

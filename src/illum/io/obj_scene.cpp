@@ -121,6 +121,13 @@ SceneDescription loadObjScene(const std::string& objPath, const std::string& ove
     return loadSceneWithDefaults(objSceneText(objPath, *model), objPath, overlayPath, overrides);
 }
 
+AnimatedScene loadAnimatedObjScene(const std::string& objPath, const std::string& overlayPath,
+                                   const std::vector<std::string>& overrides) {
+    const std::shared_ptr<const ObjModel> model = loadObjCached(objPath);
+    return AnimatedScene::withDefaults(objSceneText(objPath, *model), objPath, overlayPath,
+                                       overrides);
+}
+
 std::string exportObjScene(const std::string& objPath, const std::string& overlayPath,
                            const std::vector<std::string>& overrides) {
     const std::shared_ptr<const ObjModel> model = loadObjCached(objPath);

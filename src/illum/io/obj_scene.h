@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "illum/io/animated_scene.h"
 #include "illum/io/obj_reader.h"
 #include "illum/scene/scene_description.h"
 
@@ -21,11 +22,15 @@ std::string objSceneText(const std::string& objPath, const ObjModel& model);
 SceneDescription loadObjScene(const std::string& objPath, const std::string& overlayPath,
                               const std::vector<std::string>& overrides = {});
 
-/// True for a path ending in .obj (any case).
+/// The same as an animated scene (the overlay may have keys), holding the model.
+AnimatedScene loadAnimatedObjScene(const std::string& objPath, const std::string& overlayPath,
+                                   const std::vector<std::string>& overrides = {});
+
 /// The generated scene (under the overlay, with the overrides) as YAML text (exportSceneString).
 std::string exportObjScene(const std::string& objPath, const std::string& overlayPath,
                            const std::vector<std::string>& overrides = {});
 
+/// True for a path ending in .obj (any case).
 bool isObjPath(const std::string& path);
 
 }  // namespace illum

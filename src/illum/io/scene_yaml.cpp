@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "illum/io/animated_scene.h"
 #include "illum/io/model_yaml.h"
 #include "illum/io/obj_reader.h"
 #include "illum/io/scene_yaml_parts.h"
@@ -61,12 +62,15 @@ void readMaterials(const YAML::Node& materials, SceneDescription& scene, const S
     }
 }
 
-SceneDescription readScene(const YAML::Node& root, const Source& file) {
+}  // namespace
+
+namespace scene_yaml {
+
+SceneDescription readSceneTree(const YAML::Node& root, const Source& file) {
     if (root.IsNull()) fail(root, file, "the scene is empty");
-    applyOverrides(root, file);
     const MapReader map(root, file, "scene",
                         {"camera", "ambient", "background", "ior", "lights", "materials", "objects",
-                         "model", "depth_cue", "output"});
+                         "model", "depth_cue", "output", "animation"});
     SceneDescription scene;
     if (map.has("camera")) scene.camera = readCamera(map.get("camera"), file);
     if (map.has("ambient")) {
@@ -112,7 +116,6 @@ Source textSource(const std::string& text, const std::string& name,
     return source;
 }
 
-// The overlay merged over the generated defaults, and the source its marks refer to.
 std::pair<YAML::Node, Source> withDefaults(const std::string& defaults,
                                            const std::string& defaultsName,
                                            const std::string& overlayPath,
@@ -132,25 +135,24 @@ std::pair<YAML::Node, Source> withDefaults(const std::string& defaults,
     return {root, source};
 }
 
-}  // namespace
+}  // namespace scene_yaml
 
 SceneDescription loadSceneString(const std::string& text, const std::string& name,
                                  const std::vector<std::string>& overrides) {
-    const Source source = textSource(text, name, overrides);
-    SceneDescription scene = readScene(loadString(text, name), source);
-    scene.name = stem(name);
-    return scene;
+    return AnimatedScene::fromString(text, name, overrides).at(0.0);
 }
 
 SceneDescription loadSceneFile(const std::string& path, const std::vector<std::string>& overrides) {
-    return loadSceneString(readFileText(path, "the scene file"), path, overrides);
+    return AnimatedScene::fromFile(path, overrides).at(0.0);
 }
 
 std::string exportSceneString(const std::string& text, const std::string& name,
                               const std::vector<std::string>& overrides) {
     const YAML::Node root = loadString(text, name);
     if (root.IsNull()) fail(root, name, "the scene is empty");
-    return exportTree(root, textSource(text, name, overrides));
+    const Source source = textSource(text, name, overrides);
+    applyOverrides(root, source);
+    return exportTree(root, source);
 }
 
 std::string exportSceneFile(const std::string& path, const std::vector<std::string>& overrides) {
@@ -160,16 +162,14 @@ std::string exportSceneFile(const std::string& path, const std::vector<std::stri
 SceneDescription loadSceneWithDefaults(const std::string& defaults, const std::string& defaultsName,
                                        const std::string& overlayPath,
                                        const std::vector<std::string>& overrides) {
-    const auto [root, source] = withDefaults(defaults, defaultsName, overlayPath, overrides);
-    SceneDescription scene = readScene(root, source);
-    scene.name = stem(defaultsName);
-    return scene;
+    return AnimatedScene::withDefaults(defaults, defaultsName, overlayPath, overrides).at(0.0);
 }
 
 std::string exportSceneWithDefaults(const std::string& defaults, const std::string& defaultsName,
                                     const std::string& overlayPath,
                                     const std::vector<std::string>& overrides) {
     const auto [root, source] = withDefaults(defaults, defaultsName, overlayPath, overrides);
+    applyOverrides(root, source);
     return exportTree(root, source);
 }
 

@@ -122,7 +122,6 @@ void mergeDefaults(YAML::Node target, const YAML::Node& defaults, bool top) {
 }
 
 std::string exportTree(const YAML::Node& root, const Source& file) {
-    applyOverrides(root, file);
     absolutePaths(root, file);
     YAML::Emitter out;
     out << root;

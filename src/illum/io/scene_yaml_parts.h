@@ -7,6 +7,8 @@
 // top-level loader, scene_yaml.h).
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
@@ -39,7 +41,22 @@ void applyOverrides(const YAML::Node& root, const yaml::Source& file);
 /// Adds `defaults`' keys that `target` lacks, mapping by mapping; at the top (`top`), the
 /// defaults' objects go before the target's.
 void mergeDefaults(YAML::Node target, const YAML::Node& defaults, bool top);
-/// The tree with the overrides applied and file paths made absolute, as YAML text.
+/// The tree (its overrides applied) with file paths made absolute, as YAML text; changes
+/// the tree's paths.
 std::string exportTree(const YAML::Node& root, const yaml::Source& file);
+
+/// The scene mapping `root` (overrides already applied, no keyed values left) into a scene.
+SceneDescription readSceneTree(const YAML::Node& root, const yaml::Source& file);
+/// The source of diagnostics for `text` read as `name` with `overrides`.
+yaml::Source textSource(const std::string& text, const std::string& name,
+                        const std::vector<std::string>& overrides);
+/// The file name's stem, a scene's name.
+std::string stem(const std::string& path);
+/// The overlay file (none: "") merged over the generated defaults, overrides not yet
+/// applied, and the source its marks refer to.
+std::pair<YAML::Node, yaml::Source> withDefaults(const std::string& defaults,
+                                                 const std::string& defaultsName,
+                                                 const std::string& overlayPath,
+                                                 const std::vector<std::string>& overrides);
 
 }  // namespace illum::scene_yaml

@@ -8,6 +8,7 @@ set(ILLUM_IO_SOURCES
     illum/io/scene_yaml_objects.cpp
     illum/io/scene_yaml_settings.cpp
     illum/io/scene_yaml_overrides.cpp
+    illum/io/animated_scene.cpp
     illum/io/obj_reader.cpp
     illum/io/obj_tokenizer.cpp
     illum/io/obj_statements.cpp

@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+// The pieces `illum render` shares between a still image (render_command.cpp) and an
+// animation's frames (render_frames.cpp): the limits, the AOV files, the progress bar and the
+// stop signals.
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "illum/app/render_command.h"
+#include "illum/image/aov.h"
+#include "illum/image/image.h"
+#include "illum/io/animated_scene.h"
+#include "illum/scene/scene_description.h"
+
+namespace illum::app {
+
+/// Raised by Ctrl-C or SIGTERM while StopSignals lives; the renders stop at the next tile.
+extern std::atomic<bool> cancelRender;
+/// The signal that raised cancelRender.
+extern std::atomic<int> stopSignal;
+
+/// Installs the Ctrl-C and SIGTERM handlers for its lifetime.
+class StopSignals {
+  public:
+    StopSignals();
+    ~StopSignals();
+    StopSignals(const StopSignals&) = delete;
+    StopSignals& operator=(const StopSignals&) = delete;
+
+  private:
+    struct sigaction oldInt_ {};
+    struct sigaction oldTerm_ {};
+};
+
+/// The exit code and message of a stop by signal ("interrupted", 130).
+int stoppedExit(const char* what);
+
+/// A progress bar on a terminal (nothing otherwise), shown for work longer than a second.
+class ProgressBar {
+  public:
+    explicit ProgressBar(bool enabled);
+    ~ProgressBar();
+    ProgressBar(const ProgressBar&) = delete;
+    ProgressBar& operator=(const ProgressBar&) = delete;
+
+    /// `fraction` of the whole done; `label` goes before the bar ("frame 3/120").
+    void update(double fraction, const std::string& label = "");
+
+  private:
+    bool enabled_;
+    bool shown_ = false;
+    std::chrono::steady_clock::time_point start_;
+};
+
+/// The AOVs of --aov, or nullopt with the error printed.
+std::optional<std::vector<Aov>> parseAovFlag(const std::string& list);
+
+/// Refuses what the limits refuse (docs/errors.md, "Limits") for `frames` frames of
+/// `description`'s size: the exit code with the message printed, or nullopt to go on.
+std::optional<int> checkLimits(const SceneDescription& description, const RenderFlags& flags,
+                               int aovCount, int frames);
+
+/// "out.png" + "diffuse" + "exr" → "out.diffuse.exr".
+std::string aovPath(const std::string& output, const std::string& name, const std::string& ext);
+
+/// Writes `image` to `output` and its AOVs beside it as the flags say.
+void writeImageAndAovs(const Image& image, std::vector<Image>& aovImages,
+                       const std::vector<Aov>& aovs, const std::string& output, Encoding encoding,
+                       const RenderFlags& flags);
+
+/// The files writeImageAndAovs writes for `output`.
+std::vector<std::string> outputFiles(const std::string& output, const std::vector<Aov>& aovs,
+                                     const RenderFlags& flags);
+
+/// Renders the frames of `scene` that the flags name into `output` (a '#' pattern or a
+/// video), as docs/animation.md describes.
+int runFrames(const RenderFlags& flags, const AnimatedScene& scene, const std::vector<Aov>& aovs,
+              const std::string& output);
+
+}  // namespace illum::app

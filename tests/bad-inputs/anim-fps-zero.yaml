@@ -1,0 +1,1 @@
+animation: {duration: 2, fps: 0}

@@ -1,0 +1,3 @@
+animation: {duration: 2}
+materials:
+  m: {kd: 0.5, n: {keys: [[0, 1], [2, 200]], interpolation: cubic}}
