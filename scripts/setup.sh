@@ -4,7 +4,8 @@
 # those missing), configures and builds, then runs the main job or the whole test suite.
 #
 #   scripts/setup.sh run    # build (release) and render the lecture's main figure
-#   scripts/setup.sh test   # build the ci preset (optimised, -Werror) and run its tests (the
+#   scripts/setup.sh test   # also install ffmpeg (the video writer's .mp4/.webm tests); build
+#                           # the ci preset (optimised, -Werror) and run its tests (the
 #                           # CLI, Python, install, browser and lint), then the whole suite
 #                           # under ASan + UBSan (clang-14), then 15 s of each fuzz target
 #   scripts/setup.sh bench  # also install the peers (POV-Ray, OSMesa); run bench/run-s1.sh,
@@ -23,7 +24,7 @@ packages=(
     g++ cmake ninja-build pkg-config
     libgtest-dev libgmock-dev libbenchmark-dev
     libembree-dev libtbb-dev libyaml-cpp-dev libtinyobjloader-dev libglm-dev
-    libspng-dev libopenexr-dev libstb-dev libcli11-dev libfmt-dev nlohmann-json3-dev
+    libspng-dev libwebp-dev libopenexr-dev libstb-dev libcli11-dev libfmt-dev nlohmann-json3-dev
     libcpp-httplib-dev
     pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
     clang-format clang-tidy
@@ -31,6 +32,10 @@ packages=(
     nodejs chromium
 )
 
+# The ffmpeg program (run, never linked) writes .mp4 and .webm; its tests skip without it.
+if [ "$mode" = test ]; then
+    packages+=(ffmpeg)
+fi
 if [ "$mode" = bench ]; then
     packages+=(povray libosmesa6-dev time)
 fi
