@@ -16,6 +16,8 @@ add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/render/golden_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/output/image_io_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/render_cli_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/app/animation_cli_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/app/frame_sequence.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/explain_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/aov_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/whitted_test.cpp
