@@ -5,36 +5,39 @@
 
 namespace illum {
 
-LaneGeometry geometryOf(const detail::SceneData& d, unsigned geomID, unsigned primID, float u,
-                        float v, const float* ng) {
+LaneGeometry geometryOf(const detail::SceneData& d, unsigned instID, unsigned geomID,
+                        unsigned primID, float u, float v, const float* ng) {
     LaneGeometry g;
     const auto setNormal = [&g](const Vec3& n) {
         g.nx = g.gx = static_cast<float>(n.x);
         g.ny = g.gy = static_cast<float>(n.y);
         g.nz = g.gz = static_cast<float>(n.z);
     };
-    switch (d.geometry->kindOfGeometry[geomID]) {
-        case detail::GeometryKind::spheres:
-            g.material = d.geometry->spheres.material[primID];
-            g.object = d.geometry->spheres.object[primID];
+    const detail::GeometrySlot& slot = d.geometry->slot(instID, geomID);
+    switch (slot.kind) {
+        case detail::GeometryKind::spheres: {
+            const detail::SphereSet& s = *slot.spheres;
+            g.material = s.material[primID];
+            g.object = s.object[primID];
             g.sphere = true;
-            g.cx = d.geometry->spheres.centerX[primID];
-            g.cy = d.geometry->spheres.centerY[primID];
-            g.cz = d.geometry->spheres.centerZ[primID];
-            g.radius = d.geometry->spheres.radius[primID];
+            g.cx = s.centerX[primID];
+            g.cy = s.centerY[primID];
+            g.cz = s.centerZ[primID];
+            g.radius = s.radius[primID];
             break;
+        }
         case detail::GeometryKind::planes:
-            g.material = d.geometry->planes.material[primID];
-            g.object = d.geometry->planes.object[primID];
-            setNormal(d.geometry->planes.normal[primID]);
+            g.material = slot.planes->material[primID];
+            g.object = slot.planes->object[primID];
+            setNormal(slot.planes->normal[primID]);
             break;
         case detail::GeometryKind::triangles:
-            g.material = d.geometry->triangles.material[primID];
-            g.object = d.geometry->triangles.object[primID];
-            setNormal(d.geometry->triangles.faceNormal[primID]);
+            g.material = slot.triangles->material[primID];
+            g.object = slot.triangles->object[primID];
+            setNormal(slot.triangles->faceNormal[primID]);
             break;
         case detail::GeometryKind::mesh: {
-            const int index = d.geometry->meshOfGeometry[geomID];
+            const int index = slot.mesh;
             const detail::MeshSet& m = d.geometry->meshes[static_cast<std::size_t>(index)];
             g.mesh = index;
             g.primitive = primID;
@@ -43,13 +46,14 @@ LaneGeometry geometryOf(const detail::SceneData& d, unsigned geomID, unsigned pr
             g.b1 = u;
             g.b2 = v;
             // In float, as the lanes will use it: this runs for every mesh hit. The face normal
-            // is Embree's Ng where the caller has it (cross(v1 − v0, v2 − v0), as here).
+            // is Embree's Ng where the caller has it (cross(v1 − v0, v2 − v0), as here), unless
+            // Embree saw the mesh in object space: then from the world positions.
             const std::uint32_t* t = m.indices + 3 * static_cast<std::size_t>(primID);
             const float* p0 = m.positions + 3 * static_cast<std::size_t>(t[0]);
             const float* p1 = m.positions + 3 * static_cast<std::size_t>(t[1]);
             const float* p2 = m.positions + 3 * static_cast<std::size_t>(t[2]);
             float fx = 0, fy = 0, fz = 0;
-            if (ng) {
+            if (ng && !m.instanced) {
                 fx = ng[0];
                 fy = ng[1];
                 fz = ng[2];

@@ -63,10 +63,12 @@ struct LaneGeometry {
     float u = 0, v = 0;  ///< texture coordinates (textured meshes)
 };
 
-/// The hit of primitive `primID` of geometry `geomID` at barycentrics (u, v); `ng` is
-/// Embree's geometric normal of the hit where the caller has it (saves reading the corners).
-LaneGeometry geometryOf(const detail::SceneData& data, unsigned geomID, unsigned primID,
-                        float u = 0.0f, float v = 0.0f, const float* ng = nullptr);
+/// The hit of primitive `primID` of geometry `geomID` (of the child that top-level instance
+/// `instID` instances, or of the scene itself where instID is RTC_INVALID_GEOMETRY_ID) at
+/// barycentrics (u, v); `ng` is Embree's geometric normal of the hit where the caller has it
+/// (saves reading the corners; ignored for an instanced mesh, whose Ng is in object space).
+LaneGeometry geometryOf(const detail::SceneData& data, unsigned instID, unsigned geomID,
+                        unsigned primID, float u = 0.0f, float v = 0.0f, const float* ng = nullptr);
 
 /// The outward geometric normal at `position` on the surface `g` describes (for refraction:
 /// which side is inside).

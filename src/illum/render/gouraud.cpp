@@ -30,8 +30,7 @@ GouraudCache::GouraudCache(const detail::SceneData& data, const ShadingContext& 
                     const Vec3 p = m.position(id);
                     const Vec3 outward = m.normal(id);
                     const Material& material =
-                        d.materials[m.vertexMaterial.empty() ? m.groupMaterials[0]
-                                                             : std::max(m.vertexMaterial[vtx], 0)];
+                        d.materials[static_cast<std::size_t>(m.materialOfVertex(vtx))];
                     const Vec3 v = context.viewerDirectionFrom(p);
                     for (int side = 0; side < 2; ++side) {
                         const Vec3 n = side == 0 ? outward : -outward;

@@ -69,17 +69,19 @@ void storeLane(const ShadingContext::FourResult& r, int k, int lane, PacketOutpu
 
 void ShadingContext::shadePacket(const RTCRayHit16& packet, const int* valid, PacketOutput& out,
                                  std::uint64_t& shadowRays) const {
-    // The common case inside an object: every lane hit the same sphere, plane or box face.
-    // Then each packet row of four lanes is one group, loaded straight from Embree's arrays.
+    // The common case inside an object: every lane hit the same sphere, plane or box face
+    // (the same primitive of the same geometry of the same instance). Then each packet row of
+    // four lanes is one group, loaded straight from Embree's arrays.
+    const unsigned inst0 = packet.hit.instID[0][0];
     const unsigned geom0 = packet.hit.geomID[0];
     const unsigned prim0 = packet.hit.primID[0];
     bool uniform = geom0 != RTC_INVALID_GEOMETRY_ID &&
-                   data_.geometry->kindOfGeometry[geom0] != detail::GeometryKind::mesh;
+                   data_.geometry->slot(inst0, geom0).kind != detail::GeometryKind::mesh;
     for (int lane = 0; lane < kPacket && uniform; ++lane)
-        uniform =
-            valid[lane] && packet.hit.geomID[lane] == geom0 && packet.hit.primID[lane] == prim0;
+        uniform = valid[lane] && packet.hit.geomID[lane] == geom0 &&
+                  packet.hit.primID[lane] == prim0 && packet.hit.instID[0][lane] == inst0;
     if (uniform) {
-        const LaneGeometry one = geometryOf(data_, geom0, prim0);
+        const LaneGeometry one = geometryOf(data_, inst0, geom0, prim0);
         FourGeometry g;
         g.sphere = Mask4{} + (one.sphere ? -1 : 0);
         g.center = {Float4{} + one.cx, Float4{} + one.cy, Float4{} + one.cz};
@@ -114,8 +116,9 @@ void ShadingContext::shadePacket(const RTCRayHit16& packet, const int* valid, Pa
     for (int lane = 0; lane < kPacket; ++lane) {
         if (!valid[lane] || packet.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
         const float ng[3] = {packet.hit.Ng_x[lane], packet.hit.Ng_y[lane], packet.hit.Ng_z[lane]};
-        geometry[lane] = geometryOf(data_, packet.hit.geomID[lane], packet.hit.primID[lane],
-                                    packet.hit.u[lane], packet.hit.v[lane], ng);
+        geometry[lane] =
+            geometryOf(data_, packet.hit.instID[0][lane], packet.hit.geomID[lane],
+                       packet.hit.primID[lane], packet.hit.u[lane], packet.hit.v[lane], ng);
         // Insertion by key: the hits of one group end up side by side.
         const int key = keyOf(geometry[lane]);
         int j = count++;

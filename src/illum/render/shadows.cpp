@@ -41,7 +41,8 @@ Rgb ShadingContext::lightVisibility(const Vec3& position, const Vec3& normal, co
         rtcIntersect1(data_.geometry->scene, &ictx, &rh);
         ++shadowRays;
         if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return through;
-        const LaneGeometry g = geometryOf(data_, rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v);
+        const LaneGeometry g =
+            geometryOf(data_, rh.hit.instID[0], rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v);
         through *=
             shadowTransmittance(data_.description.materials[g.material], factorsAt(g).opacity);
         if (through == Rgb(0.0)) return through;

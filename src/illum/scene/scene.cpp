@@ -23,6 +23,12 @@ namespace detail {
 
 Geometry::~Geometry() {
     if (scene) rtcReleaseScene(scene);
+    if (frameChild) rtcReleaseScene(frameChild);
+    if (device) rtcReleaseDevice(device);  // the parts retain it for themselves
+}
+
+GeometryPart::~GeometryPart() {
+    if (scene) rtcReleaseScene(scene);
     if (device) rtcReleaseDevice(device);
 }
 
@@ -32,7 +38,11 @@ namespace {
 
 using detail::Geometry;
 using detail::GeometryKind;
+using detail::GeometryPart;
+using detail::GeometrySlot;
 using detail::SceneData;
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 void addBox(const ObjectDescription& box, int object, detail::TriangleSet& triangles) {
     const auto base = static_cast<unsigned>(triangles.vertices.size() / 3);
@@ -91,9 +101,9 @@ void checkEmbree(RTCDevice device, const char* what) {
 namespace {
 
 // The size of the finite objects and of their coordinates, the eye included.
-double sceneScale(const Geometry& g, const Vec3& eye) {
-    const Vec3 lo = glm::min(g.lo, eye);
-    const Vec3 hi = glm::max(g.hi, eye);
+double sceneScale(const Vec3& objectsLo, const Vec3& objectsHi, const Vec3& eye) {
+    const Vec3 lo = glm::min(objectsLo, eye);
+    const Vec3 hi = glm::max(objectsHi, eye);
     // Ray offsets scale with the scene: its size, or the size of its coordinates where those
     // are larger (float positions far from the origin are coarser), never a fixed epsilon.
     const double extent =
@@ -120,206 +130,498 @@ bool sameMesh(const std::shared_ptr<const TriangleMesh>& a,
            a->indices == b->indices && a->faceGroup == b->faceGroup;
 }
 
-// True when `b`'s objects build the same geometry as `a`'s: the same shapes, materials,
-// meshes, shading modes and textured flags.
+// True when `y` (of `b`) builds the same geometry as `x` (of `a`): the same shape, material,
+// mesh, shading mode, textured flag and dynamic flag.
+bool sameObject(const SceneDescription& a, const ObjectDescription& x, const SceneDescription& b,
+                const ObjectDescription& y) {
+    if (x.type != y.type || x.dynamic != y.dynamic || x.material != y.material ||
+        x.center != y.center || x.radius != y.radius || x.point != y.point ||
+        x.normal != y.normal || x.min != y.min || x.max != y.max || x.transform != y.transform ||
+        !sameMesh(x.mesh, y.mesh) || x.groupMaterials != y.groupMaterials)
+        return false;
+    return x.type != ObjectType::mesh ||
+           (x.shading.value_or(a.shading) == y.shading.value_or(b.shading) &&
+            texturedGroups(a, x.groupMaterials, x.material) ==
+                texturedGroups(b, y.groupMaterials, y.material));
+}
+
+// True when `b`'s objects build the same geometry as `a`'s.
 bool sameObjects(const SceneDescription& a, const SceneDescription& b) {
     if (a.objects.size() != b.objects.size()) return false;
-    for (std::size_t i = 0; i < a.objects.size(); ++i) {
-        const ObjectDescription& x = a.objects[i];
-        const ObjectDescription& y = b.objects[i];
-        if (x.type != y.type || x.material != y.material || x.center != y.center ||
-            x.radius != y.radius || x.point != y.point || x.normal != y.normal || x.min != y.min ||
-            x.max != y.max || x.transform != y.transform || !sameMesh(x.mesh, y.mesh) ||
-            x.groupMaterials != y.groupMaterials)
-            return false;
-        if (x.type == ObjectType::mesh &&
-            (x.shading.value_or(a.shading) != y.shading.value_or(b.shading) ||
-             texturedGroups(a, x.groupMaterials, x.material) !=
-                 texturedGroups(b, y.groupMaterials, y.material)))
-            return false;
-    }
+    for (std::size_t i = 0; i < a.objects.size(); ++i)
+        if (!sameObject(a, a.objects[i], b, b.objects[i])) return false;
     return true;
 }
 
-std::shared_ptr<const Geometry> buildGeometry(const SceneDescription& description) {
-    auto built = std::make_shared<Geometry>();
-    Geometry& d = *built;
-    d.device = rtcNewDevice("verbose=0");
-    if (!d.device) throw Error("cannot create the Embree device");
-    rtcSetDeviceErrorFunction(d.device, errorCallback, nullptr);
-    d.scene = rtcNewScene(d.device);
-    rtcSetSceneBuildQuality(d.scene, RTC_BUILD_QUALITY_HIGH);
+// In a two-level build, the static child holds the objects that are neither dynamic nor
+// planes (a plane's extent follows the whole frame's scale, which moving objects change).
+bool inStaticChild(const ObjectDescription& o) { return !o.dynamic && o.type != ObjectType::plane; }
 
-    // The finite part's size sets the ray offset scale and the planes' extent.
-    Vec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-    const auto grow = [&](const Vec3& p) {
+bool anyDynamic(const SceneDescription& s) {
+    return std::any_of(s.objects.begin(), s.objects.end(),
+                       [](const ObjectDescription& o) { return o.dynamic; });
+}
+
+// True when `a` and `b` have the same static child: its objects at the same indices (the
+// child records them), each the same.
+bool sameStaticObjects(const SceneDescription& a, const SceneDescription& b) {
+    std::size_t i = 0, j = 0;
+    for (;; ++i, ++j) {
+        while (i < a.objects.size() && !inStaticChild(a.objects[i])) ++i;
+        while (j < b.objects.size() && !inStaticChild(b.objects[j])) ++j;
+        if (i == a.objects.size() || j == b.objects.size())
+            return i == a.objects.size() && j == b.objects.size();
+        if (i != j || !sameObject(a, a.objects[i], b, b.objects[j])) return false;
+    }
+}
+
+// The finite objects' box, grown point by point.
+struct BoxBounds {
+    Vec3 lo{kInfinity};
+    Vec3 hi{-kInfinity};
+    void grow(const Vec3& p) {
         lo = glm::min(lo, p);
         hi = glm::max(hi, p);
-    };
-    for (std::size_t index = 0; index < description.objects.size(); ++index) {
-        const ObjectDescription& o = description.objects[index];
-        const auto object = static_cast<int>(index);
-        switch (o.type) {
-            case ObjectType::sphere:
-                grow(o.center - o.radius);
-                grow(o.center + o.radius);
-                d.spheres.centerX.push_back(static_cast<float>(o.center.x));
-                d.spheres.centerY.push_back(static_cast<float>(o.center.y));
-                d.spheres.centerZ.push_back(static_cast<float>(o.center.z));
-                d.spheres.radius.push_back(static_cast<float>(o.radius));
-                d.spheres.center.push_back(o.center);
-                d.spheres.radiusD.push_back(o.radius);
-                d.spheres.material.push_back(o.material);
-                d.spheres.object.push_back(object);
-                d.bounds.emplace_back(o.center, o.radius);
-                break;
-            case ObjectType::plane:
-                grow(o.point);
-                d.planes.point.push_back(o.point);
-                d.planes.normal.push_back(o.normal);
-                d.planes.material.push_back(o.material);
-                d.planes.object.push_back(object);
-                d.unbounded = true;
-                break;
-            case ObjectType::mesh: {
-                if (!o.mesh) throw Error(o.where, "the mesh has no triangles");
-                detail::MeshSet m;
-                m.source = o.mesh;
-                m.object = object;
-                m.mode = o.shading.value_or(description.shading);
-                m.groupMaterials = o.groupMaterials;
-                if (m.groupMaterials.empty()) m.groupMaterials.push_back(o.material);
-                m.mirrored = glm::determinant(glm::dmat3(o.transform)) < 0.0;
-                m.vertexCount = o.mesh->vertexCount();
-                m.triangleCount = o.mesh->triangleCount();
-                m.indices = o.mesh->indices.data();
-                m.uvs = o.mesh->uvs.empty() ? nullptr : o.mesh->uvs.data();
-                for (int g : m.groupMaterials)
-                    m.textured = m.textured ||
-                                 (static_cast<std::size_t>(g) < description.materialMaps.size() &&
-                                  description.materialMaps[g].any());
-                d.meshes.push_back(std::move(m));
-                break;
-            }
-            case ObjectType::box: {
-                const std::size_t first = d.triangles.vertices.size();
-                addBox(o, object, d.triangles);
-                Vec3 boxLo(std::numeric_limits<double>::infinity());
-                Vec3 boxHi(-std::numeric_limits<double>::infinity());
-                for (std::size_t i = first; i < d.triangles.vertices.size(); i += 3) {
-                    const Vec3 v(d.triangles.vertices[i], d.triangles.vertices[i + 1],
-                                 d.triangles.vertices[i + 2]);
-                    boxLo = glm::min(boxLo, v);
-                    boxHi = glm::max(boxHi, v);
-                }
-                d.bounds.emplace_back(0.5 * (boxLo + boxHi), 0.5 * glm::length(boxHi - boxLo));
-                break;
-            }
+    }
+};
+
+// Where sphere, plane and box objects go: the arrays of one Embree scene.
+struct ShapeSets {
+    detail::SphereSet& spheres;
+    detail::PlaneSet* planes;  ///< null where planes go elsewhere (a static child)
+    detail::TriangleSet& triangles;
+    std::vector<std::pair<Vec3, double>>& bounds;
+    BoxBounds& box;
+    bool* unbounded;
+};
+
+// Adds a sphere, plane or box object to `sets`: its arrays, culling bounds and box.
+void addShape(const ObjectDescription& o, int object, ShapeSets& sets) {
+    switch (o.type) {
+        case ObjectType::sphere: {
+            detail::SphereSet& s = sets.spheres;
+            sets.box.grow(o.center - o.radius);
+            sets.box.grow(o.center + o.radius);
+            s.centerX.push_back(static_cast<float>(o.center.x));
+            s.centerY.push_back(static_cast<float>(o.center.y));
+            s.centerZ.push_back(static_cast<float>(o.center.z));
+            s.radius.push_back(static_cast<float>(o.radius));
+            s.center.push_back(o.center);
+            s.radiusD.push_back(o.radius);
+            s.material.push_back(o.material);
+            s.object.push_back(object);
+            sets.bounds.emplace_back(o.center, o.radius);
+            break;
         }
+        case ObjectType::plane:
+            sets.box.grow(o.point);
+            sets.planes->point.push_back(o.point);
+            sets.planes->normal.push_back(o.normal);
+            sets.planes->material.push_back(o.material);
+            sets.planes->object.push_back(object);
+            *sets.unbounded = true;
+            break;
+        case ObjectType::box: {
+            detail::TriangleSet& t = sets.triangles;
+            const std::size_t first = t.vertices.size();
+            addBox(o, object, t);
+            BoxBounds one;
+            for (std::size_t i = first; i < t.vertices.size(); i += 3) {
+                const Vec3 v(t.vertices[i], t.vertices[i + 1], t.vertices[i + 2]);
+                one.grow(v);
+                sets.box.grow(v);
+            }
+            sets.bounds.emplace_back(0.5 * (one.lo + one.hi), 0.5 * glm::length(one.hi - one.lo));
+            break;
+        }
+        case ObjectType::mesh:
+            break;
     }
-    for (std::size_t i = 0; i + 2 < d.triangles.vertices.size(); i += 3)
-        grow(Vec3(d.triangles.vertices[i], d.triangles.vertices[i + 1],
-                  d.triangles.vertices[i + 2]));
-    const auto attach = [&](RTCGeometry g, GeometryKind kind) {
-        rtcCommitGeometry(g);
-        const unsigned id = rtcAttachGeometry(d.scene, g);
-        rtcReleaseGeometry(g);
-        if (d.kindOfGeometry.size() <= id) d.kindOfGeometry.resize(id + 1);
-        d.kindOfGeometry[id] = kind;
-    };
-    if (!d.spheres.radius.empty())
-        attach(newSphereGeometry(d.device, d.spheres), GeometryKind::spheres);
-    if (!d.planes.point.empty()) attach(newPlaneGeometry(d.device, d.planes), GeometryKind::planes);
-    if (!d.triangles.indices.empty()) {
-        const std::size_t vertexCount = d.triangles.vertices.size() / 3;
-        d.triangles.vertices.push_back(0.0f);  // Embree reads 16 bytes at the last vertex
-        RTCGeometry g = rtcNewGeometry(d.device, RTC_GEOMETRY_TYPE_TRIANGLE);
-        rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                   d.triangles.vertices.data(), 0, 3 * sizeof(float), vertexCount);
-        rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                   d.triangles.indices.data(), 0, 3 * sizeof(unsigned),
-                                   d.triangles.indices.size() / 3);
-        attach(g, GeometryKind::triangles);
-    }
-    std::size_t meshTriangles = 0;
-    for (std::size_t i = 0; i < d.meshes.size(); ++i) {
-        detail::MeshSet& m = d.meshes[i];
-        const ObjectDescription& o = description.objects[m.object];
-        meshTriangles += m.triangleCount;
-        RTCGeometry g = rtcNewGeometry(d.device, RTC_GEOMETRY_TYPE_TRIANGLE);
-        // Embree's own vertex buffer (it pads it), filled in world space.
-        auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-            g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), m.vertexCount));
-        checkEmbree(d.device, "allocate a mesh");
-        const std::vector<float>& src = o.mesh->positions;
-        const bool identity = o.transform == glm::dmat4(1.0);
-        const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(o.transform)));
+}
+
+// A mesh object's MeshSet, without its positions and normals.
+detail::MeshSet meshSetOf(const SceneDescription& description, const ObjectDescription& o,
+                          int object) {
+    if (!o.mesh) throw Error(o.where, "the mesh has no triangles");
+    detail::MeshSet m;
+    m.source = o.mesh;
+    m.object = object;
+    m.mode = o.shading.value_or(description.shading);
+    m.groupMaterials = o.groupMaterials;
+    if (m.groupMaterials.empty()) m.groupMaterials.push_back(o.material);
+    m.mirrored = glm::determinant(glm::dmat3(o.transform)) < 0.0;
+    m.vertexCount = o.mesh->vertexCount();
+    m.triangleCount = o.mesh->triangleCount();
+    m.indices = o.mesh->indices.data();
+    m.uvs = o.mesh->uvs.empty() ? nullptr : o.mesh->uvs.data();
+    for (int g : m.groupMaterials)
+        m.textured = m.textured || (static_cast<std::size_t>(g) < description.materialMaps.size() &&
+                                    description.materialMaps[g].any());
+    return m;
+}
+
+// The world-space arrays of mesh object `o`: positions into `positions` (3 floats per vertex;
+// null: the source's own, where the transform is the identity), the normals and Gouraud's
+// vertex materials into `arrays` where they are not the source's. One computation for every
+// build, so that a dynamic mesh's world positions are the floats a static one would have.
+void worldSpace(const ObjectDescription& o, float* positions, detail::MeshArrays& arrays,
+                detail::MeshSet& m) {
+    const std::vector<float>& src = o.mesh->positions;
+    const bool identity = o.transform == glm::dmat4(1.0);
+    if (!positions) {
+        m.positions = src.data();
+    } else {
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m.vertexCount, 4096),
                           [&](const tbb::blocked_range<std::size_t>& r) {
                               for (std::size_t at = 3 * r.begin(); at < 3 * r.end(); at += 3) {
                                   if (identity) {
-                                      for (int c = 0; c < 3; ++c) vertices[at + c] = src[at + c];
+                                      for (int c = 0; c < 3; ++c) positions[at + c] = src[at + c];
                                       continue;
                                   }
                                   const glm::dvec4 w =
                                       o.transform *
                                       glm::dvec4(src[at], src[at + 1], src[at + 2], 1.0);
                                   for (int c = 0; c < 3; ++c)
-                                      vertices[at + c] = static_cast<float>(w[c]);
+                                      positions[at + c] = static_cast<float>(w[c]);
                               }
                           });
-        m.positions = vertices;
-        if (identity) {
-            m.normals = o.mesh->normals.data();
-        } else {
-            m.ownedNormals.resize(o.mesh->normals.size());
-            const std::vector<float>& n = o.mesh->normals;
-            for (std::size_t at = 0; at + 2 < n.size(); at += 3) {
-                const Vec3 w = safeNormalize(normalMatrix * Vec3(n[at], n[at + 1], n[at + 2]));
-                for (int c = 0; c < 3; ++c) m.ownedNormals[at + c] = static_cast<float>(w[c]);
-            }
-            m.normals = m.ownedNormals.data();
-        }
-        rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, m.indices, 0,
-                                   3 * sizeof(std::uint32_t), m.triangleCount);
-        if (m.mode == ShadingMode::gouraud && m.groupMaterials.size() > 1) {
-            // A vertex shared by faces of two materials is lit with the first one's.
-            m.vertexMaterial.assign(m.vertexCount, -1);
-            for (std::size_t t = 0; t < m.triangleCount; ++t)
-                for (int k = 0; k < 3; ++k) {
-                    int& vm = m.vertexMaterial[m.indices[3 * t + k]];
-                    if (vm < 0) vm = m.materialOf(t);
-                }
-        }
-        // Bounds for culling and the scene's size.
-        Vec3 meshLo(std::numeric_limits<double>::infinity());
-        Vec3 meshHi(-std::numeric_limits<double>::infinity());
-        for (std::size_t v = 0; v < m.vertexCount; ++v) {
-            const Vec3 p = m.position(static_cast<std::uint32_t>(v));
-            meshLo = glm::min(meshLo, p);
-            meshHi = glm::max(meshHi, p);
-        }
-        grow(meshLo);
-        grow(meshHi);
-        d.bounds.emplace_back(0.5 * (meshLo + meshHi), 0.5 * glm::length(meshHi - meshLo));
-        rtcCommitGeometry(g);
-        const unsigned id = rtcAttachGeometry(d.scene, g);
-        rtcReleaseGeometry(g);
-        if (d.kindOfGeometry.size() <= id) d.kindOfGeometry.resize(id + 1);
-        d.kindOfGeometry[id] = GeometryKind::mesh;
-        if (d.meshOfGeometry.size() <= id) d.meshOfGeometry.resize(id + 1, -1);
-        d.meshOfGeometry[id] = static_cast<int>(i);
+        m.positions = positions;
     }
-    d.lo = lo;
-    d.hi = hi;
-    d.builtScale = sceneScale(d, description.camera.eye);
-    d.planes.extent = static_cast<float>(1e4 * d.builtScale);
+    if (identity) {
+        m.normals = o.mesh->normals.data();
+    } else {
+        const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(o.transform)));
+        const std::vector<float>& n = o.mesh->normals;
+        arrays.normals.resize(n.size());
+        float* out = arrays.normals.data();
+        tbb::parallel_for(
+            tbb::blocked_range<std::size_t>(0, n.size() / 3, 4096),
+            [&](const tbb::blocked_range<std::size_t>& r) {
+                for (std::size_t at = 3 * r.begin(); at < 3 * r.end(); at += 3) {
+                    const Vec3 w = safeNormalize(normalMatrix * Vec3(n[at], n[at + 1], n[at + 2]));
+                    for (int c = 0; c < 3; ++c) out[at + c] = static_cast<float>(w[c]);
+                }
+            });
+        m.normals = out;
+    }
+    if (m.mode == ShadingMode::gouraud && m.groupMaterials.size() > 1) {
+        // A vertex shared by faces of two materials is lit with the first one's.
+        arrays.vertexMaterial.assign(m.vertexCount, -1);
+        for (std::size_t t = 0; t < m.triangleCount; ++t)
+            for (int k = 0; k < 3; ++k) {
+                int& vm = arrays.vertexMaterial[m.indices[3 * t + k]];
+                if (vm < 0) vm = m.materialOf(t);
+            }
+    }
+}
+
+// A world-space mesh's bounds, for culling and the scene's size.
+void addMeshBounds(const detail::MeshSet& m, std::vector<std::pair<Vec3, double>>& bounds,
+                   BoxBounds& box) {
+    BoxBounds one;
+    for (std::size_t v = 0; v < m.vertexCount; ++v)
+        one.grow(m.position(static_cast<std::uint32_t>(v)));
+    box.grow(one.lo);
+    box.grow(one.hi);
+    bounds.emplace_back(0.5 * (one.lo + one.hi), 0.5 * glm::length(one.hi - one.lo));
+}
+
+RTCDevice newDevice() {
+    RTCDevice device = rtcNewDevice("verbose=0");
+    if (!device) throw Error("cannot create the Embree device");
+    rtcSetDeviceErrorFunction(device, errorCallback, nullptr);
+    return device;
+}
+
+// Commits `g`, attaches it to `scene` and records what it is in `slots`, by its geomID.
+void attach(RTCScene scene, RTCGeometry g, const GeometrySlot& what,
+            std::vector<GeometrySlot>& slots) {
+    rtcCommitGeometry(g);
+    const unsigned id = rtcAttachGeometry(scene, g);
+    rtcReleaseGeometry(g);
+    if (slots.size() <= id) slots.resize(id + 1);
+    slots[id] = what;
+}
+
+// The spheres, planes (where given) and boxes' triangles as Embree geometries of `scene`.
+void attachShapes(RTCDevice device, RTCScene scene, detail::SphereSet& spheres,
+                  detail::PlaneSet* planes, detail::TriangleSet& triangles,
+                  std::vector<GeometrySlot>& slots) {
+    if (!spheres.radius.empty()) {
+        GeometrySlot what;
+        what.kind = GeometryKind::spheres;
+        what.spheres = &spheres;
+        attach(scene, newSphereGeometry(device, spheres), what, slots);
+    }
+    if (planes && !planes->point.empty()) {
+        GeometrySlot what;
+        what.kind = GeometryKind::planes;
+        what.planes = planes;
+        attach(scene, newPlaneGeometry(device, *planes), what, slots);
+    }
+    if (!triangles.indices.empty()) {
+        const std::size_t vertexCount = triangles.vertices.size() / 3;
+        triangles.vertices.push_back(0.0f);  // Embree reads 16 bytes at the last vertex
+        RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+        rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                   triangles.vertices.data(), 0, 3 * sizeof(float), vertexCount);
+        rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                   triangles.indices.data(), 0, 3 * sizeof(unsigned),
+                                   triangles.indices.size() / 3);
+        GeometrySlot what;
+        what.kind = GeometryKind::triangles;
+        what.triangles = &triangles;
+        attach(scene, g, what, slots);
+    }
+}
+
+// A triangle geometry of `mesh`'s triangles with a vertex buffer of Embree's own (it pads
+// it), to be filled through `vertices`.
+RTCGeometry newMeshGeometry(RTCDevice device, const TriangleMesh& mesh, float*& vertices) {
+    RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.vertexCount()));
+    checkEmbree(device, "allocate a mesh");
+    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, mesh.indices.data(),
+                               0, 3 * sizeof(std::uint32_t), mesh.triangleCount());
+    return g;
+}
+
+// Mesh objects as world-space Embree geometries of `scene`: the positions in Embree's buffer,
+// the rest in `meshes` (whose indices the slots record).
+void attachWorldMeshes(RTCDevice device, RTCScene scene, const SceneDescription& description,
+                       std::vector<detail::MeshSet>& meshes, std::vector<GeometrySlot>& slots,
+                       std::vector<std::pair<Vec3, double>>& bounds, BoxBounds& box) {
+    std::size_t meshTriangles = 0;
+    for (std::size_t i = 0; i < meshes.size(); ++i) {
+        detail::MeshSet& m = meshes[i];
+        const ObjectDescription& o = description.objects[static_cast<std::size_t>(m.object)];
+        meshTriangles += m.triangleCount;
+        float* vertices = nullptr;
+        RTCGeometry g = newMeshGeometry(device, *o.mesh, vertices);
+        auto arrays = std::make_shared<detail::MeshArrays>();
+        worldSpace(o, vertices, *arrays, m);
+        m.owned = std::move(arrays);
+        addMeshBounds(m, bounds, box);
+        GeometrySlot what;
+        what.kind = GeometryKind::mesh;
+        what.mesh = static_cast<int>(i);
+        attach(scene, g, what, slots);
+    }
     // Big meshes: the faster build (HIGH's spatial splits cost seconds for 10⁶ triangles and
     // gain little for primary rays).
-    if (meshTriangles > 200000) rtcSetSceneBuildQuality(d.scene, RTC_BUILD_QUALITY_MEDIUM);
+    if (meshTriangles > 200000) rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_MEDIUM);
+}
+
+// One level: every object in world space in one Embree scene (no dynamic object).
+std::shared_ptr<const Geometry> buildGeometry(const SceneDescription& description) {
+    auto built = std::make_shared<Geometry>();
+    Geometry& d = *built;
+    d.device = newDevice();
+    d.scene = rtcNewScene(d.device);
+    rtcSetSceneBuildQuality(d.scene, RTC_BUILD_QUALITY_HIGH);
+
+    // The finite part's size sets the ray offset scale and the planes' extent.
+    BoxBounds box;
+    ShapeSets sets{d.spheres, &d.planes, d.triangles, d.bounds, box, &d.unbounded};
+    for (std::size_t index = 0; index < description.objects.size(); ++index) {
+        const ObjectDescription& o = description.objects[index];
+        const auto object = static_cast<int>(index);
+        if (o.type == ObjectType::mesh)
+            d.meshes.push_back(meshSetOf(description, o, object));
+        else
+            addShape(o, object, sets);
+    }
+    attachShapes(d.device, d.scene, d.spheres, &d.planes, d.triangles, d.slots);
+    attachWorldMeshes(d.device, d.scene, description, d.meshes, d.slots, d.bounds, box);
+    d.lo = box.lo;
+    d.hi = box.hi;
+    d.builtScale = sceneScale(d.lo, d.hi, description.camera.eye);
+    d.planes.extent = static_cast<float>(1e4 * d.builtScale);
     rtcCommitScene(d.scene);
     checkEmbree(d.device, "build the scene");
     return built;
+}
+
+// The static child of a two-level build: the objects `inStaticChild` selects, in world space,
+// as buildGeometry builds them.
+std::shared_ptr<const GeometryPart> buildStaticPart(RTCDevice device,
+                                                    const SceneDescription& description) {
+    auto built = std::make_shared<GeometryPart>();
+    GeometryPart& p = *built;
+    rtcRetainDevice(device);
+    p.device = device;
+    p.scene = rtcNewScene(device);
+    rtcSetSceneBuildQuality(p.scene, RTC_BUILD_QUALITY_HIGH);
+    BoxBounds box;
+    bool unbounded = false;
+    ShapeSets sets{p.spheres, nullptr, p.triangles, p.bounds, box, &unbounded};
+    for (std::size_t index = 0; index < description.objects.size(); ++index) {
+        const ObjectDescription& o = description.objects[index];
+        if (!inStaticChild(o)) continue;
+        const auto object = static_cast<int>(index);
+        if (o.type == ObjectType::mesh)
+            p.meshes.push_back(meshSetOf(description, o, object));
+        else
+            addShape(o, object, sets);
+    }
+    attachShapes(device, p.scene, p.spheres, nullptr, p.triangles, p.slots);
+    attachWorldMeshes(device, p.scene, description, p.meshes, p.slots, p.bounds, box);
+    p.lo = box.lo;
+    p.hi = box.hi;
+    rtcCommitScene(p.scene);
+    checkEmbree(device, "build the static objects");
+    return built;
+}
+
+// A dynamic mesh's child: its triangles in object space (Embree's copy of the positions).
+std::shared_ptr<const GeometryPart> buildMeshPart(RTCDevice device,
+                                                  const std::shared_ptr<const TriangleMesh>& mesh) {
+    auto built = std::make_shared<GeometryPart>();
+    GeometryPart& p = *built;
+    rtcRetainDevice(device);
+    p.device = device;
+    p.mesh = mesh;
+    p.scene = rtcNewScene(device);
+    rtcSetSceneBuildQuality(p.scene, mesh->triangleCount() > 200000 ? RTC_BUILD_QUALITY_MEDIUM
+                                                                    : RTC_BUILD_QUALITY_HIGH);
+    float* vertices = nullptr;
+    RTCGeometry g = newMeshGeometry(device, *mesh, vertices);
+    const std::vector<float>& src = mesh->positions;
+    std::copy(src.begin(), src.end(), vertices);
+    rtcCommitGeometry(g);
+    rtcAttachGeometry(p.scene, g);
+    rtcReleaseGeometry(g);
+    rtcCommitScene(p.scene);
+    checkEmbree(device, "build a mesh");
+    return built;
+}
+
+// A top-level instance of `child` placed by `transform` (object to world).
+void attachInstance(Geometry& d, RTCScene child, const glm::dmat4& transform,
+                    const std::vector<GeometrySlot>& childSlots) {
+    RTCGeometry g = rtcNewGeometry(d.device, RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(g, child);
+    // Column-major 3×4: glm's columns, their first three rows.
+    std::array<float, 12> xfm{};
+    std::size_t at = 0;
+    for (int column = 0; column < 4; ++column)
+        for (int row = 0; row < 3; ++row) xfm[at++] = static_cast<float>(transform[column][row]);
+    rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm.data());
+    rtcCommitGeometry(g);
+    const unsigned id = rtcAttachGeometry(d.scene, g);
+    rtcReleaseGeometry(g);
+    if (d.firstSlot.size() <= id) d.firstSlot.resize(id + 1, 0);
+    d.firstSlot[id] = static_cast<unsigned>(d.slots.size());
+    d.slots.insert(d.slots.end(), childSlots.begin(), childSlots.end());
+}
+
+// The child a dynamic mesh object `o` (number `object`) instances: one built earlier in this
+// frame or in `previous` for the same triangles, else a new one.
+std::shared_ptr<const GeometryPart> meshPartFor(const Geometry& d, const ObjectDescription& o,
+                                                int object, const Geometry* previous) {
+    for (const auto& part : d.meshParts)
+        if (part && part->mesh == o.mesh) return part;
+    if (previous) {
+        for (std::size_t i = 0; i < previous->meshParts.size(); ++i) {
+            const auto& part = previous->meshParts[i];
+            if (part && previous->meshes[i].object == object && sameMesh(part->mesh, o.mesh))
+                return part;
+        }
+        for (const auto& part : previous->meshParts)
+            if (part && part->mesh == o.mesh) return part;
+    }
+    return buildMeshPart(d.device, o.mesh);
+}
+
+// Two levels (some object is dynamic): the static child, shared with `previous` where its
+// objects are the same; each dynamic mesh's object-space child, shared where its triangles
+// are; this frame's own child; the top level of their instances.
+std::shared_ptr<const Geometry> buildTwoLevel(const SceneDescription& description,
+                                              const SceneData* previous) {
+    auto built = std::make_shared<Geometry>();
+    Geometry& d = *built;
+    // The children of one frame are instanced by the next: one device for all of them.
+    const Geometry* before = previous ? previous->geometry.get() : nullptr;
+    if (before) {
+        rtcRetainDevice(before->device);
+        d.device = before->device;
+    } else {
+        d.device = newDevice();
+    }
+    const bool anyStatic =
+        std::any_of(description.objects.begin(), description.objects.end(), inStaticChild);
+    if (before && before->staticPart && sameStaticObjects(previous->description, description))
+        d.staticPart = before->staticPart;
+    else if (anyStatic)
+        d.staticPart = buildStaticPart(d.device, description);
+
+    BoxBounds box;
+    if (d.staticPart) {
+        d.meshes = d.staticPart->meshes;  // the static child's slots hold these indices
+        d.bounds = d.staticPart->bounds;
+        box.lo = d.staticPart->lo;
+        box.hi = d.staticPart->hi;
+    }
+    d.meshParts.assign(d.meshes.size(), nullptr);
+    ShapeSets sets{d.spheres, &d.planes, d.triangles, d.bounds, box, &d.unbounded};
+    for (std::size_t index = 0; index < description.objects.size(); ++index) {
+        const ObjectDescription& o = description.objects[index];
+        if (inStaticChild(o)) continue;
+        const auto object = static_cast<int>(index);
+        if (o.type != ObjectType::mesh) {
+            addShape(o, object, sets);
+            continue;
+        }
+        // World-space positions and normals of our own for shading, the object-space ones
+        // in the child for Embree.
+        detail::MeshSet m = meshSetOf(description, o, object);
+        m.instanced = true;
+        auto arrays = std::make_shared<detail::MeshArrays>();
+        if (o.transform != glm::dmat4(1.0)) arrays->positions.resize(3 * m.vertexCount);
+        // (The identity: the source's floats, as a static mesh's copy of them would be.)
+        worldSpace(o, arrays->positions.empty() ? nullptr : arrays->positions.data(), *arrays, m);
+        m.owned = std::move(arrays);
+        addMeshBounds(m, d.bounds, box);
+        d.meshParts.push_back(meshPartFor(d, o, object, before));
+        d.meshes.push_back(std::move(m));
+    }
+    d.lo = box.lo;
+    d.hi = box.hi;
+    d.builtScale = sceneScale(d.lo, d.hi, description.camera.eye);
+    d.planes.extent = static_cast<float>(1e4 * d.builtScale);
+
+    std::vector<GeometrySlot> frameSlots;
+    if (!d.spheres.radius.empty() || !d.planes.point.empty() || !d.triangles.indices.empty()) {
+        d.frameChild = rtcNewScene(d.device);
+        rtcSetSceneBuildQuality(d.frameChild, RTC_BUILD_QUALITY_HIGH);
+        attachShapes(d.device, d.frameChild, d.spheres, &d.planes, d.triangles, frameSlots);
+        rtcCommitScene(d.frameChild);
+        checkEmbree(d.device, "build the dynamic objects");
+    }
+    d.scene = rtcNewScene(d.device);
+    const glm::dmat4 identity(1.0);
+    if (d.staticPart) attachInstance(d, d.staticPart->scene, identity, d.staticPart->slots);
+    if (d.frameChild) attachInstance(d, d.frameChild, identity, frameSlots);
+    for (std::size_t i = 0; i < d.meshes.size(); ++i) {
+        if (!d.meshParts[i]) continue;
+        GeometrySlot what;
+        what.kind = GeometryKind::mesh;
+        what.mesh = static_cast<int>(i);
+        const ObjectDescription& o =
+            description.objects[static_cast<std::size_t>(d.meshes[i].object)];
+        attachInstance(d, d.meshParts[i]->scene, o.transform, {what});
+    }
+    rtcCommitScene(d.scene);
+    checkEmbree(d.device, "build the scene");
+    return built;
+}
+
+// The child that object `object` (a dynamic mesh) instances, or null.
+const GeometryPart* meshPartOf(const Geometry& g, int object) {
+    for (std::size_t i = 0; i < g.meshParts.size(); ++i)
+        if (g.meshes[i].object == object) return g.meshParts[i].get();
+    return nullptr;
 }
 
 }  // namespace
@@ -333,11 +635,14 @@ Scene::Scene(SceneDescription description, const Scene* reuse)
         // Planes were cut at the extent of the scale they were built for: an eye that changes
         // the scale changes them, so they are built again.
         if (shared->planes.point.empty() ||
-            sceneScale(*shared, d.description.camera.eye) == shared->builtScale)
+            sceneScale(shared->lo, shared->hi, d.description.camera.eye) == shared->builtScale)
             d.geometry = shared;
     }
-    if (!d.geometry) d.geometry = buildGeometry(d.description);
-    d.scale = sceneScale(*d.geometry, d.description.camera.eye);
+    if (!d.geometry)
+        d.geometry = anyDynamic(d.description)
+                         ? buildTwoLevel(d.description, reuse ? &reuse->data() : nullptr)
+                         : buildGeometry(d.description);
+    d.scale = sceneScale(d.geometry->lo, d.geometry->hi, d.description.camera.eye);
     for (const Material& m : d.description.materials)
         d.anyTransparent = d.anyTransparent || m.transmission != Rgb(0.0) || m.opacity < 1.0;
 }
@@ -350,6 +655,16 @@ const SceneDescription& Scene::description() const { return data_->description; 
 
 bool Scene::sharesGeometryWith(const Scene& other) const {
     return data_->geometry == other.data_->geometry;
+}
+
+bool Scene::sharesStaticBvhWith(const Scene& other) const {
+    const GeometryPart* mine = data_->geometry->staticPart.get();
+    return mine && mine == other.data_->geometry->staticPart.get();
+}
+
+bool Scene::sharesMeshBvhWith(const Scene& other, int object) const {
+    const GeometryPart* mine = meshPartOf(*data_->geometry, object);
+    return mine && mine == meshPartOf(*other.data_->geometry, object);
 }
 
 }  // namespace illum

@@ -23,7 +23,9 @@ class Scene {
     explicit Scene(SceneDescription description) : Scene(std::move(description), nullptr) {}
     /// The same, sharing `reuse`'s acceleration structure where `description`'s objects are
     /// the same as its (edits of materials, lights, camera, model or output): the result is
-    /// the same scene as a fresh build, without building Embree's BVH again.
+    /// the same scene as a fresh build, without building Embree's BVH again. With dynamic
+    /// objects (an animation's next frame) it shares the parts that are the same: the static
+    /// objects' BVH, and each dynamic mesh's object-space BVH, instanced at its new transform.
     Scene(SceneDescription description, const Scene* reuse);
     ~Scene();
     Scene(Scene&&) noexcept;
@@ -34,6 +36,12 @@ class Scene {
     const SceneDescription& description() const;
     /// True when this scene and `other` share one built geometry (for tests and benchmarks).
     bool sharesGeometryWith(const Scene& other) const;
+    /// True when both are two-level builds (some object is dynamic) sharing one static child:
+    /// the BVH of the objects that are neither dynamic nor planes (for tests and benchmarks).
+    bool sharesStaticBvhWith(const Scene& other) const;
+    /// True when object `object` (an index into the objects) is a dynamic mesh in both and
+    /// both instance one object-space BVH of it (for tests and benchmarks).
+    bool sharesMeshBvhWith(const Scene& other, int object) const;
     /// The internals, for the render module.
     const detail::SceneData& data() const { return *data_; }
 
