@@ -34,6 +34,33 @@ g++ -O1 -o "$work/by-pkg-config" "$src/examples/cpp/lecture_grid.cpp" $(pkg-conf
 out=$(LD_LIBRARY_PATH=$prefix/lib "$work/by-pkg-config")
 grep -q "rendered 960x540" <<<"$out"
 
+# The static library, whole (every object, so that each private dependency it has, libwebp's
+# included, must be found): through the CMake package's illum::illum_static and through
+# pkg-config's Libs.private.
+mkdir "$work/static-src"
+cat >"$work/static-src/CMakeLists.txt" <<EOF
+cmake_minimum_required(VERSION 3.25)
+project(illum_static_example LANGUAGES CXX)
+find_package(illum 0.1 REQUIRED)
+add_executable(lecture_grid "$src/examples/cpp/lecture_grid.cpp")
+target_link_libraries(lecture_grid PRIVATE "\$<LINK_LIBRARY:WHOLE_ARCHIVE,illum::illum_static>")
+EOF
+cmake -S "$work/static-src" -B "$work/static" -DCMAKE_PREFIX_PATH="$prefix" \
+    -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$work/static" >/dev/null
+libs=$(ldd "$work/static/lecture_grid")
+if grep -q "libillum.so" <<<"$libs"; then
+    echo "install test: the static example links libillum.so" >&2
+    exit 1
+fi
+pc_libs=$(pkg-config --static --libs illum)
+# shellcheck disable=SC2086
+g++ -O1 -o "$work/static-by-pkg-config" "$src/examples/cpp/lecture_grid.cpp" \
+    $(pkg-config --cflags illum) -Wl,--whole-archive "$prefix/lib/libillum.a" \
+    -Wl,--no-whole-archive ${pc_libs//-lillum /}
+out=$("$work/static-by-pkg-config")
+grep -q "rendered 960x540" <<<"$out"
+
 # The command line, the Python module, the man page, bash completion.
 version=$("$prefix/bin/illum" --version)
 grep -q "[0-9]" <<<"$version"
