@@ -198,7 +198,7 @@ int runFrames(const RenderFlags& f, const AnimatedScene& scene, const std::vecto
             videoWriter->addFrame(frame.image);
         } else {
             writeImageAndAovs(frame.image, frame.aovs, aovs, framePath(output, frame.number),
-                              settings.encoding, f);
+                              settings.encoding, f, true);
         }
     });
     ProgressBar bar(!f.quiet);

@@ -147,8 +147,8 @@ std::string aovPath(const std::string& output, const std::string& name, const st
 
 void writeImageAndAovs(const Image& image, std::vector<Image>& aovImages,
                        const std::vector<Aov>& aovs, const std::string& output, Encoding encoding,
-                       const RenderFlags& f) {
-    writeImage(image, output, encoding);
+                       const RenderFlags& f, bool fastPng) {
+    writeImage(image, output, encoding, fastPng);
     if (f.aovLayers) {
         std::vector<std::pair<std::string, const Image*>> layers{{"", &image}};
         for (std::size_t i = 0; i < aovs.size(); ++i)

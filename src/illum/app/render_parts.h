@@ -69,10 +69,11 @@ std::optional<int> checkLimits(const SceneDescription& description, const Render
 /// "out.png" + "diffuse" + "exr" → "out.diffuse.exr".
 std::string aovPath(const std::string& output, const std::string& name, const std::string& ext);
 
-/// Writes `image` to `output` and its AOVs beside it as the flags say.
+/// Writes `image` to `output` and its AOVs beside it as the flags say; `fastPng`: the
+/// colour's PNG compressed at zlib's fastest level (writeImage).
 void writeImageAndAovs(const Image& image, std::vector<Image>& aovImages,
                        const std::vector<Aov>& aovs, const std::string& output, Encoding encoding,
-                       const RenderFlags& flags);
+                       const RenderFlags& flags, bool fastPng = false);
 
 /// The files writeImageAndAovs writes for `output`.
 std::vector<std::string> outputFiles(const std::string& output, const std::vector<Aov>& aovs,

@@ -43,7 +43,9 @@ TEST(Interpolation, SmoothIsMonotoneCubicHermite) {
         const double v = interpolate(Interpolation::smooth, times, plateau, t).front();
         EXPECT_GE(v, 0.0);
         EXPECT_LE(v, 1.0);
-        if (t >= 1.0) EXPECT_DOUBLE_EQ(v, 1.0);
+        if (t >= 1.0) {
+            EXPECT_DOUBLE_EQ(v, 1.0);
+        }
     }
 }
 

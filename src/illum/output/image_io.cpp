@@ -73,16 +73,16 @@ std::unique_ptr<void, decltype(&std::free)> encodePngBuffer(const std::vector<st
 }
 
 void encodePng(const std::vector<std::uint8_t>& rgb, int width, int height, bool srgb,
-               const std::string& path, const std::string& target) {
+               const std::string& path, const std::string& target, bool fast = false) {
     std::size_t length = 0;
-    const auto png = encodePngBuffer(rgb, width, height, srgb, length);
+    const auto png = encodePngBuffer(rgb, width, height, srgb, length, fast);
     writeBytes(path, png.get(), length, target);
 }
 
 void writePng(const Image& image, const std::string& path, Encoding encoding,
-              const std::string& target) {
+              const std::string& target, bool fast) {
     encodePng(toRgb8(image, encoding), image.width, image.height, encoding == Encoding::srgb, path,
-              target);
+              target, fast);
 }
 
 // One EXR file with a layer per entry ("" for the plain R, G, B channels).
@@ -145,12 +145,12 @@ ImageFormat imageFormatFor(const std::string& path) {
     throw Error(fmt::format("'{}': unknown image format '{}' (use .png, .exr or .pfm)", path, ext));
 }
 
-void writeImage(const Image& image, const std::string& path, Encoding encoding) {
+void writeImage(const Image& image, const std::string& path, Encoding encoding, bool fastPng) {
     const ImageFormat format = imageFormatFor(path);
     AtomicFile file(path);
     switch (format) {
         case ImageFormat::png:
-            writePng(image, file.temp(), encoding, path);
+            writePng(image, file.temp(), encoding, path, fastPng);
             break;
         case ImageFormat::exr:
             writeExr(image, file.temp(), path);

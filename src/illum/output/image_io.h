@@ -23,8 +23,11 @@ enum class ImageFormat { png, exr, pfm };
 ImageFormat imageFormatFor(const std::string& path);
 
 /// Writes `image` to `path` in the format its extension names; throws Error on failure, and
-/// then leaves nothing under `path` (a previous file there stays as it was).
-void writeImage(const Image& image, const std::string& path, Encoding encoding);
+/// then leaves nothing under `path` (a previous file there stays as it was). `fastPng`: a
+/// PNG is compressed at zlib's fastest level, unfiltered (an animation's frames: the same
+/// pixels in about half the time, in a larger file).
+void writeImage(const Image& image, const std::string& path, Encoding encoding,
+                bool fastPng = false);
 
 /// Writes `layers` (name → image, all the same size) as one multi-layer OpenEXR file: the
 /// channels of layer L are L.R, L.G, L.B; atomic like writeImage.

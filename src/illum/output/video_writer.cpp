@@ -173,7 +173,11 @@ class WebpVideoWriter final : public VideoWriter {
             config_.lossless = 0;
             config_.quality = static_cast<float>(*options_.quality);
         } else {
-            config_.lossless = 1;  // and quality is the effort: libwebp's default, 75
+            // Lossless at libwebp's fastest effort: a rendered frame is mostly flat colour,
+            // which the lowest effort already packs well, at a fraction of the default's time
+            // (bench/README.md, "Animation").
+            if (!WebPConfigLosslessPreset(&config_, 0))
+                throw videoError(path_, "invalid WebP settings");
         }
         if (!WebPValidateConfig(&config_)) throw videoError(path_, "invalid WebP settings");
         encoder_.reset(WebPAnimEncoderNew(width_, height_, &encoderOptions));
