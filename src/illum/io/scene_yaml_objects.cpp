@@ -5,6 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <mutex>
+#include <utility>
 
 #include <fmt/format.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -260,9 +263,23 @@ std::shared_ptr<const TriangleMesh> finishedMesh(TriangleMesh mesh, const YAML::
 // once per loaded file.
 std::shared_ptr<const TriangleMesh> objMesh(const std::shared_ptr<const ObjModel>& obj) {
     if (!obj->mesh.normals.empty()) return {obj, &obj->mesh};
+    // The model read last and its mesh with normals: an animation reads its scene once per
+    // frame, and the same OBJ then costs no second computation (nor a second copy to compare).
+    static std::mutex mutex;
+    static std::weak_ptr<const ObjModel> lastModel;
+    static std::weak_ptr<const TriangleMesh> lastMesh;
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (lastModel.lock() == obj)
+        if (std::shared_ptr<const TriangleMesh> mesh = lastMesh.lock()) return mesh;
     auto copy = std::make_shared<TriangleMesh>(obj->mesh);
     computeNormals(*copy, 60.0);
-    return copy;
+    // The mesh keeps its model alive, so that the pair stays valid while the mesh is used.
+    auto holder = std::make_shared<
+        std::pair<std::shared_ptr<const ObjModel>, std::shared_ptr<const TriangleMesh>>>(obj, copy);
+    std::shared_ptr<const TriangleMesh> mesh(holder, holder->second.get());
+    lastModel = obj;
+    lastMesh = mesh;
+    return mesh;
 }
 
 // Each group's material: the object's, else a scene material of the group's name, else the
