@@ -2,17 +2,23 @@
 // In-process render timings (Google Benchmark): scene S1 of bench/README.md, "Scenes", the
 // lecture's sphere grid, at 1920×1080 with 1 and 4 samples per pixel, and the 8-bit/PNG stage
 // alone; scene S2 (a 1,000,000-triangle mesh) loaded, built and rendered, from the files make_s2
-// writes into $ILLUM_S2_DIR (bench/run-s2.sh sets it; the S2 benchmarks are skipped without it).
+// writes into $ILLUM_S2_DIR (bench/run-s2.sh sets it; the S2 benchmarks are skipped without it);
+// animation frames that move only S2's mesh (generated in memory), built with the previous
+// frame to reuse against a full rebuild (bench/README.md, "Animated transforms: Embree
+// instances").
 
 #include <benchmark/benchmark.h>
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "illum/io/obj_reader.h"
 #include "illum/io/obj_scene.h"
@@ -20,6 +26,7 @@
 #include "illum/output/image_io.h"
 #include "illum/render/renderer.h"
 #include "illum/scene/scene.h"
+#include "s2_mesh.h"
 
 namespace {
 
@@ -120,6 +127,95 @@ void BM_RenderS2(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_RenderS2)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Animated transforms: S2's camera and light, a floor and two spheres (static), and S2's mesh
+// (1,000,000 triangles), dynamic or not, turned about y by one degree a frame.
+const std::shared_ptr<const illum::TriangleMesh>& s2Mesh() {
+    static const std::shared_ptr<const illum::TriangleMesh> mesh = [] {
+        const s2::Mesh m = s2::make();
+        auto t = std::make_shared<illum::TriangleMesh>();
+        for (std::size_t v = 0; v < m.positions.size(); ++v)
+            for (int c = 0; c < 3; ++c) {
+                t->positions.push_back(static_cast<float>(m.positions[v][c]));
+                t->normals.push_back(static_cast<float>(m.normals[v][c]));
+            }
+        t->indices = m.indices;
+        return t;
+    }();
+    return mesh;
+}
+
+illum::SceneDescription animatedS2(bool dynamic) {
+    illum::SceneDescription d = illum::loadSceneString(R"(
+camera: {eye: [0, 0, 20], look_at: [0, 0, 0], up: [0, 1, 0], fov_y: 23.141}
+lights: [{type: point, position: [-10, 10, 15]}]
+materials:
+  knot: {ka: 0.1, kd: 0.6, ks: 0.4, n: 50, color: [1, 0.7, 0.3]}
+  grey: {ka: 0.1, kd: 0.5}
+objects:
+  - {type: plane, point: [0, -4, 0], normal: [0, 1, 0], material: grey}
+  - {type: sphere, center: [-5, 2.5, -3], radius: 1, material: grey}
+  - {type: sphere, center: [5, 2.5, -3], radius: 1, material: grey}
+model: {specular: blinn}
+output: {width: 1920, height: 1080}
+)",
+                                                       "animated-s2.yaml");
+    illum::ObjectDescription knot;
+    knot.type = illum::ObjectType::mesh;
+    knot.mesh = s2Mesh();
+    knot.material = 0;
+    knot.dynamic = dynamic;
+    d.objects.push_back(std::move(knot));
+    return d;
+}
+
+illum::SceneDescription frameOf(const illum::SceneDescription& base, int frame) {
+    illum::SceneDescription d = base;
+    d.objects.back().transform =
+        glm::rotate(glm::dmat4(1.0), glm::radians(1.0 * frame), glm::dvec3(0.0, 1.0, 0.0));
+    return d;
+}
+
+// Frame after frame, each built with the previous one to reuse (reuse:1) or not: with the mesh
+// dynamic the next frame shares its object-space BVH and rebuilds the top level; without, it
+// rebuilds everything (the objects changed).
+void BM_NextFrameAnimatedS2(benchmark::State& state) {
+    const bool reuse = state.range(0) != 0;
+    const illum::SceneDescription base = animatedS2(state.range(1) != 0);
+    auto previous = std::make_unique<illum::Scene>(frameOf(base, 0));
+    int frame = 1;
+    for (auto _ : state) {
+        auto next = std::make_unique<illum::Scene>(frameOf(base, frame++),
+                                                   reuse ? previous.get() : nullptr);
+        previous = std::move(next);  // the frame before is released, as a viewer does
+        benchmark::DoNotOptimize(previous.get());
+    }
+}
+BENCHMARK(BM_NextFrameAnimatedS2)
+    ->Args({1, 1})
+    ->Args({1, 0})
+    ->Args({0, 1})
+    ->ArgNames({"reuse", "dynamic"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// What the instances cost the render: one frame of the animated S2, two levels or one.
+void BM_RenderAnimatedS2(benchmark::State& state) {
+    const illum::Scene scene(frameOf(animatedS2(state.range(0) != 0), 10));
+    illum::RenderOptions options;
+    options.threads = 2;
+    illum::Image image;
+    for (auto _ : state) {
+        illum::renderInto(scene, image, options);
+        benchmark::DoNotOptimize(image.pixels.data());
+    }
+}
+BENCHMARK(BM_RenderAnimatedS2)
+    ->Arg(1)
+    ->Arg(0)
+    ->ArgName("dynamic")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 
