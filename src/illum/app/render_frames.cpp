@@ -216,9 +216,13 @@ int runFrames(const RenderFlags& f, const AnimatedScene& scene, const std::vecto
             bar.update((static_cast<double>(i) + fraction) / static_cast<double>(frames.size()),
                        label);
         };
-        std::optional<SceneDescription> description =
-            i == 0 ? std::move(first)
-                   : sceneAt(scene, f.scene, animation.timeOf(k), "render", exitCode, false);
+        // The first frame's scene was read for the limits already.
+        std::optional<SceneDescription> description;
+        if (i == 0) {
+            description.swap(first);
+        } else {
+            description = sceneAt(scene, f.scene, animation.timeOf(k), "render", exitCode, false);
+        }
         if (!description) {
             failure = exitCode;
             break;
