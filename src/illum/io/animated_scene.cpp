@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "illum/io/model_yaml.h"
 #include "illum/io/scene_yaml_parts.h"
 #include "illum/util/file_text.h"
 
@@ -135,8 +136,9 @@ struct Key {
 
 struct Track {
     std::string path;
-    YAML::Node holder;  // the mapping or list the keyed value stands in
-    std::string key;    // its key there, or
+    std::vector<std::string> parts;  // the path's keys and indices
+    YAML::Node holder;               // the mapping or list the keyed value stands in
+    std::string key;                 // its key there, or
     std::size_t index = 0;
     bool inList = false;
     YAML::Node keyed;    // the {keys, interpolation} mapping, as it stands in the tree
@@ -160,6 +162,7 @@ Track readTrack(const YAML::Node& keyed, const std::vector<std::string>& path, c
                 const std::optional<AnimationSettings>& animation) {
     Track track;
     track.path = joined(path);
+    track.parts = path;
     track.keyed = keyed;
     if (!animation)
         fail(keyed, file,
@@ -402,6 +405,56 @@ struct AnimatedScene::Impl {
         return track.between;
     }
 
+    // Checks every key's value where it stands: each in turn put in its place, every other
+    // keyed value at its value at time 0, and the part of the scene holding it (a light, a
+    // material, the camera, an object, ...) read as the scene reader reads it. A file of many
+    // keys so costs one read of a part per key, not one read of the whole scene per key time.
+    // `base`: the scene at time 0 (its materials, for the objects' references).
+    void checkKeys(const SceneDescription& base) const {
+        const std::lock_guard<std::mutex> lock(mutex);
+        for (Track& t : tracks) t.set(valueAt(t, 0.0));
+        struct Restore {
+            const std::vector<Track>& tracks;
+            ~Restore() {
+                for (const Track& t : tracks) t.set(t.home);
+            }
+        } restore{tracks};
+        for (Track& t : tracks) {
+            for (const Key& k : t.keys) {
+                t.set(k.value);
+                checkPart(t.parts, base);
+            }
+            t.set(valueAt(t, 0.0));
+        }
+    }
+
+    // Reads the part of the scene that `parts` (a keyed value's path) stands in.
+    void checkPart(const std::vector<std::string>& parts, const SceneDescription& base) const {
+        const YAML::Node section = root[parts[0]];
+        if (parts[0] == "camera") {
+            (void)readCamera(section, source);
+        } else if (parts[0] == "lights") {
+            (void)readLight(section[std::stoul(parts[1])], source);
+        } else if (parts[0] == "materials") {
+            std::array<std::optional<YAML::Node>, 5> maps;
+            (void)readMaterial(section[parts[1]], source, &maps);
+        } else if (parts[0] == "model") {
+            SceneDescription scratch;
+            readModel(section, scratch, source);
+        } else if (parts[0] == "depth_cue") {
+            (void)readDepthCue(section, source);
+        } else if (parts[0] == "objects") {
+            SceneDescription scratch;
+            scratch.materialNames = base.materialNames;
+            scratch.materials = base.materials;
+            scratch.materialMaps = base.materialMaps;
+            (void)readObject(section[std::stoul(parts[1])], scratch, source);
+        } else {
+            SceneDescription scratch;
+            readTopLevelValue(parts[0], section, scratch, source);
+        }
+    }
+
     SceneDescription read(double time) const {
         const std::lock_guard<std::mutex> lock(mutex);
         for (Track& t : tracks) t.set(valueAt(t, time));
@@ -446,12 +499,7 @@ std::shared_ptr<AnimatedScene::Impl> prepared(YAML::Node root, Source source, st
     }
     std::vector<std::string> path;
     findTracks(root, path, file, impl->animation, impl->tracks);
-    std::vector<double> keyTimes;
-    for (const Track& t : impl->tracks)
-        for (const Key& k : t.keys) keyTimes.push_back(k.time);
-    std::sort(keyTimes.begin(), keyTimes.end());
-    keyTimes.erase(std::unique(keyTimes.begin(), keyTimes.end()), keyTimes.end());
-    for (double t : keyTimes) (void)impl->read(t);
+    if (!impl->tracks.empty()) impl->checkKeys(impl->read(0.0));
     return impl;
 }
 

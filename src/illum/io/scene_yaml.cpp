@@ -66,6 +66,22 @@ void readMaterials(const YAML::Node& materials, SceneDescription& scene, const S
 
 namespace scene_yaml {
 
+void readTopLevelValue(const std::string& key, const YAML::Node& node, SceneDescription& scene,
+                       const Source& file) {
+    if (key == "ambient") {
+        scene.ambient = readRgb(node, file);
+        require(scene.ambient.r >= 0 && scene.ambient.g >= 0 && scene.ambient.b >= 0, node, file,
+                "ambient (Ia) must be >= 0");
+    } else if (key == "background") {
+        scene.background = readRgb(node, file);
+        require(scene.background.r >= 0 && scene.background.g >= 0 && scene.background.b >= 0, node,
+                file, "background must be >= 0");
+    } else if (key == "ior") {
+        scene.ior = readNumber(node, file);
+        require(scene.ior > 0.0, node, file, "ior must be > 0");
+    }
+}
+
 SceneDescription readSceneTree(const YAML::Node& root, const Source& file) {
     if (root.IsNull()) fail(root, file, "the scene is empty");
     const MapReader map(root, file, "scene",
@@ -73,20 +89,8 @@ SceneDescription readSceneTree(const YAML::Node& root, const Source& file) {
                          "model", "depth_cue", "output", "animation"});
     SceneDescription scene;
     if (map.has("camera")) scene.camera = readCamera(map.get("camera"), file);
-    if (map.has("ambient")) {
-        scene.ambient = readRgb(map.get("ambient"), file);
-        require(scene.ambient.r >= 0 && scene.ambient.g >= 0 && scene.ambient.b >= 0,
-                map.get("ambient"), file, "ambient (Ia) must be >= 0");
-    }
-    if (map.has("background")) {
-        scene.background = readRgb(map.get("background"), file);
-        require(scene.background.r >= 0 && scene.background.g >= 0 && scene.background.b >= 0,
-                map.get("background"), file, "background must be >= 0");
-    }
-    if (map.has("ior")) {
-        scene.ior = readNumber(map.get("ior"), file);
-        require(scene.ior > 0.0, map.get("ior"), file, "ior must be > 0");
-    }
+    for (const char* key : {"ambient", "background", "ior"})
+        if (map.has(key)) readTopLevelValue(key, map.get(key), scene, file);
     if (map.has("lights")) {
         const YAML::Node lights = map.get("lights");
         require(lights.IsSequence(), lights, file, "lights must be a list");

@@ -45,6 +45,9 @@ void mergeDefaults(YAML::Node target, const YAML::Node& defaults, bool top);
 /// the tree's paths.
 std::string exportTree(const YAML::Node& root, const yaml::Source& file);
 
+/// The top-level `ambient`, `background` or `ior` (`key`) into `scene`.
+void readTopLevelValue(const std::string& key, const YAML::Node& node, SceneDescription& scene,
+                       const yaml::Source& file);
 /// The scene mapping `root` (overrides already applied, no keyed values left) into a scene.
 SceneDescription readSceneTree(const YAML::Node& root, const yaml::Source& file);
 /// The source of diagnostics for `text` read as `name` with `overrides`.
