@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "illum/io/scene_yaml.h"
+#include "illum/scene/scene.h"
 
 namespace illum {
 namespace {
@@ -187,6 +188,22 @@ TEST(AnimatedScene, ExportKeepsTheKeys) {
     EXPECT_EQ(again.at(0.5).lights[0].position, Vec3(-3, 4, 0));
     // Still scenes load through the same reader: loadSceneString is the scene at time 0.
     EXPECT_EQ(loadSceneString(kAnimated, "anim.yaml").lights[0].position, Vec3(-6, 4, 0));
+}
+
+// Frames where only the light moves share the first frame's geometry; a moving sphere builds
+// its own.
+TEST(AnimatedScene, FramesShareTheGeometryWhereTheObjectsStay) {
+    const AnimatedScene a = AnimatedScene::fromString(kAnimated, "anim.yaml",
+                                                      {"objects.1.transform=[]"});
+    const Scene first(a.at(0.0));
+    const Scene next(a.at(0.25), &first);
+    EXPECT_TRUE(next.sharesGeometryWith(first));
+    const AnimatedScene moving = AnimatedScene::fromString(
+        kAnimated, "anim.yaml",
+        {"objects.0.center={keys: [[0, [0, 0, 0]], [2, [1, 0, 0]]]}", "objects.1.transform=[]"});
+    const Scene start(moving.at(0.0));
+    const Scene later(moving.at(0.25), &start);
+    EXPECT_FALSE(later.sharesGeometryWith(start));
 }
 
 }  // namespace
