@@ -48,6 +48,35 @@ double tickStep(double range) {
     return 10.0 * magnitude;
 }
 
+// `v` in plain decimal notation (SMIL's clock values and keyTimes have no exponents), at most
+// `decimals` places, trailing zeros dropped.
+std::string decimal(double v, int decimals) {
+    std::string text = fmt::format("{:.{}f}", v, decimals);
+    if (text.find('.') != std::string::npos) {
+        text.erase(text.find_last_not_of('0') + 1);
+        if (text.back() == '.') text.pop_back();
+    }
+    return text == "-0" ? "0" : text;
+}
+
+// An SMIL <animate> of `attribute` stepping through `values`, one per frame, each held for
+// period/n seconds, repeating: calcMode discrete, as a video shows its frames. Browsers play it
+// in an <img> too.
+std::string steppedAnimate(const char* attribute, const std::vector<double>& values,
+                           double period) {
+    std::string keyTimes, list;
+    const double n = static_cast<double>(values.size());
+    for (std::size_t k = 0; k < values.size(); ++k) {
+        // 7 places keep k/n increasing for n up to a million.
+        keyTimes += fmt::format("{}{}", k ? ";" : "", decimal(static_cast<double>(k) / n, 7));
+        list += fmt::format("{}{:.2f}", k ? ";" : "", values[k]);
+    }
+    return fmt::format(
+        "<animate attributeName=\"{}\" dur=\"{}s\" repeatCount=\"indefinite\" "
+        "calcMode=\"discrete\" keyTimes=\"{}\" values=\"{}\"/>",
+        attribute, decimal(period, 6), keyTimes, list);
+}
+
 }  // namespace
 
 std::string plotSvg(const Plot& plot) {
@@ -114,6 +143,38 @@ std::string plotSvg(const Plot& plot) {
             "stroke-width=\"2\"/><text x=\"{4}\" y=\"{5:.1f}\">{6}</text>\n",
             kLeft + plotW + 15, ly, kLeft + plotW + 35, colour, kLeft + plotW + 40, ly + 4,
             escape(s.label));
+    }
+    // The animation: the current x as a dashed line (the first series' points), a ringed dot on
+    // each series; their static attributes are point 0, what a viewer without SMIL shows.
+    if (plot.animationSeconds > 0.0 && !plot.series.empty() && plot.series[0].x.size() >= 2) {
+        const PlotSeries& first = plot.series[0];
+        const std::size_t n = first.x.size();
+        const double period =
+            plot.animationSeconds * static_cast<double>(n) / static_cast<double>(n - 1);
+        std::vector<double> xs;
+        for (double x : first.x) xs.push_back(sx(x));
+        svg += fmt::format(
+            "<line class=\"now\" x1=\"{0:.2f}\" y1=\"{1}\" x2=\"{0:.2f}\" y2=\"{2}\" "
+            "stroke=\"#444\" stroke-width=\"1.5\" stroke-dasharray=\"5 3\">{3}{4}</line>\n",
+            xs[0], kTop, kTop + plotH, steppedAnimate("x1", xs, period),
+            steppedAnimate("x2", xs, period));
+        for (std::size_t i = 0; i < plot.series.size(); ++i) {
+            const PlotSeries& s = plot.series[i];
+            const std::size_t m = std::min(s.x.size(), s.y.size());
+            if (m < 2) continue;
+            std::vector<double> cx, cy;
+            for (std::size_t k = 0; k < m; ++k) {
+                cx.push_back(sx(s.x[k]));
+                cy.push_back(sy(s.y[k]));
+            }
+            const double seriesPeriod =
+                plot.animationSeconds * static_cast<double>(m) / static_cast<double>(m - 1);
+            svg += fmt::format(
+                "<circle class=\"now\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"5\" fill=\"white\" "
+                "stroke=\"{}\" stroke-width=\"2.5\">{}{}</circle>\n",
+                cx[0], cy[0], kColours[i % 6], steppedAnimate("cx", cx, seriesPeriod),
+                steppedAnimate("cy", cy, seriesPeriod));
+        }
     }
     svg += "</svg>\n";
     return svg;
