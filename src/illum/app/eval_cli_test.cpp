@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
 // `illum eval` end to end: the JSON it prints and its error exits.
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -215,6 +218,67 @@ TEST(EvalCli, ExerciseAnswersAndPlot) {
     const auto json = nlohmann::json::parse(j.out);
     EXPECT_TRUE(json["max"][1]["specular_zero"].get<bool>());
     EXPECT_EQ(json["start_order"], nlohmann::json::array({0, 1, 2}));
+}
+
+TEST(EvalCli, AnimatedPlotLoopsWithTheExerciseMotion) {
+    const std::string svg = ::testing::TempDir() + "exercise-animated.svg";
+    std::remove(svg.c_str());
+    const auto r =
+        testing::runIllum(std::string("eval ") + ILLUM_SOURCE_DIR +
+                          "/examples/lecture/exercise.yaml --plot " + svg + " --plot-seconds 4");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::ifstream in(svg);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto count = [&](const std::string& what) {
+        int n = 0;
+        for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+        return n;
+    };
+    // 49 samples over 4 s, as exercise-motion.yaml's 49 frames at 12 fps: each held 1/12 s, one
+    // loop 49/12 = 4.083333 s. A line (x1, x2) and a dot per point (cx, cy): 2 + 3·2 animations.
+    EXPECT_EQ(count("<animate "), 8) << text;
+    EXPECT_EQ(count("dur=\"4.083333s\" repeatCount=\"indefinite\" calcMode=\"discrete\""), 8);
+    EXPECT_EQ(count("<circle class=\"now\""), 3);
+    // P's dot: I = 0.5 + 0.5·4/sqrt(x² + 16) at the light's offset x = 6 − 12·k/48; y runs to
+    // 1.1·max I = 1.1, so y = 340 − I/1.1·300: at k = 0 I = 0.5 + 2/sqrt(52) = 0.777350,
+    // y = 128.00 (127.9954); at k = 24 (t = 0.5) I = 1, y = 67.27.
+    const auto p = text.find(
+        "<circle class=\"now\" cx=\"70.00\" cy=\"128.00\" r=\"5\" "
+        "fill=\"white\" stroke=\"#1f77b4\"");
+    ASSERT_NE(p, std::string::npos) << text;
+    const auto cy = text.find("attributeName=\"cy\"", p);
+    const auto values = text.find("values=\"", cy);
+    const auto end = text.find('"', values + 8);
+    std::vector<std::string> ys;
+    std::string list = text.substr(values + 8, end - values - 8);
+    for (std::size_t at = 0; at <= list.size();) {
+        const auto semi = std::min(list.find(';', at), list.size());
+        ys.push_back(list.substr(at, semi - at));
+        at = semi + 1;
+    }
+    ASSERT_EQ(ys.size(), 49u);
+    EXPECT_EQ(ys[0], "128.00");
+    EXPECT_EQ(ys[24], "67.27");
+    EXPECT_EQ(ys[48], "128.00");
+}
+
+TEST(EvalCli, PlotSecondsUsageErrors) {
+    const std::string probe =
+        std::string("eval ") + ILLUM_SOURCE_DIR + "/examples/lecture/exercise.yaml";
+    const std::string svg = ::testing::TempDir() + "never.svg";
+    std::remove(svg.c_str());
+    for (const std::string& args :
+         {probe + " --plot-seconds 4", probe + " --plot " + svg + " --plot-seconds 0",
+          probe + " --plot " + svg + " --plot-seconds -1",
+          probe + " --plot " + svg + " --plot-seconds soon",
+          probe + " --plot " + svg + " --plot-seconds inf"}) {
+        const auto r = testing::runIllum(args);
+        EXPECT_EQ(r.exitCode, 2) << args << ": " << r.err;
+        EXPECT_TRUE(r.out.empty()) << r.out;
+        EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not one line: " << r.err;
+        EXPECT_NE(r.err.find("--plot-seconds"), std::string::npos) << r.err;
+        EXPECT_FALSE(std::ifstream(svg).good()) << args << " wrote " << svg;
+    }
 }
 
 TEST(EvalCli, PlotNeedsASweep) {

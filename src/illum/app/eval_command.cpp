@@ -25,9 +25,10 @@ CLI::App* addEvalCommand(CLI::App& app, EvalFlags& f) {
     CLI::App* cmd = app.add_subcommand(
         "eval",
         "Evaluate the illumination model at points given by hand (the lecture's exercise).\n"
-        "Example:\n"
+        "Examples:\n"
         "  illum eval --point 0,0,0 --normal 0,1,0 --viewer 0,5,5 --light 0,5,0 \\\n"
-        "             --ka 0.1 --kd 0.45 --ks 0.5 --n 27 --ia 1 --ip 1 --json");
+        "             --ka 0.1 --kd 0.45 --ks 0.5 --n 27 --ia 1 --ip 1 --json\n"
+        "  illum eval examples/lecture/exercise.yaml --plot plot.svg --plot-seconds 4");
     cmd->add_option("probe", f.probeFile, "A probe file (YAML); flags given as well override it");
     cmd->add_option("--point", f.points, "Surface point X,Y,Z (repeatable)");
     cmd->add_option("--normal", f.normals,
@@ -68,10 +69,18 @@ CLI::App* addEvalCommand(CLI::App& app, EvalFlags& f) {
     cmd->add_flag("--json", f.json, "Print JSON instead of a table");
     cmd->add_option("--plot", f.plot,
                     "With a sweep: write an SVG plot of I at each point against t, maxima marked");
+    cmd->add_option("--plot-seconds", f.plotSeconds,
+                    "With --plot: animate the SVG (SMIL): a line at the current t and a dot on "
+                    "each curve, t from 0 to 1 in S seconds, each sample a frame of S/(samples-1) "
+                    "s, looping in step with a WebP of as many frames");
     return cmd;
 }
 
 namespace {
+
+// --plot-seconds' range, so that SMIL's times keep a plain decimal notation (plotSvg's
+// precondition).
+constexpr double kMinPlotSeconds = 0.001, kMaxPlotSeconds = 1e6;
 
 // Maps a model field to the flag that sets it, for usage errors.
 const std::map<std::string, std::string>& fieldFlags() {
@@ -223,6 +232,14 @@ void applyFlags(const EvalFlags& f, Probe& probe) {
         throw FlagError{"--plot",
                         "only applies to a sweep (--sweep-light, --sweep-viewer or a "
                         "probe file's sweep)"};
+    if (!f.plotSeconds.empty()) {
+        if (f.plot.empty()) throw FlagError{"--plot-seconds", "only applies with --plot"};
+        const double seconds = parseNumber(f.plotSeconds, "--plot-seconds");
+        if (!(seconds >= kMinPlotSeconds && seconds <= kMaxPlotSeconds))
+            throw FlagError{"--plot-seconds",
+                            fmt::format("must be in [{}, {}] seconds (got {})", kMinPlotSeconds,
+                                        kMaxPlotSeconds, f.plotSeconds)};
+    }
 }
 
 std::string num(double v) { return fmt::format("{:.6g}", v); }
@@ -388,7 +405,11 @@ int runEval(const EvalFlags& f) {
         const SweepResult result = evaluateSweep(probe);
         if (!f.plot.empty()) {
             try {
-                writePlotSvg(sweepPlot(probe, result), f.plot);
+                Plot plot = sweepPlot(probe, result);
+                // Checked in applyFlags: in [kMinPlotSeconds, kMaxPlotSeconds].
+                if (!f.plotSeconds.empty())
+                    plot.animationSeconds = parseNumber(f.plotSeconds, "--plot-seconds");
+                writePlotSvg(plot, f.plot);
             } catch (const Error& e) {
                 fmt::print(stderr, "illum eval: {}\n", e.what());
                 return kExitOutput;

@@ -27,7 +27,8 @@ struct EvalFlags {
     std::string sweepViewer;
     int samples = 0;
     bool json = false;
-    std::string plot;  ///< an SVG of I against t, for sweeps
+    std::string plot;         ///< an SVG of I against t, for sweeps
+    std::string plotSeconds;  ///< animate the plot: t from 0 to 1 in this many seconds
 };
 
 /// Adds the `eval` subcommand to `app`, storing into `flags`.
