@@ -31,6 +31,9 @@ class SceneDocument;
 namespace detail {
 /// The built scene behind a document (in-tree users: the viewer's server).
 const Scene& sceneOf(const SceneDocument& document);
+/// The built scene at `time` seconds (in [0, duration()], else Error): sceneOf at 0, else a
+/// frame built sharing the geometry of the last one built for this document.
+std::shared_ptr<const Scene> sceneAt(const SceneDocument& document, double time);
 }  // namespace detail
 
 /// Linear RGB floats (depth cueing included, unclamped), three per pixel, rows from the top.
@@ -60,6 +63,8 @@ struct RenderSettings {
     /// Per-term images: ambient, diffuse, specular, reflected, transmitted, normal, depth, s0,
     /// n_dot_l (as `illum render --aov`).
     std::vector<std::string> aovs;
+    /// Seconds into the scene's animation, in [0, duration()] (else Error); absent: 0.
+    std::optional<double> time;
 };
 
 struct Rendering {
@@ -70,7 +75,8 @@ struct Rendering {
 
 /// A scene to render and explain: a scene file, an OBJ model with its generated scene, YAML
 /// text, or the lecture's sphere grid, with the overrides set on it so far. Copies share the
-/// built scene; `set` gives the document a new one.
+/// built scene; `set` gives the document a new one. A scene file with an `animation` mapping
+/// and keyed values (docs/animation.md) is read once and rendered at any time in it.
 class SceneDocument {
   public:
     /// A scene file (.yaml) or an OBJ model (.obj, framed and lit as `illum render model.obj`).
@@ -92,7 +98,8 @@ class SceneDocument {
     /// or the output); throws Error as `set` does.
     SceneDocument withOverrides(std::vector<std::string> overrides) const;
     /// The scene file with the overrides applied, as YAML that `illum render` renders to the
-    /// same image from wherever it is saved (mesh and texture paths made absolute).
+    /// same image from wherever it is saved (mesh and texture paths made absolute); keyed
+    /// values keep their keys (an override of a keyed value is the constant it set).
     std::string yaml() const;
     /// True when this document and `other` share one built geometry.
     bool sharesGeometryWith(const SceneDocument& other) const;
@@ -104,18 +111,37 @@ class SceneDocument {
     /// What loading approximated or ignored (OBJ/MTL), "file:line: warning: ...".
     std::vector<std::string> warnings() const;
 
+    /// True when the scene has an `animation` mapping (its values may be keyed over time).
+    bool animated() const;
+    /// The animation's length in seconds (0 for a still scene).
+    double duration() const;
+    /// The animation's frames per second (a still scene: the default, 24).
+    double fps() const;
+    /// True when the animation repeats (`loop: true`): its end is its start again.
+    bool loops() const;
+    /// The number of frames: round(duration·fps) + 1, or without the repeated last one when
+    /// the animation loops; a still scene has one.
+    int frameCount() const;
+    /// The time of frame `frame` (0 ≤ frame < frameCount(), else Error): frame / fps, at most
+    /// duration().
+    double frameTime(int frame) const;
+    /// The paths of the keyed values ("lights.0.position"), in the file's order.
+    std::vector<std::string> animatedPaths() const;
+
     /// Renders the scene; the same floats as `illum render` writes to a .pfm.
     Rendering render(const RenderSettings& settings = {}) const;
     /// Pixel (x, y) explained as `illum explain` prints it, of an image of the scene's output
-    /// size or of `width` × `height` (as rendered with those).
+    /// size or of `width` × `height` (as rendered with those), at `time` seconds (absent: 0;
+    /// as RenderSettings::time).
     std::string explainText(int x, int y, std::optional<int> width = {},
-                            std::optional<int> height = {}) const;
+                            std::optional<int> height = {}, std::optional<double> time = {}) const;
     /// The same as `illum explain --json`.
     std::string explainJson(int x, int y, std::optional<int> width = {},
-                            std::optional<int> height = {}) const;
+                            std::optional<int> height = {}, std::optional<double> time = {}) const;
 
   private:
     friend const Scene& detail::sceneOf(const SceneDocument&);
+    friend std::shared_ptr<const Scene> detail::sceneAt(const SceneDocument&, double);
     struct State;
     explicit SceneDocument(std::shared_ptr<const State> state);
     std::shared_ptr<const State> state_;

@@ -4,7 +4,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <mutex>
+
 #include "illum/illum.h"
+#include "illum/io/animated_scene.h"
 #include "illum/io/obj_scene.h"
 #include "illum/io/probe_yaml.h"
 #include "illum/io/scene_yaml.h"
@@ -22,7 +26,15 @@ struct SceneDocument::State {
     std::string source;  ///< the path (file) or the YAML (text)
     std::string name;    ///< the text's name in diagnostics
     std::vector<std::string> overrides;
-    std::shared_ptr<const Scene> scene;
+    /// The file read once, overrides applied: the scene at any time of its animation.
+    std::shared_ptr<const AnimatedScene> animation;
+    std::shared_ptr<const Scene> scene;  ///< at time 0
+
+    // The last frame built at another time, whose geometry the next one shares: frame after
+    // frame, only what moved is built again. Logically const (a cache of what at() gives).
+    mutable std::mutex frameMutex;
+    mutable std::shared_ptr<const Scene> frame;
+    mutable double frameTime = 0.0;
 
     // Loads and builds the scene with `overrides`, sharing `reuse`'s geometry where the
     // objects are the same.
@@ -34,34 +46,42 @@ struct SceneDocument::State {
         state->source = std::move(source);
         state->name = std::move(name);
         state->overrides = std::move(overrides);
-        SceneDescription d;
         switch (kind) {
             case Kind::file:
-                d = isObjPath(state->source) ? loadObjScene(state->source, "", state->overrides)
-                                             : loadSceneFile(state->source, state->overrides);
+                state->animation = std::make_shared<const AnimatedScene>(
+                    isObjPath(state->source)
+                        ? loadAnimatedObjScene(state->source, "", state->overrides)
+                        : AnimatedScene::fromFile(state->source, state->overrides));
                 break;
             case Kind::text:
-                d = loadSceneString(state->source, state->name, state->overrides);
+                state->animation = std::make_shared<const AnimatedScene>(
+                    AnimatedScene::fromString(state->source, state->name, state->overrides));
                 break;
             case Kind::lecture:
-                d = loadSceneString(defaultSceneText(), "phong-grid.yaml", state->overrides);
+                state->animation = std::make_shared<const AnimatedScene>(AnimatedScene::fromString(
+                    defaultSceneText(), "phong-grid.yaml", state->overrides));
                 break;
         }
-        state->scene = std::make_shared<const Scene>(std::move(d), reuse);
+        state->scene = std::make_shared<const Scene>(state->animation->at(0.0), reuse);
         return state;
     }
 
-    std::string yaml() const {
-        switch (kind) {
-            case Kind::file:
-                return isObjPath(source) ? exportObjScene(source, "", overrides)
-                                         : exportSceneFile(source, overrides);
-            case Kind::text:
-                return exportSceneString(source, name, overrides);
-            case Kind::lecture:
-                break;
+    // The scene at `time`: the one built at 0, the last frame again, or a new frame sharing
+    // the last one's geometry (or time 0's).
+    std::shared_ptr<const Scene> at(double time) const {
+        if (time == 0.0) return scene;
+        std::shared_ptr<const Scene> previous;
+        {
+            const std::lock_guard<std::mutex> lock(frameMutex);
+            if (frame && frameTime == time) return frame;
+            previous = frame ? frame : scene;
         }
-        return exportSceneString(defaultSceneText(), "phong-grid.yaml", overrides);
+        // Built outside the lock: threads rendering other times do not wait for each other.
+        auto built = std::make_shared<const Scene>(animation->at(time), previous.get());
+        const std::lock_guard<std::mutex> lock(frameMutex);
+        frame = built;
+        frameTime = time;
+        return built;
     }
 };
 
@@ -88,17 +108,23 @@ void SceneDocument::set(const std::string& path, const std::string& value) {
 }
 
 SceneDocument SceneDocument::withOverrides(std::vector<std::string> overrides) const {
+    // The same overrides: this document, its frames built so far included.
+    if (overrides == state_->overrides) return *this;
     return SceneDocument(State::make(state_->kind, state_->source, state_->name,
                                      std::move(overrides), state_->scene.get()));
 }
 
-std::string SceneDocument::yaml() const { return state_->yaml(); }
+std::string SceneDocument::yaml() const { return state_->animation->exportText(); }
 
 bool SceneDocument::sharesGeometryWith(const SceneDocument& other) const {
     return state_->scene->sharesGeometryWith(*other.state_->scene);
 }
 
 const Scene& detail::sceneOf(const SceneDocument& document) { return *document.state_->scene; }
+
+std::shared_ptr<const Scene> detail::sceneAt(const SceneDocument& document, double time) {
+    return document.state_->at(time);
+}
 
 const std::vector<std::string>& SceneDocument::overrides() const { return state_->overrides; }
 
@@ -114,6 +140,25 @@ std::vector<std::string> SceneDocument::warnings() const {
     std::vector<std::string> out;
     for (const Warning& w : state_->scene->description().warnings) out.push_back(toString(w));
     return out;
+}
+
+bool SceneDocument::animated() const { return state_->animation->animated(); }
+double SceneDocument::duration() const { return state_->animation->animation().duration; }
+double SceneDocument::fps() const { return state_->animation->animation().fps; }
+bool SceneDocument::loops() const { return state_->animation->animation().loop; }
+int SceneDocument::frameCount() const { return state_->animation->animation().frameCount(); }
+
+double SceneDocument::frameTime(int frame) const {
+    const AnimationSettings& a = state_->animation->animation();
+    if (frame < 0 || frame >= a.frameCount())
+        throw Error(fmt::format("frame {} is not in the animation: its frames are 0 to {}", frame,
+                                a.frameCount() - 1));
+    // k / fps can pass the end by a rounding of duration·fps (0.99 s at 24 fps: 24 / 24).
+    return std::min(a.timeOf(frame), a.duration);
+}
+
+std::vector<std::string> SceneDocument::animatedPaths() const {
+    return state_->animation->animatedPaths();
 }
 
 namespace {
@@ -147,8 +192,8 @@ Rendering SceneDocument::render(const RenderSettings& settings) const {
     auto image = std::make_shared<Image>();
     std::vector<Image> aovImages;
     RenderStats stats;
-    renderInto(*state_->scene, *image, options, &stats,
-               options.aovs.empty() ? nullptr : &aovImages);
+    const std::shared_ptr<const Scene> scene = state_->at(settings.time.value_or(0.0));
+    renderInto(*scene, *image, options, &stats, options.aovs.empty() ? nullptr : &aovImages);
     Rendering r;
     r.image = share(image);
     r.seconds = stats.seconds;
@@ -159,15 +204,18 @@ Rendering SceneDocument::render(const RenderSettings& settings) const {
 }
 
 std::string SceneDocument::explainText(int x, int y, std::optional<int> width,
-                                       std::optional<int> height) const {
-    return explanationText(state_->scene->description(),
-                           explainPixel(*state_->scene, x, y, width, height));
+                                       std::optional<int> height,
+                                       std::optional<double> time) const {
+    const std::shared_ptr<const Scene> scene = state_->at(time.value_or(0.0));
+    return explanationText(scene->description(), explainPixel(*scene, x, y, width, height));
 }
 
 std::string SceneDocument::explainJson(int x, int y, std::optional<int> width,
-                                       std::optional<int> height) const {
-    return dumpJson(explanationJson(state_->scene->description(),
-                                    explainPixel(*state_->scene, x, y, width, height)));
+                                       std::optional<int> height,
+                                       std::optional<double> time) const {
+    const std::shared_ptr<const Scene> scene = state_->at(time.value_or(0.0));
+    return dumpJson(
+        explanationJson(scene->description(), explainPixel(*scene, x, y, width, height)));
 }
 
 std::string evaluateProbe(const std::string& probe, const std::string& name) {

@@ -8,6 +8,7 @@
 #include "illum/illum.h"
 #include "illum/io/scene_yaml.h"
 #include "illum/render/renderer.h"
+#include "illum/scene/scene.h"
 
 namespace illum {
 namespace {
@@ -176,6 +177,141 @@ TEST(SceneDocument, YamlRendersTheSameSceneFromAnywhere) {
     grid.set("materials.n27-ks050.n", "123");
     EXPECT_NE(grid.yaml().find("123"), std::string::npos);
     EXPECT_EQ(SceneDocument::parse(grid.yaml()).withOverrides({}).overrides().size(), 0u);
+}
+
+// A sphere under a light that crosses above it, from x = −6 at 0 s to x = 6 at 1 s.
+std::string movingLight(const char* interpolation = "linear") {
+    return std::string("animation: {duration: 1, fps: 4}\n") +
+           "camera: {eye: [0, 0, 8], look_at: [0, 0, 0]}\n"
+           "lights: [{position: {keys: [[0, [-6, 4, 0]], [1, [6, 4, 0]]], interpolation: " +
+           interpolation +
+           "}}]\n"
+           "materials: {m: {kd: 0.6, ks: 0.5, n: 30}}\n"
+           "objects: [{type: sphere, center: [0, 0, 0], radius: 1.5, material: m}]\n"
+           "output: {width: 48, height: 27}\n";
+}
+
+// The same scene, still, with the light at x = `x` (on the same lines: explain names the
+// objects' lines).
+std::string stillLight(const std::string& x) {
+    return "# still\n"
+           "camera: {eye: [0, 0, 8], look_at: [0, 0, 0]}\n"
+           "lights: [{position: [" +
+           x +
+           ", 4, 0]}]\n"
+           "materials: {m: {kd: 0.6, ks: 0.5, n: 30}}\n"
+           "objects: [{type: sphere, center: [0, 0, 0], radius: 1.5, material: m}]\n"
+           "output: {width: 48, height: 27}\n";
+}
+
+std::vector<float> pixelsOf(const SceneDocument& doc, std::optional<double> time = {}) {
+    RenderSettings settings;
+    settings.time = time;
+    const Rendering r = doc.render(settings);
+    return {r.image.data(), r.image.data() + r.image.size()};
+}
+
+TEST(SceneDocument, AnAnimationHasItsFramesAndTheirTimes) {
+    const SceneDocument doc = SceneDocument::parse(movingLight(), "moving.yaml");
+    EXPECT_TRUE(doc.animated());
+    EXPECT_EQ(doc.duration(), 1.0);
+    EXPECT_EQ(doc.fps(), 4.0);
+    // 1 s at 4 fps: t = 0, 0.25, 0.5, 0.75, 1 (both ends).
+    EXPECT_EQ(doc.frameCount(), 5);
+    EXPECT_EQ(doc.frameTime(0), 0.0);
+    EXPECT_EQ(doc.frameTime(1), 0.25);
+    EXPECT_EQ(doc.frameTime(4), 1.0);
+    EXPECT_THROW((void)doc.frameTime(5), Error);
+    EXPECT_THROW((void)doc.frameTime(-1), Error);
+    EXPECT_EQ(doc.animatedPaths(), std::vector<std::string>{"lights.0.position"});
+    // With loop the frame at 1 s is the first again: 4 frames.
+    EXPECT_FALSE(doc.loops());
+    EXPECT_TRUE(doc.withOverrides({"animation.loop=true"}).loops());
+    EXPECT_EQ(doc.withOverrides({"animation.loop=true"}).frameCount(), 4);
+    // 0.99 s at 24 fps: round(23.76) + 1 = 25 frames, the last one at 24 / 24 = 1 s, past the
+    // end: it is taken at the end.
+    const SceneDocument odd =
+        SceneDocument::parse(stillLight("0") + "animation: {duration: 0.99, fps: 24}\n", "odd");
+    EXPECT_EQ(odd.frameCount(), 25);
+    EXPECT_EQ(odd.frameTime(24), 0.99);
+    EXPECT_EQ(pixelsOf(odd, odd.frameTime(24)).size(), 48u * 27u * 3u);
+    // A still scene: one frame, at 0.
+    const SceneDocument still = SceneDocument::parse(stillLight("0"), "still.yaml");
+    EXPECT_FALSE(still.animated());
+    EXPECT_EQ(still.duration(), 0.0);
+    EXPECT_EQ(still.frameCount(), 1);
+    EXPECT_EQ(still.frameTime(0), 0.0);
+    EXPECT_TRUE(still.animatedPaths().empty());
+}
+
+TEST(SceneDocument, AKeyedLightRendersAsTheConstantOfThatTime) {
+    const SceneDocument doc = SceneDocument::parse(movingLight(), "moving.yaml");
+    // Linear: x = −6 + 12·t, so −3 at 0.25 s and 3 at 0.75 s (exact in binary).
+    const std::vector<float> quarter = pixelsOf(doc, 0.25);
+    const std::vector<float> threeQuarters = pixelsOf(doc, 0.75);
+    EXPECT_EQ(quarter, pixelsOf(SceneDocument::parse(stillLight("-3"), "a.yaml")));
+    EXPECT_EQ(threeQuarters, pixelsOf(SceneDocument::parse(stillLight("3"), "b.yaml")));
+    EXPECT_NE(quarter, threeQuarters);
+    // No time is 0 s: the first key.
+    EXPECT_EQ(pixelsOf(doc), pixelsOf(SceneDocument::parse(stillLight("-6"), "c.yaml")));
+    EXPECT_EQ(pixelsOf(doc), pixelsOf(doc, 0.0));
+    // Smooth: monotone cubic Hermite with zero end tangents, x = −6 + 12·(3s² − 2s³); at
+    // s = 0.25, 3/16 − 2/64 = 0.15625, x = −6 + 1.875 = −4.125.
+    const SceneDocument smooth = SceneDocument::parse(movingLight("smooth"), "smooth.yaml");
+    EXPECT_EQ(pixelsOf(smooth, 0.25), pixelsOf(SceneDocument::parse(stillLight("-4.125"), "d")));
+    // Explain at a time explains that frame's pixel.
+    const SceneDocument at = SceneDocument::parse(stillLight("3"), "e.yaml");
+    EXPECT_EQ(doc.explainJson(30, 10, {}, {}, 0.75), at.explainJson(30, 10));
+    EXPECT_EQ(doc.explainText(30, 10, {}, {}, 0.75), at.explainText(30, 10));
+    const auto j = nlohmann::json::parse(doc.explainJson(30, 10, {}, {}, 0.75));
+    EXPECT_EQ(static_cast<float>(j["final"][0].get<double>()), threeQuarters[3 * (10 * 48 + 30)]);
+}
+
+TEST(SceneDocument, ATimeOutsideTheAnimationIsAnError) {
+    const SceneDocument doc = SceneDocument::parse(movingLight(), "moving.yaml");
+    for (const double t : {-0.25, 1.5}) {
+        RenderSettings settings;
+        settings.time = t;
+        EXPECT_THROW(doc.render(settings), Error) << t;
+        EXPECT_THROW((void)doc.explainText(1, 1, {}, {}, t), Error) << t;
+    }
+    RenderSettings later;
+    later.time = 0.5;
+    const SceneDocument still = SceneDocument::parse(stillLight("0"), "still.yaml");
+    try {
+        (void)still.render(later);
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("not animated"), std::string::npos) << e.what();
+    }
+    later.time = 0.0;
+    EXPECT_EQ(still.render(later).image.width, 48);
+}
+
+TEST(SceneDocument, FramesShareTheGeometryAndYamlKeepsTheKeys) {
+    const SceneDocument doc = SceneDocument::parse(movingLight(), "moving.yaml");
+    // A light moves, not an object: each frame shares the BVH of the one before.
+    const std::shared_ptr<const Scene> a = detail::sceneAt(doc, 0.25);
+    const std::shared_ptr<const Scene> b = detail::sceneAt(doc, 0.5);
+    EXPECT_TRUE(b->sharesGeometryWith(*a));
+    EXPECT_TRUE(b->sharesGeometryWith(detail::sceneOf(doc)));
+    EXPECT_EQ(detail::sceneAt(doc, 0.5), b);  // the last frame, not built again
+    EXPECT_EQ(&*detail::sceneAt(doc, 0.0), &detail::sceneOf(doc));
+    // The same overrides are the same document, its frames included.
+    EXPECT_EQ(detail::sceneAt(doc.withOverrides({}), 0.5), b);
+    // yaml() keeps the keys: the saved scene renders every frame the same.
+    const std::string text = doc.yaml();
+    EXPECT_NE(text.find("keys"), std::string::npos) << text;
+    const SceneDocument saved = SceneDocument::parse(text, "/tmp/elsewhere/saved.yaml");
+    EXPECT_TRUE(saved.animated());
+    EXPECT_EQ(saved.frameCount(), 5);
+    EXPECT_EQ(pixelsOf(saved, 0.75), pixelsOf(doc, 0.75));
+    // An override of the keyed value is a constant at every time, and so in the YAML.
+    const SceneDocument fixed = doc.withOverrides({"lights.0.position=[3, 4, 0]"});
+    EXPECT_TRUE(fixed.animated());
+    EXPECT_TRUE(fixed.animatedPaths().empty());
+    EXPECT_EQ(fixed.yaml().find("keys"), std::string::npos) << fixed.yaml();
+    EXPECT_EQ(pixelsOf(fixed, 0.25), pixelsOf(doc, 0.75));
 }
 }  // namespace
 }  // namespace illum
