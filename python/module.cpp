@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // The compiled half of the Python module `illum` (python/illum/__init__.py is the other):
 // SceneDocument with NumPy float32 images that share the renderer's buffer, the explanations
-// and `illum eval` as JSON text, illum::Error as illum.Error. Rendering releases the GIL.
+// and `illum eval` as JSON text, illum::Error as illum.Error; an animation's frames and
+// times. Rendering releases the GIL.
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -48,16 +49,25 @@ PYBIND11_MODULE(_illum, m) {
         .def_property_readonly("samples", &illum::SceneDocument::samples)
         .def_property_readonly("materials", &illum::SceneDocument::materialNames)
         .def_property_readonly("warnings", &illum::SceneDocument::warnings)
+        .def_property_readonly("animated", &illum::SceneDocument::animated)
+        .def_property_readonly("duration", &illum::SceneDocument::duration)
+        .def_property_readonly("fps", &illum::SceneDocument::fps)
+        .def_property_readonly("loop", &illum::SceneDocument::loops)
+        .def_property_readonly("frame_count", &illum::SceneDocument::frameCount)
+        .def_property_readonly("animated_paths", &illum::SceneDocument::animatedPaths)
+        .def("frame_time", &illum::SceneDocument::frameTime, py::arg("frame"))
         .def(
             "render",
             [](const illum::SceneDocument& doc, std::optional<int> width, std::optional<int> height,
-               std::optional<int> samples, int threads, const std::vector<std::string>& aovs) {
+               std::optional<int> samples, int threads, const std::vector<std::string>& aovs,
+               std::optional<double> time) {
                 illum::RenderSettings settings;
                 settings.width = width;
                 settings.height = height;
                 settings.samples = samples;
                 settings.threads = threads;
                 settings.aovs = aovs;
+                settings.time = time;
                 illum::Rendering r;
                 {
                     const py::gil_scoped_release release;  // other Python threads run meanwhile
@@ -71,11 +81,13 @@ PYBIND11_MODULE(_illum, m) {
             },
             py::arg("width") = py::none(), py::arg("height") = py::none(),
             py::arg("samples") = py::none(), py::arg("threads") = 0,
-            py::arg("aovs") = std::vector<std::string>())
+            py::arg("aovs") = std::vector<std::string>(), py::arg("time") = py::none())
         .def("explain_text", &illum::SceneDocument::explainText, py::arg("x"), py::arg("y"),
-             py::arg("width") = py::none(), py::arg("height") = py::none())
+             py::arg("width") = py::none(), py::arg("height") = py::none(),
+             py::arg("time") = py::none())
         .def("explain_json", &illum::SceneDocument::explainJson, py::arg("x"), py::arg("y"),
-             py::arg("width") = py::none(), py::arg("height") = py::none());
+             py::arg("width") = py::none(), py::arg("height") = py::none(),
+             py::arg("time") = py::none());
 
     m.def("evaluate_probe", &illum::evaluateProbe, py::arg("probe"),
           py::arg("name") = "probe.yaml");

@@ -7,6 +7,8 @@
     image = scene.render(width=960, height=540)                    # float32, H x W x 3
     terms = scene.render(width=960, height=540, aov=["diffuse", "specular"])
     why = scene.explain(628, 418)                                  # illum explain --json
+    for t, frame in illum.Scene.load("highlight-orbit.yaml").frames():  # an animation
+        ...
     illum.eval(point=[0, 0, 0], normal=[0, 1, 0], viewer=[0, 5, 5], light=[0, 5, 0],
                ka=0.1, kd=0.45, ks=0.5, n=27)                      # illum eval --json
 
@@ -85,24 +87,73 @@ class Scene:
         """The overrides set so far, "path=value"."""
         return list(self._doc.overrides)
 
-    def render(self, width=None, height=None, samples=None, threads=0, aov=None):
+    @property
+    def animated(self):
+        """True when the scene has an `animation` mapping (docs/animation.md)."""
+        return self._doc.animated
+
+    @property
+    def duration(self):
+        """The animation's length in seconds (0 for a still scene)."""
+        return self._doc.duration
+
+    @property
+    def fps(self):
+        """The animation's frames per second."""
+        return self._doc.fps
+
+    @property
+    def loop(self):
+        """True when the animation repeats: its last frame is not the first one again."""
+        return self._doc.loop
+
+    @property
+    def frame_count(self):
+        """The number of frames (1 for a still scene)."""
+        return self._doc.frame_count
+
+    @property
+    def animated_paths(self):
+        """The keyed values' paths ("lights.0.position"), in the file's order."""
+        return list(self._doc.animated_paths)
+
+    def frame_time(self, frame):
+        """The time of frame `frame` in seconds: frame / fps (at most the duration)."""
+        return self._doc.frame_time(frame)
+
+    def render(self, width=None, height=None, samples=None, threads=0, aov=None, time=None):
         """Renders the scene: a float32 array of shape (height, width, 3). With `aov` (a list
         of ambient, diffuse, specular, reflected, transmitted, normal, depth, s0, n_dot_l) a
-        dict of arrays instead: "image" and one per AOV."""
+        dict of arrays instead: "image" and one per AOV. `time`: seconds into the animation,
+        in [0, duration] (None: 0)."""
         aovs = [aov] if isinstance(aov, str) else list(aov or [])
-        result = self._doc.render(width, height, samples, threads, aovs)
+        result = self._doc.render(width, height, samples, threads, aovs,
+                                  None if time is None else float(time))
         if not aovs:
             return result["image"]
         return {name: result[name] for name in ["image", *aovs]}
 
-    def explain(self, x, y, width=None, height=None):
-        """Pixel (x, y) explained, as `illum explain --json`: a dict. The pixel is of an image
-        of the scene's size, or of width x height (as rendered with those)."""
-        return _json.loads(self._doc.explain_json(x, y, width, height))
+    def frames(self, start=None, stop=None, step=None, width=None, height=None, samples=None,
+               threads=0, aov=None):
+        """The animation's frames, rendered one after the other as they are asked for:
+        (time, image) pairs, the image as `render` returns it (an array, or a dict with
+        `aov`). `start`, `stop` and `step` pick frame numbers as a slice of
+        range(frame_count) does (negative ones count from the end). Each frame shares the
+        geometry of the one before where the objects did not move."""
+        for k in range(*slice(start, stop, step).indices(self.frame_count)):
+            t = self.frame_time(k)
+            yield t, self.render(width, height, samples, threads, aov, time=t)
 
-    def explain_text(self, x, y, width=None, height=None):
+    def explain(self, x, y, width=None, height=None, time=None):
+        """Pixel (x, y) explained, as `illum explain --json`: a dict. The pixel is of an image
+        of the scene's size, or of width x height (as rendered with those), at `time`
+        seconds (None: 0)."""
+        return _json.loads(self._doc.explain_json(x, y, width, height,
+                                                  None if time is None else float(time)))
+
+    def explain_text(self, x, y, width=None, height=None, time=None):
         """Pixel (x, y) explained in the lecture's notation, as `illum explain` prints it."""
-        return self._doc.explain_text(x, y, width, height)
+        return self._doc.explain_text(x, y, width, height, None if time is None else float(time))
 
 
 # `illum eval` flags as probe-file keys.

@@ -158,3 +158,71 @@ def test_the_python_example_runs(tmp_path):
     for name in ("phong-grid.png", "row-profile.png"):
         assert (tmp_path / name).stat().st_size > 1000
     assert "material n27-ks025" in r.stdout
+
+
+# A sphere under a light that crosses above it, x = -6 at 0 s to x = 6 at 1 s, at 4 fps.
+MOVING_LIGHT = """
+animation: {duration: 1, fps: 4}
+camera: {eye: [0, 0, 8], look_at: [0, 0, 0]}
+lights: [{position: {keys: [[0, [-6, 4, 0]], [1, [6, 4, 0]]], interpolation: linear}}]
+materials: {m: {kd: 0.6, ks: 0.5, n: 30}}
+objects: [{type: sphere, center: [0, 0, 0], radius: 1.5, material: m}]
+output: {width: 48, height: 27}
+"""
+
+
+def still_light(x):
+    """The same scene, still, with the light at x."""
+    lines = MOVING_LIGHT.strip().splitlines()[1:]
+    lines[1] = f"lights: [{{position: [{x}, 4, 0]}}]"
+    return "\n".join(lines) + "\n"
+
+
+def test_an_animation_has_its_frames_and_times():
+    scene = illum.Scene.from_string(MOVING_LIGHT, "moving.yaml")
+    assert scene.animated
+    assert scene.duration == 1.0 and scene.fps == 4.0
+    assert scene.frame_count == 5  # 0, 0.25, 0.5, 0.75 and 1 s
+    assert not scene.loop
+    assert illum.Scene.from_string(MOVING_LIGHT).set("animation.loop", True).frame_count == 4
+    assert scene.animated_paths == ["lights.0.position"]
+    assert [scene.frame_time(k) for k in range(5)] == [0.0, 0.25, 0.5, 0.75, 1.0]
+    still = illum.Scene.from_string(still_light(0), "still.yaml")
+    assert not still.animated and still.duration == 0.0 and still.frame_count == 1
+    assert [t for t, _ in still.frames()] == [0.0]
+
+
+def test_render_at_a_time_is_the_constant_of_that_time():
+    scene = illum.Scene.from_string(MOVING_LIGHT, "moving.yaml")
+    # Linear keys: x = -6 + 12 t, -3 at 0.25 s and 3 at 0.75 s.
+    quarter = scene.render(time=0.25)
+    assert np.array_equal(quarter, illum.Scene.from_string(still_light(-3)).render())
+    later = scene.render(time=0.75)
+    assert np.array_equal(later, illum.Scene.from_string(still_light(3)).render())
+    assert not np.array_equal(quarter, later)
+    assert np.array_equal(scene.render(), illum.Scene.from_string(still_light(-6)).render())
+    e = scene.explain(30, 10, time=0.75)
+    assert e == illum.Scene.from_string(still_light(3)).explain(30, 10)
+    assert np.array_equal(np.float32(e["final"]), later[10, 30])
+    with pytest.raises(illum.Error, match="outside the animation"):
+        scene.render(time=1.5)
+    with pytest.raises(illum.Error, match="not animated"):
+        illum.Scene.from_string(still_light(0)).render(time=0.5)
+
+
+def test_frames_iterate_over_the_animation():
+    scene = illum.Scene.from_string(MOVING_LIGHT, "moving.yaml")
+    frames = list(scene.frames())
+    assert [t for t, _ in frames] == [0.0, 0.25, 0.5, 0.75, 1.0]
+    for t, image in frames:
+        assert image.shape == (27, 48, 3) and image.dtype == np.float32
+        assert np.array_equal(image, scene.render(time=t))
+    assert np.array_equal(frames[1][1], illum.Scene.from_string(still_light(-3)).render())
+    # start, stop and step are frame numbers, as a slice of range(frame_count) takes them.
+    assert [t for t, _ in scene.frames(start=1, stop=4, step=2)] == [0.25, 0.75]
+    assert [t for t, _ in scene.frames(start=-2)] == [0.75, 1.0]
+    # A lazy iterator: nothing is rendered before it is asked for.
+    it = scene.frames(width=8, height=4, aov=["diffuse"])
+    t, result = next(it)
+    assert t == 0.0 and set(result) == {"image", "diffuse"}
+    assert result["image"].shape == (4, 8, 3)
