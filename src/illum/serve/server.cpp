@@ -87,6 +87,9 @@ ViewerServer::ViewerServer(SceneDocument scene, ServeOptions options)
     });
     http.Get("/api/scene",
              [&api](const httplib::Request&, httplib::Response& res) { send(res, api.scene()); });
+    http.Post("/api/scene", [&api](const httplib::Request& req, httplib::Response& res) {
+        send(res, api.sceneAt(req.body));
+    });
     http.Post("/api/render", [&api](const httplib::Request& req, httplib::Response& res) {
         send(res, api.render(req.body));
     });

@@ -75,8 +75,19 @@ json options() {
             {"projection", namesOf<Projection>()}};
 }
 
-// The scene as the page's controls need it: every value with the path `--set` reaches it by.
-json describe(const Scene& scene) {
+// The animation's settings and what it keys, for the page's timeline; null for a still scene.
+json animationOf(const SceneDocument& doc) {
+    if (!doc.animated()) return nullptr;
+    return {{"duration", doc.duration()},
+            {"fps", doc.fps()},
+            {"loop", doc.loops()},
+            {"frame_count", doc.frameCount()},
+            {"paths", doc.animatedPaths()}};
+}
+
+// The scene as the page's controls need it: every value with the path `--set` reaches it by,
+// as it is at `time` (`scene` is the document's scene at that time).
+json describe(const SceneDocument& doc, const Scene& scene, double time) {
     const SceneDescription& d = scene.description();
     json materials = json::array();
     for (std::size_t i = 0; i < d.materials.size(); ++i) {
@@ -166,6 +177,8 @@ json describe(const Scene& scene) {
             {"meshes",
              std::any_of(d.objects.begin(), d.objects.end(),
                          [](const ObjectDescription& o) { return o.type == ObjectType::mesh; })},
+            {"animation", animationOf(doc)},
+            {"time", time},
             {"options", options()},
             {"srgb_to_linear", srgbDecodeTable()},
             {"warnings", std::move(warnings)}};
@@ -192,15 +205,17 @@ struct ViewerApi::Request {
     bool rgba = false;      ///< raw 8-bit RGBA rows instead of a PNG
     bool fastPng = false;   ///< the PNG compressed less (live frames)
     int x = 0, y = 0;
+    std::optional<double> time;  ///< seconds into the animation (absent: 0)
 };
 
 ViewerApi::ViewerApi(SceneDocument scene, ViewerLimits limits)
     : base_(std::move(scene)), limits_(limits), last_(base_) {
-    sceneJson_ =
-        describe(detail::sceneOf(base_)).dump(-1, ' ', false, json::error_handler_t::replace);
+    sceneJson_ = describe(base_, detail::sceneOf(base_), 0.0)
+                     .dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
-ViewerApi::Request ViewerApi::parse(const std::string& body, bool image, bool pixel) const {
+ViewerApi::Request ViewerApi::parse(const std::string& body, bool image, bool pixel,
+                                    bool timed) const {
     json request;
     try {
         request = json::parse(body);
@@ -211,6 +226,7 @@ ViewerApi::Request ViewerApi::parse(const std::string& body, bool image, bool pi
     std::set<std::string> known = {"overrides"};
     if (image) known.insert({"width", "height", "samples", "view", "channel", "seq", "format"});
     if (pixel) known.insert({"x", "y", "width", "height"});
+    if (timed) known.insert("time");
     for (const auto& [key, value] : request.items())
         if (!known.count(key)) {
             std::string list;
@@ -232,6 +248,11 @@ ViewerApi::Request ViewerApi::parse(const std::string& body, bool image, bool pi
             r.overrides.push_back(path + "=" +
                                   entry[1].dump(-1, ' ', false, json::error_handler_t::replace));
         }
+    }
+    if (const auto it = request.find("time"); timed && it != request.end() && !it->is_null()) {
+        if (!it->is_number() || !std::isfinite(it->get<double>()))
+            refuse(400, "'time' must be a number of seconds", "time");
+        r.time = it->get<double>();
     }
     if (image || pixel) {
         r.width = readSize(request, "width", 1, limits_.maxSide);
@@ -301,15 +322,39 @@ SceneDocument ViewerApi::documentFor(const Request& request) {
     }
 }
 
+std::shared_ptr<const Scene> ViewerApi::frameOf(const SceneDocument& doc,
+                                                const std::optional<double>& time) {
+    try {
+        return detail::sceneAt(doc, time.value_or(0.0));
+    } catch (const Error& e) {
+        // An override's error names the override; any other (outside the animation, or a
+        // value in between keys the model rejects) is the time's.
+        Failure f = fromError(e);
+        if (!f.body.contains("path")) f.body["path"] = "time";
+        throw f;
+    }
+}
+
 ApiReply ViewerApi::scene() const {
     ApiReply r;
     r.body = sceneJson_;
     return r;
 }
 
+ApiReply ViewerApi::sceneAt(const std::string& body) {
+    try {
+        const Request request = parse(body, false, false, true);
+        const SceneDocument doc = documentFor(request);
+        const std::shared_ptr<const Scene> scene = frameOf(doc, request.time);
+        return jsonReply(200, describe(doc, *scene, request.time.value_or(0.0)));
+    } catch (const Failure& f) {
+        return jsonReply(f.status, f.body);
+    }
+}
+
 ApiReply ViewerApi::render(const std::string& body) {
     try {
-        return renderRequest(parse(body, true, false));
+        return renderRequest(parse(body, true, false, true));
     } catch (const Failure& f) {
         return jsonReply(f.status, f.body);
     }
@@ -350,7 +395,8 @@ ApiReply ViewerApi::renderRequest(const Request& request) {
     };
     const Clock::time_point loading = Clock::now();
     const SceneDocument doc = documentFor(request);
-    const Scene& scene = detail::sceneOf(doc);
+    const std::shared_ptr<const Scene> frame = frameOf(doc, request.time);
+    const Scene& scene = *frame;
     const double sceneMs = ms(loading);
     const int width = request.width.value_or(doc.width());
     const int height = request.height.value_or(doc.height());
@@ -429,19 +475,21 @@ ApiReply ViewerApi::renderRequest(const Request& request) {
         {"X-Illum-Width", std::to_string(width)},
         {"X-Illum-Height", std::to_string(height)},
         {"X-Illum-Geometry", scene.sharesGeometryWith(detail::sceneOf(base_)) ? "shared" : "built"},
+        {"X-Illum-Time", fmt::format("{}", request.time.value_or(0.0))},
         {"Cache-Control", "no-store"}};
     return r;
 }
 
 ApiReply ViewerApi::explain(const std::string& body) {
     try {
-        const Request request = parse(body, false, true);
+        const Request request = parse(body, false, true, true);
         const SceneDocument doc = documentFor(request);
+        (void)frameOf(doc, request.time);  // a bad time is the time's error
         try {
             const std::string text =
-                doc.explainText(request.x, request.y, request.width, request.height);
-            const json breakdown =
-                json::parse(doc.explainJson(request.x, request.y, request.width, request.height));
+                doc.explainText(request.x, request.y, request.width, request.height, request.time);
+            const json breakdown = json::parse(
+                doc.explainJson(request.x, request.y, request.width, request.height, request.time));
             return jsonReply(200, {{"text", text}, {"breakdown", breakdown}});
         } catch (const Error& e) {
             throw fromError(e);
@@ -453,7 +501,7 @@ ApiReply ViewerApi::explain(const std::string& body) {
 
 ApiReply ViewerApi::exportScene(const std::string& body) {
     try {
-        const Request request = parse(body, false, false);
+        const Request request = parse(body, false, false, false);
         const SceneDocument doc = documentFor(request);  // only a valid scene is exported
         ApiReply r;
         r.contentType = "text/yaml; charset=utf-8";

@@ -14,6 +14,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -42,16 +43,20 @@ class ViewerApi {
     ViewerApi(SceneDocument scene, ViewerLimits limits = {});
 
     /// GET /api/scene: the scene as data (materials, lights, model, camera, depth cue, output,
-    /// bounds, AOV names, warnings) with the override path of every value.
+    /// bounds, AOV names, warnings) with the override path of every value; `animation` (null,
+    /// or its duration, fps, loop, frame_count and keyed paths) and `time`, 0.
     ApiReply scene() const;
-    /// POST /api/render {overrides, width?, height?, samples?, view?, channel?, seq?, format?}:
-    /// a PNG, or with format "rgba" its pixels as raw 8-bit RGBA rows (live frames).
+    /// POST /api/scene {overrides, time?}: the same with those edits, at `time` seconds.
+    ApiReply sceneAt(const std::string& body);
+    /// POST /api/render {overrides, width?, height?, samples?, view?, channel?, seq?, format?,
+    /// time?}: a PNG, or with format "rgba" its pixels as raw 8-bit RGBA rows (live frames),
+    /// at `time` seconds into the animation (absent: 0).
     /// A newer request on the same channel (a higher `seq`, or a later arrival without one)
     /// cancels an older one still rendering or waiting, and an older one arriving late is
     /// dropped: both get 409.
     ApiReply render(const std::string& body);
-    /// POST /api/explain {overrides, x, y, width?, height?}: {text, breakdown} as
-    /// `illum explain` and `illum explain --json` give them for that pixel.
+    /// POST /api/explain {overrides, x, y, width?, height?, time?}: {text, breakdown} as
+    /// `illum explain` and `illum explain --json` give them for that pixel at that time.
     ApiReply explain(const std::string& body);
     /// POST /api/export {overrides}: the edited scene as YAML (`illum render` renders it to the
     /// same image).
@@ -62,8 +67,11 @@ class ViewerApi {
 
   private:
     struct Request;
-    Request parse(const std::string& body, bool image, bool pixel) const;
+    Request parse(const std::string& body, bool image, bool pixel, bool timed) const;
     SceneDocument documentFor(const Request& request);
+    /// `doc`'s scene at the request's time (the built one when none is given).
+    static std::shared_ptr<const Scene> frameOf(const SceneDocument& doc,
+                                                const std::optional<double>& time);
     ApiReply renderRequest(const Request& request);
 
     SceneDocument base_;

@@ -182,6 +182,103 @@ TEST(ViewerApi, ExplainIsIllumExplainAndExportRendersTheSameImage) {
     EXPECT_EQ(api.exportScene(R"({"overrides": [["model.specular", "shiny"]]})").status, 400);
 }
 
+// A sphere under a light that crosses above it: x = −6 at 0 s to 6 at 1 s, at 4 fps.
+constexpr const char* kMovingLight = R"(animation: {duration: 1, fps: 4}
+camera: {eye: [0, 0, 8], look_at: [0, 0, 0]}
+lights: [{position: {keys: [[0, [-6, 4, 0]], [1, [6, 4, 0]]], interpolation: linear}}]
+materials: {m: {kd: 0.6, ks: 0.5, n: 30}}
+objects: [{type: sphere, center: [0, 0, 0], radius: 1.5, material: m}]
+output: {width: 48, height: 27}
+)";
+
+// The same scene, still, with the light at x = `x`.
+std::string stillLight(const std::string& x) {
+    std::string text = kMovingLight;
+    text.replace(0, text.find('\n'), "# still");  // the same lines: explain names them
+    const std::size_t from = text.find("{position: {keys");
+    const std::size_t to = text.find("}}]", from);
+    return text.replace(from, to + 2 - from, "{position: [" + x + ", 4, 0]}");
+}
+
+std::string header(const ApiReply& r, const std::string& name) {
+    for (const auto& [key, value] : r.headers)
+        if (key == name) return value;
+    return "(none)";
+}
+
+TEST(ViewerApi, SceneDescribesTheAnimationAndItsValuesAtATime) {
+    EXPECT_TRUE(
+        json::parse(ViewerApi(SceneDocument::lecture()).scene().body)["animation"].is_null());
+    ViewerApi api(SceneDocument::parse(kMovingLight, "moving.yaml"));
+    const json scene = json::parse(api.scene().body);
+    EXPECT_EQ(scene["animation"], json({{"duration", 1.0},
+                                        {"fps", 4.0},
+                                        {"loop", false},
+                                        {"frame_count", 5},
+                                        {"paths", {"lights.0.position"}}}));
+    EXPECT_EQ(scene["time"], 0.0);
+    EXPECT_EQ(scene["lights"][0]["position"], json({-6.0, 4.0, 0.0}));
+    // POST /api/scene: the values at a time, with the edits. x = −6 + 12·0.75 = 3.
+    const ApiReply later = api.sceneAt(R"({"overrides": [], "time": 0.75})");
+    ASSERT_EQ(later.status, 200) << later.body;
+    EXPECT_EQ(json::parse(later.body)["lights"][0]["position"], json({3.0, 4.0, 0.0}));
+    EXPECT_EQ(json::parse(later.body)["time"], 0.75);
+    // An edit of the keyed value is a constant at every time.
+    const ApiReply edited =
+        api.sceneAt(R"({"overrides": [["lights.0.position", [1, 2, 3]]], "time": 0.75})");
+    ASSERT_EQ(edited.status, 200) << edited.body;
+    EXPECT_EQ(json::parse(edited.body)["lights"][0]["position"], json({1.0, 2.0, 3.0}));
+    EXPECT_TRUE(json::parse(edited.body)["animation"]["paths"].empty());
+}
+
+TEST(ViewerApi, RenderAndExplainAtATimeAreThatFrame) {
+    ViewerApi api(SceneDocument::parse(kMovingLight, "moving.yaml"));
+    const Scene still(loadSceneString(stillLight("3"), "still.yaml"));
+    const ApiReply r = api.render(R"({"overrides": [], "time": 0.75})");
+    ASSERT_EQ(r.status, 200) << r.body;
+    // The PNG `illum render` writes for the scene with the light where it is at 0.75 s.
+    EXPECT_EQ(r.body, pngBytes(render(still), still.description().output.encoding));
+    EXPECT_EQ(header(r, "X-Illum-Time"), "0.75");
+    EXPECT_EQ(header(r, "X-Illum-Geometry"), "shared");  // a light moved, not an object
+    const ApiReply first = api.render(R"({"overrides": []})");
+    ASSERT_EQ(first.status, 200);
+    EXPECT_NE(first.body, r.body);
+    EXPECT_EQ(api.render(R"({"overrides": [], "time": 0})").body, first.body);
+
+    const ApiReply e = api.explain(R"({"overrides": [], "x": 30, "y": 10, "time": 0.75})");
+    ASSERT_EQ(e.status, 200) << e.body;
+    const SceneDocument at = SceneDocument::parse(stillLight("3"), "still.yaml");
+    EXPECT_EQ(json::parse(e.body)["text"], at.explainText(30, 10));
+    EXPECT_EQ(json::parse(e.body)["breakdown"], json::parse(at.explainJson(30, 10)));
+
+    // The export keeps the keys.
+    const ApiReply y = api.exportScene(R"({"overrides": []})");
+    ASSERT_EQ(y.status, 200) << y.body;
+    EXPECT_NE(y.body.find("keys"), std::string::npos) << y.body;
+}
+
+TEST(ViewerApi, ATimeOutsideTheAnimationIs400NamingTheTime) {
+    ViewerApi api(SceneDocument::parse(kMovingLight, "moving.yaml"));
+    for (const char* body : {R"({"time": 1.5})", R"({"time": -1})", R"({"time": "soon"})"}) {
+        const ApiReply r = api.render(body);
+        EXPECT_EQ(r.status, 400) << body;
+        EXPECT_EQ(json::parse(r.body)["path"], "time") << r.body;
+        const ApiReply e = api.explain(std::string(body).insert(1, R"("x": 1, "y": 1, )"));
+        EXPECT_EQ(e.status, 400) << body;
+        EXPECT_EQ(json::parse(e.body)["path"], "time") << e.body;
+    }
+    EXPECT_NE(json::parse(api.render(R"({"time": 1.5})").body)["message"].get<std::string>().find(
+                  "outside the animation"),
+              std::string::npos);
+    // A still scene has only 0; the export takes no time.
+    ViewerApi grid(SceneDocument::lecture());
+    EXPECT_EQ(grid.render(request(json::array(), 8, 8, R"({"time": 0.5})")).status, 400);
+    EXPECT_EQ(grid.render(request(json::array(), 8, 8, R"({"time": 0})")).status, 200);
+    EXPECT_EQ(json::parse(api.exportScene(R"({"time": 0.5})").body)["path"], "time");
+    // And the API still works.
+    EXPECT_EQ(api.render(R"({"time": 0.5})").status, 200);
+}
+
 TEST(ViewerApi, ANewerRequestOnAChannelCancelsTheOlder) {
     ViewerApi api(SceneDocument::lecture());
     ApiReply slow;
