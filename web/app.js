@@ -3,16 +3,21 @@
 // ("path", value) and sent whole with each request (docs/serve.md). During a drag the page
 // asks for a preview (at most 960×540, 1 sample); when the control is let go, the full image.
 // The newest request wins: a preview in flight is let finish and the latest state sent after
-// it (never a queue), anything else in flight is aborted (the server cancels it too).
+// it (never a queue), anything else in flight is aborted (the server cancels it too). An
+// animated scene is shown at the timeline's time (timeline.js): every request carries it.
 
 import { pointerControls } from './camera.js';
+import { markKeyed, timeline } from './timeline.js';
 import { checkbox, choice, coefficient, colour, maxOf, row, section, slider } from './widgets.js';
 
 export const $ = (id) => document.getElementById(id);
 const PREVIEW_PIXELS = 960 * 540;
 
 export const state = {
-  scene: null,
+  scene: null,          // /api/scene: the scene as loaded, at time 0
+  now: null,            // the scene the controls show: at `time`, with the edits (animations)
+  time: 0,              // seconds into the animation
+  playing: false,
   edits: new Map(),     // path -> JSON value, in the order set
   good: new Map(),      // the edits of the last image that rendered
   view: 'image',
@@ -42,6 +47,10 @@ export function current(path, fallback) {
 // ---- rendering -------------------------------------------------------------------------------
 
 const render = { inflight: null, kind: null, pending: null, seq: 0 };
+export const busy = () => render.inflight !== null;
+
+// The time a request carries: only an animated scene's.
+const timeField = () => (state.scene.animation ? { time: state.time } : {});
 
 export function fullSize() {
   const o = state.scene.output;
@@ -52,9 +61,10 @@ export function fullSize() {
   };
 }
 
+// `frame`: a frame of the animation playing, as small as a preview.
 function requestSize(kind) {
   const full = fullSize();
-  if (kind !== 'preview') return full;
+  if (kind !== 'preview' && kind !== 'frame') return full;
   const k = Math.min(1, Math.sqrt(PREVIEW_PIXELS / (full.width * full.height)));
   return { width: Math.max(1, Math.round(full.width * k)),
            height: Math.max(1, Math.round(full.height * k)), samples: 1 };
@@ -78,9 +88,10 @@ async function start(kind) {
   // Live frames come as a fast PNG (zlib's fastest level: a tenth of raw RGBA's bytes, which
   // cost more to move through the browser than to decode); the full image as the PNG that
   // `illum render` writes.
-  const format = kind === 'preview' ? 'png-fast' : 'png';
+  const live = kind === 'preview' || kind === 'frame';
+  const format = live ? 'png-fast' : 'png';
   const body = { overrides: sent, ...size, view: state.view, channel: 'view', seq: ++render.seq,
-                 format };
+                 format, ...timeField() };
   const t0 = performance.now();
   try {
     const res = await fetch('api/render', {
@@ -119,17 +130,17 @@ async function start(kind) {
                               (sum, k) => sum + Number(res.headers.get(`X-Illum-${k}-Ms`)), 0) });
     state.good = new Map(sent);
     // The server says how the pixels are encoded (an AOV's may differ from the scene's).
-    state.shown = { width: size.width, height: size.height, preview: kind === 'preview',
+    state.shown = { width: size.width, height: size.height, preview: live, time: body.time ?? 0,
                     srgb: res.headers.get('X-Illum-Encoding') === 'srgb' };
-    if (kind !== 'preview')
+    if (!live)
       state.lastFull = { blob, width: size.width, height: size.height, view: state.view };
     $('status').textContent =
       `${size.width}×${size.height}, ${size.samples} spp: render ` +
       `${res.headers.get('X-Illum-Render-Ms')} ms, round trip ${ms.toFixed(1)} ms` +
-      (kind === 'preview' ? ' (preview)' : '');
+      (live ? ` (${kind})` : '');
     document.body.dataset.rendered = String(state.roundTrips.length);
     document.dispatchEvent(new CustomEvent('illum:frame', { detail: kind }));
-    if (kind !== 'preview' && state.pixel) explain(state.pixel.x, state.pixel.y, false);
+    if (!live && state.pixel) explain(state.pixel.x, state.pixel.y, false);
   } catch (e) {
     if (e.name !== 'AbortError') $('status').textContent = `error: ${e.message}`;
   } finally {
@@ -174,6 +185,25 @@ function clearError(path) {
 }
 
 // ---- controls (the widgets are in widgets.js) ------------------------------------------
+
+// The controls again from the scene at the current time with the edits (an animated scene's
+// keyed values move): after a scrub or a pause. The open sections stay open.
+export async function refreshControls() {
+  if (!state.scene.animation) return;
+  const time = state.time;
+  const res = await fetch('api/scene', {
+    method: 'POST', headers: { 'Content-Type': 'application/json' },
+    body: JSON.stringify({ overrides: overrides(), time }),
+  });
+  if (!res.ok || time !== state.time || state.playing) return;  // a newer time overtook it
+  state.now = await res.json();
+  const title = (d) => d.querySelector(':scope > summary').textContent;
+  const open = new Set([...$('controls').querySelectorAll('details')].filter((d) => d.open)
+    .map(title));
+  buildControls(state.now);
+  for (const d of $('controls').querySelectorAll('details')) d.open = open.has(title(d));
+  document.body.dataset.controlsAt = String(time);
+}
 
 function buildControls(scene) {
   const root = $('controls');
@@ -297,6 +327,7 @@ function buildControls(scene) {
   if (scene.camera.type === 'perspective')
     slider(cam, 'fov y', 'camera.fov_y', scene.camera.fov_y, { min: 5, max: 120 });
   else slider(cam, 'height', 'camera.height', scene.camera.height, { min: 0.1, max: 10 * size });
+  markKeyed(scene.animation);
 }
 
 // ---- explain and the row plot ----------------------------------------------------------------
@@ -304,7 +335,8 @@ function buildControls(scene) {
 export async function explain(x, y, fresh) {
   state.pixel = { x, y };
   const full = fullSize();
-  $('pixel').textContent = `(${x}, ${y}) of ${full.width}×${full.height}`;
+  $('pixel').textContent = `(${x}, ${y}) of ${full.width}×${full.height}` +
+    (state.scene.animation ? ` at ${state.time.toFixed(3)} s` : '');
   const marker = $('marker');
   marker.hidden = false;
   marker.style.left = `${((x + 0.5) / full.width) * 100}%`;
@@ -312,7 +344,7 @@ export async function explain(x, y, fresh) {
   const res = await fetch('api/explain', {
     method: 'POST', headers: { 'Content-Type': 'application/json' },
     body: JSON.stringify({ overrides: [...state.good.entries()], x, y, width: full.width,
-                           height: full.height }),
+                           height: full.height, ...timeField() }),
   });
   const answer = await res.json();
   $('explain').textContent = res.ok ? answer.text : `error: ${answer.message}`;
@@ -368,7 +400,8 @@ function save(blob, name) {
 }
 
 async function downloadPng() {
-  const body = { overrides: [...state.good.entries()], ...fullSize(), view: state.view };
+  const body = { overrides: [...state.good.entries()], ...fullSize(), view: state.view,
+                 ...timeField() };
   const res = await fetch('api/render', { method: 'POST', body: JSON.stringify(body),
                                           headers: { 'Content-Type': 'application/json' } });
   if (!res.ok) { $('status').textContent = `error: ${(await res.json()).message}`; return; }
@@ -388,6 +421,7 @@ async function downloadYaml() {
 async function main() {
   const res = await fetch('api/scene');
   state.scene = await res.json();
+  state.now = state.scene;
   $('scene-name').textContent = state.scene.name;
   const view = $('view');
   for (const a of state.scene.options.aovs) view.append(new Option(a, a));
@@ -397,6 +431,7 @@ async function main() {
     state.edits.delete('camera.look_at');
     state.edits.delete('camera.height');
     schedule('full');
+    refreshControls();
   });
   $('download-png').addEventListener('click', downloadPng);
   $('download-yaml').addEventListener('click', downloadYaml);
@@ -406,6 +441,7 @@ async function main() {
   }
   buildControls(state.scene);
   pointerControls();
+  timeline();
   schedule('full');
 }
 

@@ -2,7 +2,8 @@
 // The camera under the mouse: drag to orbit about look_at, shift- or right-drag to pan, the
 // wheel to zoom (the view's height for an orthographic camera); a click without a drag
 // explains the pixel. Each move edits camera.eye and camera.look_at (a preview while moving,
-// the full image when it stops).
+// the full image when it stops), from the camera at the current time (an animated camera's
+// keys give way to the constant the move sets).
 
 import { $, current, explain, fullSize, schedule, setEdit, state } from './app.js';
 
@@ -21,7 +22,7 @@ function rotate(v, axis, angle) {  // Rodrigues
 }
 
 function camera() {
-  const cam = state.scene.camera;
+  const cam = state.now.camera;
   return { eye: current('camera.eye', cam.eye), at: current('camera.look_at', cam.look_at),
            up: cam.up };
 }
@@ -51,7 +52,7 @@ function pan(dx, dy) {
   const distance = Math.hypot(...forward);
   const right = norm(cross(forward, up));
   const upv = norm(cross(right, forward));
-  const fov = current('camera.fov_y', state.scene.camera.fov_y) * Math.PI / 180;
+  const fov = current('camera.fov_y', state.now.camera.fov_y) * Math.PI / 180;
   const perPixel = (2 * distance * Math.tan(fov / 2)) / $('image').clientHeight;
   const move = add(scale(right, -dx * perPixel), scale(upv, dy * perPixel));
   setCamera(add(eye, move), add(at, move), 'preview');
@@ -59,8 +60,8 @@ function pan(dx, dy) {
 
 function zoom(factor, kind) {
   const { eye, at } = camera();
-  if (state.scene.camera.type === 'orthographic') {
-    setEdit('camera.height', Number((current('camera.height', state.scene.camera.height) * factor)
+  if (state.now.camera.type === 'orthographic') {
+    setEdit('camera.height', Number((current('camera.height', state.now.camera.height) * factor)
       .toFixed(6)), kind);
     return;
   }

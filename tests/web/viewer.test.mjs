@@ -6,7 +6,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn, execFileSync } from 'node:child_process';
-import { mkdtempSync, readFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { createRequire } from 'node:module';
@@ -22,19 +22,26 @@ try {
 const cli = process.env.ILLUM_CLI || 'build/dev/illum';
 const size = ['--set', 'output.width=480', '--set', 'output.height=270'];
 const work = mkdtempSync(join(tmpdir(), 'illum-web-'));
-let server, url, browser, page;
+let url, browser, page;
+const servers = [];
 
-before(async () => {
-  server = spawn(cli, ['serve', '--port', '0', ...size], { stdio: ['ignore', 'pipe', 'inherit'] });
-  url = await new Promise((resolve, reject) => {
+// `illum serve` with these arguments on a free port; resolves to its URL.
+function serve(args) {
+  const child = spawn(cli, ['serve', '--port', '0', ...args], { stdio: ['ignore', 'pipe', 'inherit'] });
+  servers.push(child);
+  return new Promise((resolve, reject) => {
     let out = '';
-    server.stdout.on('data', (d) => {
+    child.stdout.on('data', (d) => {
       out += d;
       const m = out.match(/http:\/\/[^\s]+\//);
       if (m) resolve(m[0]);
     });
-    server.on('exit', (code) => reject(new Error(`illum serve exited with ${code}`)));
+    child.on('exit', (code) => reject(new Error(`illum serve exited with ${code}`)));
   });
+}
+
+before(async () => {
+  url = await serve(size);
   browser = await chromium.launch({ executablePath: '/usr/bin/chromium',
                                     args: ['--headless', '--no-sandbox', '--disable-gpu'] });
   page = await browser.newPage({ viewport: { width: 1500, height: 900 }, acceptDownloads: true });
@@ -45,22 +52,22 @@ before(async () => {
 
 after(async () => {
   await browser?.close();
-  server?.kill('SIGTERM');
+  for (const s of servers) s.kill('SIGTERM');
 });
 
-const count = () => page.evaluate(() => window.illum.roundTrips.length);
+const count = (p = page) => p.evaluate(() => window.illum.roundTrips.length);
 
 // Waits for the page to have shown `n` images, the last one full (not a preview).
-async function rendered(n) {
-  await page.waitForFunction((k) => {
+async function rendered(n, p = page) {
+  await p.waitForFunction((k) => {
     const t = window.illum.roundTrips;
     return t.length >= k && t[t.length - 1].kind === 'full';
   }, n, { timeout: 30000 });
 }
 
 // The image on screen (a canvas) as RGBA bytes, with its size.
-function pixels() {
-  return page.evaluate(() => {
+function pixels(p = page) {
+  return p.evaluate(() => {
     const c = document.getElementById('image');
     return { w: c.width, h: c.height,
              data: Array.from(c.getContext('2d').getImageData(0, 0, c.width, c.height).data) };
@@ -68,8 +75,8 @@ function pixels() {
 }
 
 // Opens the sections around a control (materials start folded).
-async function reveal(path) {
-  await page.evaluate((p) => {
+async function reveal(path, p = page) {
+  await p.evaluate((p) => {
     for (let d = document.querySelector(`[data-path="${p}"]`)?.closest('details'); d;
          d = d.parentElement.closest('details')) d.open = true;
   }, path);
@@ -214,5 +221,115 @@ test('the row plot decodes sRGB pixels with the table /api/scene sends', async (
     const expected = 0.2126 * table[data[i]] + 0.7152 * table[data[i + 1]] +
                      0.0722 * table[data[i + 2]];
     assert.ok(Math.abs(profile[x] - expected) < 1e-12, `x = ${x}: ${profile[x]} vs ${expected}`);
+  }
+});
+
+// An animated scene, looping: a light crossing above a sphere, and the sphere's kd keyed too.
+const MOVING_LIGHT = `animation: {duration: 4, fps: 8, loop: true}
+camera: {eye: [0, 0, 8], look_at: [0, 0, 0]}
+lights: [{position: {keys: [[0, [-6, 4, 2]], [4, [6, 4, 2]]], interpolation: linear}}]
+materials: {m: {kd: {keys: [[0, 0.3], [4, 0.7]]}, ks: 0.5, n: 30}}
+objects: [{type: sphere, center: [0, 0, 0], radius: 1.5, material: m}]
+output: {width: 160, height: 90}
+`;
+
+test('an animated scene has a timeline: scrub, play and pause, explain and edits at its time', async () => {
+  const file = join(work, 'moving-light.yaml');
+  writeFileSync(file, MOVING_LIGHT);
+  const anim = await browser.newPage({ viewport: { width: 1500, height: 900 }, acceptDownloads: true });
+  anim.on('pageerror', (e) => { throw e; });
+  // How many renders the page has in flight at once.
+  await anim.addInitScript(() => {
+    const fetch0 = window.fetch;
+    window.renders = { now: 0, max: 0 };
+    window.fetch = async (...args) => {
+      const mine = String(args[0]).includes('api/render');
+      if (mine) window.renders.max = Math.max(window.renders.max, ++window.renders.now);
+      try { return await fetch0(...args); } finally { if (mine) --window.renders.now; }
+    };
+  });
+  try {
+    await anim.goto(await serve([file]));
+    await rendered(1, anim);
+    // The timeline: over [0, duration], at 0, the scene's frame count and rate.
+    await anim.locator('#timeline').waitFor({ state: 'visible' });
+    const scene = await anim.evaluate(() => window.illum.scene.animation);
+    assert.deepEqual(scene, { duration: 4, fps: 8, loop: true, frame_count: 32,
+                              paths: ['lights.0.position', 'materials.m.kd'] });
+    assert.equal(await anim.locator('#scrub').getAttribute('max'), '4');
+    assert.match(await anim.locator('#time-readout').textContent(),
+                 /^0\.000 s of 4 s · frame 0 of 32 .*scene 8 fps/);
+    // The keyed values' controls say so.
+    assert.ok(await anim.locator('[data-path="lights.0.position"].keyed').count() > 0);
+
+    // Scrubbing to 1.5 s (frame 12) shows that frame.
+    const first = await pixels(anim);
+    let before = await count(anim);
+    await anim.locator('#scrub').fill('1.5');
+    await anim.locator('#scrub').dispatchEvent('change');
+    await rendered(before + 1, anim);
+    const later = await pixels(anim);
+    assert.notDeepEqual(later.data, first.data, 'the image did not change with the time');
+    assert.equal(await anim.evaluate(() => window.illum.shown.time), 1.5);
+    assert.match(await anim.locator('#time-readout').textContent(), /^1\.500 s of 4 s · frame 12 of 32/);
+    // The controls show the values at that time: x = −6 + 12·(1.5/4) = −1.5, kd = 0.3 + 0.4·0.375.
+    await anim.waitForFunction(() => document.body.dataset.controlsAt === '1.5');
+    await reveal('lights.0.position', anim);
+    const x = anim.locator('[data-path="lights.0.position"] input[type=number]').first();
+    assert.equal(Number(await x.inputValue()), -1.5);
+    const kd = anim.locator('[data-path="materials.m.kd"] input[type=number]');
+    assert.equal(Number(await kd.inputValue()), 0.45);
+
+    // A clicked pixel is explained at the current time: what /api/explain says at 1.5 s,
+    // not what it says at 0 s.
+    const box = await anim.locator('#image').boundingBox();
+    await anim.mouse.click(box.x + box.width * 0.55, box.y + box.height * 0.4);
+    await anim.waitForFunction(() => document.body.dataset.explained);
+    const [px, py] = (await anim.evaluate(() => document.body.dataset.explained)).split(',').map(Number);
+    const explained = await anim.locator('#explain').textContent();
+    const at = (time) => anim.evaluate(async (b) => (await (await fetch('api/explain', {
+      method: 'POST', body: JSON.stringify(b) })).json()).text, { overrides: [], x: px, y: py, time });
+    assert.equal(explained, await at(1.5));
+    assert.notEqual(explained, await at(0));
+
+    // An edit applies at the current time: the frame at 1.5 s with the edit.
+    before = await count(anim);
+    await kd.fill('0.2');
+    await kd.blur();
+    await rendered(before + 1, anim);
+    assert.equal(await anim.evaluate(() => window.illum.shown.time), 1.5);
+    assert.notDeepEqual((await pixels(anim)).data, later.data);
+
+    // Play: frames follow one another, one request at a time, and the time moves on; pause
+    // stops it where it is and shows that frame in full.
+    await anim.evaluate(() => { window.renders.max = 0; });
+    before = await count(anim);
+    await anim.click('#play');
+    assert.equal(await anim.evaluate(() => window.illum.playing), true);
+    assert.equal(await anim.locator('#play').getAttribute('aria-pressed'), 'true');
+    await anim.waitForFunction((n) => window.illum.roundTrips.slice(n)
+      .filter((t) => t.kind === 'frame').length >= 3, before, { timeout: 20000 });
+    assert.equal(await anim.evaluate(() => window.renders.max), 1, 'frames queued up');
+    const times = await anim.evaluate(() => window.illum.time);
+    assert.notEqual(times, 1.5, 'the time did not move while playing');
+    before = await count(anim);
+    await anim.click('#play');
+    assert.equal(await anim.evaluate(() => window.illum.playing), false);
+    assert.equal(await anim.locator('#play').getAttribute('aria-pressed'), 'false');
+    const stopped = await anim.evaluate(() => window.illum.time);
+    await rendered(before + 1, anim);
+    await anim.waitForTimeout(300);
+    assert.equal(await anim.evaluate(() => window.illum.time), stopped, 'the time moved while paused');
+    assert.equal(await anim.evaluate(() => window.illum.shown.time), stopped);
+
+    // The downloaded scene keeps the keys, and the edited kd is the constant that was set.
+    const [download] = await Promise.all([anim.waitForEvent('download'), anim.click('#download-yaml')]);
+    const saved = join(work, 'animated.yaml');
+    await download.saveAs(saved);
+    const text = readFileSync(saved, 'utf8');
+    assert.match(text, /keys/);
+    assert.match(text, /kd: 0\.2/);
+  } finally {
+    await anim.close();
   }
 });

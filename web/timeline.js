@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: Apache-2.0
+// The timeline of an animated scene (/api/scene's `animation`): play/pause, a slider over
+// [0, duration] that snaps to the frames, the time and frame shown, and the frame rate the page
+// plays at. While playing, the frame due at the scene's fps is asked for whenever no render is
+// in flight: when rendering is slower, the frames in between are dropped, never queued. The
+// image, the explain panel and every control apply at the current time (app.js sends it).
+
+import { $, busy, refreshControls, schedule, state } from './app.js';
+
+const play = { timer: 0, t0: 0, wall0: 0, frame: -1, shown: [] };
+
+// Frame k's time, as the library takes it: k / fps, at most the duration.
+const frameTime = (a, k) => Math.min(k / a.fps, a.duration);
+// The frame at time t (a looping animation's end is its first frame again).
+function frameAt(a, t) {
+  const k = Math.round(t * a.fps);
+  return a.loop ? k % a.frame_count : Math.min(k, a.frame_count - 1);
+}
+
+function readout() {
+  const a = state.scene.animation;
+  const k = frameAt(a, state.time);
+  // The rate frames reached the screen over the last second of playing.
+  const recent = play.shown.filter((t) => performance.now() - t < 1000);
+  const rate = state.playing && recent.length > 1
+    ? (recent.length - 1) / ((recent[recent.length - 1] - recent[0]) / 1000) : null;
+  $('time-readout').textContent =
+    `${state.time.toFixed(3)} s of ${a.duration} s · frame ${k} of ${a.frame_count}` +
+    ` · ${rate === null ? '–' : rate.toFixed(1)} fps shown (scene ${a.fps} fps)`;
+  state.playedFps = rate;
+}
+
+function setTime(t) {
+  state.time = t;
+  $('scrub').value = String(t);
+  readout();
+}
+
+// The frame due now; asked for when nothing is in flight, else left for a later tick.
+function tick() {
+  clearTimeout(play.timer);
+  if (!state.playing) return;
+  const a = state.scene.animation;
+  let t = play.t0 + (performance.now() - play.wall0) / 1000;
+  if (t > a.duration) {
+    if (!a.loop) {
+      setTime(a.duration);
+      pause();
+      return;
+    }
+    t %= a.duration;
+  }
+  const k = Math.min(Math.floor(t * a.fps + 1e-9), a.frame_count - 1);
+  if (k !== play.frame && !busy()) {
+    play.frame = k;
+    setTime(frameTime(a, k));
+    schedule('frame');
+  }
+  readout();
+  // Again at the next frame's time (a finished frame ticks too).
+  const next = (k + 1) / a.fps - t;
+  play.timer = setTimeout(tick, Math.max(4, 1000 * next));
+}
+
+function start() {
+  const a = state.scene.animation;
+  // From the start again when at the end of an animation that does not loop.
+  const from = !a.loop && state.time >= a.duration ? 0 : state.time;
+  state.playing = true;
+  play.t0 = from;
+  play.wall0 = performance.now();
+  play.frame = -1;
+  play.shown = [];
+  $('play').textContent = '❚❚ Pause';
+  $('play').setAttribute('aria-pressed', 'true');
+  tick();
+}
+
+function pause() {
+  state.playing = false;
+  clearTimeout(play.timer);
+  $('play').textContent = '▶ Play';
+  $('play').setAttribute('aria-pressed', 'false');
+  readout();
+  schedule('full');  // the full image of the frame it stopped at
+  refreshControls();
+}
+
+export function timeline() {
+  const a = state.scene.animation;
+  if (!a) return;
+  $('timeline').hidden = false;
+  const scrub = $('scrub');
+  scrub.min = '0';
+  scrub.max = String(a.duration);
+  scrub.step = 'any';
+  // Snapped to the frames, whose images `illum render` writes.
+  const snapped = () => frameTime(a, Math.round(Number(scrub.value) * a.fps));
+  scrub.addEventListener('input', () => {
+    if (state.playing) pause();
+    setTime(snapped());
+    schedule('preview');
+  });
+  scrub.addEventListener('change', () => {
+    setTime(snapped());
+    schedule('full');
+    refreshControls();
+  });
+  $('play').addEventListener('click', () => (state.playing ? pause() : start()));
+  document.addEventListener('illum:frame', (e) => {
+    if (e.detail === 'frame' && state.playing) play.shown.push(performance.now());
+    if (play.shown.length > 240) play.shown.splice(0, 120);
+    tick();
+  });
+  setTime(0);
+}
+
+// The controls of keyed values, marked: an edit replaces the keys with its constant.
+export function markKeyed(animation) {
+  for (const path of animation?.paths || []) {
+    const rows = document.querySelectorAll(
+      `[data-path="${CSS.escape(path)}"], [data-paths~="${CSS.escape(path)}"]`);
+    for (const r of rows) {
+      r.classList.add('keyed');
+      r.title = `${path} is keyed: an edit here replaces its keys with the value set`;
+    }
+  }
+}
