@@ -18,19 +18,24 @@ cd "$root"
 aovs=ambient,diffuse,specular,reflected,transmitted,normal,depth,s0,n_dot_l
 for s in examples/lecture/*.yaml examples/*.yaml examples/obj/illum-models.yaml; do
     n=$(tr / _ <<<"$s")
+    # Animated scenes at one instant (their frames: docs/animation.md).
+    at=()
+    grep -q '^animation:' "$s" && at=(--time 1)
     case $s in
-        *exercise*)
+        */exercise.yaml)
             "$bin" eval "$s" >"$out/$n.eval.txt" 2>&1
             "$bin" eval "$s" --json >"$out/$n.eval.json" 2>&1
             continue
             ;;
     esac
-    "$bin" render "$s" -q -o "$out/$n.pfm" --width 320 --height 180 >/dev/null 2>&1 ||
+    "$bin" render "$s" "${at[@]}" -q -o "$out/$n.pfm" --width 320 --height 180 >/dev/null 2>&1 ||
         echo "render failed: $s" >>"$out/failures"
-    "$bin" render "$s" -q -o "$out/$n.png" --width 160 --height 90 --samples 4 --aov "$aovs" \
-        >/dev/null 2>&1 || echo "render with AOVs failed: $s" >>"$out/failures"
-    "$bin" explain "$s" --pixel 100,50 --width 320 --height 180 >"$out/$n.explain.txt" 2>&1
-    "$bin" explain "$s" --pixel 160,90 --width 320 --height 180 --json >"$out/$n.explain.json" 2>&1
+    "$bin" render "$s" "${at[@]}" -q -o "$out/$n.png" --width 160 --height 90 --samples 4 \
+        --aov "$aovs" >/dev/null 2>&1 || echo "render with AOVs failed: $s" >>"$out/failures"
+    "$bin" explain "$s" "${at[@]}" --pixel 100,50 --width 320 --height 180 \
+        >"$out/$n.explain.txt" 2>&1
+    "$bin" explain "$s" "${at[@]}" --pixel 160,90 --width 320 --height 180 --json \
+        >"$out/$n.explain.json" 2>&1
 done
 "$bin" render examples/obj/illum-models.obj -q -o "$out/obj.pfm" --width 200 --height 150 \
     >/dev/null 2>&1

@@ -153,7 +153,7 @@ double SceneDocument::frameTime(int frame) const {
     if (frame < 0 || frame >= a.frameCount())
         throw Error(fmt::format("frame {} is not in the animation: its frames are 0 to {}", frame,
                                 a.frameCount() - 1));
-    // k / fps can pass the end by a rounding of duration·fps (0.99 s at 24 fps: 24 / 24).
+    // Within the duration by frameCount()'s rule; the bound only guards a last rounding.
     return std::min(a.timeOf(frame), a.duration);
 }
 

@@ -228,13 +228,12 @@ TEST(SceneDocument, AnAnimationHasItsFramesAndTheirTimes) {
     EXPECT_FALSE(doc.loops());
     EXPECT_TRUE(doc.withOverrides({"animation.loop=true"}).loops());
     EXPECT_EQ(doc.withOverrides({"animation.loop=true"}).frameCount(), 4);
-    // 0.99 s at 24 fps: round(23.76) + 1 = 25 frames, the last one at 24 / 24 = 1 s, past the
-    // end: it is taken at the end.
+    // 0.99 s at 24 fps: floor(23.76) + 1 = 24 frames, the last one at 23 / 24 s, within it.
     const SceneDocument odd =
         SceneDocument::parse(stillLight("0") + "animation: {duration: 0.99, fps: 24}\n", "odd");
-    EXPECT_EQ(odd.frameCount(), 25);
-    EXPECT_EQ(odd.frameTime(24), 0.99);
-    EXPECT_EQ(pixelsOf(odd, odd.frameTime(24)).size(), 48u * 27u * 3u);
+    EXPECT_EQ(odd.frameCount(), 24);
+    EXPECT_EQ(odd.frameTime(23), 23.0 / 24.0);
+    EXPECT_EQ(pixelsOf(odd, odd.frameTime(23)).size(), 48u * 27u * 3u);
     // A still scene: one frame, at 0.
     const SceneDocument still = SceneDocument::parse(stillLight("0"), "still.yaml");
     EXPECT_FALSE(still.animated());

@@ -119,6 +119,40 @@ TEST(AnimationCli, WebPHasEveryFrameAndTheFirstIsThePngFrame) {
     WebPAnimDecoderDelete(decoder);
 }
 
+// Lossy WebP of a slowly changing scene: every frame stays close to its PNG frame (lossy
+// sub-frames blended over earlier ones would leave their error behind, frame after frame).
+TEST(AnimationCli, LossyWebPFramesStayCloseToTheirImages) {
+    const fs::path dir = freshDir("anim-lossy");
+    const std::string scene =
+        std::string(ILLUM_SOURCE_DIR) + "/examples/lecture/exercise-motion.yaml";
+    const std::string size = "--width 192 --height 108 --samples 1";
+    auto r = runIllum(
+        fmt::format("render {} {} -q --quality 80 -o {}", scene, size, (dir / "a.webp").string()));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    r = runIllum(fmt::format("render {} {} -q -o {}", scene, size, (dir / "f-##.png").string()));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const std::string bytes = bytesOf(dir / "a.webp");
+    WebPData data{reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()};
+    WebPAnimDecoderOptions options;
+    ASSERT_TRUE(WebPAnimDecoderOptionsInit(&options));
+    options.color_mode = MODE_RGBA;
+    WebPAnimDecoder* decoder = WebPAnimDecoderNew(&data, &options);
+    ASSERT_NE(decoder, nullptr);
+    int frames = 0;
+    uint8_t* rgba = nullptr;
+    int timestamp = 0;
+    while (WebPAnimDecoderGetNext(decoder, &rgba, &timestamp)) {
+        const auto png = testing::readPng((dir / fmt::format("f-{:02d}.png", frames)).string());
+        double error = 0.0;
+        for (std::size_t p = 0; p < 192u * 108u; ++p)
+            for (int c = 0; c < 3; ++c) error += std::abs(rgba[4 * p + c] - png.rgb[3 * p + c]);
+        EXPECT_LT(error / (192.0 * 108.0 * 3.0), 3.0) << "frame " << frames;
+        ++frames;
+    }
+    EXPECT_EQ(frames, 49);
+    WebPAnimDecoderDelete(decoder);
+}
+
 bool haveFfmpeg() { return testing::runCommand("command -v ffmpeg ffprobe").exitCode == 0; }
 
 TEST(AnimationCli, Mp4AndWebmThroughFfmpeg) {

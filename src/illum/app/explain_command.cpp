@@ -25,7 +25,7 @@ CLI::App* addExplainCommand(CLI::App& app, ExplainFlags& f) {
         "  illum explain --pixel 1256,836                 # the n = 27, ks = 0.5 highlight of the "
         "grid\n"
         "  illum explain examples/lecture/depth-cue.yaml --pixel 400,225 --json\n"
-        "  illum explain examples/lecture/exercise-motion.yaml --time 0.5 --pixel 480,300");
+        "  illum explain examples/lecture/exercise-motion.yaml --time 2 --pixel 320,180   # P");
     addSceneFlags(*cmd, f.scene);
     addTimeFlag(*cmd, f.scene);
     cmd->add_option("--pixel", f.pixel, "Pixel X,Y (x from the left, y from the top)")->required();

@@ -302,9 +302,10 @@ AnimationSettings readAnimation(const YAML::Node& node, const Source& file) {
                 fmt::format("fps must be in (0, {}] (got {})", kMaxFps, a.fps));
     }
     if (map.has("loop")) a.loop = readBool(map.get("loop"), file);
-    const double frames = std::round(a.duration * a.fps) + (a.loop ? 0.0 : 1.0);
-    require(frames >= 1.0 && frames <= kMaxFrames, node, file,
-            fmt::format("duration × fps makes {} frames; at most {}", frames, kMaxFrames));
+    const double frames = a.duration * a.fps;
+    require(frames <= kMaxFrames, node, file,
+            fmt::format("duration × fps makes {} frames; at most {}", std::floor(frames) + 1,
+                        kMaxFrames));
     return a;
 }
 
@@ -326,7 +327,13 @@ double tangent(const std::vector<double>& times, const std::vector<double>& y, s
 
 int AnimationSettings::frameCount() const {
     if (duration <= 0.0) return 1;
-    return static_cast<int>(std::round(duration * fps)) + (loop ? 0 : 1);
+    // Frames at k / fps within [0, duration] (within [0, duration) for a loop); a product a
+    // rounding error short of a whole number counts as that number.
+    const double frames = duration * fps;
+    const double whole = std::round(frames);
+    const bool exact = std::abs(frames - whole) <= 1e-9 * std::max(1.0, frames);
+    if (loop) return std::max(1, static_cast<int>(exact ? whole : std::ceil(frames)));
+    return static_cast<int>(exact ? whole : std::floor(frames)) + 1;
 }
 
 std::vector<double> interpolate(Interpolation interpolation, const std::vector<double>& times,

@@ -34,9 +34,10 @@ struct EnumNames<Interpolation> {
          {Interpolation::step, "step"}}};
 };
 
-/// The `animation` mapping: frames at t_k = k / fps for k = 0 … frameCount() − 1, covering
-/// [0, duration] with both ends; with `loop`, the frame at `duration` (the first again) is
-/// left out, so that the sequence repeats without a doubled frame.
+/// The `animation` mapping: frames at t_k = k / fps for k = 0 … frameCount() − 1, every t_k
+/// within [0, duration], both ends where duration·fps is whole; with `loop`, the frame at
+/// `duration` (the first again) is left out, so that the sequence repeats without a doubled
+/// frame.
 struct AnimationSettings {
     double duration = 0.0;  ///< seconds; key times are in seconds too
     double fps = 24.0;

@@ -96,6 +96,18 @@ TEST(AnimatedScene, LoopLeavesOutTheLastFrame) {
     settings.loop = true;
     EXPECT_EQ(settings.frameCount(), 8);
     EXPECT_DOUBLE_EQ(settings.timeOf(3), 0.75);
+    // A duration that is no whole number of frames: the frames within it, the last before it.
+    settings.duration = 0.99;
+    settings.fps = 24.0;
+    settings.loop = false;
+    EXPECT_EQ(settings.frameCount(), 24);  // t = 0 ... 23/24 = 0.958
+    settings.loop = true;
+    EXPECT_EQ(settings.frameCount(), 24);
+    // 0.1 × 30 is 3.0000000000000004 in doubles: still 3 frame steps.
+    settings.duration = 0.1;
+    settings.fps = 30.0;
+    settings.loop = false;
+    EXPECT_EQ(settings.frameCount(), 4);
 }
 
 TEST(AnimatedScene, StillScenesLoadAsBefore) {
@@ -193,8 +205,8 @@ TEST(AnimatedScene, ExportKeepsTheKeys) {
 // Frames where only the light moves share the first frame's geometry; a moving sphere builds
 // its own.
 TEST(AnimatedScene, FramesShareTheGeometryWhereTheObjectsStay) {
-    const AnimatedScene a = AnimatedScene::fromString(kAnimated, "anim.yaml",
-                                                      {"objects.1.transform=[]"});
+    const AnimatedScene a =
+        AnimatedScene::fromString(kAnimated, "anim.yaml", {"objects.1.transform=[]"});
     const Scene first(a.at(0.0));
     const Scene next(a.at(0.25), &first);
     EXPECT_TRUE(next.sharesGeometryWith(first));

@@ -172,6 +172,10 @@ class WebpVideoWriter final : public VideoWriter {
         if (options_.quality) {
             config_.lossless = 0;
             config_.quality = static_cast<float>(*options_.quality);
+            // Every frame a key frame: lossy sub-frames blended over the previous frame let
+            // small changes below the encoder's threshold go unwritten, and the error of a
+            // slowly changing scene piles up frame after frame (blocks left behind).
+            encoderOptions.kmax = 1;
         } else {
             // Lossless at libwebp's fastest effort: a rendered frame is mostly flat colour,
             // which the lowest effort already packs well, at a fraction of the default's time
