@@ -129,7 +129,8 @@ TEST(AnimatedScene, OverridesReplaceOrAddKeys) {
 }
 
 // The diagnostic for an animated scene, or "" when it loads.
-std::string diagnostic(const std::string& text, const std::vector<std::string>& overrides = {}) {
+std::string keyedDiagnostic(const std::string& text,
+                            const std::vector<std::string>& overrides = {}) {
     try {
         (void)AnimatedScene::fromString(text, "anim.yaml", overrides);
     } catch (const Error& e) {
@@ -144,37 +145,37 @@ std::string withLight(const std::string& position) {
 }
 
 TEST(AnimatedScene, KeyErrorsNameTheirPlace) {
-    EXPECT_EQ(diagnostic(withLight("{keys: [[1, [0, 0, 0]], [0.5, [1, 1, 1]]]}")),
+    EXPECT_EQ(keyedDiagnostic(withLight("{keys: [[1, [0, 0, 0]], [0.5, [1, 1, 1]]]}")),
               "anim.yaml:3:54: error: keys must be in increasing time: 0.5 s after 1 s");
-    EXPECT_EQ(diagnostic(withLight("{keys: [[1, [0, 0, 0]], [1, [1, 1, 1]]]}")),
+    EXPECT_EQ(keyedDiagnostic(withLight("{keys: [[1, [0, 0, 0]], [1, [1, 1, 1]]]}")),
               "anim.yaml:3:54: error: keys must be in increasing time: 1 s after 1 s");
-    EXPECT_EQ(diagnostic(withLight("{keys: [[0, [0, 0, 0]], [3, [1, 1, 1]]]}")),
+    EXPECT_EQ(keyedDiagnostic(withLight("{keys: [[0, [0, 0, 0]], [3, [1, 1, 1]]]}")),
               "anim.yaml:3:54: error: the key's time 3 s is outside the animation, [0, 2] s");
-    EXPECT_EQ(diagnostic(withLight("{keys: [[0, [0, 0, 0]], [1, [1, 1]]]}")),
+    EXPECT_EQ(keyedDiagnostic(withLight("{keys: [[0, [0, 0, 0]], [1, [1, 1]]]}")),
               "anim.yaml:3:57: error: every key of 'lights.0.position' has the same shape: 2 "
               "numbers here, 3 numbers in the first key");
     // A shape the reader refuses, at the key's value.
-    EXPECT_EQ(diagnostic(withLight("{keys: [[0, [0, 0]], [1, [1, 1]]]}")),
+    EXPECT_EQ(keyedDiagnostic(withLight("{keys: [[0, [0, 0]], [1, [1, 1]]]}")),
               "anim.yaml:3:41: error: expected [x, y, z], got a list");
-    EXPECT_EQ(diagnostic(withLight("{keys: [[0, [0, 0, 0]]], interpolation: smoth}")),
+    EXPECT_EQ(keyedDiagnostic(withLight("{keys: [[0, [0, 0, 0]]], interpolation: smoth}")),
               "anim.yaml:3:69: error: unknown value 'smoth' (did you mean 'smooth'?)");
-    EXPECT_EQ(diagnostic(withLight("{keys: [[0, up], [1, down]]}")),
+    EXPECT_EQ(keyedDiagnostic(withLight("{keys: [[0, up], [1, down]]}")),
               "anim.yaml:3:41: error: 'up' is not a number: names and flags change only "
               "stepwise (interpolation: step)");
-    EXPECT_EQ(diagnostic("lights:\n  - {type: point, position: {keys: [[0, [0, 0, 0]]]}}\n"),
+    EXPECT_EQ(keyedDiagnostic("lights:\n  - {type: point, position: {keys: [[0, [0, 0, 0]]]}}\n"),
               "anim.yaml:2:29: error: 'lights.0.position' has keys, but the scene has no "
               "'animation: {duration: SECONDS, fps: N}'");
-    EXPECT_EQ(diagnostic("animation: {duration: 1}\nobjects:\n  - {type: mesh, file: {keys: "
-                         "[[0, a.obj], [1, b.obj]], interpolation: step}}\n"),
+    EXPECT_EQ(keyedDiagnostic("animation: {duration: 1}\nobjects:\n  - {type: mesh, file: {keys: "
+                              "[[0, a.obj], [1, b.obj]], interpolation: step}}\n"),
               "anim.yaml:3:24: error: 'objects.0.file' cannot be animated: keys are for the "
               "camera, lights, materials, model, depth_cue and the objects' placement "
               "(docs/animation.md)");
-    EXPECT_EQ(diagnostic("animation: {duration: 0}\n"),
+    EXPECT_EQ(keyedDiagnostic("animation: {duration: 0}\n"),
               "anim.yaml:1:23: error: duration must be in (0, 86400] seconds (got 0)");
-    EXPECT_EQ(diagnostic("animation: {duration: 1, fsp: 3}\n"),
+    EXPECT_EQ(keyedDiagnostic("animation: {duration: 1, fsp: 3}\n"),
               "anim.yaml:1:26: error: unknown key 'fsp' in animation (did you mean 'fps'?)");
     // An override's keys are checked the same way and name the override.
-    EXPECT_EQ(diagnostic(withLight("[0, 0, 0]"), {"lights.0.intensity={keys: [[0, -1]]}"}),
+    EXPECT_EQ(keyedDiagnostic(withLight("[0, 0, 0]"), {"lights.0.intensity={keys: [[0, -1]]}"}),
               "--set lights.0.intensity={keys: [[0, -1]]}:1:13: error: intensity must be >= 0 "
               "(got -1)");
 }
