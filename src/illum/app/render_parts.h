@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "illum/app/render_command.h"
+#include "illum/app/render_flags.h"
 #include "illum/image/aov.h"
 #include "illum/image/image.h"
 #include "illum/io/animated_scene.h"

@@ -5,7 +5,7 @@
 
 #include <optional>
 
-#include "illum/app/render_command.h"
+#include "illum/app/render_flags.h"
 #include "illum/io/animated_scene.h"
 #include "illum/scene/scene_description.h"
 
