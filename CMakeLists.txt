@@ -31,6 +31,8 @@ pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp libwebpmux libwebpdemux)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(tinyobjloader REQUIRED)
+# Open MPI (Debian's mpi-default-dev) for illum-mpi; without it illum-mpi is not built.
+find_package(MPI COMPONENTS CXX)
 
 # Compile settings live on INTERFACE targets, never on global flags (pbrt's pbrt_warnings/pbrt_opt).
 add_library(illum_options INTERFACE)
@@ -62,6 +64,9 @@ endif()
 # pkg-config file, the man page and bash completion (docs/library.md).
 include(CMakePackageConfigHelpers)
 install(TARGETS illum_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(TARGET illum_mpi)
+    install(TARGETS illum_mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 install(TARGETS illum illum_shared EXPORT illumTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -118,8 +118,8 @@ add_library(illum_serve STATIC
     ${PROJECT_BINARY_DIR}/generated/web_assets.cpp)
 target_link_libraries(illum_serve PUBLIC illum_internal PkgConfig::HTTPLIB PRIVATE illum_warnings)
 
-add_executable(illum_cli
-    illum/app/main.cpp
+# The commands (everything of the command line but main), shared by `illum` and `illum-mpi`.
+add_library(illum_app STATIC
     illum/app/serve_command.cpp
     illum/app/cli.cpp
     illum/app/eval_command.cpp
@@ -131,5 +131,16 @@ add_executable(illum_cli
     illum/app/render_frames.cpp
     illum/app/frame_sequence.cpp
 )
+target_link_libraries(illum_app PUBLIC illum_internal illum_serve CLI11::CLI11 PRIVATE illum_warnings)
+add_executable(illum_cli illum/app/main.cpp)
 set_target_properties(illum_cli PROPERTIES OUTPUT_NAME illum RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(illum_cli PRIVATE illum_internal illum_serve CLI11::CLI11 illum_warnings)
+target_link_libraries(illum_cli PRIVATE illum_app illum_warnings)
+
+# `illum-mpi render`: the same rendering across the ranks of an MPI job (docs/distributed.md),
+# built where MPI is installed; `illum` itself never links MPI.
+if(MPI_CXX_FOUND)
+    add_executable(illum_mpi illum/mpi/mpi_render.cpp)
+    set_target_properties(illum_mpi PROPERTIES OUTPUT_NAME illum-mpi
+        RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+    target_link_libraries(illum_mpi PRIVATE illum_app MPI::MPI_CXX illum_warnings)
+endif()

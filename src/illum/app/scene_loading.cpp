@@ -46,11 +46,21 @@ std::vector<std::string> overridesOf(const SceneFlags& flags,
     return overrides;
 }
 
-// Prints a loading error: one caused by an override (or a flag made one) is a usage error
+// A message for standard error, or for `message` where the caller collects it.
+void say(const std::string& text, std::string* message) {
+    if (message) {
+        *message = text;
+    } else {
+        fmt::print(stderr, "{}\n", text);
+    }
+}
+
+// Reports a loading error: one caused by an override (or a flag made one) is a usage error
 // naming it, any other the file's.
-int reportError(const Error& e, const SceneFlags& flags, const char* command) {
+int reportError(const Error& e, const SceneFlags& flags, const char* command,
+                std::string* message) {
     if (!isOverrideError(e)) {
-        fmt::print(stderr, "{}\n", e.what());
+        say(e.what(), message);
         return kExitBadInput;
     }
     std::vector<std::pair<std::string, std::string>> flagOf;
@@ -58,9 +68,9 @@ int reportError(const Error& e, const SceneFlags& flags, const char* command) {
     const auto it = std::find_if(flagOf.begin(), flagOf.end(),
                                  [&](const auto& f) { return f.first == e.location().file; });
     if (it != flagOf.end()) {
-        fmt::print(stderr, "illum {}: error: {}: {}\n", command, it->second, e.message());
+        say(fmt::format("illum {}: error: {}: {}", command, it->second, e.message()), message);
     } else {
-        fmt::print(stderr, "illum {}: {}\n", command, e.what());
+        say(fmt::format("illum {}: {}", command, e.what()), message);
     }
     return kExitUsage;
 }
@@ -68,12 +78,12 @@ int reportError(const Error& e, const SceneFlags& flags, const char* command) {
 }  // namespace
 
 std::optional<AnimatedScene> loadAnimatedScene(const SceneFlags& flags, const char* command,
-                                               int& exitCode) {
+                                               int& exitCode, std::string* message) {
     if (!flags.overlay.empty() && !isObjPath(flags.scene)) {
-        fmt::print(stderr,
-                   "illum {}: error: --scene: only with an OBJ model (the scene file is the "
-                   "positional argument otherwise)\n",
-                   command);
+        say(fmt::format("illum {}: error: --scene: only with an OBJ model (the scene file is the "
+                        "positional argument otherwise)",
+                        command),
+            message);
         exitCode = kExitUsage;
         return std::nullopt;
     }
@@ -85,19 +95,20 @@ std::optional<AnimatedScene> loadAnimatedScene(const SceneFlags& flags, const ch
                    ? loadAnimatedObjScene(flags.scene, flags.overlay, overrides)
                    : AnimatedScene::fromFile(flags.scene, overrides);
     } catch (const Error& e) {
-        exitCode = reportError(e, flags, command);
+        exitCode = reportError(e, flags, command, message);
         return std::nullopt;
     }
 }
 
 std::optional<SceneDescription> sceneAt(const AnimatedScene& scene, const SceneFlags& flags,
-                                        double time, const char* command, int& exitCode,
-                                        bool warn) {
+                                        double time, const char* command, int& exitCode, bool warn,
+                                        std::string* message) {
     const AnimationSettings& a = scene.animation();
     if (!(time >= 0.0 && time <= a.duration)) {
-        fmt::print(stderr, "illum {}: error: --time: {} s is outside {}\n", command, time,
-                   scene.animated() ? fmt::format("the animation, [0, {}] s", a.duration)
-                                    : std::string("a still scene (only 0)"));
+        say(fmt::format("illum {}: error: --time: {} s is outside {}", command, time,
+                        scene.animated() ? fmt::format("the animation, [0, {}] s", a.duration)
+                                         : std::string("a still scene (only 0)")),
+            message);
         exitCode = kExitUsage;
         return std::nullopt;
     }
@@ -106,7 +117,7 @@ std::optional<SceneDescription> sceneAt(const AnimatedScene& scene, const SceneF
         if (warn) printWarnings(description);
         return description;
     } catch (const Error& e) {
-        exitCode = reportError(e, flags, command);
+        exitCode = reportError(e, flags, command, message);
         return std::nullopt;
     }
 }

@@ -63,6 +63,20 @@ int aovChannel(Aov aov, bool& scalar) {
 
 }  // namespace
 
+int renderTileCount(int width, int height) {
+    return ((width + kTile - 1) / kTile) * ((height + kTile - 1) / kTile);
+}
+
+RenderTile renderTileRect(int width, int height, int tile) {
+    const int tilesX = (width + kTile - 1) / kTile;
+    RenderTile r;
+    r.x0 = (tile % tilesX) * kTile;
+    r.y0 = (tile / tilesX) * kTile;
+    r.x1 = std::min(r.x0 + kTile, width);
+    r.y1 = std::min(r.y0 + kTile, height);
+    return r;
+}
+
 Image render(const Scene& scene, const RenderOptions& options, RenderStats* stats) {
     Image image;
     renderInto(scene, image, options, stats);
@@ -88,12 +102,16 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
 
     if (image.width != width || image.height != height) image = Image(width, height);
     const bool aovs = !options.aovs.empty() && aovImages;
-    if (aovImages) aovImages->assign(options.aovs.size(), Image(width, height));
+    if (aovImages) {
+        const bool reuse = aovImages->size() == options.aovs.size() &&
+                           std::all_of(aovImages->begin(), aovImages->end(), [&](const Image& a) {
+                               return a.width == width && a.height == height;
+                           });
+        if (!reuse) aovImages->assign(options.aovs.size(), Image(width, height));
+    }
     const int channels = aovs ? PacketOutput::kCount : 3;
     const bool depthCue = desc.depthCue.has_value();
-    const int tilesX = (width + kTile - 1) / kTile;
-    const int tilesY = (height + kTile - 1) / kTile;
-    const int tileCount = tilesX * tilesY;
+    const int tileCount = renderTileCount(width, height);
     std::atomic<int> tilesDone{0};
     std::atomic<bool> cancelled{false};
     std::mutex progressMutex;
@@ -109,10 +127,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
             cancelled = true;
             return;
         }
-        const int x0 = (tile % tilesX) * kTile;
-        const int y0 = (tile / tilesX) * kTile;
-        const int x1 = std::min(x0 + kTile, width);
-        const int y1 = std::min(y0 + kTile, height);
+        const auto [x0, y0, x1, y1] = renderTileRect(width, height, tile);
         std::uint64_t shadowRays = 0;
         RTCIntersectContext ictx;
         rtcInitIntersectContext(&ictx);
@@ -189,6 +204,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
             }
         }
         shadowRaysTraced += shadowRays;
+        if (options.tileDone) options.tileDone(tile);
         const int done = ++tilesDone;
         if (options.progress && (done % 64 == 0 || done == tileCount)) {
             const std::lock_guard lock(progressMutex);
@@ -197,6 +213,15 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     };
 
     const auto run = [&] {
+        if (options.nextTile) {
+            // Tiles handed out from elsewhere: as many takers as the arena has threads.
+            const int takers = tbb::this_task_arena::max_concurrency();
+            tbb::parallel_for(0, takers, [&](int) {
+                for (int t = options.nextTile(); t >= 0 && !cancelled; t = options.nextTile())
+                    renderTile(t);
+            });
+            return;
+        }
         tbb::parallel_for(tbb::blocked_range<int>(0, tileCount),
                           [&](const tbb::blocked_range<int>& r) {
                               for (int t = r.begin(); t != r.end(); ++t) renderTile(t);

@@ -29,7 +29,20 @@ struct RenderOptions {
     /// The image size and samples per pixel, instead of the scene's output settings (a
     /// viewer's preview, a library caller's size); checked like the scene's.
     std::optional<int> width, height, samples;
+    /// Some tiles only (distributed rendering): the render's threads take the tiles to render
+    /// from here, concurrently, until it returns −1; the pixels of the other tiles are left as
+    /// they were. A tile's pixels are the same however the tiles are handed out.
+    std::function<int()> nextTile;
+    /// With nextTile: called once each tile is written, from the thread that rendered it.
+    std::function<void(int)> tileDone;
 };
+
+/// The tiles renderInto cuts a width × height image into, in row-major order.
+struct RenderTile {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  ///< pixels [x0, x1) × [y0, y1)
+};
+int renderTileCount(int width, int height);
+RenderTile renderTileRect(int width, int height, int tile);
 
 struct RenderStats {
     double seconds = 0.0;
@@ -42,7 +55,8 @@ Image render(const Scene& scene, const RenderOptions& options = {}, RenderStats*
 
 /// The same into `image`, reusing its memory when it already has the right size (a viewer or
 /// a benchmark rendering frame after frame). With options.aovs, `aovImages` receives one image
-/// per AOV, in that order, filtered like the colour (scalar AOVs in all three channels).
+/// per AOV, in that order, filtered like the colour (scalar AOVs in all three channels); images
+/// it holds already at the right size and count are reused too.
 void renderInto(const Scene& scene, Image& image, const RenderOptions& options = {},
                 RenderStats* stats = nullptr, std::vector<Image>* aovImages = nullptr);
 

@@ -1,0 +1,552 @@
+// SPDX-License-Identifier: Apache-2.0
+// illum-mpi: `illum render` across the ranks of an MPI job (docs/distributed.md). Every rank
+// reads the scene itself (shared storage) and renders with its own threads; the 16×16 tiles
+// of each frame are handed out by rank 0 in shrinking chunks (guided self-scheduling) as the
+// ranks ask for them, rank 0 rendering tiles too; rank 0 gathers the tiles and writes the
+// files as `illum render` writes them, so the output is the same, bit for bit.
+
+#include <mpi.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <vector>
+
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
+
+#include "illum/app/exit_codes.h"
+#include "illum/app/frame_sequence.h"
+#include "illum/app/render_command.h"
+#include "illum/app/render_parts.h"
+#include "illum/app/scene_loading.h"
+#include "illum/output/image_io.h"
+#include "illum/output/video_writer.h"
+#include "illum/render/renderer.h"
+#include "illum/scene/scene.h"
+#include "illum/version.h"
+
+namespace illum::mpi {
+
+namespace {
+
+using namespace illum::app;
+
+enum Tag : int { kRequest = 1, kGrant = 2, kResult = 3 };
+
+// A chunk of tiles [first, last) of frame `frame`; first < 0: the frame has no more.
+struct Grant {
+    int frame = 0;
+    int first = -1;
+    int last = -1;
+};
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The images of one frame: the colour and the AOVs, full size on every rank.
+struct FrameImages {
+    Image image;
+    std::vector<Image> aovs;
+
+    void allocate(int width, int height, std::size_t aovCount) {
+        if (image.width != width || image.height != height) image = Image(width, height);
+        if (aovs.size() != aovCount || (!aovs.empty() && aovs[0].width != width) ||
+            (!aovs.empty() && aovs[0].height != height))
+            aovs.assign(aovCount, Image(width, height));
+    }
+    std::vector<Image*> all() {
+        std::vector<Image*> out{&image};
+        for (Image& a : aovs) out.push_back(&a);
+        return out;
+    }
+};
+
+// Tiles [first, last) of every image, packed in order (rank → 0) or unpacked (on 0).
+void packTiles(FrameImages& images, int first, int last, std::vector<float>& out) {
+    const int width = images.image.width, height = images.image.height;
+    out.clear();
+    for (Image* img : images.all())
+        for (int t = first; t < last; ++t) {
+            const RenderTile r = renderTileRect(width, height, t);
+            for (int y = r.y0; y < r.y1; ++y)
+                out.insert(out.end(), img->at(r.x0, y), img->at(r.x1 - 1, y) + 3);
+        }
+}
+
+void unpackTiles(FrameImages& images, int first, int last, const float* in) {
+    const int width = images.image.width, height = images.image.height;
+    for (Image* img : images.all())
+        for (int t = first; t < last; ++t) {
+            const RenderTile r = renderTileRect(width, height, t);
+            for (int y = r.y0; y < r.y1; ++y) {
+                const std::size_t n = static_cast<std::size_t>(r.x1 - r.x0) * 3;
+                std::memcpy(img->at(r.x0, y), in, n * sizeof(float));
+                in += n;
+            }
+        }
+}
+
+// The test hook of docs/distributed.md: ILLUM_MPI_TEST_EXIT_RANK=k makes rank k exit in the
+// middle of its first frame, as a crashed or killed rank would.
+bool exitsForTest(int rank) {
+    const char* value = std::getenv("ILLUM_MPI_TEST_EXIT_RANK");
+    return value && std::atoi(value) == rank;
+}
+
+struct Stats {
+    double busy = 0.0;       // seconds in renderInto
+    double schedule = 0.0;   // rank 0: seconds answering requests and unpacking results
+    long long tiles = 0;     // tiles rendered here
+    long long requests = 0;  // rank 0: requests answered
+    long long messages = 0;  // rank 0: requests and results handled
+};
+
+// One frame on rank 0: its threads take single tiles from the shared counter; a second
+// thread answers the other ranks' requests with chunks from the same counter and unpacks
+// their results, polling so that it spins no core.
+void renderFrameRoot(const Scene& scene, FrameImages& images, RenderOptions options, int frame,
+                     int ranks, Stats& stats) {
+    const int width = images.image.width, height = images.image.height;
+    const int total = renderTileCount(width, height);
+    std::atomic<int> next{0};
+    std::atomic<int> completed{0};
+    std::atomic<bool> failed{false};
+    std::thread comm([&] {
+        std::vector<float> buffer;
+        int toldDone = 0;
+        int idle = 50;  // µs
+        while ((completed.load() < total || toldDone < ranks - 1) && !failed.load()) {
+            int flag = 0;
+            MPI_Status status;
+            MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
+            if (!flag) {
+                if (cancelRender.load()) return;
+                // Idle: back off from 50 µs to 1 ms, so that waking to poll takes no time from
+                // the rendering threads (a request waits at most a millisecond).
+                std::this_thread::sleep_for(std::chrono::microseconds(idle));
+                idle = std::min(idle * 2, 1000);
+                continue;
+            }
+            idle = 50;
+            const auto start = std::chrono::steady_clock::now();
+            if (status.MPI_TAG == kRequest) {
+                int asked = 0;
+                MPI_Recv(&asked, 1, MPI_INT, status.MPI_SOURCE, kRequest, MPI_COMM_WORLD,
+                         MPI_STATUS_IGNORE);
+                Grant g{frame, -1, -1};
+                const int remaining = total - std::min(next.load(), total);
+                const int chunk = std::max(1, remaining / (4 * ranks));
+                const int first = next.fetch_add(chunk);
+                if (first < total) {
+                    g.first = first;
+                    g.last = std::min(first + chunk, total);
+                } else {
+                    ++toldDone;
+                }
+                MPI_Send(&g, 3, MPI_INT, status.MPI_SOURCE, kGrant, MPI_COMM_WORLD);
+                ++stats.requests;
+            } else if (status.MPI_TAG == kResult) {
+                int bytes = 0;
+                MPI_Get_count(&status, MPI_BYTE, &bytes);
+                buffer.resize(static_cast<std::size_t>(bytes) / sizeof(float) + 1);
+                MPI_Recv(buffer.data(), bytes, MPI_BYTE, status.MPI_SOURCE, kResult, MPI_COMM_WORLD,
+                         MPI_STATUS_IGNORE);
+                int header[3] = {0, 0, 0};
+                std::memcpy(header, buffer.data(), sizeof(header));
+                const Grant g{header[0], header[1], header[2]};
+                unpackTiles(images, g.first, g.last,
+                            buffer.data() + (sizeof(Grant) + sizeof(float) - 1) / sizeof(float));
+                completed += g.last - g.first;
+            }
+            stats.schedule += secondsSince(start);
+            ++stats.messages;
+        }
+    });
+    options.nextTile = [&]() -> int {
+        const int t = next.fetch_add(1);
+        return t < total ? t : -1;
+    };
+    std::atomic<long long> mine{0};
+    options.tileDone = [&](int) {
+        ++completed;
+        ++mine;
+    };
+    const auto start = std::chrono::steady_clock::now();
+    try {
+        renderInto(scene, images.image, options, nullptr, &images.aovs);
+    } catch (...) {
+        failed = true;
+        comm.join();
+        throw;
+    }
+    stats.busy += secondsSince(start);
+    stats.tiles += mine.load();
+    comm.join();
+}
+
+// One frame on another rank: chunks asked from rank 0 as the threads run out, each sent back
+// once all its tiles are rendered. MPI calls are serialised by one lock.
+void renderFrameWorker(const Scene& scene, FrameImages& images, RenderOptions options, int rank,
+                       Stats& stats) {
+    std::mutex mutex;
+    std::vector<int> queue;                     // tiles granted, not yet taken
+    std::map<int, std::pair<int, int>> chunks;  // first → (last, tiles still rendering)
+    bool exhausted = false;
+    std::vector<float> packed;
+    std::vector<std::unique_ptr<std::vector<float>>> sending;  // results in flight
+    std::vector<MPI_Request> requests;
+    const bool testExit = exitsForTest(rank);
+    options.nextTile = [&]() -> int {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (queue.empty() && !exhausted) {
+            int asking = rank;
+            MPI_Send(&asking, 1, MPI_INT, 0, kRequest, MPI_COMM_WORLD);
+            Grant g;
+            MPI_Recv(&g, 3, MPI_INT, 0, kGrant, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+            if (g.first < 0) {
+                exhausted = true;
+            } else {
+                chunks[g.first] = {g.last, g.last - g.first};
+                for (int t = g.last - 1; t >= g.first; --t) queue.push_back(t);
+            }
+        }
+        if (queue.empty()) return -1;
+        const int t = queue.back();
+        queue.pop_back();
+        return t;
+    };
+    options.tileDone = [&](int tile) {
+        if (testExit) std::_Exit(3);
+        const std::lock_guard<std::mutex> lock(mutex);
+        ++stats.tiles;
+        if (!requests.empty()) {
+            // Progress for the results in flight: Open MPI moves a large message only while
+            // its sender is inside MPI, and rank 0 is waiting for it.
+            int all = 0;
+            MPI_Testall(static_cast<int>(requests.size()), requests.data(), &all,
+                        MPI_STATUSES_IGNORE);
+            if (all) {
+                requests.clear();
+                sending.clear();
+            }
+        }
+        auto it = chunks.upper_bound(tile);
+        --it;
+        if (--it->second.second > 0) return;
+        const Grant g{0, it->first, it->second.first};
+        chunks.erase(it);
+        packTiles(images, g.first, g.last, packed);
+        // Sent without waiting: the thread goes on rendering while rank 0 takes it.
+        auto message = std::make_unique<std::vector<float>>(
+            (sizeof(Grant) + sizeof(float) - 1) / sizeof(float) + packed.size());
+        const int header[3] = {g.frame, g.first, g.last};
+        std::memcpy(message->data(), header, sizeof(header));
+        std::copy(packed.begin(), packed.end(),
+                  message->begin() + static_cast<std::ptrdiff_t>(message->size() - packed.size()));
+        MPI_Request request;
+        MPI_Isend(message->data(), static_cast<int>(message->size() * sizeof(float)), MPI_BYTE, 0,
+                  kResult, MPI_COMM_WORLD, &request);
+        sending.push_back(std::move(message));
+        requests.push_back(request);
+    };
+    const auto start = std::chrono::steady_clock::now();
+    renderInto(scene, images.image, options, nullptr, &images.aovs);
+    MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+    stats.busy += secondsSince(start);
+}
+
+// Every rank's outcome of a step: 0, or the exit code of the first rank that failed, whose
+// message rank 0 prints with its rank.
+int agree(int rank, int ranks, int exitCode, const std::string& message) {
+    const int mine = exitCode == kExitOk ? ranks : rank;
+    int first = ranks;
+    MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+    if (first == ranks) return kExitOk;
+    int code = exitCode;
+    MPI_Bcast(&code, 1, MPI_INT, first, MPI_COMM_WORLD);
+    if (first != 0) {
+        if (rank == first) {
+            MPI_Send(message.data(), static_cast<int>(message.size()), MPI_CHAR, 0, kResult,
+                     MPI_COMM_WORLD);
+        } else if (rank == 0) {
+            MPI_Status status;
+            MPI_Probe(first, kResult, MPI_COMM_WORLD, &status);
+            int size = 0;
+            MPI_Get_count(&status, MPI_CHAR, &size);
+            std::string text(static_cast<std::size_t>(size), '\0');
+            MPI_Recv(text.data(), size, MPI_CHAR, first, kResult, MPI_COMM_WORLD,
+                     MPI_STATUS_IGNORE);
+            fmt::print(stderr, "illum-mpi: rank {}: {}\n", first, text);
+        }
+    } else if (rank == 0 && !message.empty()) {
+        fmt::print(stderr, "{}\n", message);
+    }
+    return code;
+}
+
+int runMpi(const RenderFlags& f, int rank, int ranks) {
+    std::string message;
+    int exitCode = kExitOk;
+    const std::optional<std::vector<Aov>> aovs = parseAovFlag(f.aovs);
+    if (!aovs) return kExitUsage;  // the same on every rank: each printed nothing else
+    SceneFlags sceneFlags = f.scene;
+    if (!f.only.empty()) sceneFlags.overrides.push_back("model.terms=[" + f.only + "]");
+    const std::optional<AnimatedScene> scene =
+        loadAnimatedScene(sceneFlags, "render", exitCode, &message);
+    if (const int code = agree(rank, ranks, exitCode, message)) return code;
+
+    // What to write, decided on rank 0 as `illum render` decides it.
+    const std::string name =
+        std::filesystem::path(f.scene.scene.empty() ? "phong-grid.yaml" : f.scene.scene)
+            .stem()
+            .string();
+    const std::string output = !f.output.empty()
+                                   ? f.output
+                                   : name + (scene->animated() && !f.scene.time ? ".webp" : ".png");
+    const bool pattern = isFramePattern(output);
+    const std::optional<VideoFormat> video = videoFormatFor(output);
+    const AnimationSettings& animation = scene->animation();
+    std::vector<int> frames;
+    std::vector<double> times;
+    int step = 1;
+    message.clear();
+    exitCode = kExitOk;
+    const auto usage = [&](const std::string& text) {
+        message = "illum-mpi render: error: " + text;
+        exitCode = kExitUsage;
+    };
+    if (pattern && !framePatternError(output).empty()) {
+        usage("-o: " + framePatternError(output));
+    } else if (!pattern && !video) {
+        try {
+            imageFormatFor(output);
+        } catch (const Error& e) {
+            usage("-o: " + e.message());
+        }
+    }
+    const std::filesystem::path parent = std::filesystem::path(output).parent_path();
+    if (exitCode == kExitOk && !parent.empty() && !std::filesystem::is_directory(parent)) {
+        message = fmt::format("illum-mpi render: error: -o: the folder '{}' does not exist",
+                              parent.string());
+        exitCode = kExitOutput;
+    }
+    if (exitCode == kExitOk) {
+        if (pattern || video) {
+            if (f.scene.time) {
+                usage("--time renders one instant: -o names one image");
+            } else {
+                FrameRange range{0, animation.frameCount() - 1, 1};
+                std::string error;
+                if (!f.frames.empty()) {
+                    const auto parsed = parseFrameRange(f.frames, animation.frameCount(), error);
+                    if (parsed) range = *parsed;
+                }
+                step = range.step;
+                if (video && f.skipExisting)
+                    error = "--skip-existing: for frames (-o f-####.png); a video is written whole";
+                if (video && !aovs->empty()) error = "--aov: for frames, not a video";
+                if (!error.empty()) {
+                    usage(error.rfind("--", 0) == 0 ? error : "--frames: " + error);
+                } else {
+                    for (const int k : range.frames()) {
+                        if (f.skipExisting && pattern) {
+                            bool all = true;
+                            for (const std::string& file :
+                                 outputFiles(framePath(output, k), *aovs, f))
+                                all = all && std::filesystem::exists(file);
+                            if (all) continue;
+                        }
+                        frames.push_back(k);
+                        times.push_back(animation.timeOf(k));
+                    }
+                }
+            }
+        } else if (scene->animated() && !f.scene.time) {
+            usage(
+                fmt::format("-o '{}' is one image, and the scene is animated ({} frames): name "
+                            "frames with '#', a video, or one instant with --time T",
+                            output, animation.frameCount()));
+        } else {
+            frames.push_back(0);
+            times.push_back(f.scene.time.value_or(0.0));
+        }
+    }
+    if (exitCode == kExitOk && !pattern && !video && (!f.frames.empty() || f.skipExisting))
+        usage("--frames and --skip-existing: for frames (-o f-####.png) or a video");
+    if (exitCode == kExitOk && f.quality && !video) usage("--quality: for a video");
+    if (const int code = agree(rank, ranks, rank == 0 ? exitCode : kExitOk, message)) return code;
+    // Rank 0's list of frames (the files it found written already) for every rank.
+    int count = static_cast<int>(frames.size());
+    MPI_Bcast(&count, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    frames.resize(static_cast<std::size_t>(count));
+    times.resize(static_cast<std::size_t>(count));
+    MPI_Bcast(frames.data(), count, MPI_INT, 0, MPI_COMM_WORLD);
+    MPI_Bcast(times.data(), count, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+    MPI_Bcast(&step, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    if (count == 0) {
+        if (rank == 0 && !f.quiet)
+            fmt::print(stderr, "illum-mpi: all frames are written already -> {}\n", output);
+        return kExitOk;
+    }
+
+    const StopSignals signals;
+    std::unique_ptr<VideoWriter> videoWriter;
+    FrameImages images;
+    std::optional<Scene> previous;
+    Stats stats;
+    const auto start = std::chrono::steady_clock::now();
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        message.clear();
+        exitCode = kExitOk;
+        std::optional<SceneDescription> description =
+            sceneAt(*scene, f.scene, times[i], "render", exitCode, rank == 0 && i == 0, &message);
+        if (description && i == 0 && rank == 0) {
+            if (const auto refused = checkLimits(*description, f, static_cast<int>(aovs->size()),
+                                                 static_cast<int>(frames.size())))
+                exitCode = *refused;  // checkLimits printed why
+        }
+        if (description && i == 0 && rank == 0 && video && exitCode == kExitOk) {
+            VideoOptions options;
+            options.fps = animation.fps / step;
+            options.quality = f.quality;
+            options.encoding = description->output.encoding;
+            try {
+                videoWriter = VideoWriter::open(output, description->output.width,
+                                                description->output.height, options);
+            } catch (const MissingProgram& e) {
+                message = "illum-mpi render: error: " + e.message();
+                exitCode = kExitUsage;
+            } catch (const Error& e) {
+                message = fmt::format("illum-mpi render: {}", e.what());
+                exitCode = kExitOutput;
+            }
+        }
+        if (const int code = agree(rank, ranks, exitCode, message)) return code;
+        try {
+            Scene current(std::move(*description), previous ? &*previous : nullptr);
+            const OutputSettings& out = current.description().output;
+            images.allocate(out.width, out.height, aovs->size());
+            RenderOptions options;
+            options.cancel = &cancelRender;
+            options.threads = f.threads;
+            options.aovs = *aovs;
+            if (rank == 0) {
+                renderFrameRoot(current, images, options, frames[i], ranks, stats);
+                if (cancelRender.load()) throw Error("interrupted");
+                {
+                    if (videoWriter) {
+                        videoWriter->addFrame(images.image);
+                    } else {
+                        writeImageAndAovs(images.image, images.aovs, *aovs,
+                                          pattern ? framePath(output, frames[i]) : output,
+                                          out.encoding, f, pattern);
+                    }
+                }
+            } else {
+                renderFrameWorker(current, images, options, rank, stats);
+                if (cancelRender.load()) throw Error("interrupted");
+            }
+            previous = std::move(current);
+        } catch (const Error& e) {
+            if (cancelRender.load()) {
+                // Stopped by a signal: the others may be waiting on this rank, so the job ends
+                // at once (complete frames stay; a video's temporary file is removed).
+                videoWriter.reset();
+                const int code =
+                    rank == 0 ? stoppedExit(video ? "nothing written" : "complete frames kept")
+                              : (stopSignal.load() == SIGTERM ? kExitTerminated : kExitInterrupted);
+                MPI_Abort(MPI_COMM_WORLD, code);
+            }
+            // A failed write or render on one rank stops them all at once.
+            fmt::print(stderr, "illum-mpi: rank {}: {}\n", rank, e.what());
+            MPI_Abort(MPI_COMM_WORLD, e.location().file == output ? kExitOutput : kExitBadInput);
+        }
+    }
+    if (rank == 0 && videoWriter) {
+        try {
+            videoWriter->finish();
+        } catch (const Error& e) {
+            fmt::print(stderr, "illum-mpi render: {}\n", e.what());
+            MPI_Abort(MPI_COMM_WORLD, kExitOutput);
+        }
+    }
+    // Load balance: every rank's busy time and tiles, gathered on rank 0.
+    const double mine[3] = {stats.busy, static_cast<double>(stats.tiles), stats.schedule};
+    std::vector<double> all(static_cast<std::size_t>(3 * ranks));
+    MPI_Gather(mine, 3, MPI_DOUBLE, all.data(), 3, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+    if (rank == 0 && !f.quiet) {
+        double most = 0.0, sum = 0.0;
+        std::string tiles;
+        for (int r = 0; r < ranks; ++r) {
+            most = std::max(most, all[3 * r]);
+            sum += all[3 * r];
+            tiles += fmt::format("{}{}", r ? " " : "", static_cast<long long>(all[3 * r + 1]));
+        }
+        fmt::print(
+            stderr,
+            "illum-mpi: {} frames on {} ranks in {:.2f} s, rendering {:.1f} ms (the busiest "
+            "rank); tiles per rank {}; busiest rank {:.1f}% over the mean; rank 0's scheduling "
+            "{:.1f} us a message ({} requests) -> {}\n",
+            frames.size(), ranks, secondsSince(start), most * 1e3, tiles,
+            sum > 0 ? (most / (sum / ranks) - 1.0) * 100.0 : 0.0,
+            stats.messages ? stats.schedule / static_cast<double>(stats.messages) * 1e6 : 0.0,
+            stats.requests, output);
+    }
+    return kExitOk;
+}
+
+}  // namespace
+
+int run(int argc, char** argv) {
+    int provided = 0;
+    MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
+    int rank = 0, ranks = 1;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+    if (provided < MPI_THREAD_SERIALIZED) {
+        if (rank == 0)
+            fmt::print(stderr, "illum-mpi: error: the MPI library does not allow threads\n");
+        MPI_Finalize();
+        return kExitUsage;
+    }
+    CLI::App app{"illum-mpi: `illum render` across the ranks of an MPI job (mpirun -np N)"};
+    app.set_version_flag("--version", std::string(kVersion));
+    app.require_subcommand(1);
+    RenderFlags flags;
+    CLI::App* render = addRenderCommand(app, flags);
+    int code = kExitOk;
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        // Every rank parses the same arguments: rank 0 speaks for them.
+        if (rank == 0) {
+            if (e.get_exit_code() == 0) {
+                app.exit(e);
+            } else {
+                fmt::print(stderr, "illum-mpi: error: {}\n", e.what());
+            }
+        }
+        code = e.get_exit_code() == 0 ? kExitOk : kExitUsage;
+        MPI_Finalize();
+        return code;
+    }
+    if (render->parsed()) code = runMpi(flags, rank, ranks);
+    MPI_Finalize();
+    return code;
+}
+
+}  // namespace illum::mpi
+
+int main(int argc, char** argv) { return illum::mpi::run(argc, argv); }
