@@ -30,6 +30,7 @@ packages=(
     clang-format clang-tidy
     clang-14 libclang-rt-14-dev
     nodejs chromium
+    mpi-default-dev openmpi-bin
 )
 
 # The ffmpeg program (run, never linked) writes .mp4 and .webm; its tests skip without it.

@@ -152,3 +152,11 @@ if(NOT ILLUM_SANITIZE)
         COMMAND ${PROJECT_SOURCE_DIR}/tests/layers.sh ${PROJECT_BINARY_DIR} ${ILLUM_LAYER_PROBES})
     set_tests_properties(layers.one-way PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
 endif()
+
+# illum-mpi under mpirun (2 and 3 ranks): outputs equal to one process's, byte for byte, and
+# the faults (a rank that dies, a scene missing on one rank). Not under the sanitizers.
+if(TARGET illum_mpi AND NOT ILLUM_SANITIZE)
+    add_test(NAME mpi
+        COMMAND ${PROJECT_SOURCE_DIR}/tests/mpi_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+    set_tests_properties(mpi PROPERTIES TIMEOUT 300)
+endif()

@@ -42,7 +42,7 @@ namespace {
 
 using namespace illum::app;
 
-enum Tag : int { kRequest = 1, kGrant = 2, kResult = 3 };
+enum Tag : int { kRequest = 1, kGrant = 2, kResult = 3, kTiles = 4 };
 
 // A chunk of tiles [first, last) of frame `frame`; first < 0: the frame has no more.
 struct Grant {
@@ -73,29 +73,39 @@ struct FrameImages {
     }
 };
 
-// Tiles [first, last) of every image, packed in order (rank → 0) or unpacked (on 0).
-void packTiles(FrameImages& images, int first, int last, std::vector<float>& out) {
+// Tiles [first, last) of every image as one MPI datatype over the images' own memory (rows
+// at their addresses, neighbours merged), so that a result goes from a rank's image into
+// rank 0's image with one copy by MPI, nothing packed or unpacked. Free with MPI_Type_free.
+MPI_Datatype tileType(FrameImages& images, int first, int last) {
     const int width = images.image.width, height = images.image.height;
-    out.clear();
-    for (Image* img : images.all())
-        for (int t = first; t < last; ++t) {
-            const RenderTile r = renderTileRect(width, height, t);
-            for (int y = r.y0; y < r.y1; ++y)
-                out.insert(out.end(), img->at(r.x0, y), img->at(r.x1 - 1, y) + 3);
-        }
-}
-
-void unpackTiles(FrameImages& images, int first, int last, const float* in) {
-    const int width = images.image.width, height = images.image.height;
+    std::vector<std::pair<MPI_Aint, int>> rows;
     for (Image* img : images.all())
         for (int t = first; t < last; ++t) {
             const RenderTile r = renderTileRect(width, height, t);
             for (int y = r.y0; y < r.y1; ++y) {
-                const std::size_t n = static_cast<std::size_t>(r.x1 - r.x0) * 3;
-                std::memcpy(img->at(r.x0, y), in, n * sizeof(float));
-                in += n;
+                MPI_Aint address = 0;
+                MPI_Get_address(img->at(r.x0, y), &address);
+                rows.emplace_back(address, (r.x1 - r.x0) * 3);
             }
         }
+    std::sort(rows.begin(), rows.end());
+    std::vector<MPI_Aint> displacements;
+    std::vector<int> lengths;
+    for (const auto& [address, floats] : rows) {
+        if (!lengths.empty() &&
+            displacements.back() + static_cast<MPI_Aint>(lengths.back() * sizeof(float)) ==
+                address) {
+            lengths.back() += floats;
+            continue;
+        }
+        displacements.push_back(address);
+        lengths.push_back(floats);
+    }
+    MPI_Datatype type = MPI_DATATYPE_NULL;
+    MPI_Type_create_hindexed(static_cast<int>(lengths.size()), lengths.data(), displacements.data(),
+                             MPI_FLOAT, &type);
+    MPI_Type_commit(&type);
+    return type;
 }
 
 // The test hook of docs/distributed.md: ILLUM_MPI_TEST_EXIT_RANK=k makes rank k exit in the
@@ -124,7 +134,6 @@ void renderFrameRoot(const Scene& scene, FrameImages& images, RenderOptions opti
     std::atomic<int> completed{0};
     std::atomic<bool> failed{false};
     std::thread comm([&] {
-        std::vector<float> buffer;
         int toldDone = 0;
         int idle = 50;  // µs
         while ((completed.load() < total || toldDone < ranks - 1) && !failed.load()) {
@@ -158,16 +167,14 @@ void renderFrameRoot(const Scene& scene, FrameImages& images, RenderOptions opti
                 MPI_Send(&g, 3, MPI_INT, status.MPI_SOURCE, kGrant, MPI_COMM_WORLD);
                 ++stats.requests;
             } else if (status.MPI_TAG == kResult) {
-                int bytes = 0;
-                MPI_Get_count(&status, MPI_BYTE, &bytes);
-                buffer.resize(static_cast<std::size_t>(bytes) / sizeof(float) + 1);
-                MPI_Recv(buffer.data(), bytes, MPI_BYTE, status.MPI_SOURCE, kResult, MPI_COMM_WORLD,
+                // The chunk's header, then its tiles straight into the images.
+                Grant g;
+                MPI_Recv(&g, 3, MPI_INT, status.MPI_SOURCE, kResult, MPI_COMM_WORLD,
                          MPI_STATUS_IGNORE);
-                int header[3] = {0, 0, 0};
-                std::memcpy(header, buffer.data(), sizeof(header));
-                const Grant g{header[0], header[1], header[2]};
-                unpackTiles(images, g.first, g.last,
-                            buffer.data() + (sizeof(Grant) + sizeof(float) - 1) / sizeof(float));
+                MPI_Datatype type = tileType(images, g.first, g.last);
+                MPI_Recv(MPI_BOTTOM, 1, type, status.MPI_SOURCE, kTiles, MPI_COMM_WORLD,
+                         MPI_STATUS_IGNORE);
+                MPI_Type_free(&type);
                 completed += g.last - g.first;
             }
             stats.schedule += secondsSince(start);
@@ -204,9 +211,7 @@ void renderFrameWorker(const Scene& scene, FrameImages& images, RenderOptions op
     std::vector<int> queue;                     // tiles granted, not yet taken
     std::map<int, std::pair<int, int>> chunks;  // first → (last, tiles still rendering)
     bool exhausted = false;
-    std::vector<float> packed;
-    std::vector<std::unique_ptr<std::vector<float>>> sending;  // results in flight
-    std::vector<MPI_Request> requests;
+    std::vector<MPI_Request> requests;  // results in flight
     const bool testExit = exitsForTest(rank);
     options.nextTile = [&]() -> int {
         const std::lock_guard<std::mutex> lock(mutex);
@@ -237,28 +242,20 @@ void renderFrameWorker(const Scene& scene, FrameImages& images, RenderOptions op
             int all = 0;
             MPI_Testall(static_cast<int>(requests.size()), requests.data(), &all,
                         MPI_STATUSES_IGNORE);
-            if (all) {
-                requests.clear();
-                sending.clear();
-            }
+            if (all) requests.clear();
         }
         auto it = chunks.upper_bound(tile);
         --it;
         if (--it->second.second > 0) return;
         const Grant g{0, it->first, it->second.first};
         chunks.erase(it);
-        packTiles(images, g.first, g.last, packed);
-        // Sent without waiting: the thread goes on rendering while rank 0 takes it.
-        auto message = std::make_unique<std::vector<float>>(
-            (sizeof(Grant) + sizeof(float) - 1) / sizeof(float) + packed.size());
-        const int header[3] = {g.frame, g.first, g.last};
-        std::memcpy(message->data(), header, sizeof(header));
-        std::copy(packed.begin(), packed.end(),
-                  message->begin() + static_cast<std::ptrdiff_t>(message->size() - packed.size()));
+        // The header, then the tiles from the image itself, sent without waiting: the thread
+        // goes on rendering while rank 0 takes them (the tiles are not written again).
+        MPI_Send(&g, 3, MPI_INT, 0, kResult, MPI_COMM_WORLD);
+        MPI_Datatype type = tileType(images, g.first, g.last);
         MPI_Request request;
-        MPI_Isend(message->data(), static_cast<int>(message->size() * sizeof(float)), MPI_BYTE, 0,
-                  kResult, MPI_COMM_WORLD, &request);
-        sending.push_back(std::move(message));
+        MPI_Isend(MPI_BOTTOM, 1, type, 0, kTiles, MPI_COMM_WORLD, &request);
+        MPI_Type_free(&type);
         requests.push_back(request);
     };
     const auto start = std::chrono::steady_clock::now();
@@ -489,7 +486,7 @@ int runMpi(const RenderFlags& f, int rank, int ranks) {
     if (rank == 0 && !f.quiet) {
         double most = 0.0, sum = 0.0;
         std::string tiles;
-        for (int r = 0; r < ranks; ++r) {
+        for (std::size_t r = 0; r < static_cast<std::size_t>(ranks); ++r) {
             most = std::max(most, all[3 * r]);
             sum += all[3 * r];
             tiles += fmt::format("{}{}", r ? " " : "", static_cast<long long>(all[3 * r + 1]));

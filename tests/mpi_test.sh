@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# illum-mpi under mpirun (docs/distributed.md): the files it writes equal illum render's byte
+# for byte (S1 with AOVs, an animated scene, an OBJ scene; 2 ranks and 3 oversubscribed), and
+# its faults: a rank that dies, a scene missing on one rank, a usage error; nothing written
+# under the output name, no hang (every run bounded).
+#   tests/mpi_test.sh BUILD_DIR SOURCE_DIR
+set -uo pipefail
+build=$(realpath "$1")
+src=$(realpath "$2")
+illum=$build/illum
+mpi=$build/illum-mpi
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+# As root (CI), Open MPI wants these; one machine needs no ssh.
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_plm=isolated \
+    OMPI_MCA_btl_vader_single_copy_mechanism=none
+fail=0
+run() { timeout 60 mpirun --oversubscribe "$@"; }
+same() {  # same FILE_A FILE_B
+    if ! cmp -s "$1" "$2"; then echo "FAIL: $2 differs from $1"; fail=1; fi
+}
+
+# S1 (the embedded grid) with AOVs, PFM and PNG, 2 ranks.
+"$illum" render -q --width 320 --height 180 --aov normal,depth --aov-format pfm -o "$out/s1.pfm"
+run -np 2 "$mpi" render -q --threads 1 --width 320 --height 180 --aov normal,depth \
+    --aov-format pfm -o "$out/m1.pfm" || { echo "FAIL: mpirun -np 2 on S1"; fail=1; }
+for x in "" .normal .depth; do same "$out/s1$x.pfm" "$out/m1$x.pfm"; done
+"$illum" render -q --width 480 --height 270 --samples 4 -o "$out/s1.png"
+run -np 3 "$mpi" render -q --threads 1 --width 480 --height 270 --samples 4 -o "$out/m1.png" ||
+    { echo "FAIL: mpirun -np 3 on S1"; fail=1; }
+same "$out/s1.png" "$out/m1.png"
+
+# An animated scene: frames, 3 ranks.
+scene=$src/examples/lecture/highlight-orbit.yaml
+"$illum" render "$scene" -q --width 160 --height 120 --frames 0:95:19 -o "$out/a-##.pfm"
+run -np 3 "$mpi" render "$scene" -q --threads 1 --width 160 --height 120 --frames 0:95:19 \
+    -o "$out/b-##.pfm" || { echo "FAIL: mpirun on frames"; fail=1; }
+for f in "$out"/a-*.pfm; do same "$f" "$out/b-${f##*/a-}"; done
+[ "$(ls "$out"/b-*.pfm | wc -l)" = 6 ] || { echo "FAIL: not 6 frames"; fail=1; }
+
+# An OBJ scene, 2 ranks.
+obj=$src/examples/obj/illum-models.obj
+"$illum" render "$obj" -q --width 200 --height 150 -o "$out/o1.pfm"
+run -np 2 "$mpi" render "$obj" -q --threads 1 --width 200 --height 150 -o "$out/o2.pfm" ||
+    { echo "FAIL: mpirun on the OBJ"; fail=1; }
+same "$out/o1.pfm" "$out/o2.pfm"
+
+# A rank that dies in the middle of the render: the job fails, nothing is written.
+ILLUM_MPI_TEST_EXIT_RANK=1 run -np 2 "$mpi" render -q --threads 1 --width 960 --height 540 \
+    --samples 16 -o "$out/killed.png" >"$out/killed.log" 2>&1
+code=$?
+if [ "$code" = 0 ] || [ "$code" = 124 ]; then
+    echo "FAIL: a killed rank gave exit $code"; cat "$out/killed.log"; fail=1
+fi
+if ls "$out" | grep -q killed.png; then echo "FAIL: output left by the killed run"; fail=1; fi
+
+# A scene missing on rank 1 only: every rank exits 1, the message names rank 1.
+cat >"$out/one-missing.sh" <<EOS
+#!/bin/sh
+if [ "\$OMPI_COMM_WORLD_RANK" = 1 ]; then s=$out/nowhere.yaml; else s=$src/examples/lecture/rgb.yaml; fi
+exec "$mpi" render "\$s" -q --threads 1 -o "$out/missing.png"
+EOS
+chmod +x "$out/one-missing.sh"
+run -np 2 "$out/one-missing.sh" >"$out/missing.log" 2>&1
+code=$?
+[ "$code" = 1 ] || { echo "FAIL: a scene missing on one rank gave exit $code"; fail=1; }
+grep -q "illum-mpi: rank 1: .*nowhere.yaml: error: cannot open the scene file" "$out/missing.log" ||
+    { echo "FAIL: the message does not name rank 1:"; cat "$out/missing.log"; fail=1; }
+[ -e "$out/missing.png" ] && { echo "FAIL: output written"; fail=1; }
+
+# A usage error: exit 2, said once.
+run -np 2 "$mpi" render "$src/examples/lecture/shininess-sweep.yaml" -q -o "$out/x.png" \
+    >"$out/usage.log" 2>&1
+code=$?
+[ "$code" = 2 ] || { echo "FAIL: a usage error gave exit $code"; fail=1; }
+[ "$(grep -c 'is one image, and the scene is animated' "$out/usage.log")" = 1 ] ||
+    { echo "FAIL: the usage error is not said once:"; cat "$out/usage.log"; fail=1; }
+
+[ "$fail" = 0 ] && echo "mpi: every output equal to one process's; the faults as documented"
+exit "$fail"
