@@ -276,6 +276,17 @@ TEST(AnimationCli, UsageErrors) {
                 "--quality: for a video");
 }
 
+// Without -o an animation is written as <scene name>.webp, where a still would be a PNG.
+TEST(AnimationCli, TheDefaultOutputOfAnAnimationIsAWebP) {
+    const fs::path dir = freshDir("anim-default-name");
+    const auto r = testing::runCommand(
+        "cd " + dir.string() + " && " + ILLUM_CLI_PATH + " render " + ILLUM_SOURCE_DIR +
+        "/examples/lecture/shininess-sweep.yaml --width 32 --height 24 --set animation.fps=1 -q");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(fs::exists(dir / "shininess-sweep.webp"));
+    EXPECT_FALSE(fs::exists(dir / "shininess-sweep.png"));
+}
+
 TEST(AnimationCli, ExplainAtATime) {
     const std::string scene =
         std::string(ILLUM_SOURCE_DIR) + "/examples/lecture/shininess-sweep.yaml";
