@@ -5,6 +5,7 @@
 #include <webp/demux.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -36,6 +37,40 @@ fs::path freshDir(const std::string& name) {
 std::string bytesOf(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Every frame of an animated WebP file, decoded to RGBA by libwebp's own decoder.
+struct DecodedWebP {
+    struct Frame {
+        std::vector<std::uint8_t> rgba;
+        int timestamp = 0;  ///< ms: when the frame ends
+    };
+    int width = 0;
+    int height = 0;
+    std::vector<Frame> frames;
+};
+
+DecodedWebP decodeWebP(const fs::path& path) {
+    const std::string bytes = bytesOf(path);
+    WebPData data{reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()};
+    WebPAnimDecoderOptions options;
+    DecodedWebP out;
+    if (!WebPAnimDecoderOptionsInit(&options)) return out;
+    options.color_mode = MODE_RGBA;
+    WebPAnimDecoder* decoder = WebPAnimDecoderNew(&data, &options);
+    if (!decoder) return out;
+    WebPAnimInfo info;
+    if (WebPAnimDecoderGetInfo(decoder, &info)) {
+        out.width = static_cast<int>(info.canvas_width);
+        out.height = static_cast<int>(info.canvas_height);
+    }
+    uint8_t* rgba = nullptr;
+    int timestamp = 0;
+    const std::size_t size = static_cast<std::size_t>(out.width) * out.height * 4;
+    while (WebPAnimDecoderGetNext(decoder, &rgba, &timestamp))
+        out.frames.push_back({std::vector<std::uint8_t>(rgba, rgba + size), timestamp});
+    WebPAnimDecoderDelete(decoder);
+    return out;
 }
 
 // Every kind of keyed value: the camera, a light (smooth), material numbers and colours, the
@@ -94,29 +129,18 @@ TEST(AnimationCli, WebPHasEveryFrameAndTheFirstIsThePngFrame) {
     r = runIllum(
         fmt::format("render {} {} -q --frames 0:0 -o {}", scene, size, (dir / "f-#.png").string()));
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    const std::string bytes = bytesOf(dir / "a.webp");
-    WebPData data{reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()};
-    WebPAnimDecoderOptions options;
-    ASSERT_TRUE(WebPAnimDecoderOptionsInit(&options));
-    options.color_mode = MODE_RGBA;
-    WebPAnimDecoder* decoder = WebPAnimDecoderNew(&data, &options);
-    ASSERT_NE(decoder, nullptr);
-    WebPAnimInfo info;
-    ASSERT_TRUE(WebPAnimDecoderGetInfo(decoder, &info));
-    EXPECT_EQ(info.frame_count, 11u);  // 5 s at 2 fps, both ends
-    EXPECT_EQ(info.canvas_width, 48u);
-    uint8_t* rgba = nullptr;
-    int timestamp = 0;
-    ASSERT_TRUE(WebPAnimDecoderGetNext(decoder, &rgba, &timestamp));
-    EXPECT_EQ(timestamp, 500);  // the first frame ends at 1/fps
+    const DecodedWebP webp = decodeWebP(dir / "a.webp");
+    EXPECT_EQ(webp.frames.size(), 11u);  // 5 s at 2 fps, both ends
+    EXPECT_EQ(webp.width, 48);
+    ASSERT_FALSE(webp.frames.empty());
+    EXPECT_EQ(webp.frames[0].timestamp, 500);  // the first frame ends at 1/fps
     const auto png = testing::readPng((dir / "f-0.png").string());
     ASSERT_EQ(png.rgb.size(), 48u * 36u * 3u);
     std::size_t differing = 0;
     for (std::size_t p = 0; p < 48u * 36u; ++p)
         for (int c = 0; c < 3; ++c)
-            if (rgba[4 * p + c] != png.rgb[3 * p + c]) ++differing;
+            if (webp.frames[0].rgba[4 * p + c] != png.rgb[3 * p + c]) ++differing;
     EXPECT_EQ(differing, 0u);  // lossless
-    WebPAnimDecoderDelete(decoder);
 }
 
 // Lossy WebP of a slowly changing scene: every frame stays close to its PNG frame (lossy
@@ -131,26 +155,18 @@ TEST(AnimationCli, LossyWebPFramesStayCloseToTheirImages) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     r = runIllum(fmt::format("render {} {} -q -o {}", scene, size, (dir / "f-##.png").string()));
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    const std::string bytes = bytesOf(dir / "a.webp");
-    WebPData data{reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()};
-    WebPAnimDecoderOptions options;
-    ASSERT_TRUE(WebPAnimDecoderOptionsInit(&options));
-    options.color_mode = MODE_RGBA;
-    WebPAnimDecoder* decoder = WebPAnimDecoderNew(&data, &options);
-    ASSERT_NE(decoder, nullptr);
+    const DecodedWebP webp = decodeWebP(dir / "a.webp");
     int frames = 0;
-    uint8_t* rgba = nullptr;
-    int timestamp = 0;
-    while (WebPAnimDecoderGetNext(decoder, &rgba, &timestamp)) {
+    for (const DecodedWebP::Frame& frame : webp.frames) {
         const auto png = testing::readPng((dir / fmt::format("f-{:02d}.png", frames)).string());
         double error = 0.0;
         for (std::size_t p = 0; p < 192u * 108u; ++p)
-            for (int c = 0; c < 3; ++c) error += std::abs(rgba[4 * p + c] - png.rgb[3 * p + c]);
+            for (int c = 0; c < 3; ++c)
+                error += std::abs(frame.rgba[4 * p + c] - png.rgb[3 * p + c]);
         EXPECT_LT(error / (192.0 * 108.0 * 3.0), 3.0) << "frame " << frames;
         ++frames;
     }
     EXPECT_EQ(frames, 49);
-    WebPAnimDecoderDelete(decoder);
 }
 
 bool haveFfmpeg() { return testing::runCommand("command -v ffmpeg ffprobe").exitCode == 0; }

@@ -170,14 +170,7 @@ int runRender(const RenderFlags& f) {
     int exitCode = kExitOk;
     const std::optional<AnimatedScene> scene = loadAnimatedScene(sceneFlags, "render", exitCode);
     if (!scene) return exitCode;
-    // An animation's default is an animated WebP beside a still's PNG.
-    const std::string name =
-        std::filesystem::path(f.scene.scene.empty() ? "phong-grid.yaml" : f.scene.scene)
-            .stem()
-            .string();
-    const std::string output = !f.output.empty()
-                                   ? f.output
-                                   : name + (scene->animated() && !f.scene.time ? ".webp" : ".png");
+    const std::string output = outputOf(f, *scene);
     const bool frames = isFramePattern(output) || videoFormatFor(output).has_value();
     if (isFramePattern(output)) {
         if (const std::string error = framePatternError(output); !error.empty()) {

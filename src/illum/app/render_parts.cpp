@@ -75,6 +75,15 @@ void ProgressBar::update(double fraction, const std::string& label) {
     std::fflush(stderr);
 }
 
+std::string outputOf(const RenderFlags& f, const AnimatedScene& scene) {
+    if (!f.output.empty()) return f.output;
+    const std::string name =
+        std::filesystem::path(f.scene.scene.empty() ? "phong-grid.yaml" : f.scene.scene)
+            .stem()
+            .string();
+    return name + (scene.animated() && !f.scene.time ? ".webp" : ".png");
+}
+
 std::optional<std::vector<Aov>> parseAovFlag(const std::string& list) {
     std::vector<Aov> aovs;
     if (list.empty()) return aovs;

@@ -58,6 +58,10 @@ class ProgressBar {
     std::chrono::steady_clock::time_point start_;
 };
 
+/// The output `illum render` (and illum-mpi) writes: -o, else `<scene name>.png`, or
+/// `<scene name>.webp` for an animation rendered whole (no --time).
+std::string outputOf(const RenderFlags& flags, const AnimatedScene& scene);
+
 /// The AOVs of --aov, or nullopt with the error printed.
 std::optional<std::vector<Aov>> parseAovFlag(const std::string& list);
 

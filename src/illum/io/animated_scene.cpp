@@ -158,6 +158,15 @@ struct Track {
     }
 };
 
+// Puts every keyed mapping back in its place when it goes out of scope (after a read that
+// put values there), so that the tree is the file's again, also after an error.
+struct KeysPutBack {
+    const std::vector<Track>& tracks;
+    ~KeysPutBack() {
+        for (const Track& t : tracks) t.set(t.home);
+    }
+};
+
 Track readTrack(const YAML::Node& keyed, const std::vector<std::string>& path, const Source& file,
                 const std::optional<AnimationSettings>& animation) {
     Track track;
@@ -420,12 +429,7 @@ struct AnimatedScene::Impl {
     void checkKeys(const SceneDescription& base) const {
         const std::lock_guard<std::mutex> lock(mutex);
         for (Track& t : tracks) t.set(valueAt(t, 0.0));
-        struct Restore {
-            const std::vector<Track>& tracks;
-            ~Restore() {
-                for (const Track& t : tracks) t.set(t.home);
-            }
-        } restore{tracks};
+        const KeysPutBack restore{tracks};
         for (Track& t : tracks) {
             for (const Key& k : t.keys) {
                 t.set(k.value);
@@ -465,12 +469,7 @@ struct AnimatedScene::Impl {
     SceneDescription read(double time) const {
         const std::lock_guard<std::mutex> lock(mutex);
         for (Track& t : tracks) t.set(valueAt(t, time));
-        struct Restore {
-            const std::vector<Track>& tracks;
-            ~Restore() {
-                for (const Track& t : tracks) t.set(t.home);
-            }
-        } restore{tracks};
+        const KeysPutBack restore{tracks};
         SceneDescription scene = readSceneTree(root, source);
         scene.name = name;
         if (held.empty()) {

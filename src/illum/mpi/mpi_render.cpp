@@ -305,13 +305,7 @@ int runMpi(const RenderFlags& f, int rank, int ranks) {
     if (const int code = agree(rank, ranks, exitCode, message)) return code;
 
     // What to write, decided on rank 0 as `illum render` decides it.
-    const std::string name =
-        std::filesystem::path(f.scene.scene.empty() ? "phong-grid.yaml" : f.scene.scene)
-            .stem()
-            .string();
-    const std::string output = !f.output.empty()
-                                   ? f.output
-                                   : name + (scene->animated() && !f.scene.time ? ".webp" : ".png");
+    const std::string output = outputOf(f, *scene);
     const bool pattern = isFramePattern(output);
     const std::optional<VideoFormat> video = videoFormatFor(output);
     const AnimationSettings& animation = scene->animation();
