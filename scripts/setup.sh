@@ -25,7 +25,7 @@ packages=(
     libgtest-dev libgmock-dev libbenchmark-dev
     libembree-dev libtbb-dev libyaml-cpp-dev libtinyobjloader-dev libglm-dev
     libspng-dev libwebp-dev libopenexr-dev libstb-dev libcli11-dev libfmt-dev nlohmann-json3-dev
-    libcpp-httplib-dev
+    libcpp-httplib-dev libfast-float-dev
     pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
     clang-format clang-tidy
     clang-14 libclang-rt-14-dev

@@ -148,6 +148,40 @@ TEST(RenderCli, ObjProblemsAreWarningsOrPositionedErrors) {
     EXPECT_NE(r.err.find("cannot open the OBJ file"), std::string::npos) << r.err;
 }
 
+// An OBJ whose size implies more memory than --max-memory is refused before it is read; one
+// being read stops on Ctrl-C (exit 130) with nothing written.
+TEST(RenderCli, ChecksAnObjsMemoryFirstAndStopsItsReadOnCtrlC) {
+    const std::string dir = cliTemp("obj-limits");
+    fs::create_directories(dir);
+    const std::string obj = dir + "/big.obj";
+    {
+        // About 200 MB of vertices and faces: a second or more to read on 2 cores.
+        std::string block;
+        for (int i = 0; i < 20000; ++i)
+            block += fmt::format("v {}.125 {}.25 0.5\nv {}.5 {}.75 1.5\nv 2.5 3.5 {}.5\n", i, i, i,
+                                 i, i);
+        for (int i = 0; i < 20000; ++i)
+            block += fmt::format("f {} {} {}\n", 3 * i + 1, 3 * i + 2, 3 * i + 3);
+        std::ofstream file(obj, std::ios::binary);
+        while (file.tellp() < 200'000'000) file << block;
+    }
+    const std::string out = dir + "/out.png";
+    fs::remove(out);
+    auto r = runIllum("render " + obj + " --max-memory 100 -q -o " + out);
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find(obj + ": error: the file is "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("MiB --max-memory allows"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+    const std::string script =
+        fmt::format("{} render {} -q -o {} & pid=$!; sleep 0.2; kill -INT $pid; wait $pid; echo $?",
+                    ILLUM_CLI_PATH, obj, out);
+    r = testing::runCommand("bash -c '" + script + "'");
+    EXPECT_EQ(r.out, "130\n") << r.err;
+    EXPECT_NE(r.err.find("interrupted: stopped, nothing written"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+    fs::remove_all(dir);
+}
+
 // A render long enough to interrupt (seconds), signalled after it has started: it must stop
 // within a second, exit 128 + the signal, and leave nothing under the output name.
 void expectStopsOn(const char* signal, int code) {

@@ -168,7 +168,13 @@ int runRender(const RenderFlags& f) {
     SceneFlags sceneFlags = f.scene;
     if (!f.only.empty()) sceneFlags.overrides.push_back("model.terms=[" + f.only + "]");
     int exitCode = kExitOk;
-    const std::optional<AnimatedScene> scene = loadAnimatedScene(sceneFlags, "render", exitCode);
+    std::optional<AnimatedScene> scene;
+    {
+        // A model's read checks the memory its file's size implies first, and stops on Ctrl-C.
+        const StopSignals signals;
+        const ScopedLoadLimits limits(loadLimitsOf(f));
+        scene = loadAnimatedScene(sceneFlags, "render", exitCode);
+    }
     if (!scene) return exitCode;
     const std::string output = outputOf(f, *scene);
     const bool frames = isFramePattern(output) || videoFormatFor(output).has_value();

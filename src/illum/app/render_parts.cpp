@@ -100,6 +100,18 @@ std::optional<std::vector<Aov>> parseAovFlag(const std::string& list) {
     return aovs;
 }
 
+LoadLimits loadLimitsOf(const RenderFlags& f) {
+    LoadLimits limits;
+    const double available = static_cast<double>(availableMemory());
+    limits.maxBytes = static_cast<std::uint64_t>(f.maxMemoryMiB ? *f.maxMemoryMiB * 1024.0 * 1024.0
+                                                                : 0.8 * available);
+    limits.maxBytesSource =
+        f.maxMemoryMiB ? "--max-memory allows"
+                       : "allowed (80% of the available memory; --max-memory MIB to change)";
+    limits.cancel = &cancelRender;
+    return limits;
+}
+
 std::optional<int> checkLimits(const SceneDescription& description, const RenderFlags& f,
                                int aovCount, int frames) {
     const OutputSettings& out = description.output;
@@ -114,8 +126,7 @@ std::optional<int> checkLimits(const SceneDescription& description, const Render
     const int threads = f.threads > 0 ? f.threads : static_cast<int>(cores);
     const ResourceEstimate cost =
         estimateRender(description, out.width, out.height, out.samples, aovCount, threads);
-    const double available = static_cast<double>(availableMemory());
-    const double limit = f.maxMemoryMiB ? *f.maxMemoryMiB * 1024.0 * 1024.0 : 0.8 * available;
+    const double limit = static_cast<double>(loadLimitsOf(f).maxBytes);
     // Frames in flight: the one rendering and the one being written.
     const double bytes = static_cast<double>(cost.bytes) * (frames > 1 ? 2.0 : 1.0);
     if (limit > 0.0 && bytes > limit) {

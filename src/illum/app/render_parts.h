@@ -16,6 +16,7 @@
 #include "illum/image/aov.h"
 #include "illum/image/image.h"
 #include "illum/io/animated_scene.h"
+#include "illum/io/load_limits.h"
 #include "illum/scene/scene_description.h"
 
 namespace illum::app {
@@ -69,6 +70,11 @@ std::optional<std::vector<Aov>> parseAovFlag(const std::string& list);
 /// `description`'s size: the exit code with the message printed, or nullopt to go on.
 std::optional<int> checkLimits(const SceneDescription& description, const RenderFlags& flags,
                                int aovCount, int frames);
+
+/// The memory limit of `--max-memory` (80 % of the available memory without it), for model
+/// files before they are read, and Ctrl-C's flag, so that a model's read stops on it: set
+/// around loading a scene (with StopSignals living).
+LoadLimits loadLimitsOf(const RenderFlags& flags);
 
 /// "out.png" + "diffuse" + "exr" → "out.diffuse.exr".
 std::string aovPath(const std::string& output, const std::string& name, const std::string& ext);

@@ -9,6 +9,8 @@
 #include <fmt/format.h>
 
 #include "illum/app/exit_codes.h"
+#include "illum/app/render_parts.h"
+#include "illum/io/load_limits.h"
 #include "illum/io/obj_scene.h"
 #include "illum/io/scene_yaml.h"
 
@@ -59,6 +61,7 @@ void say(const std::string& text, std::string* message) {
 // naming it, any other the file's.
 int reportError(const Error& e, const SceneFlags& flags, const char* command,
                 std::string* message) {
+    if (dynamic_cast<const LoadInterrupted*>(&e)) return stoppedExit("nothing written");
     if (!isOverrideError(e)) {
         say(e.what(), message);
         return kExitBadInput;

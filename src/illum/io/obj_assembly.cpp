@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
 
+#include "illum/io/text_encoding.h"
 #include "illum/util/file_text.h"
 
 namespace illum::obj {
@@ -349,6 +350,15 @@ void readMaterialLibraries(const std::vector<Chunk>& chunks, const Positions& wh
                                  "default material",
                                  path)});
                 continue;
+            }
+            // An MTL written beside a UTF-16 OBJ is UTF-16 too.
+            const TextEncoding encoding = detectEncoding(mtl.data(), mtl.size(), path);
+            const std::size_t mark = byteOrderMarkSize(encoding);
+            if (encoding == TextEncoding::utf16Le || encoding == TextEncoding::utf16Be) {
+                mtl = utf16ToUtf8(mtl.data() + mark, mtl.size() - mark,
+                                  encoding == TextEncoding::utf16Be, path);
+            } else if (mark > 0) {
+                mtl.erase(0, mark);
             }
             readMtlString(mtl, path, std::filesystem::path(path).parent_path().string(),
                           model.materials, model.warnings);

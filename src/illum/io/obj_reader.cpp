@@ -10,9 +10,11 @@
 #include <filesystem>
 
 #include "illum/io/file_cache.h"
+#include "illum/io/load_limits.h"
 #include "illum/io/mapped_file.h"
 #include "illum/io/obj_assembly.h"
 #include "illum/io/obj_statements.h"
+#include "illum/io/text_encoding.h"
 
 namespace illum {
 
@@ -22,14 +24,18 @@ namespace {
 ObjModel parseObj(const char* data, std::size_t size, const std::string& name,
                   const std::string& folder, bool release) {
     using namespace obj;
-    std::vector<Chunk> chunks = readStatements(data, size, name, release);
+    const LoadLimits& limits = loadLimits();
+    std::vector<Chunk> chunks = readStatements(data, size, name, release, limits);
     const Positions where = positionsOf(name, chunks);
     const Counts counts = countElements(chunks);
     ObjModel model;
     const CornerUse use = resolveIndices(chunks, counts, where, model.warnings);
+    checkCancelled(limits, name);
     const std::vector<std::uint32_t> faceGroups = buildGroups(chunks, counts, where, model.mesh);
     triangulate(chunks, counts, use, faceGroups, model.mesh);
+    checkCancelled(limits, name);
     finishMesh(model.mesh, name, model.warnings);
+    checkCancelled(limits, name);
     reportIgnored(chunks, where, model.warnings);
     readMaterialLibraries(chunks, where, folder, model);
     return model;
@@ -47,10 +53,26 @@ std::shared_ptr<const ObjModel> loadObjCached(const std::string& path) {
         path, [&] { return std::make_shared<const ObjModel>(readObjFile(path)); });
 }
 
+std::uint64_t objMemoryEstimate(std::uint64_t fileBytes) {
+    // Measured on the benchmark meshes (bench/README.md, "OBJ memory"): the parsed statements,
+    // the assembled mesh and its normals peak below 2.5 bytes per byte of text.
+    return fileBytes * 5 / 2;
+}
+
 ObjModel readObjFile(const std::string& path) {
     const MappedFile file(path);
-    return parseObj(file.data() ? file.data() : "", file.size(), path,
-                    std::filesystem::path(path).parent_path().string(), true);
+    // Before a byte is read: the memory the file's size implies, against the limit.
+    checkLoadMemory(loadLimits(), path, file.size(), objMemoryEstimate(file.size()));
+    const char* data = file.data() ? file.data() : "";
+    const std::string folder = std::filesystem::path(path).parent_path().string();
+    const TextEncoding encoding = detectEncoding(data, file.size(), path);
+    const std::size_t mark = byteOrderMarkSize(encoding);
+    if (encoding == TextEncoding::utf16Le || encoding == TextEncoding::utf16Be) {
+        const std::string text =
+            utf16ToUtf8(data + mark, file.size() - mark, encoding == TextEncoding::utf16Be, path);
+        return parseObj(text.data(), text.size(), path, folder, false);
+    }
+    return parseObj(data + mark, file.size() - mark, path, folder, true);
 }
 
 }  // namespace illum

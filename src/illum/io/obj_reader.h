@@ -8,6 +8,7 @@
 // Malformed files throw Error with file:line:col; what is only approximated or ignored
 // becomes a Warning with its line.
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -36,8 +37,13 @@ struct ObjModel {
     std::vector<Warning> warnings;
 };
 
-/// Reads an OBJ file and the MTL libraries it names (resolved against its folder).
+/// Reads an OBJ file and the MTL libraries it names (resolved against its folder). The file
+/// may be UTF-8 (with or without a byte-order mark) or UTF-16 with its mark. Under the
+/// thread's LoadLimits (load_limits.h): the memory its size implies is checked before it is
+/// read, and a raised cancel flag stops the read with LoadInterrupted.
 ObjModel readObjFile(const std::string& path);
+/// The memory reading an OBJ file of `fileBytes` needs at most, about.
+std::uint64_t objMemoryEstimate(std::uint64_t fileBytes);
 /// The same, shared: while anyone holds the result, loading the same unchanged file again
 /// returns it (a command that read the file to frame the camera does not read it twice).
 std::shared_ptr<const ObjModel> loadObjCached(const std::string& path);

@@ -4,12 +4,16 @@
 
 #include "illum/io/obj_reader.h"
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
+#include "illum/io/load_limits.h"
 #include "illum/output/image_io.h"
 
 namespace illum {
@@ -236,6 +240,113 @@ TEST_F(ObjFiles, TexturesAreSampledBilinearlyAndWrap) {
     EXPECT_EQ(map.sample(-0.75f, -0.25f), map.sample(0.25f, 0.75f));
     // sRGB 188/255 decodes to about 0.5 linear: a mid-grey byte is not half the light.
     EXPECT_NEAR(map.sampleScalar(0.25f, 0.75f), 1.0f, 1e-6);  // no alpha: the red channel
+}
+
+// --- Encodings and load limits -------------------------------------------------------------
+
+// `text` (ASCII or UTF-8 without surrogates) as UTF-16 with its byte-order mark.
+std::string utf16Of(const std::string& text, bool bigEndian) {
+    std::string out = bigEndian ? std::string("\xFE\xFF", 2) : std::string("\xFF\xFE", 2);
+    for (const char c : text) {
+        const char units[2] = {bigEndian ? '\0' : c, bigEndian ? c : '\0'};
+        out.append(units, 2);
+    }
+    return out;
+}
+
+const char* const kEncodedObj = "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n";
+const char* const kEncodedMtl = "newmtl red\nKd 0.8 0.1 0.1\n";
+
+std::string encodingErrorOf(const std::string& path) {
+    try {
+        readObjFile(path);
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+TEST_F(ObjFiles, ReadsUtf8WithAMarkAndUtf16LittleAndBigEndian) {
+    write("m.mtl", kEncodedMtl);
+    const ObjModel plain = readObjFile(write("plain.obj", kEncodedObj));
+    const ObjModel marked =
+        readObjFile(write("marked.obj", std::string("\xEF\xBB\xBF") + kEncodedObj));
+    for (const bool big : {false, true}) {
+        // Its MTL in UTF-16 as well, as a tool that writes one writes both.
+        const std::string folderName = big ? "be" : "le";
+        fs::create_directories(folder / folderName);
+        write(folderName + "/m.mtl", utf16Of(kEncodedMtl, big));
+        const ObjModel wide = readObjFile(write(folderName + "/m.obj", utf16Of(kEncodedObj, big)));
+        EXPECT_EQ(wide.mesh.positions, plain.mesh.positions) << folderName;
+        EXPECT_EQ(wide.mesh.indices, plain.mesh.indices) << folderName;
+        ASSERT_EQ(wide.materials.size(), 1u) << folderName;
+        EXPECT_EQ(wide.materials[0].name, "red");
+        EXPECT_EQ(wide.materials[0].material.diffuseColor,
+                  plain.materials[0].material.diffuseColor);
+        EXPECT_NEAR(wide.materials[0].material.diffuseColor[0], 0.8, 1e-6);
+    }
+    EXPECT_EQ(marked.mesh.positions, plain.mesh.positions);
+    EXPECT_EQ(marked.mesh.indices, plain.mesh.indices);
+    EXPECT_EQ(marked.materials.size(), 1u);
+}
+
+TEST_F(ObjFiles, ReportsErrorsInUtf16AtTheirLineAndColumn) {
+    // Positions count characters, as the user's editor shows them.
+    const std::string path =
+        write("bad.obj", utf16Of("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n", false));
+    EXPECT_EQ(encodingErrorOf(path), path + ":4:7: error: expected a vertex index");
+    std::string odd = utf16Of("v 0 0 0\n", false);
+    odd.push_back('v');
+    const std::string oddPath = write("odd.obj", odd);
+    EXPECT_EQ(encodingErrorOf(oddPath),
+              oddPath + ":2:1: error: invalid UTF-16: an odd number of bytes");
+    std::string lone = utf16Of("v 0 0 0\n", true);
+    lone += std::string("\xDC\x00", 2);
+    const std::string lonePath = write("lone.obj", lone);
+    EXPECT_EQ(encodingErrorOf(lonePath),
+              lonePath + ":2:1: error: invalid UTF-16: a low surrogate without its pair");
+    const std::string noMark = write("nomark.obj", utf16Of(kEncodedObj, false).substr(2));
+    EXPECT_EQ(encodingErrorOf(noMark),
+              noMark +
+                  ":1:1: error: the text looks like UTF-16 without a byte-order mark; save it as "
+                  "UTF-8, or as UTF-16 with its mark");
+}
+
+TEST_F(ObjFiles, RefusesAFileTooLargeForTheMemoryLimitBeforeReadingIt) {
+    std::string text;
+    for (int i = 0; i < 1000; ++i) text += "v 0.000000 1.000000 2.000000\n";
+    text += "v 1 0 0\nv 0 1 0\nf 1 1001 1002\n";
+    const std::string path = write("big.obj", text);
+    const std::uint64_t size = fs::file_size(path);
+    EXPECT_EQ(objMemoryEstimate(size), size * 5 / 2);
+    {
+        LoadLimits limits;
+        limits.maxBytes = objMemoryEstimate(size) - 1;
+        limits.maxBytesSource = "--max-memory allows";
+        const ScopedLoadLimits scoped(limits);
+        EXPECT_EQ(encodingErrorOf(path),
+                  fmt::format("{}: error: the file is 0.0 MiB; reading it needs about 0.1 MiB, "
+                              "more than the 0.1 MiB --max-memory allows",
+                              path));
+    }
+    {
+        LoadLimits limits;
+        limits.maxBytes = objMemoryEstimate(size);
+        const ScopedLoadLimits scoped(limits);
+        EXPECT_EQ(readObjFile(path).mesh.triangleCount(), 1u);
+    }
+    EXPECT_EQ(readObjFile(path).mesh.triangleCount(), 1u);  // no limits outside the scope
+}
+
+TEST_F(ObjFiles, StopsReadingWhenTheCancelFlagIsRaised) {
+    const std::string path = write("m.obj", kEncodedObj);
+    std::atomic<bool> cancel{true};
+    LoadLimits limits;
+    limits.cancel = &cancel;
+    const ScopedLoadLimits scoped(limits);
+    EXPECT_THROW(readObjFile(path), LoadInterrupted);
+    cancel = false;
+    EXPECT_EQ(readObjFile(path).mesh.triangleCount(), 1u);
 }
 
 }  // namespace

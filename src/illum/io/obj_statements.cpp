@@ -122,7 +122,7 @@ void parseChunk(Chunk& chunk) {
 }  // namespace
 
 std::vector<Chunk> readStatements(const char* data, std::size_t size, const std::string& name,
-                                  bool release) {
+                                  bool release, const LoadLimits& limits) {
     // Chunks of whole lines, about 1 MiB each.
     constexpr std::size_t kChunk = std::size_t{1} << 20;
     std::vector<Chunk> chunks;
@@ -136,6 +136,7 @@ std::vector<Chunk> readStatements(const char* data, std::size_t size, const std:
         at = stop;
     }
     tbb::parallel_for(std::size_t{0}, chunks.size(), [&](std::size_t i) {
+        checkCancelled(limits, name);  // a chunk of about 1 MiB takes milliseconds
         parseChunk(chunks[i]);
         // Parsed text need not stay resident (the file is 3× the mesh it holds).
         if (release) releasePages(chunks[i].begin, chunks[i].end);

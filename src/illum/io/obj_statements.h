@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "illum/io/load_limits.h"
 #include "illum/io/obj_tokenizer.h"
 
 namespace illum::obj {
@@ -48,8 +49,9 @@ struct Chunk {
 /// Reads the `size` bytes at `data` in chunks of about 1 MiB, in parallel; throws the first
 /// malformed statement's Error, at its position in `name`. `release`: the text is a file
 /// mapping whose parsed pages may be dropped (read back from the file if an error needs them).
+/// Each chunk first checks `limits`' cancel flag (LoadInterrupted).
 std::vector<Chunk> readStatements(const char* data, std::size_t size, const std::string& name,
-                                  bool release);
+                                  bool release, const LoadLimits& limits);
 
 /// Positions in `name` from pointers into the chunks' text.
 Positions positionsOf(const std::string& name, const std::vector<Chunk>& chunks);

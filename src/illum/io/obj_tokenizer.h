@@ -17,6 +17,8 @@
 #include <utility>
 #include <vector>
 
+#include <fast_float/fast_float.h>
+
 #include "illum/util/error.h"
 
 namespace illum::obj {
@@ -71,7 +73,7 @@ inline bool readFloat(const char*& p, const char* end, float& out,
     skipSpaces(p, end);
     const char* start = p;
     if (p < end && *p == '+') ++p;  // from_chars takes no '+'
-    const auto [next, ec] = std::from_chars(p, end, out);
+    const auto [next, ec] = fast_float::from_chars(p, end, out);
     if (ec != std::errc() || !atTokenEnd(next, end)) return fail(error, start, "expected a number");
     if (!std::isfinite(out)) return fail(error, start, "the number must be finite");
     p = next;

@@ -14,6 +14,8 @@ set(ILLUM_IO_SOURCES
     illum/io/obj_statements.cpp
     illum/io/obj_assembly.cpp
     illum/io/mapped_file.cpp
+    illum/io/load_limits.cpp
+    illum/io/text_encoding.cpp
     illum/io/mtl_reader.cpp
     illum/io/texture_cache.cpp
     illum/io/obj_scene.cpp
