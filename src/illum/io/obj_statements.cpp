@@ -2,6 +2,7 @@
 #include "illum/io/obj_statements.h"
 
 #include <algorithm>
+#include <cstring>
 
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
@@ -61,7 +62,9 @@ bool parseFace(const char*& p, const char* end, const char* lineStart, Chunk& ch
         if (!atTokenEnd(p, end))
             return fail(chunk.error, p,
                         "malformed face corner (expected v, v/vt, v//vn or v/vt/vn)");
-        chunk.corners.insert(chunk.corners.end(), {v, vt, vn});
+        chunk.corners.push_back(v);
+        chunk.corners.push_back(vt);
+        chunk.corners.push_back(vn);
         ++corners;
     }
     if (corners < 3)
@@ -84,7 +87,35 @@ void parseTexcoord(const char*& p, const char* end, Chunk& chunk) {
     readFloats(p, end, 0, 1, w, chunk.error);
 }
 
+// Room for the chunk's statements before they are read, from a count of its lines by their
+// first two characters (a pass at memchr's speed), so that the arrays never grow by copying:
+// growing them was a fifth of the read. A face is taken as a triangle (polygons grow).
+void reserveFor(Chunk& chunk) {
+    std::size_t v = 0, vt = 0, vn = 0, f = 0;
+    const char* p = chunk.begin;
+    const char* end = chunk.end;
+    while (p + 1 < end) {
+        if (p[0] == 'v') {
+            v += p[1] == ' ';
+            vt += p[1] == 't';
+            vn += p[1] == 'n';
+        } else if (p[0] == 'f') {
+            f += p[1] == ' ';
+        }
+        const void* next = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
+        if (!next) break;
+        p = static_cast<const char*>(next) + 1;
+    }
+    chunk.v.reserve(3 * v);
+    chunk.vt.reserve(2 * vt);
+    chunk.vn.reserve(3 * vn);
+    chunk.corners.reserve(9 * f);
+    chunk.faceSize.reserve(f);
+    chunk.faceAt.reserve(f);
+}
+
 void parseChunk(Chunk& chunk) {
+    reserveFor(chunk);
     const char* p = chunk.begin;
     const char* end = chunk.end;
     while (p < end && !chunk.error) {
