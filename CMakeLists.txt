@@ -54,6 +54,14 @@ if(ILLUM_WERROR)
     target_compile_options(illum_warnings INTERFACE -Werror)
 endif()
 
+# Python runs the message catalogue's generator (cmake/po_catalog.py) and, where pybind11 is
+# installed, is built against by python/: Debian's interpreter, which Debian's pybind11, NumPy
+# and pytest are built for (not one that a version manager puts first on PATH).
+if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
 add_subdirectory(src)
 option(ILLUM_BUILD_PYTHON "Build the Python module when Python and pybind11 are found" ON)
 if(ILLUM_BUILD_PYTHON)

@@ -84,7 +84,7 @@ PYBIND11_MODULE(_illum, m) {
             py::arg("aovs") = std::vector<std::string>(), py::arg("time") = py::none())
         .def("explain_text", &illum::SceneDocument::explainText, py::arg("x"), py::arg("y"),
              py::arg("width") = py::none(), py::arg("height") = py::none(),
-             py::arg("time") = py::none())
+             py::arg("time") = py::none(), py::arg("lang") = "en")
         .def("explain_json", &illum::SceneDocument::explainJson, py::arg("x"), py::arg("y"),
              py::arg("width") = py::none(), py::arg("height") = py::none(),
              py::arg("time") = py::none());

@@ -34,12 +34,29 @@ function(illum_layer name)
     endif()
 endfunction()
 
+# The message catalogue (illum/i18n/catalog.h): po/pt.po, checked by msgfmt and compiled at
+# build time into a C++ table and the page's messages.json (embedded with web/ below).
+find_program(ILLUM_MSGFMT msgfmt REQUIRED)
+set(ILLUM_PO_FILE ${PROJECT_SOURCE_DIR}/po/pt.po)
+set(ILLUM_MESSAGES_CPP ${PROJECT_BINARY_DIR}/generated/i18n_messages.cpp)
+set(ILLUM_MESSAGES_JSON ${PROJECT_BINARY_DIR}/generated/web/messages.json)
+add_custom_command(OUTPUT ${ILLUM_MESSAGES_CPP} ${ILLUM_MESSAGES_JSON}
+    COMMAND ${ILLUM_MSGFMT} --check -o /dev/null ${ILLUM_PO_FILE}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/generated/web
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/cmake/po_catalog.py ${ILLUM_PO_FILE}
+            ${ILLUM_MESSAGES_CPP} ${ILLUM_MESSAGES_JSON}
+    DEPENDS ${ILLUM_PO_FILE} ${PROJECT_SOURCE_DIR}/cmake/po_catalog.py
+    COMMENT "Compiling the message catalogue (po/pt.po)" VERBATIM)
+
 # Bottom to top; LINKS names the layers each one uses.
 illum_layer(util SOURCES
     illum/util/error.cpp
     illum/util/atomic_file.cpp
     illum/util/file_text.cpp)
 target_include_directories(illum_layer_util PUBLIC ${PROJECT_BINARY_DIR}/generated)
+illum_layer(i18n LINKS illum_layer_util SOURCES
+    illum/i18n/catalog.cpp
+    ${ILLUM_MESSAGES_CPP})
 illum_layer(math LINKS illum_layer_util)
 illum_layer(shading LINKS illum_layer_math illum_layer_util SOURCES
     illum/shading/terms.cpp
@@ -61,7 +78,7 @@ illum_layer(io LINKS illum_layer_scene SOURCES ${ILLUM_IO_SOURCES}
     ${PROJECT_BINARY_DIR}/generated/default_scene.cpp)
 include(illum/render/sources.cmake)
 illum_layer(render LINKS illum_layer_scene SOURCES ${ILLUM_RENDER_SOURCES})
-illum_layer(output LINKS illum_layer_render SOURCES
+illum_layer(output LINKS illum_layer_render illum_layer_i18n SOURCES
     illum/output/image_io.cpp
     illum/output/breakdown_json.cpp
     illum/output/explain_format.cpp
@@ -106,7 +123,8 @@ target_link_libraries(illum_internal INTERFACE illum illum_options ${ILLUM_PRIVA
 # Kept out of libillum so that the library does not depend on cpp-httplib.
 set(ILLUM_WEB_FILES ${PROJECT_SOURCE_DIR}/web/index.html ${PROJECT_SOURCE_DIR}/web/app.js
     ${PROJECT_SOURCE_DIR}/web/widgets.js ${PROJECT_SOURCE_DIR}/web/camera.js
-    ${PROJECT_SOURCE_DIR}/web/timeline.js ${PROJECT_SOURCE_DIR}/web/style.css)
+    ${PROJECT_SOURCE_DIR}/web/timeline.js ${PROJECT_SOURCE_DIR}/web/style.css
+    ${PROJECT_SOURCE_DIR}/web/i18n.js ${ILLUM_MESSAGES_JSON})
 add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/generated/web_assets.cpp
     COMMAND ${CMAKE_COMMAND} -DOUTPUT=${PROJECT_BINARY_DIR}/generated/web_assets.cpp
             "-DFILES=${ILLUM_WEB_FILES}" -P ${PROJECT_SOURCE_DIR}/cmake/embed_web.cmake

@@ -7,7 +7,8 @@
 // animated scene is shown at the timeline's time (timeline.js): every request carries it.
 
 import { pointerControls } from './camera.js';
-import { markKeyed, timeline } from './timeline.js';
+import { initialLang, lang, setLang, t, translatePage } from './i18n.js';
+import { markKeyed, relabelTimeline, timeline } from './timeline.js';
 import { checkbox, choice, coefficient, colour, maxOf, row, section, slider } from './widgets.js';
 
 export const $ = (id) => document.getElementById(id);
@@ -135,14 +136,14 @@ async function start(kind) {
     if (!live)
       state.lastFull = { blob, width: size.width, height: size.height, view: state.view };
     $('status').textContent =
-      `${size.width}×${size.height}, ${size.samples} spp: render ` +
-      `${res.headers.get('X-Illum-Render-Ms')} ms, round trip ${ms.toFixed(1)} ms` +
-      (live ? ` (${kind})` : '');
+      t('{0}×{1}, {2} spp: render {3} ms, round trip {4} ms', size.width, size.height,
+        size.samples, res.headers.get('X-Illum-Render-Ms'), ms.toFixed(1)) +
+      (live ? ` (${kind === 'preview' ? t('preview') : t('frame')})` : '');
     document.body.dataset.rendered = String(state.roundTrips.length);
     document.dispatchEvent(new CustomEvent('illum:frame', { detail: kind }));
     if (!live && state.pixel) explain(state.pixel.x, state.pixel.y, false);
   } catch (e) {
-    if (e.name !== 'AbortError') $('status').textContent = `error: ${e.message}`;
+    if (e.name !== 'AbortError') $('status').textContent = t('error: {0}', e.message);
   } finally {
     if (render.inflight === controller) {
       render.inflight = null;
@@ -155,7 +156,7 @@ async function start(kind) {
 // good value, so the other controls keep working and the last good image stays.
 function rejected(error, sent) {
   const path = error.path;
-  $('status').textContent = `error: ${error.message}`;
+  $('status').textContent = t('error: {0}', error.message);
   if (!path) return;
   if (state.edits.has(path) && new Map(sent).get(path) === state.edits.get(path)) {
     if (state.good.has(path)) state.edits.set(path, state.good.get(path));
@@ -211,7 +212,7 @@ function buildControls(scene) {
   const size = Math.max(scene.bounds.radius, 1e-3);
   const c = scene.bounds.center;
 
-  const image = section('Image', root, true);
+  const image = section(t('Image'), root, true);
   const out = scene.output;
   const sizeBox = (label, key, value) => {
     const r = row(image, label, `output.${key}`);
@@ -223,32 +224,35 @@ function buildControls(scene) {
     box.addEventListener('change', () => setEdit(`output.${key}`, Number(box.value), 'full'));
     r.append(box);
   };
-  sizeBox('width', 'width', out.width);
-  sizeBox('height', 'height', out.height);
-  choice(image, 'samples', 'output.samples', String(out.samples), ['1', '4', '9', '16', '25', '64'],
+  sizeBox(t('width'), 'width', out.width);
+  sizeBox(t('height'), 'height', out.height);
+  choice(image, t('samples'), 'output.samples', String(out.samples), ['1', '4', '9', '16', '25', '64'],
          (v) => setEdit('output.samples', Number(v), 'full'));
 
-  const model = section('Model', root, true);
+  const model = section(t('Model'), root, true);
   // The names of every choice come from the server (the enums' tables): none is spelled here.
   const options = scene.options;
-  choice(model, 'specular', 'model.specular', scene.model.specular, options.specular);
-  choice(model, 'viewer', 'model.viewer', scene.model.viewer, options.viewer);
-  choice(model, 'shading', 'model.shading', scene.model.shading, options.shading);
+  choice(model, t('specular'), 'model.specular', scene.model.specular, options.specular);
+  choice(model, t('viewer'), 'model.viewer', scene.model.viewer, options.viewer);
+  choice(model, t('shading'), 'model.shading', scene.model.shading, options.shading);
   const terms = {};
   const sendTerms = () =>
     setEdit('model.terms', ['ambient', 'diffuse', 'specular'].filter((t) => terms[t].checked), 'full');
-  for (const t of ['ambient', 'diffuse', 'specular'])
-    terms[t] = checkbox(model, t, `model.terms`, scene.model.terms.includes(t), sendTerms);
-  checkbox(model, 'shadows', 'model.shadows', scene.model.shadows);
-  slider(model, 'max depth', 'model.max_depth', scene.model.max_depth,
+  const termLabels = { ambient: t('ambient'), diffuse: t('diffuse'), specular: t('specular') };
+  for (const term of ['ambient', 'diffuse', 'specular'])
+    terms[term] = checkbox(model, termLabels[term], `model.terms`, scene.model.terms.includes(term),
+                           sendTerms);
+  checkbox(model, t('shadows'), 'model.shadows', scene.model.shadows);
+  slider(model, t('max depth'), 'model.max_depth', scene.model.max_depth,
          { min: 0, max: 16, send: (v) => Math.round(v) });
   coefficient(model, 'Ia', 'ambient', scene.ambient, { min: 0, max: 2 });
 
-  const lights = section(`Lights (${scene.lights.length})`, root, true);
+  const lights = section(t('Lights ({0})', scene.lights.length), root, true);
   scene.lights.forEach((l, i) => {
-    const box = section(`light ${i}: ${l.type}`, lights, i === 0);
+    const box = section(t('light {0}: {1}', i, l.type), lights, i === 0);
+    const vectorLabel = { position: t('position'), direction: t('direction') };
     const vector = (key, v, range) => ['x', 'y', 'z'].forEach((axis, k) => {
-      slider(box, `${key} ${axis}`, `${l.path}.${key}`, v[k], {
+      slider(box, `${vectorLabel[key]} ${axis}`, `${l.path}.${key}`, v[k], {
         min: range[k][0], max: range[k][1],
         send: (x) => { const p = current(`${l.path}.${key}`, v).slice(); p[k] = x; return p; },
       });
@@ -263,11 +267,11 @@ function buildControls(scene) {
     let strength = maxOf(l.intensity);
     const sendIntensity = (kind) => setEdit(`${l.path}.intensity`,
                                             tint.map((x) => Number((x * strength).toFixed(5))), kind);
-    slider(box, 'intensity', `${l.path}.intensity`, strength, {
+    slider(box, t('intensity'), `${l.path}.intensity`, strength, {
       min: 0, max: Math.max(2, 2 * strength),
       send: (v) => { strength = v; return tint.map((x) => Number((x * v).toFixed(5))); },
     });
-    colour(box, 'colour', `${l.path}.intensity`, tint, (rgb, kind) => { tint = rgb; sendIntensity(kind); });
+    colour(box, t('colour'), `${l.path}.intensity`, tint, (rgb, kind) => { tint = rgb; sendIntensity(kind); });
     if (l.position) {  // distance attenuation: for the lights that have a position
       choice(box, 'f_att', `${l.path}.attenuation`, l.attenuation, options.attenuation);
       slider(box, 'kc (c1)', `${l.path}.kc`, l.kc, { min: 0, max: 4 });
@@ -276,13 +280,13 @@ function buildControls(scene) {
     }
   });
 
-  const materials = section(`Materials (${scene.materials.length})`, root, true);
+  const materials = section(t('Materials ({0})', scene.materials.length), root, true);
   scene.materials.forEach((m, i) => {
     const box = section(m.name, materials, i === 0 || scene.materials.length <= 3);
     box.dataset.material = m.name;
     if (!m.editable) {
       const r = row(box, '', null);
-      r.querySelector('label').textContent = 'its name has a dot: not editable';
+      r.querySelector('label').textContent = t('its name has a dot: not editable');
       return;
     }
     coefficient(box, 'ka', `${m.path}.ka`, m.ka);
@@ -296,11 +300,11 @@ function buildControls(scene) {
     slider(box, 'ior (ηr)', `${m.path}.ior`, m.ior, { min: 1, max: 2.5 });
   });
 
-  const cue = section('Depth cue', root, scene.depth_cue !== null);
+  const cue = section(t('Depth cue'), root, scene.depth_cue !== null);
   const dc = scene.depth_cue ||
              { front: 0, back: Math.max(1, 4 * size), sf: 1, sb: 0, color: [0, 0, 0], radial: false };
   const cueValues = { ...dc };
-  const enabled = checkbox(cue, 'on', 'depth_cue', scene.depth_cue !== null, () => sendCue('full'));
+  const enabled = checkbox(cue, t('on'), 'depth_cue', scene.depth_cue !== null, () => sendCue('full'));
   const sendCue = (kind) => setEdit('depth_cue', enabled.checked
     ? { front: cueValues.front, back: cueValues.back, sf: cueValues.sf, sb: cueValues.sb,
         color: cueValues.color, radial: cueValues.radial }
@@ -323,11 +327,47 @@ function buildControls(scene) {
     if (enabled.checked) sendCue(kind);
   });
 
-  const cam = section('Camera', root, false);
+  const cam = section(t('Camera'), root, false);
   if (scene.camera.type === 'perspective')
-    slider(cam, 'fov y', 'camera.fov_y', scene.camera.fov_y, { min: 5, max: 120 });
-  else slider(cam, 'height', 'camera.height', scene.camera.height, { min: 0.1, max: 10 * size });
+    slider(cam, t('fov y'), 'camera.fov_y', scene.camera.fov_y, { min: 5, max: 120 });
+  else slider(cam, t('height'), 'camera.height', scene.camera.height, { min: 0.1, max: 10 * size });
   markKeyed(scene.animation);
+}
+
+// ---- language ------------------------------------------------------------------------------
+
+// The views' names in the page's language (their values stay the AOVs' names).
+function viewLabels() {
+  const names = { image: t('image'), ambient: t('ambient'), diffuse: t('diffuse'),
+                  specular: t('specular'), reflected: t('reflected'),
+                  transmitted: t('transmitted'), normal: t('normal'), depth: t('depth') };
+  for (const o of $('view').options) o.textContent = names[o.value] || o.value;
+}
+
+// Another language, chosen on the page: every text again in it, the controls rebuilt from the
+// scene as edited (their sections open or closed as they were), the pixel explained again;
+// the address keeps the choice (?lang=) for a reload.
+async function relabel(l) {
+  setLang(l);
+  const address = new URL(location.href);
+  address.searchParams.set('lang', lang());
+  history.replaceState(null, '', address);
+  translatePage();
+  viewLabels();
+  relabelTimeline();
+  const res = await fetch('api/scene', {
+    method: 'POST', headers: { 'Content-Type': 'application/json' },
+    body: JSON.stringify({ overrides: overrides(), ...timeField() }),
+  });
+  if (res.ok) state.now = await res.json();
+  const open = [...$('controls').querySelectorAll('details')].map((d) => d.open);
+  buildControls(state.now);
+  [...$('controls').querySelectorAll('details')].forEach((d, i) => {
+    if (i < open.length) d.open = open[i];
+  });
+  if (state.pixel) await explain(state.pixel.x, state.pixel.y, true);
+  else $('explain').textContent = t('Click a pixel to see its equation with the numbers.');
+  document.body.dataset.lang = lang();
 }
 
 // ---- explain and the row plot ----------------------------------------------------------------
@@ -335,8 +375,8 @@ function buildControls(scene) {
 export async function explain(x, y, fresh) {
   state.pixel = { x, y };
   const full = fullSize();
-  $('pixel').textContent = `(${x}, ${y}) of ${full.width}×${full.height}` +
-    (state.scene.animation ? ` at ${state.time.toFixed(3)} s` : '');
+  $('pixel').textContent = t('({0}, {1}) of {2}×{3}', x, y, full.width, full.height) +
+    (state.scene.animation ? t(' at {0} s', state.time.toFixed(3)) : '');
   const marker = $('marker');
   marker.hidden = false;
   marker.style.left = `${((x + 0.5) / full.width) * 100}%`;
@@ -344,10 +384,10 @@ export async function explain(x, y, fresh) {
   const res = await fetch('api/explain', {
     method: 'POST', headers: { 'Content-Type': 'application/json' },
     body: JSON.stringify({ overrides: [...state.good.entries()], x, y, width: full.width,
-                           height: full.height, ...timeField() }),
+                           height: full.height, lang: lang(), ...timeField() }),
   });
   const answer = await res.json();
-  $('explain').textContent = res.ok ? answer.text : `error: ${answer.message}`;
+  $('explain').textContent = res.ok ? answer.text : t('error: {0}', answer.message);
   document.body.dataset.explained = `${x},${y}`;
   if (fresh || !state.shown?.preview) plotRow(y / full.height);
 }
@@ -371,7 +411,8 @@ function plotRow(v) {
   ctx.strokeStyle = '#444'; ctx.strokeRect(pad, 6, W - pad - 6, H - pad - 6);
   ctx.fillStyle = '#9aa0aa'; ctx.font = '11px sans-serif';
   ctx.fillText('1', 8, 12); ctx.fillText('0', 8, H - pad);
-  ctx.fillText(`luminance along row ${state.pixel ? state.pixel.y : ''} (linear, clamped)`, pad + 4, H - 6);
+  ctx.fillText(t('luminance along row {0} (linear, clamped)', state.pixel ? state.pixel.y : ''),
+               pad + 4, H - 6);
   ctx.strokeStyle = '#6cb4ff'; ctx.beginPath();
   values.forEach((val, i) => {
     const px = pad + (i / Math.max(1, w - 1)) * (W - pad - 6);
@@ -404,7 +445,7 @@ async function downloadPng() {
                  ...timeField() };
   const res = await fetch('api/render', { method: 'POST', body: JSON.stringify(body),
                                           headers: { 'Content-Type': 'application/json' } });
-  if (!res.ok) { $('status').textContent = `error: ${(await res.json()).message}`; return; }
+  if (!res.ok) { $('status').textContent = t('error: {0}', (await res.json()).message); return; }
   save(await res.blob(), `${state.scene.name || 'scene'}${state.view === 'image' ? '' : '.' + state.view}.png`);
 }
 
@@ -412,7 +453,7 @@ async function downloadYaml() {
   const res = await fetch('api/export', { method: 'POST',
     headers: { 'Content-Type': 'application/json' },
     body: JSON.stringify({ overrides: [...state.good.entries()] }) });
-  if (!res.ok) { $('status').textContent = `error: ${(await res.json()).message}`; return; }
+  if (!res.ok) { $('status').textContent = t('error: {0}', (await res.json()).message); return; }
   save(await res.blob(), `${state.scene.name || 'scene'}-edited.yaml`);
 }
 
@@ -422,9 +463,16 @@ async function main() {
   const res = await fetch('api/scene');
   state.scene = await res.json();
   state.now = state.scene;
+  setLang(initialLang(state.scene.language));
+  translatePage();
+  $('explain').textContent = t('Click a pixel to see its equation with the numbers.');
   $('scene-name').textContent = state.scene.name;
   const view = $('view');
   for (const a of state.scene.options.aovs) view.append(new Option(a, a));
+  viewLabels();
+  const chooser = $('lang');
+  chooser.value = lang();
+  chooser.addEventListener('change', () => relabel(chooser.value));
   view.addEventListener('change', () => { state.view = view.value; schedule('full'); });
   $('reset-camera').addEventListener('click', () => {
     state.edits.delete('camera.eye');
@@ -442,6 +490,8 @@ async function main() {
   buildControls(state.scene);
   pointerControls();
   timeline();
+  relabelTimeline();
+  document.body.dataset.lang = lang();
   schedule('full');
 }
 

@@ -6,6 +6,7 @@
 // image, the explain panel and every control apply at the current time (app.js sends it).
 
 import { $, busy, refreshControls, schedule, state } from './app.js';
+import { t } from './i18n.js';
 
 const play = { timer: 0, t0: 0, wall0: 0, frame: -1, shown: [] };
 
@@ -25,8 +26,9 @@ function readout() {
   const rate = state.playing && recent.length > 1
     ? (recent.length - 1) / ((recent[recent.length - 1] - recent[0]) / 1000) : null;
   $('time-readout').textContent =
-    `${state.time.toFixed(3)} s of ${a.duration} s · frame ${k} of ${a.frame_count}` +
-    ` · ${rate === null ? '–' : rate.toFixed(1)} fps shown (scene ${a.fps} fps)`;
+    t('{0} s of {1} s · frame {2} of {3} · {4} fps shown (scene {5} fps)',
+      state.time.toFixed(3), a.duration, k, a.frame_count, rate === null ? '–' : rate.toFixed(1),
+      a.fps);
   state.playedFps = rate;
 }
 
@@ -71,7 +73,7 @@ function start() {
   play.wall0 = performance.now();
   play.frame = -1;
   play.shown = [];
-  $('play').textContent = '❚❚ Pause';
+  $('play').textContent = t('❚❚ Pause');
   $('play').setAttribute('aria-pressed', 'true');
   tick();
 }
@@ -79,7 +81,7 @@ function start() {
 function pause() {
   state.playing = false;
   clearTimeout(play.timer);
-  $('play').textContent = '▶ Play';
+  $('play').textContent = t('▶ Play');
   $('play').setAttribute('aria-pressed', 'false');
   readout();
   schedule('full');  // the full image of the frame it stopped at
@@ -115,6 +117,13 @@ export function timeline() {
   setTime(0);
 }
 
+// The timeline's words again, in the page's language (app.js's language selector).
+export function relabelTimeline() {
+  if (!state.scene.animation) return;
+  $('play').textContent = state.playing ? t('❚❚ Pause') : t('▶ Play');
+  readout();
+}
+
 // The controls of keyed values, marked: an edit replaces the keys with its constant.
 export function markKeyed(animation) {
   for (const path of animation?.paths || []) {
@@ -122,7 +131,7 @@ export function markKeyed(animation) {
       `[data-path="${CSS.escape(path)}"], [data-paths~="${CSS.escape(path)}"]`);
     for (const r of rows) {
       r.classList.add('keyed');
-      r.title = `${path} is keyed: an edit here replaces its keys with the value set`;
+      r.title = t('{0} is keyed: an edit here replaces its keys with the value set', path);
     }
   }
 }

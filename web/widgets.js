@@ -4,6 +4,7 @@
 // the scene through app.js's setEdit, or hands its value to an `onChange`/`onValue` callback.
 
 import { schedule, setEdit, showError } from './app.js';
+import { t } from './i18n.js';
 
 export const fmt = (v) => (Number.isInteger(v) ? String(v)
                    : Math.abs(v) >= 100 ? v.toFixed(0)
@@ -59,7 +60,7 @@ export function slider(parent, label, path, value,
   range.value = toSlider(value);
   box.value = fmt(value);
   range.setAttribute('aria-label', label);
-  box.setAttribute('aria-label', `${label} value`);
+  box.setAttribute('aria-label', t('{0} value', label));
   range.addEventListener('input', () => {
     const v = Number(fmt(fromSlider(Number(range.value))));
     box.value = v;
@@ -69,7 +70,7 @@ export function slider(parent, label, path, value,
   box.addEventListener('change', () => {
     const v = Number(box.value);
     if (box.value.trim() === '' || !Number.isFinite(v)) {
-      showError(path, 'not a number');
+      showError(path, t('not a number'));
       return;
     }
     range.value = toSlider(v);

@@ -132,9 +132,10 @@ class SceneDocument {
     Rendering render(const RenderSettings& settings = {}) const;
     /// Pixel (x, y) explained as `illum explain` prints it, of an image of the scene's output
     /// size or of `width` × `height` (as rendered with those), at `time` seconds (absent: 0;
-    /// as RenderSettings::time).
+    /// as RenderSettings::time), in `language`: "en" or "pt" (European Portuguese; else Error).
     std::string explainText(int x, int y, std::optional<int> width = {},
-                            std::optional<int> height = {}, std::optional<double> time = {}) const;
+                            std::optional<int> height = {}, std::optional<double> time = {},
+                            const std::string& language = "en") const;
     /// The same as `illum explain --json`.
     std::string explainJson(int x, int y, std::optional<int> width = {},
                             std::optional<int> height = {}, std::optional<double> time = {}) const;

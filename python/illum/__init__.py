@@ -151,9 +151,11 @@ class Scene:
         return _json.loads(self._doc.explain_json(x, y, width, height,
                                                   None if time is None else float(time)))
 
-    def explain_text(self, x, y, width=None, height=None, time=None):
-        """Pixel (x, y) explained in the lecture's notation, as `illum explain` prints it."""
-        return self._doc.explain_text(x, y, width, height, None if time is None else float(time))
+    def explain_text(self, x, y, width=None, height=None, time=None, lang="en"):
+        """Pixel (x, y) explained in the lecture's notation, as `illum explain` prints it, in
+        `lang`: "en" or "pt" (European Portuguese)."""
+        return self._doc.explain_text(x, y, width, height, None if time is None else float(time),
+                                      lang)
 
 
 # `illum eval` flags as probe-file keys.

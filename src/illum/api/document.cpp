@@ -3,10 +3,12 @@
 // the explanations.
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <mutex>
 
+#include "illum/i18n/catalog.h"
 #include "illum/illum.h"
 #include "illum/io/animated_scene.h"
 #include "illum/io/obj_scene.h"
@@ -204,10 +206,14 @@ Rendering SceneDocument::render(const RenderSettings& settings) const {
 }
 
 std::string SceneDocument::explainText(int x, int y, std::optional<int> width,
-                                       std::optional<int> height,
-                                       std::optional<double> time) const {
+                                       std::optional<int> height, std::optional<double> time,
+                                       const std::string& language) const {
+    const std::optional<i18n::Lang> lang = enumFromName<i18n::Lang>(language);
+    if (!lang)
+        throw Error(fmt::format("unknown language '{}' (expected {})", language,
+                                fmt::join(namesOf<i18n::Lang>(), ", ")));
     const std::shared_ptr<const Scene> scene = state_->at(time.value_or(0.0));
-    return explanationText(scene->description(), explainPixel(*scene, x, y, width, height));
+    return explanationText(scene->description(), explainPixel(*scene, x, y, width, height), *lang);
 }
 
 std::string SceneDocument::explainJson(int x, int y, std::optional<int> width,

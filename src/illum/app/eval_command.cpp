@@ -73,6 +73,7 @@ CLI::App* addEvalCommand(CLI::App& app, EvalFlags& f) {
                     "With --plot: animate the SVG (SMIL): a line at the current t and a dot on "
                     "each curve, t from 0 to 1 in S seconds, each sample a frame of S/(samples-1) "
                     "s, looping in step with a WebP of as many frames");
+    addLangFlag(*cmd, f.lang);
     return cmd;
 }
 
@@ -276,28 +277,32 @@ std::string attenuationFormula(const Light& light) {
     return fmt::format("{} ({})", formula, nameOf(light.attenuation));
 }
 
-std::string pointTitle(const ProbePoint& p, std::size_t index) {
-    return p.name.empty() ? fmt::format("point {}", index + 1) : fmt::format("point {}", p.name);
+using i18n::Lang;
+
+std::string pointTitle(Lang lang, const ProbePoint& p, std::size_t index) {
+    return p.name.empty() ? i18n::tr(lang, "point {0}", index + 1)
+                          : i18n::tr(lang, "point {0}", p.name);
 }
 
-void printTable(const Probe& probe, const std::vector<PointResult>& results) {
+void printTable(Lang lang, const Probe& probe, const std::vector<PointResult>& results) {
     const bool blinn = probe.options.specularModel == SpecularModel::blinn;
     for (std::size_t i = 0; i < results.size(); ++i) {
         const PointResult& r = results[i];
-        fmt::print("{} {}   N = {}   V = {}\n", pointTitle(r.point, i),
+        fmt::print("{} {}   N = {}   V = {}\n", pointTitle(lang, r.point, i),
                    vec(r.point.surface.position), vec(r.point.surface.normal),
                    vec(r.breakdown.toViewer));
         fmt::print("  {:<40}{:>12}{:>12}{:>12}\n", "", "R", "G", "B");
-        fmt::print("  {:<40}{}\n", "ambient   ka*Ia*Od", channels(r.breakdown.ambient));
+        fmt::print("  {:<40}{}\n", i18n::text(lang, "ambient   ka*Ia*Od"),
+                   channels(r.breakdown.ambient));
         for (std::size_t j = 0; j < r.lights.size(); ++j) {
             const Light& light = probe.lights[j];
             const LightTerms& t = r.lights[j];
             if (light.type == LightType::directional) {
-                fmt::print("  light {}: {}, travelling along {}\n", j + 1, nameOf(light.type),
-                           vec(light.direction));
+                fmt::print("{}\n", i18n::tr(lang, "  light {0}: {1}, travelling along {2}", j + 1,
+                                            nameOf(light.type), vec(light.direction)));
             } else {
-                fmt::print("  light {}: {} at {}\n", j + 1, nameOf(light.type),
-                           vec(light.position));
+                fmt::print("{}\n", i18n::tr(lang, "  light {0}: {1} at {2}", j + 1,
+                                            nameOf(light.type), vec(light.position)));
             }
             fmt::print("    d = {}   f_att = {} = {}\n",
                        std::isfinite(t.distance) ? num(t.distance) : std::string("inf"),
@@ -306,26 +311,29 @@ void printTable(const Probe& probe, const std::vector<PointResult>& results) {
                        vec(t.halfway));
             fmt::print("    N.L = {}   R.V = {}   N.H = {}\n", num(t.nDotL), num(t.rDotV),
                        num(t.nDotH));
-            fmt::print("    {:<38}{}\n", "diffuse  f_att*Ip*kd*Od*(N.L)", channels(t.diffuse));
-            fmt::print(
-                "    {:<38}{}\n",
-                blinn ? "specular f_att*Ip*ks*Os*(N.H)^n" : "specular f_att*Ip*ks*Os*(R.V)^n",
-                channels(t.specular));
+            fmt::print("    {:<38}{}\n", i18n::text(lang, "diffuse  f_att*Ip*kd*Od*(N.L)"),
+                       channels(t.diffuse));
+            fmt::print("    {:<38}{}\n",
+                       blinn ? i18n::text(lang, "specular f_att*Ip*ks*Os*(N.H)^n")
+                             : i18n::text(lang, "specular f_att*Ip*ks*Os*(R.V)^n"),
+                       channels(t.specular));
         }
-        fmt::print("  {:<40}{}\n\n", "I = ambient + sum(diffuse + specular)",
+        fmt::print("  {:<40}{}\n\n", i18n::text(lang, "I = ambient + sum(diffuse + specular)"),
                    channels(r.breakdown.total));
     }
 }
 
-Plot sweepPlot(const Probe& probe, const SweepResult& result) {
+Plot sweepPlot(Lang lang, const Probe& probe, const SweepResult& result) {
     Plot plot;
-    plot.title = "I at each point as the light and the viewer move";
-    plot.xLabel = "t  (light P_L0 -> P_L1, viewer P_V0 -> P_V1, at the same speed)";
+    plot.lang = lang;
+    plot.title = i18n::text(lang, "I at each point as the light and the viewer move");
+    plot.xLabel =
+        i18n::text(lang, "t  (light P_L0 -> P_L1, viewer P_V0 -> P_V1, at the same speed)");
     plot.yLabel = "I";
     for (std::size_t i = 0; i < probe.points.size(); ++i) {
         PlotSeries s;
-        s.label =
-            probe.points[i].name.empty() ? fmt::format("point {}", i + 1) : probe.points[i].name;
+        s.label = probe.points[i].name.empty() ? i18n::tr(lang, "point {0}", i + 1)
+                                               : probe.points[i].name;
         for (const SweepSample& sample : result.samples) {
             const Rgb& c = sample.points[i].breakdown.total;
             s.x.push_back(sample.t);
@@ -337,13 +345,17 @@ Plot sweepPlot(const Probe& probe, const SweepResult& result) {
     return plot;
 }
 
-void printSweepTable(const Probe& probe, const SweepResult& result) {
+void printSweepTable(Lang lang, const Probe& probe, const SweepResult& result) {
     const Sweep& sweep = *probe.sweep;
-    fmt::print("sweep: {} samples, t from 0 to 1", sweep.samples);
-    if (sweep.light) fmt::print("; light {} -> {}", vec(sweep.light->from), vec(sweep.light->to));
+    fmt::print("{}", i18n::tr(lang, "sweep: {0} samples, t from 0 to 1", sweep.samples));
+    if (sweep.light)
+        fmt::print("{}", i18n::tr(lang, "; light {0} -> {1}", vec(sweep.light->from),
+                                  vec(sweep.light->to)));
     if (sweep.viewer)
-        fmt::print("; viewer {} -> {}", vec(sweep.viewer->from), vec(sweep.viewer->to));
-    fmt::print("\n\n{:>6}  {:<28}{:<28}", "t", "light", "viewer");
+        fmt::print("{}", i18n::tr(lang, "; viewer {0} -> {1}", vec(sweep.viewer->from),
+                                  vec(sweep.viewer->to)));
+    fmt::print("\n\n{:>6}  {:<28}{:<28}", "t", i18n::text(lang, "light"),
+               i18n::text(lang, "viewer"));
     for (std::size_t i = 0; i < probe.points.size(); ++i)
         fmt::print(
             "{:>14}",
@@ -356,24 +368,26 @@ void printSweepTable(const Probe& probe, const SweepResult& result) {
         fmt::print("\n");
     }
     const SweepFindings found = sweepFindings(result);
-    fmt::print("\ngreatest intensity (by the sum of R, G, B):\n");
+    fmt::print("\n{}\n", i18n::text(lang, "greatest intensity (by the sum of R, G, B):"));
     for (const SweepMaximum& m : result.maxima) {
         const SweepSample& s = result.samples[m.sample];
         const PointResult& r = s.points[m.point];
-        fmt::print("  {}: I = {} at t = {} (light {}, viewer {})",
-                   pointTitle(probe.points[m.point], m.point), intensity(m.intensity), num(m.t),
-                   vec(s.light), vec(s.viewer));
-        if (!r.lights.empty()) fmt::print(", where N.L = {}", num(r.lights[0].nDotL));
+        fmt::print("{}", i18n::tr(lang, "  {0}: I = {1} at t = {2} (light {3}, viewer {4})",
+                                  pointTitle(lang, probe.points[m.point], m.point),
+                                  intensity(m.intensity), num(m.t), vec(s.light), vec(s.viewer)));
+        if (!r.lights.empty())
+            fmt::print("{}", i18n::tr(lang, ", where N.L = {0}", num(r.lights[0].nDotL)));
         fmt::print("\n");
         if (found.specularZero[m.point])
-            fmt::print(
-                "    the specular term is 0 at every sample (ks*Os = 0 or no highlight), "
-                "so V does not enter I: the viewer's position does not matter\n");
+            fmt::print("{}\n", i18n::text(lang,
+                                          "    the specular term is 0 at every sample (ks*Os = 0 "
+                                          "or no highlight), so V does not enter I: the viewer's "
+                                          "position does not matter"));
     }
-    fmt::print("at t = 0, brightest first:");
+    fmt::print("{}", i18n::text(lang, "at t = 0, brightest first:"));
     for (std::size_t k = 0; k < found.startOrder.size(); ++k) {
         const std::size_t i = found.startOrder[k];
-        fmt::print("{} {} (I = {})", k ? "," : "", pointTitle(probe.points[i], i),
+        fmt::print("{} {} (I = {})", k ? "," : "", pointTitle(lang, probe.points[i], i),
                    intensity(result.samples.front().points[i].breakdown.total));
     }
     fmt::print("\n");
@@ -401,11 +415,12 @@ int runEval(const EvalFlags& f) {
         return f.probeFile.empty() ? kExitUsage : kExitBadInput;
     }
 
+    const i18n::Lang lang = langOf(f.lang);
     if (probe.sweep) {
         const SweepResult result = evaluateSweep(probe);
         if (!f.plot.empty()) {
             try {
-                Plot plot = sweepPlot(probe, result);
+                Plot plot = sweepPlot(lang, probe, result);
                 // Checked in applyFlags: in [kMinPlotSeconds, kMaxPlotSeconds].
                 if (!f.plotSeconds.empty())
                     plot.animationSeconds = parseNumber(f.plotSeconds, "--plot-seconds");
@@ -418,14 +433,14 @@ int runEval(const EvalFlags& f) {
         if (f.json) {
             fmt::print("{}\n", dumpJson(sweepFindingsJson(result)));
         } else {
-            printSweepTable(probe, result);
+            printSweepTable(lang, probe, result);
         }
     } else {
         const std::vector<PointResult> results = evaluate(probe);
         if (f.json) {
             fmt::print("{}\n", dumpJson(evaluationJson(results)));
         } else {
-            printTable(probe, results);
+            printTable(lang, probe, results);
         }
     }
     return kExitOk;

@@ -29,6 +29,7 @@ struct EvalFlags {
     bool json = false;
     std::string plot;         ///< an SVG of I against t, for sweeps
     std::string plotSeconds;  ///< animate the plot: t from 0 to 1 in this many seconds
+    std::string lang;         ///< --lang: "en", "pt" or "" (the environment's)
 };
 
 /// Adds the `eval` subcommand to `app`, storing into `flags`.

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "illum/app/exit_codes.h"
+#include "illum/app/flag_values.h"
 #include "illum/app/scene_loading.h"
 #include "illum/output/breakdown_json.h"
 #include "illum/output/explain_format.h"
@@ -30,6 +31,7 @@ CLI::App* addExplainCommand(CLI::App& app, ExplainFlags& f) {
     addTimeFlag(*cmd, f.scene);
     cmd->add_option("--pixel", f.pixel, "Pixel X,Y (x from the left, y from the top)")->required();
     cmd->add_flag("--json", f.json, "Print JSON instead of text");
+    addLangFlag(*cmd, f.lang);
     return cmd;
 }
 
@@ -70,7 +72,7 @@ int runExplain(const ExplainFlags& f) {
         if (f.json) {
             fmt::print("{}\n", dumpJson(explanationJson(scene.description(), e)));
         } else {
-            fmt::print("{}", explanationText(scene.description(), e));
+            fmt::print("{}", explanationText(scene.description(), e, langOf(f.lang)));
         }
     } catch (const Error& e) {
         fmt::print(stderr, "illum explain: {}\n", e.what());

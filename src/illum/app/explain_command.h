@@ -13,6 +13,7 @@ struct ExplainFlags {
     SceneFlags scene;
     std::string pixel;  ///< "X,Y"
     bool json = false;
+    std::string lang;  ///< --lang: "en", "pt" or "" (the environment's)
 };
 
 CLI::App* addExplainCommand(CLI::App& app, ExplainFlags& flags);

@@ -63,4 +63,17 @@ std::pair<Vec3, Vec3> parseVec3Range(std::string_view text, const std::string& f
     return {parseVec3(ends[0], flag), parseVec3(ends[1], flag)};
 }
 
+CLI::Option* addLangFlag(CLI::App& cmd, std::string& lang) {
+    return cmd
+        .add_option("--lang", lang,
+                    "Language of the text: en or pt (European Portuguese); default from "
+                    "LANGUAGE, LC_ALL, LC_MESSAGES or LANG, else en")
+        ->check(CLI::IsMember(namesOf<i18n::Lang>()));
+}
+
+i18n::Lang langOf(const std::string& lang) {
+    if (lang.empty()) return i18n::langFromEnvironment();
+    return enumFromName<i18n::Lang>(lang).value_or(i18n::Lang::en);  // checked by the flag
+}
+
 }  // namespace illum::app

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "illum/app/exit_codes.h"
+#include "illum/i18n/catalog.h"
 #include "illum/serve/server.h"
 
 namespace illum::app {
@@ -37,6 +38,10 @@ CLI::App* addServeCommand(CLI::App& app, ServeFlags& f) {
     cmd->add_option("--max-size", f.maxSize, "The largest width or height the page may ask for")
         ->capture_default_str()
         ->check(CLI::Range(16, 16384));
+    cmd->add_option("--lang", f.lang,
+                    "The page's language, en or pt (European Portuguese), where its address "
+                    "names none (?lang=); default: the browser's")
+        ->check(CLI::IsMember(namesOf<i18n::Lang>()));
     return cmd;
 }
 
@@ -85,6 +90,7 @@ int runServe(const ServeFlags& f) {
     options.host = f.host;
     options.port = f.port;
     options.limits.maxSide = f.maxSize;
+    options.language = f.lang;
     ViewerServer server(std::move(*doc), options);
     int port = 0;
     try {

@@ -16,6 +16,7 @@ struct ServeFlags {
     std::string host = "127.0.0.1";
     int port = 8080;
     int maxSize = 4096;
+    std::string lang;  ///< --lang: the page's language where its address names none
 };
 
 CLI::App* addServeCommand(CLI::App& app, ServeFlags& flags);

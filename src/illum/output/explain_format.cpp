@@ -33,14 +33,17 @@ std::string vec(const Vec3& v) { return fmt::format("({}, {}, {})", num(v.x), nu
 
 const char* kChannel[3] = {"R", "G", "B"};
 
+using i18n::Lang;
+
 // "f_att = <formula> = <numbers> = <value>" for one light.
-std::string attenuationLine(const Light& light, const LightTerms& t) {
-    if (light.type == LightType::directional) return "f_att = 1 (a directional light)";
+std::string attenuationLine(Lang lang, const Light& light, const LightTerms& t) {
+    if (light.type == LightType::directional)
+        return std::string(i18n::text(lang, "f_att = 1 (a directional light)"));
     const double d = t.distance;
     std::string s;
     switch (light.attenuation) {
         case AttenuationMode::none:
-            s = "f_att = 1 (attenuation none)";
+            s = i18n::text(lang, "f_att = 1 (attenuation none)");
             break;
         case AttenuationMode::linear:
             s = fmt::format("f_att = 1/d = 1/{}", num(d));
@@ -55,90 +58,114 @@ std::string attenuationLine(const Light& light, const LightTerms& t) {
             break;
     }
     if (light.type == LightType::spot)
-        s += fmt::format(" · spot {} (max(−L·S, 0)^{}, cut-off {}°)", num(t.spot),
-                         num(light.spotExponent), num(light.cutoffDegrees));
+        s += i18n::tr(lang, " · spot {0} (max(−L·S, 0)^{1}, cut-off {2}°)", num(t.spot),
+                      num(light.spotExponent), num(light.cutoffDegrees));
     return s + " = " + num(t.attenuation);
 }
 
 // The closing lines: the renderer's linear value and its 8-bit code in the scene's encoding.
-std::string finalLines(const SceneDescription& d, const PixelExplanation& e) {
-    return fmt::format("final (linear, as rendered) = {}\n8-bit ({}) = ({}, {}, {})\n",
-                       vec(e.final), nameOf(d.output.encoding), e.final8[0], e.final8[1],
-                       e.final8[2]);
+std::string finalLines(Lang lang, const SceneDescription& d, const PixelExplanation& e) {
+    return i18n::tr(lang, "final (linear, as rendered) = {0}", vec(e.final)) + "\n" +
+           i18n::tr(lang, "8-bit ({0}) = ({1}, {2}, {3})", nameOf(d.output.encoding), e.final8[0],
+                    e.final8[1], e.final8[2]) +
+           "\n";
 }
 
-void printSecondary(std::string& out, const SceneDescription& d, const PixelExplanation& e,
-                    const Material& m);
+// The names of the three terms, as the formulas below write them.
+struct TermNames {
+    std::string_view ambient, diffuse, specular;
+};
 
-void printText(std::string& out, const SceneDescription& d, const PixelExplanation& e) {
-    out += fmt::format("pixel ({}, {}) of {}x{}: centre ray from {} along {}\n", e.x, e.y, e.width,
-                       e.height, vec(e.ray.origin), vec(e.ray.direction));
+TermNames termNames(Lang lang) {
+    return {i18n::text(lang, "ambient"), i18n::text(lang, "diffuse"), i18n::text(lang, "specular")};
+}
+
+void printSecondary(std::string& out, Lang lang, const SceneDescription& d,
+                    const PixelExplanation& e, const Material& m);
+
+void printText(std::string& out, Lang lang, const SceneDescription& d, const PixelExplanation& e) {
+    const TermNames w = termNames(lang);
+    const std::string_view off = i18n::text(lang, "   (off: model.terms)");
+    out += i18n::tr(lang, "pixel ({0}, {1}) of {2}x{3}: centre ray from {4} along {5}", e.x, e.y,
+                    e.width, e.height, vec(e.ray.origin), vec(e.ray.direction)) +
+           "\n";
     if (!e.hit) {
         if (d.depthCue)
-            out += fmt::format(
-                "no hit: the ray leaves the scene; with depth cueing it gets the "
-                "atmosphere's colour Idc = {}\n",
-                vec(d.depthCue->color));
+            out += i18n::tr(lang,
+                            "no hit: the ray leaves the scene; with depth cueing it gets the "
+                            "atmosphere's colour Idc = {0}",
+                            vec(d.depthCue->color)) +
+                   "\n";
         else
-            out += fmt::format("no hit: the ray leaves the scene and gets the background {}\n",
-                               vec(d.background));
-        out += finalLines(d, e);
+            out += i18n::tr(lang, "no hit: the ray leaves the scene and gets the background {0}",
+                            vec(d.background)) +
+                   "\n";
+        out += finalLines(lang, d, e);
         return;
     }
     const ObjectDescription& o = d.objects[e.object];
     const Material& m = d.materials[e.material];
-    out += fmt::format("hit: object {} ({}, {}:{}), material '{}', at distance t = {}\n", e.object,
-                       nameOf(o.type), o.where.line, o.where.column, d.materialNames[e.material],
-                       num(e.distance));
+    out += i18n::tr(lang, "hit: object {0} ({1}, {2}:{3}), material '{4}', at distance t = {5}",
+                    e.object, nameOf(o.type), o.where.line, o.where.column,
+                    d.materialNames[e.material], num(e.distance)) +
+           "\n";
     if (e.isMesh) {
-        out += fmt::format("  mesh triangle, {} shading, barycentric weights ({}, {}, {})\n",
-                           std::string(nameOf(e.shading)), num(e.barycentric[0]),
-                           num(e.barycentric[1]), num(e.barycentric[2]));
+        out += i18n::tr(lang, "  mesh triangle, {0} shading, barycentric weights ({1}, {2}, {3})",
+                        nameOf(e.shading), num(e.barycentric[0]), num(e.barycentric[1]),
+                        num(e.barycentric[2])) +
+               "\n";
         if (e.shading == ShadingMode::flat)
             out += fmt::format(
-                "  flat: the face is shaded once, at its centroid, with its face normal\n");
+                "{}\n",
+                i18n::text(
+                    lang,
+                    "  flat: the face is shaded once, at its centroid, with its face normal"));
         if (e.shading == ShadingMode::phong)
-            out += fmt::format("  phong: N interpolated from the vertex normals\n");
+            out += fmt::format("{}\n",
+                               i18n::text(lang, "  phong: N interpolated from the vertex normals"));
     }
     out += fmt::format("  P = {}   N = {}   V = {}\n", vec(e.surface.position),
                        vec(e.surface.normal), vec(e.breakdown.toViewer));
     const SurfaceFactors& f = e.factors;
     const bool mapped = f.ambient != Rgb(1.0) || f.diffuse != Rgb(1.0) || f.specular != Rgb(1.0);
+    const bool emits = e.breakdown.emission != Rgb(0.0);
     if (e.isMesh && e.shading == ShadingMode::gouraud) {
-        out += fmt::format(
-            "gouraud: the model was evaluated at the triangle's three vertices (once per frame) "
-            "and the terms are interpolated with the weights above:\n");
+        out += fmt::format("{}\n", i18n::text(lang,
+                                              "gouraud: the model was evaluated at the triangle's "
+                                              "three vertices (once per frame) and the terms are "
+                                              "interpolated with the weights above:"));
         out +=
-            fmt::format("  ambient = {}   diffuse = {}   specular = {}\n", vec(e.breakdown.ambient),
-                        vec(e.breakdown.diffuse), vec(e.breakdown.specular));
+            fmt::format("  {} = {}   {} = {}   {} = {}\n", w.ambient, vec(e.breakdown.ambient),
+                        w.diffuse, vec(e.breakdown.diffuse), w.specular, vec(e.breakdown.specular));
         if (mapped)
-            out +=
-                fmt::format("  (material maps applied: ambient ×{}, diffuse ×{}, specular ×{})\n",
-                            vec(f.ambient), vec(f.diffuse), vec(f.specular));
-        if (e.breakdown.emission != Rgb(0.0))
-            out += fmt::format("emission Ke = {}\n", vec(e.breakdown.emission));
-        out += fmt::format("I = ambient + diffuse + specular{} = {}\n",
-                           e.breakdown.emission != Rgb(0.0) ? " + Ke" : "", vec(e.breakdown.total));
-        printSecondary(out, d, e, m);
+            out += i18n::tr(lang,
+                            "  (material maps applied: ambient ×{0}, diffuse ×{1}, specular ×{2})",
+                            vec(f.ambient), vec(f.diffuse), vec(f.specular)) +
+                   "\n";
+        if (emits) out += i18n::tr(lang, "emission Ke = {0}", vec(e.breakdown.emission)) + "\n";
+        out += fmt::format("I = {} + {} + {}{} = {}\n", w.ambient, w.diffuse, w.specular,
+                           emits ? " + Ke" : "", vec(e.breakdown.total));
+        printSecondary(out, lang, d, e, m);
         return;
     }
-    out += fmt::format("ambient = ka·Ia·Od{}\n", d.model.ambient ? "" : "   (off: model.terms)");
+    out += fmt::format("{} = ka·Ia·Od{}\n", w.ambient, d.model.ambient ? "" : off);
     for (int c = 0; c < 3; ++c)
-        out += fmt::format("  ambient_{} = {}·{}·{} = {}\n", kChannel[c], num(m.ambient[c]),
+        out += fmt::format("  {}_{} = {}·{}·{} = {}\n", w.ambient, kChannel[c], num(m.ambient[c]),
                            num(d.ambient[c]), num(m.diffuseColor[c]), num(e.breakdown.ambient[c]));
     const bool blinn = d.model.specularModel == SpecularModel::blinn;
     for (std::size_t i = 0; i < d.lights.size(); ++i) {
         const Light& light = d.lights[i];
         const LightTerms& t = e.lights[i];
         if (light.type == LightType::directional)
-            out += fmt::format("light {} ({}, travelling along {}):\n", i + 1,
-                               std::string(nameOf(light.type)), vec(light.direction));
+            out += i18n::tr(lang, "light {0} ({1}, travelling along {2}):", i + 1,
+                            nameOf(light.type), vec(light.direction)) +
+                   "\n";
         else
-            out += fmt::format("light {} ({} at {}, attenuation {}):\n", i + 1,
-                               std::string(nameOf(light.type)), vec(light.position),
-                               std::string(nameOf(light.attenuation)));
+            out += i18n::tr(lang, "light {0} ({1} at {2}, attenuation {3}):", i + 1,
+                            nameOf(light.type), vec(light.position), nameOf(light.attenuation)) +
+                   "\n";
         out += fmt::format("  L = {}   d = {}\n", vec(t.toLight), num(t.distance));
-        out += fmt::format("  {}\n", attenuationLine(light, t));
+        out += fmt::format("  {}\n", attenuationLine(lang, light, t));
         out += fmt::format("  R = 2N(N·L) − L = {}   H = (L + V)/|L + V| = {}\n", vec(t.reflected),
                            vec(t.halfway));
         out += fmt::format("  N·L = {}   R·V = {}   N·H = {}\n", num(t.nDotL), num(t.rDotV),
@@ -148,100 +175,118 @@ void printText(std::string& out, const SceneDescription& d, const PixelExplanati
         const double vis = visRgb.r;
         if (d.shadows) {
             if (visRgb == Rgb(1.0))
-                out += fmt::format("  shadow ray: the light is visible (×1)\n");
+                out += fmt::format("{}\n",
+                                   i18n::text(lang, "  shadow ray: the light is visible (×1)"));
             else if (visRgb == Rgb(0.0))
-                out += fmt::format("  shadow ray: blocked, the light is hidden (×0)\n");
-            else
                 out += fmt::format(
-                    "  shadow ray: through transparent surfaces, kt·Tc on the way: ×{}\n",
-                    grey ? num(vis) : vec(visRgb));
+                    "{}\n", i18n::text(lang, "  shadow ray: blocked, the light is hidden (×0)"));
+            else
+                out += i18n::tr(lang,
+                                "  shadow ray: through transparent surfaces, kt·Tc on the way: "
+                                "×{0}",
+                                grey ? num(vis) : vec(visRgb)) +
+                       "\n";
         }
         if (t.nDotL <= 0.0) {
-            out += fmt::format(
-                "  N·L ≤ 0: the light is behind the surface, no diffuse and no specular "
-                "term\n");
+            out += fmt::format("{}\n", i18n::text(lang,
+                                                  "  N·L ≤ 0: the light is behind the surface, no "
+                                                  "diffuse and no specular term"));
             continue;
         }
         std::string shadowFactor;
         if (d.shadows) shadowFactor = fmt::format("{}·", num(vis));
         const char* visName = d.shadows ? "vis·" : "";
         for (int c = 0; c < 3; ++c)
-            out += fmt::format("  diffuse_{} = f_att·Ip·{}kd·Od·(N·L) = {}·{}·{}{}·{}·{} = {}{}\n",
-                               kChannel[c], visName, num(t.attenuation), num(light.intensity[c]),
+            out += fmt::format("  {}_{} = f_att·Ip·{}kd·Od·(N·L) = {}·{}·{}{}·{}·{} = {}{}\n",
+                               w.diffuse, kChannel[c], visName, num(t.attenuation),
+                               num(light.intensity[c]),
                                d.shadows ? fmt::format("{}·", num(visRgb[c])) : shadowFactor,
                                num(m.diffuse[c]), num(m.diffuseColor[c]), num(t.nDotL),
-                               num(t.diffuse[c]), d.model.diffuse ? "" : "   (off: model.terms)");
+                               num(t.diffuse[c]), d.model.diffuse ? "" : off);
         const double cosAlpha = std::max(blinn ? t.nDotH : t.rDotV, 0.0);
         for (int c = 0; c < 3; ++c)
             out += fmt::format(
-                "  specular_{} = f_att·Ip·{}ks·Os·max({}, 0)^n = {}·{}·{}{}·{}·{}^{} = {}{}\n",
-                kChannel[c], visName, blinn ? "N·H" : "R·V", num(t.attenuation),
+                "  {}_{} = f_att·Ip·{}ks·Os·max({}, 0)^n = {}·{}·{}{}·{}·{}^{} = {}{}\n",
+                w.specular, kChannel[c], visName, blinn ? "N·H" : "R·V", num(t.attenuation),
                 num(light.intensity[c]),
                 d.shadows ? fmt::format("{}·", num(visRgb[c])) : shadowFactor,
                 m.specularWeight == SpecularWeight::schlick
                     ? fmt::format("W({})", num(m.specular[c]))
                     : num(m.specular[c]),
                 num(m.specularColor[c]), num(cosAlpha), num(m.shininess[c]), num(t.specular[c]),
-                d.model.specular ? "" : "   (off: model.terms)");
+                d.model.specular ? "" : off);
     }
     if (m.specularWeight == SpecularWeight::schlick)
         out += fmt::format(
-            "  (specular_weight schlick: W(ks) = ks + (1 − ks)(1 − N·L)^5 replaces ks)\n");
+            "{}\n",
+            i18n::text(
+                lang, "  (specular_weight schlick: W(ks) = ks + (1 − ks)(1 − N·L)^5 replaces ks)"));
     if (mapped)
-        out += fmt::format(
-            "material maps at uv: ambient ×{}, diffuse ×{}, specular ×{} (applied to the terms "
-            "above): ambient {} diffuse {} specular {}\n",
-            vec(f.ambient), vec(f.diffuse), vec(f.specular), vec(e.breakdown.ambient),
-            vec(e.breakdown.diffuse), vec(e.breakdown.specular));
-    if (e.breakdown.emission != Rgb(0.0))
-        out += fmt::format("emission Ke = {}\n", vec(e.breakdown.emission));
-    out += fmt::format("I = ambient + Σ(diffuse + specular){} = {}\n",
-                       e.breakdown.emission != Rgb(0.0) ? " + Ke" : "", vec(e.breakdown.total));
-    printSecondary(out, d, e, m);
+        out += i18n::tr(lang,
+                        "material maps at uv: ambient ×{0}, diffuse ×{1}, specular ×{2} (applied "
+                        "to the terms above): ambient {3} diffuse {4} specular {5}",
+                        vec(f.ambient), vec(f.diffuse), vec(f.specular), vec(e.breakdown.ambient),
+                        vec(e.breakdown.diffuse), vec(e.breakdown.specular)) +
+               "\n";
+    if (emits) out += i18n::tr(lang, "emission Ke = {0}", vec(e.breakdown.emission)) + "\n";
+    out += fmt::format("I = {} + Σ({} + {}){} = {}\n", w.ambient, w.diffuse, w.specular,
+                       emits ? " + Ke" : "", vec(e.breakdown.total));
+    printSecondary(out, lang, d, e, m);
 }
 
-void printSecondary(std::string& out, const SceneDescription& d, const PixelExplanation& e,
-                    const Material& m) {
+void printSecondary(std::string& out, Lang lang, const SceneDescription& d,
+                    const PixelExplanation& e, const Material& m) {
     if (!e.secondary) {
-        out +=
-            fmt::format("reflected = 0, transmitted = 0 (no secondary rays: {})\n",
-                        d.maxDepth < 1 ? "model.max_depth is 0" : "the material has no kr or kt");
+        out += i18n::tr(lang, "reflected = 0, transmitted = 0 (no secondary rays: {0})",
+                        d.maxDepth < 1 ? i18n::text(lang, "model.max_depth is 0")
+                                       : i18n::text(lang, "the material has no kr or kt")) +
+               "\n";
     } else {
         const bool schlick = m.fresnel == FresnelMode::schlick;
         const Rgb weight =
             secondaryWeights(m, e.totalInternalReflection, schlick ? 1.0 : 0.0).reflected;
-        out += fmt::format("reflected (ray of depth 1 along {}): {}·I(reflected) = {}{}\n",
-                           vec(e.reflectedDirection),
-                           e.totalInternalReflection ? "(kr + kt)"
-                           : schlick                 ? "(kr + kt)·F(θ) [fresnel: schlick]"
-                                                     : "kr",
-                           vec(e.reflected), weight == Rgb(0.0) ? "   (kr = 0: not traced)" : "");
+        out += i18n::tr(lang, "reflected (ray of depth 1 along {0}): {1}·I(reflected) = {2}{3}",
+                        vec(e.reflectedDirection),
+                        e.totalInternalReflection ? "(kr + kt)"
+                        : schlick                 ? "(kr + kt)·F(θ) [fresnel: schlick]"
+                                                  : "kr",
+                        vec(e.reflected),
+                        weight == Rgb(0.0) ? i18n::text(lang, "   (kr = 0: not traced)") : "") +
+               "\n";
+        const std::string_view side = e.entering ? i18n::text(lang, "entering the object")
+                                                 : i18n::text(lang, "leaving the object");
         if (m.transmission == Rgb(0.0)) {
-            out += fmt::format("transmitted = 0 (kt = 0)\n");
+            out += fmt::format("{}\n", i18n::text(lang, "transmitted = 0 (kt = 0)"));
         } else if (e.totalInternalReflection) {
-            out += fmt::format(
-                "transmitted = 0: total internal reflection ({} the object, η = ηi/ηr = {}: "
-                "1 − η²(1 − c²) < 0), kt goes to the reflected ray\n",
-                e.entering ? "entering" : "leaving", num(e.eta));
+            out += i18n::tr(lang,
+                            "transmitted = 0: total internal reflection ({0}, η = ηi/ηr = {1}: "
+                            "1 − η²(1 − c²) < 0), kt goes to the reflected ray",
+                            side, num(e.eta)) +
+                   "\n";
         } else {
-            out += fmt::format(
-                "transmitted (ray of depth 1, {} the object, η = ηi/ηr = {}, T = ηD + (ηc − "
-                "sqrt(1 − η²(1 − c²)))N = {}): {}·I(transmitted) = {}\n",
-                e.entering ? "entering" : "leaving", num(e.eta), vec(e.transmittedDirection),
-                m.fresnel == FresnelMode::schlick ? "kt·(1 − F(θ))·Tc" : "kt·Tc",
-                vec(e.transmitted));
+            out += i18n::tr(lang,
+                            "transmitted (ray of depth 1, {0}, η = ηi/ηr = {1}, T = ηD + (ηc − "
+                            "sqrt(1 − η²(1 − c²)))N = {2}): {3}·I(transmitted) = {4}",
+                            side, num(e.eta), vec(e.transmittedDirection),
+                            m.fresnel == FresnelMode::schlick ? "kt·(1 − F(θ))·Tc" : "kt·Tc",
+                            vec(e.transmitted)) +
+                   "\n";
         }
-        out += fmt::format("I = local + reflected + transmitted = {}\n", vec(e.composite));
+        out += i18n::tr(lang, "I = local + reflected + transmitted = {0}", vec(e.composite)) + "\n";
     }
     if (e.factors.opacity < 1.0)
-        out += fmt::format("dissolve d = {}: I = d·I + (1 − d)·I(behind) with I(behind) = {}: {}\n",
-                           num(e.factors.opacity), vec(e.behind), vec(e.composite));
+        out += i18n::tr(lang,
+                        "dissolve d = {0}: I = d·I + (1 − d)·I(behind) with I(behind) = {1}: {2}",
+                        num(e.factors.opacity), vec(e.behind), vec(e.composite)) +
+               "\n";
     if (d.depthCue && e.depth && e.depthCueScale) {
         const DepthCue& cue = *d.depthCue;
         const double depth = *e.depth;
         const double s0 = *e.depthCueScale;
-        out += fmt::format("depth cue: depth {} = {}",
-                           cue.radial ? "|P − eye|" : "along the view axis", num(depth));
+        out += i18n::tr(
+            lang, "depth cue: depth {0} = {1}",
+            cue.radial ? std::string_view("|P − eye|") : i18n::text(lang, "along the view axis"),
+            num(depth));
         if (depth <= cue.front)
             out += fmt::format(" ≤ front {}: s0 = sf = {}\n", num(cue.front), num(s0));
         else if (depth >= cue.back)
@@ -257,7 +302,7 @@ void printSecondary(std::string& out, const SceneDescription& d, const PixelExpl
                                num(s0), num(e.composite[c]), num(1.0 - s0), num(cue.color[c]),
                                num(e.afterDepthCue[c]));
     }
-    out += finalLines(d, e);
+    out += finalLines(lang, d, e);
 }
 
 }  // namespace
@@ -321,9 +366,9 @@ nlohmann::json explanationJson(const SceneDescription& d, const PixelExplanation
     return j;
 }
 
-std::string explanationText(const SceneDescription& d, const PixelExplanation& e) {
+std::string explanationText(const SceneDescription& d, const PixelExplanation& e, i18n::Lang lang) {
     std::string out;
-    printText(out, d, e);
+    printText(out, lang, d, e);
     return out;
 }
 

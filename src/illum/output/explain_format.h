@@ -8,12 +8,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "illum/i18n/catalog.h"
 #include "illum/render/explain.h"
 
 namespace illum {
 
-/// The text `illum explain` prints.
-std::string explanationText(const SceneDescription& scene, const PixelExplanation& e);
+/// The text `illum explain` prints, in `lang` (the notation is the lecture's in both).
+std::string explanationText(const SceneDescription& scene, const PixelExplanation& e,
+                            i18n::Lang lang = i18n::Lang::en);
 /// The JSON `illum explain --json` prints.
 nlohmann::json explanationJson(const SceneDescription& scene, const PixelExplanation& e);
 

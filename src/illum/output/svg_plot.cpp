@@ -132,10 +132,11 @@ std::string plotSvg(const Plot& plot) {
             const double mx = sx(s.x[s.marked]), my = sy(s.y[s.marked]);
             svg += fmt::format(
                 "<circle class=\"maximum\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"5\" fill=\"{}\"/>"
-                "<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\" fill=\"{}\">max {:.4g} at "
-                "t = {:.4g}</text>\n",
-                mx, my, colour, mx, my - 10 - 15.0 * static_cast<double>(i), colour, s.y[s.marked],
-                s.x[s.marked]);
+                "<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\" fill=\"{}\">{}</text>\n",
+                mx, my, colour, mx, my - 10 - 15.0 * static_cast<double>(i), colour,
+                escape(i18n::tr(plot.lang, "max {0} at t = {1}",
+                                fmt::format("{:.4g}", s.y[s.marked]),
+                                fmt::format("{:.4g}", s.x[s.marked]))));
         }
         const double ly = kTop + 10 + 20.0 * static_cast<double>(i);
         svg += fmt::format(

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "illum/i18n/catalog.h"
+
 namespace illum {
 
 struct PlotSeries {
@@ -23,6 +25,7 @@ struct Plot {
     std::string xLabel;
     std::string yLabel;
     std::vector<PlotSeries> series;
+    i18n::Lang lang = i18n::Lang::en;  ///< of the plot's own words ("max … at t = …")
     double xMin = 0.0;
     double xMax = 1.0;
     /// > 0: animate the plot as a video of its points, in seconds from the first point to the

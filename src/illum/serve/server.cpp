@@ -20,7 +20,7 @@ bool isLoopback(const std::string& host) {
 
 struct ViewerServer::Impl {
     Impl(SceneDocument scene, ServeOptions o)
-        : options(std::move(o)), api(std::move(scene), options.limits) {}
+        : options(std::move(o)), api(std::move(scene), options.limits, options.language) {}
     ServeOptions options;
     ViewerApi api;
     httplib::Server http;

@@ -18,6 +18,7 @@ struct ServeOptions {
     std::size_t maxBody = 1u << 20;  ///< bytes in a request body; more get 413
     int threads = 8;                 ///< connections served at once
     ViewerLimits limits;
+    std::string language;  ///< the page's language where its address names none; "": the browser's
 };
 
 /// True for 127.0.0.0/8, ::1 and "localhost".

@@ -13,6 +13,7 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
+#include "illum/i18n/catalog.h"
 #include "illum/image/aov.h"
 #include "illum/image/srgb.h"
 #include "illum/io/scene_yaml.h"
@@ -206,12 +207,17 @@ struct ViewerApi::Request {
     bool fastPng = false;   ///< the PNG compressed less (live frames)
     int x = 0, y = 0;
     std::optional<double> time;  ///< seconds into the animation (absent: 0)
+    std::string lang = "en";     ///< of an explanation's text
 };
 
-ViewerApi::ViewerApi(SceneDocument scene, ViewerLimits limits)
-    : base_(std::move(scene)), limits_(limits), last_(base_) {
-    sceneJson_ = describe(base_, detail::sceneOf(base_), 0.0)
-                     .dump(-1, ' ', false, json::error_handler_t::replace);
+ViewerApi::ViewerApi(SceneDocument scene, ViewerLimits limits, std::string language)
+    : base_(std::move(scene)), limits_(limits), language_(std::move(language)), last_(base_) {
+    if (!language_.empty() && !enumFromName<i18n::Lang>(language_))
+        throw Error(fmt::format("unknown language '{}' (expected {})", language_,
+                                yaml::nameList(namesOf<i18n::Lang>(), " or ")));
+    json j = describe(base_, detail::sceneOf(base_), 0.0);
+    j["language"] = language_.empty() ? json(nullptr) : json(language_);
+    sceneJson_ = j.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
 ViewerApi::Request ViewerApi::parse(const std::string& body, bool image, bool pixel,
@@ -225,7 +231,7 @@ ViewerApi::Request ViewerApi::parse(const std::string& body, bool image, bool pi
     if (!request.is_object()) refuse(400, "the request must be a JSON object");
     std::set<std::string> known = {"overrides"};
     if (image) known.insert({"width", "height", "samples", "view", "channel", "seq", "format"});
-    if (pixel) known.insert({"x", "y", "width", "height"});
+    if (pixel) known.insert({"x", "y", "width", "height", "lang"});
     if (timed) known.insert("time");
     for (const auto& [key, value] : request.items())
         if (!known.count(key)) {
@@ -289,6 +295,14 @@ ViewerApi::Request ViewerApi::parse(const std::string& body, bool image, bool pi
         }
     }
     if (pixel) {
+        if (const auto it = request.find("lang"); it != request.end()) {
+            if (!it->is_string() || !enumFromName<i18n::Lang>(it->get<std::string>()))
+                refuse(
+                    400,
+                    fmt::format("'lang' must be {}", yaml::nameList(namesOf<i18n::Lang>(), " or ")),
+                    "lang");
+            r.lang = it->get<std::string>();
+        }
         for (const char* key : {"x", "y"}) {
             const auto it = request.find(key);
             if (it == request.end() || !it->is_number_integer())
@@ -346,7 +360,9 @@ ApiReply ViewerApi::sceneAt(const std::string& body) {
         const Request request = parse(body, false, false, true);
         const SceneDocument doc = documentFor(request);
         const std::shared_ptr<const Scene> scene = frameOf(doc, request.time);
-        return jsonReply(200, describe(doc, *scene, request.time.value_or(0.0)));
+        json j = describe(doc, *scene, request.time.value_or(0.0));
+        j["language"] = language_.empty() ? json(nullptr) : json(language_);
+        return jsonReply(200, j);
     } catch (const Failure& f) {
         return jsonReply(f.status, f.body);
     }
@@ -486,8 +502,8 @@ ApiReply ViewerApi::explain(const std::string& body) {
         const SceneDocument doc = documentFor(request);
         (void)frameOf(doc, request.time);  // a bad time is the time's error
         try {
-            const std::string text =
-                doc.explainText(request.x, request.y, request.width, request.height, request.time);
+            const std::string text = doc.explainText(request.x, request.y, request.width,
+                                                     request.height, request.time, request.lang);
             const json breakdown = json::parse(
                 doc.explainJson(request.x, request.y, request.width, request.height, request.time));
             return jsonReply(200, {{"text", text}, {"breakdown", breakdown}});

@@ -40,11 +40,14 @@ struct ApiReply {
 
 class ViewerApi {
   public:
-    ViewerApi(SceneDocument scene, ViewerLimits limits = {});
+    /// `language`: the page's language where its address names none ("en" or "pt"; "": the
+    /// browser's); else Error.
+    ViewerApi(SceneDocument scene, ViewerLimits limits = {}, std::string language = {});
 
     /// GET /api/scene: the scene as data (materials, lights, model, camera, depth cue, output,
     /// bounds, AOV names, warnings) with the override path of every value; `animation` (null,
-    /// or its duration, fps, loop, frame_count and keyed paths) and `time`, 0.
+    /// or its duration, fps, loop, frame_count and keyed paths), `time`, 0, and `language`
+    /// (the server's --lang, or null).
     ApiReply scene() const;
     /// POST /api/scene {overrides, time?}: the same with those edits, at `time` seconds.
     ApiReply sceneAt(const std::string& body);
@@ -55,8 +58,9 @@ class ViewerApi {
     /// cancels an older one still rendering or waiting, and an older one arriving late is
     /// dropped: both get 409.
     ApiReply render(const std::string& body);
-    /// POST /api/explain {overrides, x, y, width?, height?, time?}: {text, breakdown} as
-    /// `illum explain` and `illum explain --json` give them for that pixel at that time.
+    /// POST /api/explain {overrides, x, y, width?, height?, time?, lang?}: {text, breakdown} as
+    /// `illum explain --lang LANG` and `illum explain --json` give them for that pixel at that
+    /// time (lang "en", the default, or "pt").
     ApiReply explain(const std::string& body);
     /// POST /api/export {overrides}: the edited scene as YAML (`illum render` renders it to the
     /// same image).
@@ -76,6 +80,7 @@ class ViewerApi {
 
     SceneDocument base_;
     ViewerLimits limits_;
+    std::string language_;
     std::string sceneJson_;
 
     std::mutex cacheMutex_;
