@@ -27,6 +27,8 @@ packages=(
     libspng-dev libwebp-dev libopenexr-dev libstb-dev libcli11-dev libfmt-dev nlohmann-json3-dev
     libcpp-httplib-dev
     pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
+    gettext
+    jupyter-notebook python3-ipywidgets python3-nbclient python3-ipykernel
     clang-format clang-tidy
     clang-14 libclang-rt-14-dev
     nodejs chromium

@@ -30,6 +30,8 @@ add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/io/obj_reader_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/explain_cli_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/eval_cli_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/app/i18n_cli_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/i18n/catalog_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/serve/viewer_api_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/testing/run_command.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/testing/png.cpp
@@ -40,7 +42,9 @@ target_compile_definitions(illum_tests PRIVATE
     ILLUM_CLI_PATH="$<TARGET_FILE:illum_cli>"
     ILLUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(illum_tests illum_cli)
-gtest_discover_tests(illum_tests DISCOVERY_TIMEOUT 60)
+# The texts are English unless a test asks for another language (the environment's language
+# is the default of --lang, LANGUAGE before the locale's variables).
+gtest_discover_tests(illum_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT LANGUAGE=en)
 endif()
 
 # Lint: the sources are clang-format clean and clang-tidy clean (naming, bugprone, performance).
@@ -56,9 +60,22 @@ if(CLANG_TIDY AND ILLUM_LINT_TESTS)
     set_tests_properties(lint.clang-tidy PROPERTIES TIMEOUT 900)
 endif()
 
-# The guided tour (docs/make-tour) and the gallery script run, into a scratch folder.
+# The guided tour (docs/make-tour), in English and in Portuguese (docs/pt/tour.md, the same
+# slides), run into a scratch folder.
 add_test(NAME docs.make-tour
-    COMMAND bash -c "out=$(mktemp -d) && ${PROJECT_SOURCE_DIR}/docs/make-tour $<TARGET_FILE:illum_cli> \"$out\" >/dev/null && test $(ls \"$out\"/tour/*.png | wc -l) -eq 10 && grep -q '## Atmospheric attenuation' \"$out\"/tour.md && grep -q 'specular_R = f_att' \"$out\"/tour.md && ! grep -q 'error' \"$out\"/tour.md && rm -rf \"$out\"")
+    COMMAND bash -c "out=$(mktemp -d) && ${PROJECT_SOURCE_DIR}/docs/make-tour $<TARGET_FILE:illum_cli> \"$out\" >/dev/null && test $(ls \"$out\"/tour/*.png | wc -l) -eq 10 && grep -q '## Atmospheric attenuation' \"$out\"/tour.md && grep -q 'specular_R = f_att' \"$out\"/tour.md && ! grep -q 'error' \"$out\"/tour.md && grep -q '## Atenuação atmosférica' \"$out\"/pt/tour.md && grep -q 'especular_R = f_att' \"$out\"/pt/tour.md && ! grep -q 'diffuse_R\\|ambient_R\\|error' \"$out\"/pt/tour.md && test $(grep -c '^## ' \"$out\"/pt/tour.md) -eq $(grep -c '^## ' \"$out\"/tour.md) && rm -rf \"$out\"")
+
+# docs/pt/exercise.md quotes `illum eval --lang pt` as it prints now.
+add_test(NAME docs.exercise-pt
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/docs_exercise_pt.sh $<TARGET_FILE:illum_cli>
+            ${PROJECT_SOURCE_DIR})
+
+# The message catalogue: every text the code and the page look up is in po/pt.po, translated.
+find_program(ILLUM_XGETTEXT xgettext)
+if(ILLUM_XGETTEXT)
+    add_test(NAME i18n.msgids
+        COMMAND ${PROJECT_SOURCE_DIR}/tests/i18n_msgids.sh ${PROJECT_SOURCE_DIR})
+endif()
 
 # The Python module against the command line (pytest), from the build tree.
 if(ILLUM_HAVE_PYTHON)
@@ -67,6 +84,14 @@ if(ILLUM_HAVE_PYTHON)
         WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
     set_tests_properties(python.pytest PROPERTIES ENVIRONMENT
         "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ILLUM_CLI=$<TARGET_FILE:illum_cli>;ILLUM_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
+    # The lecture notebook, executed headless by nbclient (its kernel is this same Debian
+    # interpreter); skipped (77) where nbclient or ipykernel is missing.
+    add_test(NAME python.notebook
+        COMMAND ${ILLUM_PYTHON} ${PROJECT_SOURCE_DIR}/tests/notebook_test.py
+                ${PROJECT_SOURCE_DIR}/examples/notebooks/lecture.ipynb
+        WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+    set_tests_properties(python.notebook PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77
+        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;LANGUAGE=en")
 endif()
 
 # cmake --install, then an out-of-tree program against the package and through pkg-config
@@ -92,15 +117,22 @@ if(ILLUM_NODE AND NOT ILLUM_SANITIZE)
         COMMAND ${ILLUM_NODE} --test ${PROJECT_SOURCE_DIR}/tests/web/viewer.test.mjs
         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests/web)
     set_tests_properties(web.viewer PROPERTIES TIMEOUT 300
-        ENVIRONMENT "ILLUM_CLI=$<TARGET_FILE:illum_cli>")
+        ENVIRONMENT "ILLUM_CLI=$<TARGET_FILE:illum_cli>;LANGUAGE=en")
+    # The page and the command line in Portuguese.
+    add_test(NAME web.i18n
+        COMMAND ${ILLUM_NODE} --test ${PROJECT_SOURCE_DIR}/tests/web/i18n.test.mjs
+        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests/web)
+    set_tests_properties(web.i18n PROPERTIES TIMEOUT 300
+        ENVIRONMENT "ILLUM_CLI=$<TARGET_FILE:illum_cli>;LANGUAGE=en")
 endif()
 
 # The layers run one way (CONTRIBUTING.md, "Layers"): for every layer and every layer it does
 # not link, a probe that includes the other's header with the first one's include paths must
 # not build, and one that includes a header of a layer it links must. The probes are
 # EXCLUDE_FROM_ALL targets that tests/layers.sh builds.
-set(ILLUM_LAYER_ORDER util math shading image scene io render output api)
+set(ILLUM_LAYER_ORDER util i18n math shading image scene io render output api)
 set(ILLUM_LAYER_HEADER_util illum/util/error.h)
+set(ILLUM_LAYER_HEADER_i18n illum/i18n/catalog.h)
 set(ILLUM_LAYER_HEADER_math illum/math/vec.h)
 set(ILLUM_LAYER_HEADER_shading illum/shading/terms.h)
 set(ILLUM_LAYER_HEADER_image illum/image/image.h)
@@ -111,14 +143,15 @@ set(ILLUM_LAYER_HEADER_output illum/output/image_io.h)
 set(ILLUM_LAYER_HEADER_api illum/illum.h)
 # What each layer may see: itself and the layers it links, directly or through others.
 set(ILLUM_LAYER_SEES_util util)
+set(ILLUM_LAYER_SEES_i18n i18n util)
 set(ILLUM_LAYER_SEES_math math util)
 set(ILLUM_LAYER_SEES_shading shading math util)
 set(ILLUM_LAYER_SEES_image image math util)
 set(ILLUM_LAYER_SEES_scene scene shading image math util)
 set(ILLUM_LAYER_SEES_io io scene shading image math util)
 set(ILLUM_LAYER_SEES_render render scene shading image math util)
-set(ILLUM_LAYER_SEES_output output render scene shading image math util)
-set(ILLUM_LAYER_SEES_api api io output render scene shading image math util)
+set(ILLUM_LAYER_SEES_output output i18n render scene shading image math util)
+set(ILLUM_LAYER_SEES_api api io output i18n render scene shading image math util)
 set(ILLUM_LAYER_PROBES)
 foreach(from ${ILLUM_LAYER_ORDER})
     foreach(to ${ILLUM_LAYER_ORDER})

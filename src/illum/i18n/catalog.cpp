@@ -26,10 +26,9 @@ std::string_view text(Lang lang, std::string_view msgid) {
 }
 
 std::optional<Lang> langFromName(std::string_view name) {
-    if (name == "C" || name == "POSIX") return Lang::en;
     // The language is what comes before a territory, a codeset or a modifier.
-    const std::size_t end = name.find_first_of("_-.@");
-    const std::string_view language = name.substr(0, end);
+    const std::string_view language = name.substr(0, name.find_first_of("_-.@"));
+    if (language == "C" || language == "POSIX") return Lang::en;  // "C.UTF-8" too
     return enumFromName<Lang>(language);
 }
 

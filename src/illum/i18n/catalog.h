@@ -62,7 +62,7 @@ std::string tr(Lang lang, std::string_view msgid, const Args&... args) {
 }
 
 /// The language a locale name or language tag names: "pt", "pt_PT.UTF-8", "pt-BR" → pt;
-/// "en", "en_GB", "C", "POSIX" → en; anything else: none.
+/// "en", "en_GB", "C", "C.UTF-8", "POSIX" → en; anything else: none.
 std::optional<Lang> langFromName(std::string_view name);
 
 /// The user's language from the environment as gettext looks for it: the first of LANGUAGE

@@ -366,5 +366,26 @@ TEST(ViewerServer, ServesThePageRefusesBadRequestsAndSurvivesAHundredRenders) {
     serving.join();
 }
 
+TEST(ViewerApi, ExplainsInTheLanguageAskedAndTellsTheServersLanguage) {
+    ViewerApi api(SceneDocument::lecture(), {}, "pt");
+    EXPECT_EQ(json::parse(api.scene().body)["language"], "pt");
+    EXPECT_TRUE(
+        json::parse(ViewerApi(SceneDocument::lecture()).scene().body)["language"].is_null());
+    const std::string pixel = R"("x": 31, "y": 20, "width": 96, "height": 54)";
+    const ApiReply pt = api.explain("{" + pixel + R"(, "lang": "pt"})");
+    ASSERT_EQ(pt.status, 200) << pt.body;
+    const std::string text = json::parse(pt.body)["text"];
+    EXPECT_EQ(text, SceneDocument::lecture().explainText(31, 20, 96, 54, {}, "pt"));
+    EXPECT_NE(text.find("píxel (31, 20) de 96x54"), std::string::npos) << text;
+    // Without `lang` the text is English, whatever the server's --lang (the page sends its own).
+    const ApiReply en = api.explain("{" + pixel + "}");
+    EXPECT_NE(json::parse(en.body)["text"].get<std::string>().find("pixel (31, 20) of 96x54"),
+              std::string::npos);
+    const ApiReply bad = api.explain("{" + pixel + R"(, "lang": "fr"})");
+    EXPECT_EQ(bad.status, 400);
+    EXPECT_EQ(json::parse(bad.body)["path"], "lang");
+    EXPECT_THROW(ViewerApi(SceneDocument::lecture(), {}, "fr"), Error);
+}
+
 }  // namespace
 }  // namespace illum
