@@ -83,7 +83,7 @@ if(ILLUM_HAVE_PYTHON)
         COMMAND ${ILLUM_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests
         WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
     set_tests_properties(python.pytest PROPERTIES ENVIRONMENT
-        "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ILLUM_CLI=$<TARGET_FILE:illum_cli>;ILLUM_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
+        "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ILLUM_CLI=$<TARGET_FILE:illum_cli>;ILLUM_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1;LANGUAGE=en")
     # The lecture notebook, executed headless by nbclient (its kernel is this same Debian
     # interpreter); skipped (77) where nbclient or ipykernel is missing.
     add_test(NAME python.notebook
@@ -91,7 +91,7 @@ if(ILLUM_HAVE_PYTHON)
                 ${PROJECT_SOURCE_DIR}/examples/notebooks/lecture.ipynb
         WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
     set_tests_properties(python.notebook PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77
-        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;LANGUAGE=en")
+        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;LANGUAGE=en;PYDEVD_DISABLE_FILE_VALIDATION=1")
 endif()
 
 # cmake --install, then an out-of-tree program against the package and through pkg-config

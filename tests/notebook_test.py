@@ -35,13 +35,31 @@ def main():
 
     client = nbclient.NotebookClient(nb, timeout=600, kernel_name="python3",
                                      resources={"metadata": {"path": str(path.parent)}})
+    # Debian 12's ipywidgets (6) opens a widget's comm without its state, which nbclient's
+    # Output-widget handler (written for ipywidgets 7+) expects: let it see only those with one.
+    output_widget = client.comm_open_handlers["jupyter.widget"]
+    client.comm_open_handlers["jupyter.widget"] = (
+        lambda msg: output_widget(msg) if "state" in msg["content"]["data"] else None)
     with client.setup_kernel():
         for k, cell in enumerate(nb.cells):
             client.execute_cell(cell, k)  # raises CellExecutionError on an error
-        # The sliders' function, called as the sliders call it: a higher ks and n give a
-        # brighter, narrower highlight, so the image follows them.
+        # The sliders as a user moves them: the interact box re-renders the sphere for each
+        # new value (its result is the image's brightest value), and a higher ks and n give a
+        # brighter highlight, so the image follows them.
         probe = nbformat.v4.new_code_cell(
-            "a, b = show(ks=0.9, n=200), show(ks=0.1, n=3)\nprint('slider', a > b + 0.5)")
+            "import ipywidgets\n"
+            "box = [w for w in list(ipywidgets.Widget.widgets.values())\n"
+            "       if isinstance(w, ipywidgets.interactive)][-1]\n"
+            "sliders = {w.description: w for w in box.children if hasattr(w, 'description')}\n"
+            "sliders['ks'].value = 0.1\n"
+            "sliders['n'].value = 3\n"
+            "dim = box.result\n"
+            "sliders['ks'].value = 0.9\n"
+            "sliders['n'].value = 200\n"
+            "bright = box.result\n"
+            "print('sliders', ' '.join(sorted(k for k in sliders if k)))\n"
+            "print('moved', bright == show(ks=0.9, n=200), dim == show(ks=0.1, n=3),"
+            " bright > dim + 0.5)\n")
         nb.cells.append(probe)
         client.execute_cell(probe, len(nb.cells) - 1)
 
@@ -63,15 +81,16 @@ def main():
         "specular_R = f_att·Ip·ks·Os·max(R·V, 0)^n",
         "P: greatest I = 1 at t = 0.5",     # the exercise: (a)
         "at t = 0, brightest first: A, P, B",  # (b)
-        "slider True",
+        "sliders ks n",
+        "moved True True True",
     ]
     for e in expected:
         if e not in text:
             fail(f"'{e}' is not in the outputs:\n{text}")
-    if images < 3:  # the grid, the exercise's plot and the probe's two sphere images
-        fail(f"only {images} images shown")
-    if widgets < 1:
-        fail("the sliders (ipywidgets interact) are not shown")
+    # The grid, the slider's sphere (a widget view where ipywidgets has Output widgets, an
+    # image where it has not, as Debian 12's 6.0) and the exercise's plot.
+    if images + widgets < 3:
+        fail(f"only {images} images and {widgets} widgets shown")
     print(f"notebook: {len(nb.cells)} cells ran, {images} images, {widgets} widget views")
 
 

@@ -101,6 +101,14 @@ def test_explain_equals_the_cli():
     assert text == cli("explain", "--pixel", "1256,836").stdout
 
 
+def test_explain_text_in_portuguese_equals_the_cli():
+    text = illum.Scene.lecture().explain_text(1256, 836, lang="pt")
+    assert text == cli("explain", "--pixel", "1256,836", "--lang", "pt").stdout
+    assert "ambiente_R = 0.1·1·1 = 0.1" in text and "píxel (1256, 836)" in text
+    with pytest.raises(illum.Error, match="unknown language 'fr'"):
+        illum.Scene.lecture().explain_text(1, 1, lang="fr")
+
+
 def test_explain_at_a_rendered_size_matches_the_pixel():
     scene = illum.Scene.lecture()
     image = scene.render(width=96, height=54)

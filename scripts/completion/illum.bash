@@ -33,6 +33,7 @@ _illum() {
         --aov-format) mapfile -t COMPREPLY < <(compgen -W "exr png pfm" -- "$cur"); return ;;
         --only) mapfile -t COMPREPLY < <(compgen -W "ambient diffuse specular" -- "$cur"); return ;;
         --specular) mapfile -t COMPREPLY < <(compgen -W "phong blinn" -- "$cur"); return ;;
+        --lang) mapfile -t COMPREPLY < <(compgen -W "en pt" -- "$cur"); return ;;
         --attenuation)
             mapfile -t COMPREPLY < <(compgen -W "none linear quadratic polynomial" -- "$cur")
             return
@@ -50,9 +51,9 @@ _illum() {
     local flags
     case $command in
         render) flags="-o --output --set --width --height --samples --scene --threads -q --quiet --aov --aov-format --aov-layers --only --max-size --max-memory --allow-long --help" ;;
-        explain) flags="--pixel --json --set --width --height --samples --scene --help" ;;
-        serve) flags="--port --host --set --max-size --help" ;;
-        eval) flags="--point --normal --viewer --viewer-direction --light --light-direction --ka --kd --ks --n --od --os --ia --ip --specular --attenuation --kc --kl --kq --sweep-light --sweep-viewer --samples --plot --json --help" ;;
+        explain) flags="--pixel --json --lang --set --width --height --samples --scene --help" ;;
+        serve) flags="--port --host --set --max-size --lang --help" ;;
+        eval) flags="--point --normal --viewer --viewer-direction --light --light-direction --ka --kd --ks --n --od --os --ia --ip --specular --attenuation --kc --kl --kq --sweep-light --sweep-viewer --samples --plot --json --lang --help" ;;
     esac
     if [[ $cur == -* ]]; then
         mapfile -t COMPREPLY < <(compgen -W "$flags" -- "$cur")

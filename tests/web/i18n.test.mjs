@@ -20,7 +20,7 @@ try {
 
 const cli = process.env.ILLUM_CLI || 'build/release/illum';
 const size = ['--set', 'output.width=480', '--set', 'output.height=270'];
-let browser, plain, portuguese;
+let browser;
 const servers = [];
 
 function serve(args) {
@@ -38,8 +38,6 @@ function serve(args) {
 }
 
 before(async () => {
-  plain = await serve(size);
-  portuguese = await serve([...size, '--lang', 'pt']);
   browser = await chromium.launch({ executablePath: '/usr/bin/chromium',
                                     args: ['--headless', '--no-sandbox', '--disable-gpu'] });
 });
@@ -49,8 +47,10 @@ after(async () => {
   for (const s of servers) s.kill('SIGTERM');
 });
 
-// A page at `address` in a browser whose language is `locale`, once it has shown its image.
-async function open(address, locale = 'en-US') {
+// A page of a server of its own (a server's render channel follows one page's requests) with
+// `flags`, at `query`, in a browser whose language is `locale`, once it has shown its image.
+async function open(flags = [], query = '', locale = 'en-US') {
+  const address = (await serve([...size, ...flags])) + query;
   const context = await browser.newContext({ locale, viewport: { width: 1500, height: 900 } });
   const page = await context.newPage();
   page.on('pageerror', (e) => { throw e; });
@@ -79,7 +79,7 @@ const explain = (lang, x, y) =>
                { encoding: 'utf8' }).trim();
 
 test('?lang=pt: the fixed texts, the controls and a clicked pixel in Portuguese', async () => {
-  const page = await open(`${plain}?lang=pt`);
+  const page = await open([], '?lang=pt');
   assert.equal(await language(page), 'pt');
   assert.equal(await page.evaluate(() => document.documentElement.lang), 'pt-PT');
   assert.equal(await page.locator('#reset-camera').textContent(), 'Repor a vista');
@@ -111,7 +111,7 @@ test('?lang=pt: the fixed texts, the controls and a clicked pixel in Portuguese'
 });
 
 test('the selector switches the page between the languages, edits and open sections kept', async () => {
-  const page = await open(plain);
+  const page = await open();
   assert.equal(await language(page), 'en');  // the browser's, en-US
   assert.equal(await page.locator('#reset-camera').textContent(), 'Reset view');
   // An edit not rendered yet (the explanations are of the last image rendered, without it).
@@ -140,15 +140,15 @@ test('the selector switches the page between the languages, edits and open secti
 });
 
 test("the browser's language, then the server's --lang, then ?lang=", async () => {
-  const byBrowser = await open(plain, 'pt-PT');
+  const byBrowser = await open([], '', 'pt-PT');
   assert.equal(await language(byBrowser), 'pt');
   assert.equal(await byBrowser.locator('[data-i18n="View"]').textContent(), 'Vista');
   await byBrowser.context().close();
-  const byServer = await open(portuguese, 'en-GB');
+  const byServer = await open(['--lang', 'pt'], '', 'en-GB');
   assert.equal(await language(byServer), 'pt');
   assert.equal(await byServer.evaluate(() => window.illum.scene.language), 'pt');
   await byServer.context().close();
-  const byAddress = await open(`${portuguese}?lang=en`, 'pt-PT');
+  const byAddress = await open(['--lang', 'pt'], '?lang=en', 'pt-PT');
   assert.equal(await language(byAddress), 'en');
   assert.equal(await byAddress.locator('[data-i18n="View"]').textContent(), 'View');
   await byAddress.context().close();

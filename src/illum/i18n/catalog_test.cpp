@@ -85,7 +85,7 @@ TEST(Catalogue, LanguageNames) {
 }
 
 // Sets the four variables for one test and puts them back after it.
-class Environment : public ::testing::Test {
+class LangEnvironment : public ::testing::Test {
   protected:
     static constexpr const char* kNames[] = {"LANGUAGE", "LC_ALL", "LC_MESSAGES", "LANG"};
     void SetUp() override {
@@ -106,9 +106,9 @@ class Environment : public ::testing::Test {
     std::vector<std::optional<std::string>> saved_;
 };
 
-TEST_F(Environment, EnglishWhenNothingIsSet) { EXPECT_EQ(langFromEnvironment(), Lang::en); }
+TEST_F(LangEnvironment, EnglishWhenNothingIsSet) { EXPECT_EQ(langFromEnvironment(), Lang::en); }
 
-TEST_F(Environment, LangAndItsOverrides) {
+TEST_F(LangEnvironment, LangAndItsOverrides) {
     setenv("LANG", "pt_PT.UTF-8", 1);
     EXPECT_EQ(langFromEnvironment(), Lang::pt);
     setenv("LC_MESSAGES", "en_US.UTF-8", 1);  // before LANG
@@ -119,7 +119,7 @@ TEST_F(Environment, LangAndItsOverrides) {
     EXPECT_EQ(langFromEnvironment(), Lang::en);
 }
 
-TEST_F(Environment, LanguageListTakesItsFirstKnownEntry) {
+TEST_F(LangEnvironment, LanguageListTakesItsFirstKnownEntry) {
     setenv("LANG", "en_US.UTF-8", 1);
     setenv("LANGUAGE", "fr:pt_PT:en", 1);
     EXPECT_EQ(langFromEnvironment(), Lang::pt);
@@ -129,7 +129,7 @@ TEST_F(Environment, LanguageListTakesItsFirstKnownEntry) {
     EXPECT_EQ(langFromEnvironment(), Lang::pt);
 }
 
-TEST_F(Environment, EmptyOrUnknownLocale) {
+TEST_F(LangEnvironment, EmptyOrUnknownLocale) {
     setenv("LC_ALL", "", 1);  // empty: as if unset
     setenv("LANG", "pt_PT", 1);
     EXPECT_EQ(langFromEnvironment(), Lang::pt);
