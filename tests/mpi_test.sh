@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # illum-mpi under mpirun (docs/distributed.md): the files it writes equal illum render's byte
-# for byte (S1 with AOVs, an animated scene, an OBJ scene; 2 ranks and 3 oversubscribed), and
+# for byte (S1 with AOVs, through the node's shared window and through messages, an animated
+# scene, an OBJ scene; 2 ranks and 3 oversubscribed), and
 # its faults: a rank that dies, a scene missing on one rank, a usage error; nothing written
 # under the output name, no hang (every run bounded).
 #   tests/mpi_test.sh BUILD_DIR SOURCE_DIR
@@ -26,6 +27,10 @@ same() {  # same FILE_A FILE_B
 run -np 2 "$mpi" render -q --threads 1 --width 320 --height 180 --aov normal,depth \
     --aov-format pfm -o "$out/m1.pfm" || { echo "FAIL: mpirun -np 2 on S1"; fail=1; }
 for x in "" .normal .depth; do same "$out/s1$x.pfm" "$out/m1$x.pfm"; done
+# The same through messages instead of the node's shared window (as ranks on other nodes send).
+ILLUM_MPI_SHARED=0 run -np 2 "$mpi" render -q --threads 1 --width 320 --height 180 \
+    --aov normal,depth --aov-format pfm -o "$out/n1.pfm" || { echo "FAIL: -np 2 by messages"; fail=1; }
+for x in "" .normal .depth; do same "$out/s1$x.pfm" "$out/n1$x.pfm"; done
 "$illum" render -q --width 480 --height 270 --samples 4 -o "$out/s1.png"
 run -np 3 "$mpi" render -q --threads 1 --width 480 --height 270 --samples 4 -o "$out/m1.png" ||
     { echo "FAIL: mpirun -np 3 on S1"; fail=1; }

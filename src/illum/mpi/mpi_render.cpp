@@ -42,7 +42,7 @@ namespace {
 
 using namespace illum::app;
 
-enum Tag : int { kRequest = 1, kGrant = 2, kResult = 3, kTiles = 4 };
+enum Tag : int { kRequest = 1, kGrant = 2, kResult = 3, kTiles = 4, kInWindow = 5 };
 
 // A chunk of tiles [first, last) of frame `frame`; first < 0: the frame has no more.
 struct Grant {
@@ -108,6 +108,99 @@ MPI_Datatype tileType(FrameImages& images, int first, int last) {
     return type;
 }
 
+// The images' memory that the ranks on rank 0's node share (an MPI-3 shared-memory window
+// allocated by rank 0, the colour then each AOV, each laid out as an Image): such a rank copies
+// each tile it renders into the window and tells rank 0 that a chunk is there, and rank 0 copies
+// it into its own images, so that no tile goes through MPI's messages. The ranks on other nodes
+// send their tiles as messages (tileType). ILLUM_MPI_SHARED=0 turns the window off (the tests
+// compare both paths).
+class NodeWindow {
+  public:
+    NodeWindow(int worldRank) {
+        const char* use = std::getenv("ILLUM_MPI_SHARED");
+        const bool wanted = !(use && std::strcmp(use, "0") == 0);
+        // Every rank takes part in the split; world rank 0 comes first in its node's group.
+        MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, worldRank, MPI_INFO_NULL, &node_);
+        int mine = worldRank == 0 && wanted ? 1 : 0, withRoot = 0;
+        MPI_Allreduce(&mine, &withRoot, 1, MPI_INT, MPI_MAX, node_);
+        int size = 1;
+        MPI_Comm_size(node_, &size);
+        if (!withRoot || size < 2) {
+            MPI_Comm_free(&node_);
+            node_ = MPI_COMM_NULL;
+        }
+    }
+    NodeWindow(const NodeWindow&) = delete;
+    NodeWindow& operator=(const NodeWindow&) = delete;
+    ~NodeWindow() {
+        release();
+        if (node_ != MPI_COMM_NULL) MPI_Comm_free(&node_);
+    }
+
+    /// Whether this rank shares the window with rank 0.
+    bool active() const { return node_ != MPI_COMM_NULL; }
+
+    /// Room for `images` planes of width × height (collective over the node's ranks, which all
+    /// ask for the same size frame after frame; a new size allocates anew).
+    void ensure(int width, int height, std::size_t images) {
+        if (!active()) return;
+        const std::size_t floats = static_cast<std::size_t>(width) * height * 3 * images;
+        if (win_ != MPI_WIN_NULL && floats == floats_ && width == width_) return;
+        release();
+        int nodeRank = 0;
+        MPI_Comm_rank(node_, &nodeRank);
+        const MPI_Aint bytes = nodeRank == 0 ? static_cast<MPI_Aint>(floats * sizeof(float)) : 0;
+        void* mine = nullptr;
+        MPI_Win_allocate_shared(bytes, sizeof(float), MPI_INFO_NULL, node_, &mine, &win_);
+        MPI_Aint size = 0;
+        int unit = 0;
+        MPI_Win_shared_query(win_, 0, &size, &unit, &base_);
+        MPI_Win_lock_all(MPI_MODE_NOCHECK, win_);
+        floats_ = floats;
+        width_ = width;
+        height_ = height;
+    }
+
+    /// Tiles [first, last) between `images` and the window: in (toWindow) or out.
+    void copy(std::vector<Image*>& images, int first, int last, bool toWindow) const {
+        const std::size_t plane = static_cast<std::size_t>(width_) * height_ * 3;
+        for (std::size_t k = 0; k < images.size(); ++k) {
+            float* const window = static_cast<float*>(base_) + k * plane;
+            for (int t = first; t < last; ++t) {
+                const RenderTile r = renderTileRect(width_, height_, t);
+                const std::size_t floats = static_cast<std::size_t>(r.x1 - r.x0) * 3;
+                for (int y = r.y0; y < r.y1; ++y) {
+                    float* shared = window + (static_cast<std::size_t>(y) * width_ + r.x0) * 3;
+                    float* own = images[k]->at(r.x0, y);
+                    if (toWindow) {
+                        std::memcpy(shared, own, floats * sizeof(float));
+                    } else {
+                        std::memcpy(own, shared, floats * sizeof(float));
+                    }
+                }
+            }
+        }
+    }
+
+    /// A memory barrier over the window (after writing, before telling; after hearing, before
+    /// reading).
+    void sync() const { MPI_Win_sync(win_); }
+
+  private:
+    void release() {
+        if (win_ == MPI_WIN_NULL) return;
+        MPI_Win_unlock_all(win_);
+        MPI_Win_free(&win_);
+        base_ = nullptr;
+    }
+
+    MPI_Comm node_ = MPI_COMM_NULL;
+    MPI_Win win_ = MPI_WIN_NULL;
+    void* base_ = nullptr;
+    std::size_t floats_ = 0;
+    int width_ = 0, height_ = 0;
+};
+
 // The test hook of docs/distributed.md: ILLUM_MPI_TEST_EXIT_RANK=k makes rank k exit in the
 // middle of its first frame, as a crashed or killed rank would.
 bool exitsForTest(int rank) {
@@ -126,9 +219,10 @@ struct Stats {
 // One frame on rank 0: its threads take single tiles from the shared counter; a second
 // thread answers the other ranks' requests with chunks from the same counter and unpacks
 // their results, polling so that it spins no core.
-void renderFrameRoot(const Scene& scene, FrameImages& images, RenderOptions options, int frame,
-                     int ranks, Stats& stats) {
+void renderFrameRoot(const Scene& scene, FrameImages& images, const NodeWindow& window,
+                     RenderOptions options, int frame, int ranks, Stats& stats) {
     const int width = images.image.width, height = images.image.height;
+    std::vector<Image*> planes = images.all();
     const int total = renderTileCount(width, height);
     std::atomic<int> next{0};
     std::atomic<int> completed{0};
@@ -166,6 +260,14 @@ void renderFrameRoot(const Scene& scene, FrameImages& images, RenderOptions opti
                 }
                 MPI_Send(&g, 3, MPI_INT, status.MPI_SOURCE, kGrant, MPI_COMM_WORLD);
                 ++stats.requests;
+            } else if (status.MPI_TAG == kInWindow) {
+                // A chunk another rank of this node copied into the window.
+                Grant g;
+                MPI_Recv(&g, 3, MPI_INT, status.MPI_SOURCE, kInWindow, MPI_COMM_WORLD,
+                         MPI_STATUS_IGNORE);
+                window.sync();
+                window.copy(planes, g.first, g.last, false);
+                completed += g.last - g.first;
             } else if (status.MPI_TAG == kResult) {
                 // The chunk's header, then its tiles straight into the images.
                 Grant g;
@@ -205,8 +307,9 @@ void renderFrameRoot(const Scene& scene, FrameImages& images, RenderOptions opti
 
 // One frame on another rank: chunks asked from rank 0 as the threads run out, each sent back
 // once all its tiles are rendered. MPI calls are serialised by one lock.
-void renderFrameWorker(const Scene& scene, FrameImages& images, RenderOptions options, int rank,
-                       Stats& stats) {
+void renderFrameWorker(const Scene& scene, FrameImages& images, const NodeWindow& window,
+                       RenderOptions options, int rank, Stats& stats) {
+    std::vector<Image*> planes = images.all();
     std::mutex mutex;
     std::vector<int> queue;                     // tiles granted, not yet taken
     std::map<int, std::pair<int, int>> chunks;  // first → (last, tiles still rendering)
@@ -234,6 +337,8 @@ void renderFrameWorker(const Scene& scene, FrameImages& images, RenderOptions op
     };
     options.tileDone = [&](int tile) {
         if (testExit) std::_Exit(3);
+        // On rank 0's node the tile goes into the window now, by the thread that rendered it.
+        if (window.active()) window.copy(planes, tile, tile + 1, true);
         const std::lock_guard<std::mutex> lock(mutex);
         ++stats.tiles;
         if (!requests.empty()) {
@@ -249,6 +354,11 @@ void renderFrameWorker(const Scene& scene, FrameImages& images, RenderOptions op
         if (--it->second.second > 0) return;
         const Grant g{0, it->first, it->second.first};
         chunks.erase(it);
+        if (window.active()) {
+            window.sync();
+            MPI_Send(&g, 3, MPI_INT, 0, kInWindow, MPI_COMM_WORLD);
+            return;
+        }
         // The header, then the tiles from the image itself, sent without waiting: the thread
         // goes on rendering while rank 0 takes them (the tiles are not written again).
         MPI_Send(&g, 3, MPI_INT, 0, kResult, MPI_COMM_WORLD);
@@ -300,8 +410,13 @@ int runMpi(const RenderFlags& f, int rank, int ranks) {
     if (!aovs) return kExitUsage;  // the same on every rank: each printed nothing else
     SceneFlags sceneFlags = f.scene;
     if (!f.only.empty()) sceneFlags.overrides.push_back("model.terms=[" + f.only + "]");
-    const std::optional<AnimatedScene> scene =
-        loadAnimatedScene(sceneFlags, "render", exitCode, &message);
+    // Ctrl-C (mpirun passes it on) stops a model's read too; its size is checked first.
+    const StopSignals signals;
+    std::optional<AnimatedScene> scene;
+    {
+        const ScopedLoadLimits limits(loadLimitsOf(f));
+        scene = loadAnimatedScene(sceneFlags, "render", exitCode, &message);
+    }
     if (const int code = agree(rank, ranks, exitCode, message)) return code;
 
     // What to write, decided on rank 0 as `illum render` decides it.
@@ -392,9 +507,9 @@ int runMpi(const RenderFlags& f, int rank, int ranks) {
         return kExitOk;
     }
 
-    const StopSignals signals;
     std::unique_ptr<VideoWriter> videoWriter;
     FrameImages images;
+    NodeWindow window(rank);
     std::optional<Scene> previous;
     Stats stats;
     const auto start = std::chrono::steady_clock::now();
@@ -429,12 +544,13 @@ int runMpi(const RenderFlags& f, int rank, int ranks) {
             Scene current(std::move(*description), previous ? &*previous : nullptr);
             const OutputSettings& out = current.description().output;
             images.allocate(out.width, out.height, aovs->size());
+            window.ensure(out.width, out.height, aovs->size() + 1);
             RenderOptions options;
             options.cancel = &cancelRender;
             options.threads = f.threads;
             options.aovs = *aovs;
             if (rank == 0) {
-                renderFrameRoot(current, images, options, frames[i], ranks, stats);
+                renderFrameRoot(current, images, window, options, frames[i], ranks, stats);
                 if (cancelRender.load()) throw Error("interrupted");
                 {
                     if (videoWriter) {
@@ -446,7 +562,7 @@ int runMpi(const RenderFlags& f, int rank, int ranks) {
                     }
                 }
             } else {
-                renderFrameWorker(current, images, options, rank, stats);
+                renderFrameWorker(current, images, window, options, rank, stats);
                 if (cancelRender.load()) throw Error("interrupted");
             }
             previous = std::move(current);
@@ -501,6 +617,9 @@ int runMpi(const RenderFlags& f, int rank, int ranks) {
 }  // namespace
 
 int run(int argc, char** argv) {
+    // Open MPI: the node's shared window (NodeWindow) in memory, not in a file of the session
+    // folder under /tmp, which the kernel would write back to disk during a long render.
+    ::setenv("OMPI_MCA_shmem_mmap_relocate_backing_file", "-1", 0);
     int provided = 0;
     MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
     int rank = 0, ranks = 1;
