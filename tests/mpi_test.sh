@@ -39,10 +39,19 @@ same "$out/s1.png" "$out/m1.png"
 # An animated scene: frames, 3 ranks.
 scene=$src/examples/lecture/highlight-orbit.yaml
 "$illum" render "$scene" -q --width 160 --height 120 --frames 0:95:19 -o "$out/a-##.pfm"
-run -np 3 "$mpi" render "$scene" -q --threads 1 --width 160 --height 120 --frames 0:95:19 \
-    -o "$out/b-##.pfm" || { echo "FAIL: mpirun on frames"; fail=1; }
+run -np 3 "$mpi" render "$scene" --threads 1 --width 160 --height 120 --frames 0:95:19 \
+    -o "$out/b-##.pfm" 2>"$out/b.log" || { echo "FAIL: mpirun on frames"; fail=1; }
 for f in "$out"/a-*.pfm; do same "$f" "$out/b-${f##*/a-}"; done
 [ "$(ls "$out"/b-*.pfm | wc -l)" = 6 ] || { echo "FAIL: not 6 frames"; fail=1; }
+grep -q "frames per rank" "$out/b.log" || { echo "FAIL: 6 frames on 3 ranks not as frames"; fail=1; }
+# Tiles of each frame instead (--units tiles), and a video whole frames a rank, 2 ranks.
+run -np 2 "$mpi" render "$scene" -q --threads 1 --width 160 --height 120 --frames 0:95:19 \
+    --units tiles -o "$out/c-##.pfm" || { echo "FAIL: mpirun on frames as tiles"; fail=1; }
+for f in "$out"/a-*.pfm; do same "$f" "$out/c-${f##*/a-}"; done
+"$illum" render "$scene" -q --width 96 --height 72 --frames 0:95:8 -o "$out/a.webp"
+run -np 2 "$mpi" render "$scene" -q --threads 1 --width 96 --height 72 --frames 0:95:8 \
+    --units frames -o "$out/b.webp" || { echo "FAIL: mpirun on a video"; fail=1; }
+same "$out/a.webp" "$out/b.webp"
 
 # An OBJ scene, 2 ranks.
 obj=$src/examples/obj/illum-models.obj
@@ -59,6 +68,14 @@ if [ "$code" = 0 ] || [ "$code" = 124 ]; then
     echo "FAIL: a killed rank gave exit $code"; cat "$out/killed.log"; fail=1
 fi
 if ls "$out" | grep -q killed.png; then echo "FAIL: output left by the killed run"; fail=1; fi
+# The same with whole frames a rank: the video is not written.
+ILLUM_MPI_TEST_EXIT_RANK=1 run -np 2 "$mpi" render "$scene" -q --threads 1 --width 96 \
+    --height 72 --units frames -o "$out/killed.webp" >"$out/killed2.log" 2>&1
+code=$?
+if [ "$code" = 0 ] || [ "$code" = 124 ]; then
+    echo "FAIL: a killed rank (frames) gave exit $code"; cat "$out/killed2.log"; fail=1
+fi
+if ls "$out" | grep -q killed.webp; then echo "FAIL: video left by the killed run"; fail=1; fi
 
 # A scene missing on rank 1 only: every rank exits 1, the message names rank 1.
 cat >"$out/one-missing.sh" <<EOS

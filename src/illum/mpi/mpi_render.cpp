@@ -11,10 +11,13 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -42,7 +45,19 @@ namespace {
 
 using namespace illum::app;
 
-enum Tag : int { kRequest = 1, kGrant = 2, kResult = 3, kTiles = 4, kInWindow = 5 };
+enum Tag : int {
+    kRequest = 1,
+    kGrant = 2,
+    kResult = 3,
+    kTiles = 4,
+    kInWindow = 5,
+    kFrame = 6,
+    kFrameData = 7
+};
+
+// How a frame list is shared: tiles of each frame over every rank, or whole frames a rank
+// (`--units`; auto: frames for an animation of at least two frames a rank, else tiles).
+enum class Units { automatic, tiles, frames };
 
 // A chunk of tiles [first, last) of frame `frame`; first < 0: the frame has no more.
 struct Grant {
@@ -374,6 +389,184 @@ void renderFrameWorker(const Scene& scene, FrameImages& images, const NodeWindow
     stats.busy += secondsSince(start);
 }
 
+// Frames as the units of work: rank 0 hands out the indices of the frame list one at a time
+// as ranks ask (its own main thread takes them from the same counter), every rank renders a
+// whole frame with its threads on the scene it builds from its own previous frame, and sends
+// it to rank 0 (a header, then each image as one message). Rank 0 writes the frames in list
+// order as they become complete (a video needs the order), rendering one itself whenever the
+// next to write is not there yet.
+struct FrameUnits {
+    const AnimatedScene& scene;
+    const RenderFlags& flags;
+    const std::vector<double>& times;
+    const std::vector<Aov>& aovs;
+    std::optional<SceneDescription> first;  // frame 0's, read and checked already
+    int rank = 0;
+    int ranks = 1;
+    Stats& stats;
+
+    // The scene of list entry `index` (a message and MPI_Abort on an error: a frame's error is
+    // this rank's alone, and the others must not wait for it).
+    SceneDescription descriptionOf(std::size_t index) {
+        if (index == 0 && first) {
+            SceneDescription d = std::move(*first);
+            first.reset();
+            return d;
+        }
+        int exitCode = kExitOk;
+        std::string message;
+        std::optional<SceneDescription> d =
+            sceneAt(scene, flags.scene, times[index], "render", exitCode, false, &message);
+        if (!d) {
+            fmt::print(stderr, "illum-mpi: rank {}: {}\n", rank, message);
+            MPI_Abort(MPI_COMM_WORLD, exitCode);
+        }
+        return std::move(*d);
+    }
+
+    // Renders list entry `index` into `images`, building on `previous`.
+    void render(std::size_t index, std::optional<Scene>& previous, FrameImages& images) {
+        Scene current(descriptionOf(index), previous ? &*previous : nullptr);
+        const OutputSettings& out = current.description().output;
+        images.allocate(out.width, out.height, aovs.size());
+        RenderOptions options;
+        options.cancel = &cancelRender;
+        options.threads = flags.threads;
+        options.aovs = aovs;
+        const auto start = std::chrono::steady_clock::now();
+        renderInto(current, images.image, options, nullptr, &images.aovs);
+        if (cancelRender.load()) throw Error("interrupted");
+        stats.busy += secondsSince(start);
+        ++stats.tiles;  // frames, in this mode
+        previous = std::move(current);
+    }
+
+    void worker() {
+        std::optional<Scene> previous;
+        FrameImages images;
+        const bool testExit = exitsForTest(rank);
+        for (;;) {
+            int asking = rank;
+            MPI_Send(&asking, 1, MPI_INT, 0, kRequest, MPI_COMM_WORLD);
+            Grant g;
+            MPI_Recv(&g, 3, MPI_INT, 0, kGrant, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+            if (g.frame < 0) return;
+            if (testExit) std::_Exit(3);
+            render(static_cast<std::size_t>(g.frame), previous, images);
+            MPI_Send(&g, 3, MPI_INT, 0, kFrame, MPI_COMM_WORLD);
+            for (Image* img : images.all())
+                MPI_Send(img->pixels.data(), static_cast<int>(img->pixels.size()), MPI_FLOAT, 0,
+                         kFrameData, MPI_COMM_WORLD);
+        }
+    }
+
+    void root(int width, int height, const std::function<void(FrameImages&, std::size_t)>& write) {
+        const int total = static_cast<int>(times.size());
+        std::atomic<int> next{0};
+        std::mutex mutex;
+        std::condition_variable arrived;
+        std::map<int, FrameImages> ready;  // complete, not yet written
+        std::vector<FrameImages> spare;    // written, for reuse
+        std::atomic<bool> stop{false};
+        const auto take = [&] {
+            FrameImages images;
+            if (!spare.empty()) {
+                images = std::move(spare.back());
+                spare.pop_back();
+            }
+            images.allocate(width, height, aovs.size());
+            return images;
+        };
+        std::thread comm([&] {
+            int toldDone = 0, outstanding = 0;
+            int idle = 50;  // µs, as renderFrameRoot's
+            while ((toldDone < ranks - 1 || outstanding > 0) && !stop.load()) {
+                int flag = 0;
+                MPI_Status status;
+                MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
+                if (!flag) {
+                    std::this_thread::sleep_for(std::chrono::microseconds(idle));
+                    idle = std::min(idle * 2, 1000);
+                    continue;
+                }
+                idle = 50;
+                const auto start = std::chrono::steady_clock::now();
+                if (status.MPI_TAG == kRequest) {
+                    int asked = 0;
+                    MPI_Recv(&asked, 1, MPI_INT, status.MPI_SOURCE, kRequest, MPI_COMM_WORLD,
+                             MPI_STATUS_IGNORE);
+                    Grant g{next.fetch_add(1), 0, 0};
+                    if (g.frame >= total) {
+                        g.frame = -1;
+                        ++toldDone;
+                    } else {
+                        ++outstanding;
+                    }
+                    MPI_Send(&g, 3, MPI_INT, status.MPI_SOURCE, kGrant, MPI_COMM_WORLD);
+                    ++stats.requests;
+                } else if (status.MPI_TAG == kFrame) {
+                    Grant g;
+                    MPI_Recv(&g, 3, MPI_INT, status.MPI_SOURCE, kFrame, MPI_COMM_WORLD,
+                             MPI_STATUS_IGNORE);
+                    FrameImages images;
+                    {
+                        const std::lock_guard<std::mutex> lock(mutex);
+                        images = take();
+                    }
+                    for (Image* img : images.all())
+                        MPI_Recv(img->pixels.data(), static_cast<int>(img->pixels.size()),
+                                 MPI_FLOAT, status.MPI_SOURCE, kFrameData, MPI_COMM_WORLD,
+                                 MPI_STATUS_IGNORE);
+                    {
+                        const std::lock_guard<std::mutex> lock(mutex);
+                        ready.emplace(g.frame, std::move(images));
+                        --outstanding;
+                    }
+                    arrived.notify_one();
+                }
+                stats.schedule += secondsSince(start);
+                ++stats.messages;
+            }
+        });
+        try {
+            std::optional<Scene> previous;
+            for (int written = 0; written < total;) {
+                std::unique_lock<std::mutex> lock(mutex);
+                if (auto it = ready.find(written); it != ready.end()) {
+                    FrameImages images = std::move(it->second);
+                    ready.erase(it);
+                    lock.unlock();
+                    write(images, static_cast<std::size_t>(written));
+                    ++written;
+                    lock.lock();
+                    spare.push_back(std::move(images));
+                    continue;
+                }
+                if (next.load() < total) {
+                    const int index = next.fetch_add(1);
+                    if (index < total) {
+                        FrameImages images = take();
+                        lock.unlock();
+                        render(static_cast<std::size_t>(index), previous, images);
+                        lock.lock();
+                        ready.emplace(index, std::move(images));
+                        continue;
+                    }
+                }
+                // The next frame to write is another rank's: wait for it (a rank that dies
+                // ends the job through mpirun; Ctrl-C raises the flag).
+                arrived.wait_for(lock, std::chrono::milliseconds(50));
+                if (cancelRender.load()) throw Error("interrupted");
+            }
+        } catch (...) {
+            stop = true;
+            comm.join();
+            throw;
+        }
+        comm.join();
+    }
+};
+
 // Every rank's outcome of a step: 0, or the exit code of the first rank that failed, whose
 // message rank 0 prints with its rank.
 int agree(int rank, int ranks, int exitCode, const std::string& message) {
@@ -403,7 +596,7 @@ int agree(int rank, int ranks, int exitCode, const std::string& message) {
     return code;
 }
 
-int runMpi(const RenderFlags& f, int rank, int ranks) {
+int runMpi(const RenderFlags& f, Units units, int rank, int ranks) {
     std::string message;
     int exitCode = kExitOk;
     const std::optional<std::vector<Aov>> aovs = parseAovFlag(f.aovs);
@@ -507,6 +700,13 @@ int runMpi(const RenderFlags& f, int rank, int ranks) {
         return kExitOk;
     }
 
+    const bool frameUnits = units == Units::frames ||
+                            (units == Units::automatic && (pattern || video) && count >= 2 * ranks);
+    if (units == Units::frames && !(pattern || video)) {
+        if (rank == 0)
+            fmt::print(stderr, "illum-mpi render: error: --units frames: for frames or a video\n");
+        return kExitUsage;
+    }
     std::unique_ptr<VideoWriter> videoWriter;
     FrameImages images;
     NodeWindow window(rank);
@@ -540,6 +740,40 @@ int runMpi(const RenderFlags& f, int rank, int ranks) {
             }
         }
         if (const int code = agree(rank, ranks, exitCode, message)) return code;
+        if (frameUnits) {
+            // Every frame from here, whole frames a rank (i is 0).
+            try {
+                FrameUnits work{*scene, f,     times, *aovs, std::move(description),
+                                rank,   ranks, stats};
+                if (rank == 0) {
+                    const OutputSettings& out = work.first->output;
+                    const Encoding encoding = out.encoding;
+                    work.root(out.width, out.height, [&](FrameImages& done, std::size_t k) {
+                        if (videoWriter) {
+                            videoWriter->addFrame(done.image);
+                        } else {
+                            writeImageAndAovs(done.image, done.aovs, *aovs,
+                                              framePath(output, frames[k]), encoding, f, pattern);
+                        }
+                    });
+                } else {
+                    work.worker();
+                }
+            } catch (const Error& e) {
+                if (cancelRender.load()) {
+                    videoWriter.reset();
+                    const int code =
+                        rank == 0
+                            ? stoppedExit(video ? "nothing written" : "complete frames kept")
+                            : (stopSignal.load() == SIGTERM ? kExitTerminated : kExitInterrupted);
+                    MPI_Abort(MPI_COMM_WORLD, code);
+                }
+                fmt::print(stderr, "illum-mpi: rank {}: {}\n", rank, e.what());
+                MPI_Abort(MPI_COMM_WORLD,
+                          e.location().file == output ? kExitOutput : kExitBadInput);
+            }
+            break;
+        }
         try {
             Scene current(std::move(*description), previous ? &*previous : nullptr);
             const OutputSettings& out = current.description().output;
@@ -604,10 +838,10 @@ int runMpi(const RenderFlags& f, int rank, int ranks) {
         fmt::print(
             stderr,
             "illum-mpi: {} frames on {} ranks in {:.2f} s, rendering {:.1f} ms (the busiest "
-            "rank); tiles per rank {}; busiest rank {:.1f}% over the mean; rank 0's scheduling "
+            "rank); {} per rank {}; busiest rank {:.1f}% over the mean; rank 0's scheduling "
             "{:.1f} us a message ({} requests) -> {}\n",
-            frames.size(), ranks, secondsSince(start), most * 1e3, tiles,
-            sum > 0 ? (most / (sum / ranks) - 1.0) * 100.0 : 0.0,
+            frames.size(), ranks, secondsSince(start), most * 1e3, frameUnits ? "frames" : "tiles",
+            tiles, sum > 0 ? (most / (sum / ranks) - 1.0) * 100.0 : 0.0,
             stats.messages ? stats.schedule / static_cast<double>(stats.messages) * 1e6 : 0.0,
             stats.requests, output);
     }
@@ -636,6 +870,15 @@ int run(int argc, char** argv) {
     app.require_subcommand(1);
     RenderFlags flags;
     CLI::App* render = addRenderCommand(app, flags);
+    Units units = Units::automatic;
+    render
+        ->add_option("--units", units,
+                     "What a rank takes at a time: tiles of each frame, or whole frames "
+                     "(default auto: frames for an animation of at least 2 frames a rank)")
+        ->transform(CLI::CheckedTransformer(
+            std::map<std::string, Units>{
+                {"auto", Units::automatic}, {"tiles", Units::tiles}, {"frames", Units::frames}},
+            CLI::ignore_case));
     int code = kExitOk;
     try {
         app.parse(argc, argv);
@@ -652,7 +895,7 @@ int run(int argc, char** argv) {
         MPI_Finalize();
         return code;
     }
-    if (render->parsed()) code = runMpi(flags, rank, ranks);
+    if (render->parsed()) code = runMpi(flags, units, rank, ranks);
     MPI_Finalize();
     return code;
 }
