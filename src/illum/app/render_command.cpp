@@ -176,47 +176,10 @@ int runRender(const RenderFlags& f) {
         scene = loadAnimatedScene(sceneFlags, "render", exitCode);
     }
     if (!scene) return exitCode;
-    const std::string output = outputOf(f, *scene);
-    const bool frames = isFramePattern(output) || videoFormatFor(output).has_value();
-    if (isFramePattern(output)) {
-        if (const std::string error = framePatternError(output); !error.empty()) {
-            fmt::print(stderr, "illum render: error: -o: {}\n", error);
-            return kExitUsage;
-        }
-    }
-    try {
-        imageFormatFor(isFramePattern(output) ? framePath(output, 0) : output);
-    } catch (const Error& e) {
-        if (!videoFormatFor(output)) {
-            fmt::print(stderr, "illum render: error: -o: {}\n", e.message());
-            return kExitUsage;
-        }
-    }
-    const std::filesystem::path parent = std::filesystem::path(output).parent_path();
-    if (!parent.empty() && !std::filesystem::is_directory(parent)) {
-        fmt::print(stderr, "illum render: error: -o: the folder '{}' does not exist\n",
-                   parent.string());
-        return kExitOutput;
-    }
-    const auto usage = [](const std::string& message) {
-        fmt::print(stderr, "illum render: error: {}\n", message);
-        return kExitUsage;
-    };
-    if (f.scene.time && frames)
-        return usage(
-            fmt::format("--time renders one instant: -o names one image, not '{}'", output));
-    if (!frames && (!f.frames.empty() || f.skipExisting))
-        return usage(fmt::format("{}: for frames (-o f-####.png) or a video (.webp, .mp4, .webm)",
-                                 f.frames.empty() ? "--skip-existing" : "--frames"));
-    if (f.quality && !videoFormatFor(output))
-        return usage("--quality: for a video (.webp, .mp4, .webm)");
-    if (!frames && scene->animated() && !f.scene.time)
-        return usage(fmt::format(
-            "-o '{}' is one image, and the scene is animated ({} frames): name frames with '#' "
-            "(f-####.png), a video (.webp, .mp4, .webm), or one instant with --time T",
-            output, scene->animation().frameCount()));
-    if (frames) return runFrames(f, *scene, *aovs, output);
-    return renderStill(f, *scene, *aovs, output);
+    const std::optional<OutputPlan> plan = planOutput(f, *scene, *aovs, "illum", exitCode);
+    if (!plan) return exitCode;
+    if (plan->animation) return runFrames(f, *scene, *aovs, *plan);
+    return renderStill(f, *scene, *aovs, plan->output);
 }
 
 }  // namespace illum::app

@@ -133,37 +133,16 @@ int usageError(const std::string& message) {
 }  // namespace
 
 int runFrames(const RenderFlags& f, const AnimatedScene& scene, const std::vector<Aov>& aovs,
-              const std::string& output) {
+              const OutputPlan& plan) {
     const AnimationSettings& animation = scene.animation();
-    const int count = animation.frameCount();
-    FrameRange range{0, count - 1, 1};
-    if (!f.frames.empty()) {
-        std::string error;
-        const std::optional<FrameRange> parsed = parseFrameRange(f.frames, count, error);
-        if (!parsed) return usageError("--frames: " + error);
-        range = *parsed;
-    }
-    const std::optional<VideoFormat> video = videoFormatFor(output);
-    if (video && f.skipExisting)
-        return usageError("--skip-existing: for frames (-o f-####.png); a video is written whole");
-    if (video && !aovs.empty()) return usageError("--aov: for frames (-o f-####.png), not a video");
-    std::vector<int> frames = range.frames();
-    const std::size_t wanted = frames.size();
-    if (f.skipExisting) {
-        frames.erase(std::remove_if(frames.begin(), frames.end(),
-                                    [&](int k) {
-                                        for (const std::string& file :
-                                             outputFiles(framePath(output, k), aovs, f))
-                                            if (!std::filesystem::exists(file)) return false;
-                                        return true;
-                                    }),
-                     frames.end());
-        if (frames.empty()) {
-            if (!f.quiet)
-                fmt::print(stderr, "illum: all {} frames are written already -> {}\n", wanted,
-                           output);
-            return kExitOk;
-        }
+    const std::string& output = plan.output;
+    const std::optional<VideoFormat>& video = plan.video;
+    const std::vector<int>& frames = plan.frames;
+    if (frames.empty()) {
+        if (!f.quiet)
+            fmt::print(stderr, "illum: all {} frames are written already -> {}\n", plan.wanted,
+                       output);
+        return kExitOk;
     }
 
     int exitCode = kExitOk;
@@ -177,7 +156,7 @@ int runFrames(const RenderFlags& f, const AnimatedScene& scene, const std::vecto
     std::unique_ptr<VideoWriter> videoWriter;
     if (video) {
         VideoOptions options;
-        options.fps = animation.fps / range.step;
+        options.fps = animation.fps / plan.step;
         options.quality = f.quality;
         options.encoding = settings.encoding;
         options.loop = true;
@@ -275,8 +254,8 @@ int runFrames(const RenderFlags& f, const AnimatedScene& scene, const std::vecto
                    "{:.1f} ms){} -> {}\n",
                    written, settings.width, settings.height, settings.samples, total,
                    total * 1e3 / written, renderSeconds * 1e3 / written,
-                   wanted > frames.size()
-                       ? fmt::format(", {} written before kept", wanted - frames.size())
+                   plan.wanted > frames.size()
+                       ? fmt::format(", {} written before kept", plan.wanted - frames.size())
                        : "",
                    output);
     }

@@ -13,6 +13,7 @@
 #include <fmt/ranges.h>
 
 #include "illum/app/exit_codes.h"
+#include "illum/app/frame_sequence.h"
 #include "illum/output/image_io.h"
 #include "illum/render/limits.h"
 
@@ -193,6 +194,87 @@ std::vector<std::string> outputFiles(const std::string& output, const std::vecto
         for (const Aov aov : aovs) files.push_back(aovPath(output, aovName(aov), f.aovFormat));
     }
     return files;
+}
+
+std::optional<OutputPlan> planOutput(const RenderFlags& f, const AnimatedScene& scene,
+                                     const std::vector<Aov>& aovs, const char* program,
+                                     int& exitCode, std::string* message) {
+    OutputPlan plan;
+    plan.output = outputOf(f, scene);
+    const std::string& output = plan.output;
+    const auto fail = [&](int code, const std::string& text) -> std::optional<OutputPlan> {
+        const std::string line = fmt::format("{} render: error: {}", program, text);
+        if (message) {
+            *message = line;
+        } else {
+            fmt::print(stderr, "{}\n", line);
+        }
+        exitCode = code;
+        return std::nullopt;
+    };
+    const bool pattern = isFramePattern(output);
+    plan.video = videoFormatFor(output);
+    plan.animation = pattern || plan.video.has_value();
+    if (pattern) {
+        if (const std::string error = framePatternError(output); !error.empty())
+            return fail(kExitUsage, "-o: " + error);
+    }
+    if (!plan.video) {
+        try {
+            imageFormatFor(pattern ? framePath(output, 0) : output);
+        } catch (const Error& e) {
+            return fail(kExitUsage, "-o: " + e.message());
+        }
+    }
+    const std::filesystem::path parent = std::filesystem::path(output).parent_path();
+    if (!parent.empty() && !std::filesystem::is_directory(parent))
+        return fail(kExitOutput,
+                    fmt::format("-o: the folder '{}' does not exist", parent.string()));
+    if (f.scene.time && plan.animation)
+        return fail(
+            kExitUsage,
+            fmt::format("--time renders one instant: -o names one image, not '{}'", output));
+    if (!plan.animation && (!f.frames.empty() || f.skipExisting))
+        return fail(kExitUsage,
+                    fmt::format("{}: for frames (-o f-####.png) or a video (.webp, .mp4, .webm)",
+                                f.frames.empty() ? "--skip-existing" : "--frames"));
+    if (f.quality && !plan.video)
+        return fail(kExitUsage, "--quality: for a video (.webp, .mp4, .webm)");
+    const AnimationSettings& animation = scene.animation();
+    if (!plan.animation) {
+        if (scene.animated() && !f.scene.time)
+            return fail(kExitUsage,
+                        fmt::format("-o '{}' is one image, and the scene is animated ({} "
+                                    "frames): name frames with '#' (f-####.png), a video (.webp, "
+                                    ".mp4, .webm), or one instant with --time T",
+                                    output, animation.frameCount()));
+        plan.time = f.scene.time.value_or(0.0);
+        return plan;
+    }
+    FrameRange range{0, animation.frameCount() - 1, 1};
+    if (!f.frames.empty()) {
+        std::string error;
+        const std::optional<FrameRange> parsed =
+            parseFrameRange(f.frames, animation.frameCount(), error);
+        if (!parsed) return fail(kExitUsage, "--frames: " + error);
+        range = *parsed;
+    }
+    if (plan.video && f.skipExisting)
+        return fail(kExitUsage,
+                    "--skip-existing: for frames (-o f-####.png); a video is written whole");
+    if (plan.video && !aovs.empty())
+        return fail(kExitUsage, "--aov: for frames (-o f-####.png), not a video");
+    plan.step = range.step;
+    plan.frames = range.frames();
+    plan.wanted = plan.frames.size();
+    if (f.skipExisting) {
+        std::erase_if(plan.frames, [&](int k) {
+            for (const std::string& file : outputFiles(framePath(output, k), aovs, f))
+                if (!std::filesystem::exists(file)) return false;
+            return true;
+        });
+    }
+    return plan;
 }
 
 }  // namespace illum::app

@@ -17,6 +17,7 @@
 #include "illum/image/image.h"
 #include "illum/io/animated_scene.h"
 #include "illum/io/load_limits.h"
+#include "illum/output/video_writer.h"
 #include "illum/scene/scene_description.h"
 
 namespace illum::app {
@@ -89,9 +90,27 @@ void writeImageAndAovs(const Image& image, std::vector<Image>& aovImages,
 std::vector<std::string> outputFiles(const std::string& output, const std::vector<Aov>& aovs,
                                      const RenderFlags& flags);
 
-/// Renders the frames of `scene` that the flags name into `output` (a '#' pattern or a
-/// video), as docs/animation.md describes.
+/// What a render writes, decided from the flags and the scene as `illum render` decides it
+/// (illum-mpi's rank 0 too): one image at an instant, or frames (a '#' pattern or a video).
+struct OutputPlan {
+    std::string output;                ///< -o, or the default name
+    bool animation = false;            ///< frames: a '#' pattern or a video
+    std::optional<VideoFormat> video;  ///< a video's format
+    std::vector<int> frames;  ///< animation: the frames to render (--frames, --skip-existing)
+    std::size_t wanted = 0;   ///< animation: the frames --frames names, before --skip-existing
+    int step = 1;             ///< animation: --frames' step (a video's rate is fps / step)
+    double time = 0.0;        ///< one image: the instant (--time, else 0)
+};
+
+/// The plan, or nullopt with `exitCode` set (2 for a flag that does not fit, 3 for a missing
+/// folder) and the message, "`program` render: error: …", printed (into `*message` if given).
+std::optional<OutputPlan> planOutput(const RenderFlags& flags, const AnimatedScene& scene,
+                                     const std::vector<Aov>& aovs, const char* program,
+                                     int& exitCode, std::string* message = nullptr);
+
+/// Renders the frames of `plan` (an animation) into its output, as docs/animation.md
+/// describes.
 int runFrames(const RenderFlags& flags, const AnimatedScene& scene, const std::vector<Aov>& aovs,
-              const std::string& output);
+              const OutputPlan& plan);
 
 }  // namespace illum::app

@@ -216,6 +216,34 @@ class NodeWindow {
     int width_ = 0, height_ = 0;
 };
 
+// Rank 0's receiving thread's wait for the next message: MPI_Iprobe, and while nothing comes
+// a sleep backing off from 50 µs to 1 ms, so that waking to poll takes no time from the
+// rendering threads (a request waits at most a millisecond).
+class Poller {
+  public:
+    /// Whether a message is there (its envelope in `status`); false after a sleep.
+    bool next(MPI_Status& status) {
+        int flag = 0;
+        MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
+        if (flag) {
+            idle_ = 50;
+            return true;
+        }
+        std::this_thread::sleep_for(std::chrono::microseconds(idle_));
+        idle_ = std::min(idle_ * 2, 1000);
+        return false;
+    }
+
+  private:
+    int idle_ = 50;  // µs
+};
+
+// A rank's 4-byte request for work, received (its content is the rank, for reading traces).
+void takeRequest(const MPI_Status& status) {
+    int asked = 0;
+    MPI_Recv(&asked, 1, MPI_INT, status.MPI_SOURCE, kRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+}
+
 // The test hook of docs/distributed.md: ILLUM_MPI_TEST_EXIT_RANK=k makes rank k exit in the
 // middle of its first frame, as a crashed or killed rank would.
 bool exitsForTest(int rank) {
@@ -244,25 +272,16 @@ void renderFrameRoot(const Scene& scene, FrameImages& images, const NodeWindow& 
     std::atomic<bool> failed{false};
     std::thread comm([&] {
         int toldDone = 0;
-        int idle = 50;  // µs
+        Poller poll;
         while ((completed.load() < total || toldDone < ranks - 1) && !failed.load()) {
-            int flag = 0;
             MPI_Status status;
-            MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
-            if (!flag) {
+            if (!poll.next(status)) {
                 if (cancelRender.load()) return;
-                // Idle: back off from 50 µs to 1 ms, so that waking to poll takes no time from
-                // the rendering threads (a request waits at most a millisecond).
-                std::this_thread::sleep_for(std::chrono::microseconds(idle));
-                idle = std::min(idle * 2, 1000);
                 continue;
             }
-            idle = 50;
             const auto start = std::chrono::steady_clock::now();
             if (status.MPI_TAG == kRequest) {
-                int asked = 0;
-                MPI_Recv(&asked, 1, MPI_INT, status.MPI_SOURCE, kRequest, MPI_COMM_WORLD,
-                         MPI_STATUS_IGNORE);
+                takeRequest(status);
                 Grant g{frame, -1, -1};
                 const int remaining = total - std::min(next.load(), total);
                 const int chunk = std::max(1, remaining / (4 * ranks));
@@ -479,22 +498,13 @@ struct FrameUnits {
         };
         std::thread comm([&] {
             int toldDone = 0, outstanding = 0;
-            int idle = 50;  // µs, as renderFrameRoot's
+            Poller poll;
             while ((toldDone < ranks - 1 || outstanding > 0) && !stop.load()) {
-                int flag = 0;
                 MPI_Status status;
-                MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
-                if (!flag) {
-                    std::this_thread::sleep_for(std::chrono::microseconds(idle));
-                    idle = std::min(idle * 2, 1000);
-                    continue;
-                }
-                idle = 50;
+                if (!poll.next(status)) continue;
                 const auto start = std::chrono::steady_clock::now();
                 if (status.MPI_TAG == kRequest) {
-                    int asked = 0;
-                    MPI_Recv(&asked, 1, MPI_INT, status.MPI_SOURCE, kRequest, MPI_COMM_WORLD,
-                             MPI_STATUS_IGNORE);
+                    takeRequest(status);
                     Grant g{next.fetch_add(1), 0, 0};
                     if (g.frame >= total) {
                         g.frame = -1;
@@ -613,78 +623,28 @@ int runMpi(const RenderFlags& f, Units units, int rank, int ranks) {
     if (const int code = agree(rank, ranks, exitCode, message)) return code;
 
     // What to write, decided on rank 0 as `illum render` decides it.
-    const std::string output = outputOf(f, *scene);
+    message.clear();
+    exitCode = kExitOk;
+    std::optional<OutputPlan> plan;
+    if (rank == 0) plan = planOutput(f, *scene, *aovs, "illum-mpi", exitCode, &message);
+    if (plan && plan->animation && plan->frames.empty() && !f.quiet)
+        fmt::print(stderr, "illum-mpi: all {} frames are written already -> {}\n", plan->wanted,
+                   plan->output);
+    const std::string output = outputOf(f, *scene);  // the same on every rank
     const bool pattern = isFramePattern(output);
     const std::optional<VideoFormat> video = videoFormatFor(output);
     const AnimationSettings& animation = scene->animation();
     std::vector<int> frames;
     std::vector<double> times;
     int step = 1;
-    message.clear();
-    exitCode = kExitOk;
-    const auto usage = [&](const std::string& text) {
-        message = "illum-mpi render: error: " + text;
-        exitCode = kExitUsage;
-    };
-    if (pattern && !framePatternError(output).empty()) {
-        usage("-o: " + framePatternError(output));
-    } else if (!pattern && !video) {
-        try {
-            imageFormatFor(output);
-        } catch (const Error& e) {
-            usage("-o: " + e.message());
-        }
+    if (plan && plan->animation) {
+        frames = plan->frames;
+        for (const int k : frames) times.push_back(animation.timeOf(k));
+        step = plan->step;
+    } else if (plan) {
+        frames.push_back(0);
+        times.push_back(plan->time);
     }
-    const std::filesystem::path parent = std::filesystem::path(output).parent_path();
-    if (exitCode == kExitOk && !parent.empty() && !std::filesystem::is_directory(parent)) {
-        message = fmt::format("illum-mpi render: error: -o: the folder '{}' does not exist",
-                              parent.string());
-        exitCode = kExitOutput;
-    }
-    if (exitCode == kExitOk) {
-        if (pattern || video) {
-            if (f.scene.time) {
-                usage("--time renders one instant: -o names one image");
-            } else {
-                FrameRange range{0, animation.frameCount() - 1, 1};
-                std::string error;
-                if (!f.frames.empty()) {
-                    const auto parsed = parseFrameRange(f.frames, animation.frameCount(), error);
-                    if (parsed) range = *parsed;
-                }
-                step = range.step;
-                if (video && f.skipExisting)
-                    error = "--skip-existing: for frames (-o f-####.png); a video is written whole";
-                if (video && !aovs->empty()) error = "--aov: for frames, not a video";
-                if (!error.empty()) {
-                    usage(error.rfind("--", 0) == 0 ? error : "--frames: " + error);
-                } else {
-                    for (const int k : range.frames()) {
-                        if (f.skipExisting && pattern) {
-                            bool all = true;
-                            for (const std::string& file :
-                                 outputFiles(framePath(output, k), *aovs, f))
-                                all = all && std::filesystem::exists(file);
-                            if (all) continue;
-                        }
-                        frames.push_back(k);
-                        times.push_back(animation.timeOf(k));
-                    }
-                }
-            }
-        } else if (scene->animated() && !f.scene.time) {
-            usage(
-                fmt::format("-o '{}' is one image, and the scene is animated ({} frames): name "
-                            "frames with '#', a video, or one instant with --time T",
-                            output, animation.frameCount()));
-        } else {
-            frames.push_back(0);
-            times.push_back(f.scene.time.value_or(0.0));
-        }
-    }
-    if (exitCode == kExitOk && !pattern && !video && (!f.frames.empty() || f.skipExisting))
-        usage("--frames and --skip-existing: for frames (-o f-####.png) or a video");
-    if (exitCode == kExitOk && f.quality && !video) usage("--quality: for a video");
     if (const int code = agree(rank, ranks, rank == 0 ? exitCode : kExitOk, message)) return code;
     // Rank 0's list of frames (the files it found written already) for every rank.
     int count = static_cast<int>(frames.size());
@@ -694,11 +654,7 @@ int runMpi(const RenderFlags& f, Units units, int rank, int ranks) {
     MPI_Bcast(frames.data(), count, MPI_INT, 0, MPI_COMM_WORLD);
     MPI_Bcast(times.data(), count, MPI_DOUBLE, 0, MPI_COMM_WORLD);
     MPI_Bcast(&step, 1, MPI_INT, 0, MPI_COMM_WORLD);
-    if (count == 0) {
-        if (rank == 0 && !f.quiet)
-            fmt::print(stderr, "illum-mpi: all frames are written already -> {}\n", output);
-        return kExitOk;
-    }
+    if (count == 0) return kExitOk;  // every frame written already (rank 0 said so)
 
     const bool frameUnits = units == Units::frames ||
                             (units == Units::automatic && (pattern || video) && count >= 2 * ranks);
