@@ -71,19 +71,26 @@ case "$mode" in
         exec "$here/scripts/main-job.sh" "$here/build/release/illum" "$@"
         ;;
     test)
+        # Each stage's wall time on standard error, to see where CI's minutes go.
+        stage() {
+            local start=$SECONDS
+            "$@"
+            echo "setup: '$*' took $((SECONDS - start)) s" >&2
+        }
         # playwright-core for the viewer's browser tests (pinned in tests/web/package-lock.json;
         # it drives /usr/bin/chromium and downloads no browser).
-        npm ci --prefix tests/web --no-audit --no-fund --loglevel=error
-        cmake --preset ci
-        cmake --build --preset ci
-        ctest --preset ci
+        stage npm ci --prefix tests/web --no-audit --no-fund --loglevel=error
+        stage cmake --preset ci
+        stage cmake --build --preset ci
+        stage ctest --preset ci
         # The suite again under AddressSanitizer (leaks checked) and UBSan; the same build
         # holds the fuzz targets, each run briefly on its seeds (fuzz/run.sh).
-        cmake --preset asan
-        cmake --build --preset asan
-        ctest --preset asan
-        # All five at once (each gets less of the 2 cores, the wall time stays 15 s).
-        ILLUM_FUZZ_JOBS=5 "$here/fuzz/run.sh" "$here/build/asan" "${ILLUM_FUZZ_SECONDS:-15}"
+        stage cmake --preset asan
+        stage cmake --build --preset asan
+        stage ctest --preset asan
+        # Every target at once (each gets less of the 2 cores, the wall time stays 15 s).
+        ILLUM_FUZZ_JOBS=$(ls "$here"/fuzz/fuzz_*.cpp | wc -l) \
+            stage "$here/fuzz/run.sh" "$here/build/asan" "${ILLUM_FUZZ_SECONDS:-15}"
         ;;
     bench)
         npm ci --prefix tests/web --no-audit --no-fund --loglevel=error
