@@ -24,7 +24,7 @@ packages=(
     g++ cmake ninja-build pkg-config
     libgtest-dev libgmock-dev libbenchmark-dev
     libembree-dev libtbb-dev libyaml-cpp-dev libtinyobjloader-dev libglm-dev
-    libspng-dev libwebp-dev libopenexr-dev libstb-dev libcli11-dev libfmt-dev nlohmann-json3-dev
+    libspng-dev libwebp-dev libopenexr-dev libstb-dev fonts-dejavu-core libcli11-dev libfmt-dev nlohmann-json3-dev
     libcpp-httplib-dev
     pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
     clang-format clang-tidy

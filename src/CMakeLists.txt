@@ -66,6 +66,10 @@ illum_layer(output LINKS illum_layer_render SOURCES
     illum/output/breakdown_json.cpp
     illum/output/explain_format.cpp
     illum/output/svg_plot.cpp
+    illum/output/text.cpp
+    illum/output/drawing.cpp
+    illum/output/figure_words.cpp
+    illum/output/exercise_figure.cpp
     illum/output/video_writer.cpp)
 illum_layer(api LINKS illum_layer_io illum_layer_output SOURCES
     illum/api/document.cpp)
@@ -126,6 +130,7 @@ add_library(illum_app STATIC
     illum/app/flag_values.cpp
     illum/app/render_command.cpp
     illum/app/explain_command.cpp
+    illum/app/grid_command.cpp
     illum/app/scene_loading.cpp
     illum/app/render_parts.cpp
     illum/app/render_frames.cpp

@@ -30,6 +30,9 @@ add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/io/obj_reader_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/explain_cli_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/eval_cli_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/app/grid_cli_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/app/eval_figure_cli_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/output/figure_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/serve/viewer_api_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/testing/run_command.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/testing/png.cpp

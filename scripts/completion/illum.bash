@@ -14,15 +14,15 @@ _illum() {
     local i
     for ((i = 1; i < cword; ++i)); do
         case ${words[i]} in
-            render | explain | eval | serve) command=${words[i]}; break ;;
+            render | explain | eval | serve | grid) command=${words[i]}; break ;;
         esac
     done
     if [ -z "$command" ]; then
-        mapfile -t COMPREPLY < <(compgen -W "render explain eval serve --help --version" -- "$cur")
+        mapfile -t COMPREPLY < <(compgen -W "render grid explain eval serve --help --version" -- "$cur")
         return
     fi
     case $prev in
-        -o | --output | --plot)
+        -o | --output | --plot | --figure | --attenuation-plot)
             mapfile -t COMPREPLY < <(compgen -f -- "$cur")
             return
             ;;
@@ -43,16 +43,18 @@ _illum() {
             ;;
         --set | --width | --height | --samples | --threads | --max-size | --max-memory | --pixel | --point | --normal | \
             --viewer | --viewer-direction | --light | --light-direction | --ka | --kd | --ks | \
-            --n | --od | --os | --ia | --ip | --kc | --kl | --kq | --sweep-light | --sweep-viewer | --port | --host)
+            --n | --od | --os | --ia | --ip | --kc | --kl | --kq | --sweep-light | --sweep-viewer | --port | --host | \
+            --rows | --cols | --title | --caption | --figure-t | --plot-seconds | --time | --distances)
             return
             ;;
     esac
     local flags
     case $command in
         render) flags="-o --output --set --width --height --samples --scene --threads -q --quiet --aov --aov-format --aov-layers --only --max-size --max-memory --allow-long --help" ;;
+        grid) flags="--rows --cols -o --output --title --caption --allow-large --set --width --height --samples --scene --time --threads -q --quiet --help" ;;
         explain) flags="--pixel --json --set --width --height --samples --scene --help" ;;
         serve) flags="--port --host --set --max-size --help" ;;
-        eval) flags="--point --normal --viewer --viewer-direction --light --light-direction --ka --kd --ks --n --od --os --ia --ip --specular --attenuation --kc --kl --kq --sweep-light --sweep-viewer --samples --plot --json --help" ;;
+        eval) flags="--point --normal --viewer --viewer-direction --light --light-direction --ka --kd --ks --n --od --os --ia --ip --specular --attenuation --kc --kl --kq --sweep-light --sweep-viewer --samples --plot --plot-seconds --figure --figure-t --attenuation-plot --distances --json --help" ;;
     esac
     if [[ $cur == -* ]]; then
         mapfile -t COMPREPLY < <(compgen -W "$flags" -- "$cur")

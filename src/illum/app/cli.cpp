@@ -9,6 +9,7 @@
 #include "illum/app/eval_command.h"
 #include "illum/app/exit_codes.h"
 #include "illum/app/explain_command.h"
+#include "illum/app/grid_command.h"
 #include "illum/app/render_command.h"
 #include "illum/app/serve_command.h"
 #include "illum/version.h"
@@ -28,6 +29,8 @@ int run(int argc, char** argv) {
     CLI::App* renderCmd = addRenderCommand(app, renderFlags);
     ExplainFlags explainFlags;
     CLI::App* explainCmd = addExplainCommand(app, explainFlags);
+    GridFlags gridFlags;
+    CLI::App* gridCmd = addGridCommand(app, gridFlags);
     ServeFlags serveFlags;
     CLI::App* serveCmd = addServeCommand(app, serveFlags);
 
@@ -41,6 +44,7 @@ int run(int argc, char** argv) {
     if (eval->parsed()) return runEval(evalFlags);
     if (renderCmd->parsed()) return runRender(renderFlags);
     if (explainCmd->parsed()) return runExplain(explainFlags);
+    if (gridCmd->parsed()) return runGrid(gridFlags);
     if (serveCmd->parsed()) return runServe(serveFlags);
     return kExitUsage;
 }

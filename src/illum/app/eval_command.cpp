@@ -14,6 +14,9 @@
 #include "illum/io/model_yaml.h"
 #include "illum/io/probe_yaml.h"
 #include "illum/output/breakdown_json.h"
+#include "illum/output/drawing.h"
+#include "illum/output/exercise_figure.h"
+#include "illum/output/figure_words.h"
 #include "illum/output/svg_plot.h"
 #include "illum/shading/terms.h"
 #include "illum/shading/validate.h"
@@ -69,6 +72,20 @@ CLI::App* addEvalCommand(CLI::App& app, EvalFlags& f) {
     cmd->add_flag("--json", f.json, "Print JSON instead of a table");
     cmd->add_option("--plot", f.plot,
                     "With a sweep: write an SVG plot of I at each point against t, maxima marked");
+    cmd->add_option("--figure", f.figure,
+                    "With a sweep: draw the geometry (surface, points, PL0 -> PL1, PV0 -> PV1, N, "
+                    "L at --figure-t) beside the plot of I(t), as .svg or .png")
+        ->type_name("FILE");
+    cmd->add_option("--figure-t", f.figureT,
+                    "With --figure: the sweep's t in [0, 1] that it shows (default 0)")
+        ->type_name("T");
+    cmd->add_option("--attenuation-plot", f.attenuationPlot,
+                    "Write an SVG plot of f_att(d) under the four modes (1, 1/d, 1/d^2, "
+                    "min(1, 1/(kc + kl d + kq d^2))) with the first light's kc, kl, kq")
+        ->type_name("FILE");
+    cmd->add_option("--distances", f.distances,
+                    "With --attenuation-plot: the range of d, D0:D1 (default 1:20)")
+        ->type_name("D0:D1");
     cmd->add_option("--plot-seconds", f.plotSeconds,
                     "With --plot: animate the SVG (SMIL): a line at the current t and a dot on "
                     "each curve, t from 0 to 1 in S seconds, each sample a frame of S/(samples-1) "
@@ -232,6 +249,19 @@ void applyFlags(const EvalFlags& f, Probe& probe) {
         throw FlagError{"--plot",
                         "only applies to a sweep (--sweep-light, --sweep-viewer or a "
                         "probe file's sweep)"};
+    if (!f.figure.empty() && !probe.sweep)
+        throw FlagError{"--figure",
+                        "only applies to a sweep (--sweep-light, --sweep-viewer or a "
+                        "probe file's sweep)"};
+    if (!f.figure.empty() && !isDrawingPath(f.figure))
+        throw FlagError{"--figure",
+                        fmt::format("'{}': a figure is written as .png or .svg", f.figure)};
+    if (!f.figureT.empty()) {
+        if (f.figure.empty()) throw FlagError{"--figure-t", "only applies with --figure"};
+        const double t = parseNumber(f.figureT, "--figure-t");
+        if (!(t >= 0.0 && t <= 1.0))
+            throw FlagError{"--figure-t", fmt::format("must be in [0, 1] (got {})", f.figureT)};
+    }
     if (!f.plotSeconds.empty()) {
         if (f.plot.empty()) throw FlagError{"--plot-seconds", "only applies with --plot"};
         const double seconds = parseNumber(f.plotSeconds, "--plot-seconds");
@@ -315,6 +345,31 @@ void printTable(const Probe& probe, const std::vector<PointResult>& results) {
         fmt::print("  {:<40}{}\n\n", "I = ambient + sum(diffuse + specular)",
                    channels(r.breakdown.total));
     }
+}
+
+// f_att(d) under each mode, with `light`'s kc, kl, kq, at 200 distances in [d0, d1].
+Plot attenuationPlot(const Light& light, double d0, double d1) {
+    Plot plot;
+    plot.title = fmt::format("f_att(d), Kc = {}, Kl = {}, Kq = {}", light.constant, light.linear,
+                             light.quadratic);
+    plot.xLabel = "d";
+    plot.yLabel = "f_att";
+    plot.xMin = d0;
+    plot.xMax = d1;
+    for (const AttenuationMode mode : {AttenuationMode::none, AttenuationMode::linear,
+                                       AttenuationMode::quadratic, AttenuationMode::polynomial}) {
+        Light l = light;
+        l.attenuation = mode;
+        PlotSeries s;
+        s.label = axisValue("lights.0.attenuation", nameOf(mode));
+        for (int k = 0; k <= 200; ++k) {
+            const double d = d0 + (d1 - d0) * k / 200.0;
+            s.x.push_back(d);
+            s.y.push_back(distanceAttenuation(l, d));
+        }
+        plot.series.push_back(std::move(s));
+    }
+    return plot;
 }
 
 Plot sweepPlot(const Probe& probe, const SweepResult& result) {
@@ -401,6 +456,28 @@ int runEval(const EvalFlags& f) {
         return f.probeFile.empty() ? kExitUsage : kExitBadInput;
     }
 
+    if (!f.attenuationPlot.empty()) {
+        const std::size_t colon = f.distances.find(':');
+        double d0 = 0.0, d1 = 0.0;
+        try {
+            if (colon == std::string::npos) throw FlagError{"--distances", "expected D0:D1"};
+            d0 = parseNumber(f.distances.substr(0, colon), "--distances");
+            d1 = parseNumber(f.distances.substr(colon + 1), "--distances");
+            if (!(d0 > 0.0 && d1 > d0))
+                throw FlagError{"--distances",
+                                fmt::format("needs 0 < D0 < D1 (got {})", f.distances)};
+            if (probe.lights.empty()) throw FlagError{"--attenuation-plot", "needs a light"};
+        } catch (const FlagError& e) {
+            fmt::print(stderr, "illum eval: error: {}: {}\n", e.flag, e.what);
+            return kExitUsage;
+        }
+        try {
+            writePlotSvg(attenuationPlot(probe.lights.front(), d0, d1), f.attenuationPlot);
+        } catch (const Error& e) {
+            fmt::print(stderr, "illum eval: {}\n", e.what());
+            return kExitOutput;
+        }
+    }
     if (probe.sweep) {
         const SweepResult result = evaluateSweep(probe);
         if (!f.plot.empty()) {
@@ -413,6 +490,16 @@ int runEval(const EvalFlags& f) {
             } catch (const Error& e) {
                 fmt::print(stderr, "illum eval: {}\n", e.what());
                 return kExitOutput;
+            }
+        }
+        if (!f.figure.empty()) {
+            try {
+                // Checked in applyFlags: a number in [0, 1].
+                const double t = f.figureT.empty() ? 0.0 : parseNumber(f.figureT, "--figure-t");
+                writeDrawing(exerciseFigure(probe, result, t), f.figure);
+            } catch (const Error& e) {
+                fmt::print(stderr, "illum eval: {}\n", e.what());
+                return e.location().file == f.figure ? kExitOutput : kExitBadInput;
             }
         }
         if (f.json) {

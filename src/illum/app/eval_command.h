@@ -27,8 +27,12 @@ struct EvalFlags {
     std::string sweepViewer;
     int samples = 0;
     bool json = false;
-    std::string plot;         ///< an SVG of I against t, for sweeps
-    std::string plotSeconds;  ///< animate the plot: t from 0 to 1 in this many seconds
+    std::string plot;                ///< an SVG of I against t, for sweeps
+    std::string plotSeconds;         ///< animate the plot: t from 0 to 1 in this many seconds
+    std::string figure;              ///< the exercise drawn: geometry beside I(t), .svg or .png
+    std::string figureT;             ///< the sweep's t the figure shows (default 0)
+    std::string attenuationPlot;     ///< an SVG of f_att(d) under the four modes
+    std::string distances = "1:20";  ///< its range of d, D0:D1
 };
 
 /// Adds the `eval` subcommand to `app`, storing into `flags`.

@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace illum::app {
@@ -19,6 +20,9 @@ struct SceneFlags {
     std::optional<int> height;
     std::optional<int> samples;
     std::optional<double> time;  ///< --time: the instant of an animated scene (render, explain)
+    /// Overrides made by other flags, after --set: ("path=value", the words an error names
+    /// it by, e.g. "--rows materials.m.n=abc").
+    std::vector<std::pair<std::string, std::string>> flagOverrides;
 };
 
 struct RenderFlags {

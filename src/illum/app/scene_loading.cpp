@@ -36,6 +36,10 @@ namespace {
 std::vector<std::string> overridesOf(const SceneFlags& flags,
                                      std::vector<std::pair<std::string, std::string>>* flagOf) {
     std::vector<std::string> overrides = flags.overrides;
+    for (const auto& [spec, flag] : flags.flagOverrides) {
+        overrides.push_back(spec);
+        if (flagOf) flagOf->emplace_back("--set " + spec, flag);
+    }
     for (const auto& [flag, key, value] : {std::tuple{"--width", "output.width", flags.width},
                                            {"--height", "output.height", flags.height},
                                            {"--samples", "output.samples", flags.samples}}) {

@@ -40,6 +40,13 @@ std::string exportSceneWithDefaults(const std::string& defaults, const std::stri
                                     const std::string& overlayPath,
                                     const std::vector<std::string>& overrides = {});
 
+/// Why `path` ("materials.shiny.ks") names no place for a value in the scene YAML `text`, or
+/// an empty string when it does: every mapping and numbered entry on its way must be in the
+/// tree (a top-level section, such as `model`, may be absent: its keys are checked when it is
+/// read), so that an override does not quietly add an unused material or light. The key
+/// itself is checked by loading the scene with the override.
+std::string overridePathProblem(const std::string& text, const std::string& path);
+
 /// True when `error` was caused by an override (a usage error rather than a bad file).
 bool isOverrideError(const Error& error);
 

@@ -2,12 +2,14 @@
 // Changes to a scene's YAML tree before it is read: `--set key.path=value` overrides grafted
 // on, generated defaults merged under an overlay, and the tree written back out (export).
 
+#include <algorithm>
 #include <charconv>
 #include <filesystem>
 #include <sstream>
 
 #include <fmt/format.h>
 
+#include "illum/io/scene_yaml.h"
 #include "illum/io/scene_yaml_parts.h"
 
 namespace illum::scene_yaml {
@@ -121,6 +123,52 @@ void mergeDefaults(YAML::Node target, const YAML::Node& defaults, bool top) {
     }
 }
 
+namespace {
+
+// overridePathProblem's walk.
+std::string overridePathWalk(const YAML::Node& root, const std::string& path) {
+    std::vector<std::string> keys;
+    std::stringstream parts(path);
+    for (std::string key; std::getline(parts, key, '.');) keys.push_back(key);
+    if (path.empty() || path.back() == '.' ||
+        std::any_of(keys.begin(), keys.end(), [](const std::string& k) { return k.empty(); }))
+        return fmt::format("'{}' is not a key path (keys joined by '.', e.g. materials.shiny.n)",
+                           path);
+    YAML::Node node;
+    node.reset(root);
+    std::string walked;
+    for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+        const std::string& key = keys[i];
+        if (node.IsSequence()) {
+            std::size_t n = 0;
+            const auto [end, ec] = std::from_chars(key.data(), key.data() + key.size(), n);
+            if (ec != std::errc() || end != key.data() + key.size() || n >= node.size())
+                return fmt::format("'{}' has {} entries, numbered from 0; there is no '{}'", walked,
+                                   node.size(), key);
+            YAML::Node next = node[n];
+            node.reset(next);
+        } else if (node.IsMap()) {
+            const YAML::Node next = static_cast<const YAML::Node&>(node)[key];
+            if (!next) {
+                if (i == 0) return "";  // an absent section: its keys are checked when read
+                std::string have;
+                for (const auto& entry : node)
+                    if (entry.first.IsScalar())
+                        have += (have.empty() ? "" : ", ") + entry.first.Scalar();
+                return fmt::format("the scene has no '{}' in '{}' (it has: {})", key, walked,
+                                   have.empty() ? "nothing" : have);
+            }
+            node.reset(next);
+        } else {
+            return fmt::format("'{}' is a value, not a mapping", walked);
+        }
+        walked += (walked.empty() ? "" : ".") + key;
+    }
+    return "";
+}
+
+}  // namespace
+
 std::string exportTree(const YAML::Node& root, const Source& file) {
     absolutePaths(root, file);
     YAML::Emitter out;
@@ -129,3 +177,17 @@ std::string exportTree(const YAML::Node& root, const Source& file) {
 }
 
 }  // namespace illum::scene_yaml
+
+namespace illum {
+
+std::string overridePathProblem(const std::string& text, const std::string& path) {
+    YAML::Node root;
+    try {
+        root = YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+        return e.what();
+    }
+    return scene_yaml::overridePathWalk(root, path);
+}
+
+}  // namespace illum

@@ -177,6 +177,12 @@ void writePng8(const std::vector<std::uint8_t>& rgb, int width, int height, cons
     file.commit();
 }
 
+std::string png8Bytes(const std::vector<std::uint8_t>& rgb, int width, int height, bool srgb) {
+    std::size_t length = 0;
+    const auto png = encodePngBuffer(rgb, width, height, srgb, length);
+    return std::string(static_cast<const char*>(png.get()), length);
+}
+
 std::string pngBytes(const Image& image, Encoding encoding, bool fast) {
     std::size_t length = 0;
     const auto png = encodePngBuffer(toRgb8(image, encoding), image.width, image.height,

@@ -38,6 +38,9 @@ void writeExrLayers(const std::vector<std::pair<std::string, const Image*>>& lay
 void writePng8(const std::vector<std::uint8_t>& rgb, int width, int height, const std::string& path,
                bool srgb);
 
+/// 8-bit RGB rows (top first) as the bytes of a PNG file, tagged sRGB if `srgb`.
+std::string png8Bytes(const std::vector<std::uint8_t>& rgb, int width, int height, bool srgb);
+
 /// The PNG file writeImage would write, as bytes (a viewer's response); `fast`: the same
 /// pixels, compressed less (a viewer's live frames).
 std::string pngBytes(const Image& image, Encoding encoding, bool fast = false);
