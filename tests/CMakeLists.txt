@@ -61,7 +61,7 @@ endif()
 
 # The guided tour (docs/make-tour) and the gallery script run, into a scratch folder.
 add_test(NAME docs.make-tour
-    COMMAND bash -c "out=$(mktemp -d) && ${PROJECT_SOURCE_DIR}/docs/make-tour $<TARGET_FILE:illum_cli> \"$out\" >/dev/null && test $(ls \"$out\"/tour/*.png | wc -l) -eq 10 && grep -q '## Atmospheric attenuation' \"$out\"/tour.md && grep -q 'specular_R = f_att' \"$out\"/tour.md && ! grep -q 'error' \"$out\"/tour.md && rm -rf \"$out\"")
+    COMMAND bash -c "out=$(mktemp -d) && ${PROJECT_SOURCE_DIR}/docs/make-tour $<TARGET_FILE:illum_cli> \"$out\" >/dev/null && test $(ls \"$out\"/tour/*.png | wc -l) -eq 18 && test -s \"$out\"/tour/fatt.svg && grep -q '## Atmospheric attenuation' \"$out\"/tour.md && grep -q 'specular_R = f_att' \"$out\"/tour.md && ! grep -q 'error' \"$out\"/tour.md && rm -rf \"$out\"")
 
 # The Python module against the command line (pytest), from the build tree.
 if(ILLUM_HAVE_PYTHON)

@@ -31,6 +31,9 @@ TEST(FigureWords, LabelsInTheLecturesNotation) {
     EXPECT_EQ(axisLabel("materials.m.color", "[1, 0, 0]"), "Od = [1, 0, 0]");
     EXPECT_EQ(axisLabel("objects.0.radius", "2"), "radius = 2");
     EXPECT_EQ(symbolIdOf("lights.0.kq"), "symbol.lights.kq");
+    EXPECT_EQ(axisLabel("lights.0", "{type: directional, direction: [0, -1, 0]}"),
+              "directional light");
+    EXPECT_EQ(axisLabel("lights.1", "{type: point, position: [0, 5, 0]}"), "point light");
 }
 
 TEST(FigureWords, EveryIdIsOnceInTheTable) {

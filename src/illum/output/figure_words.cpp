@@ -125,6 +125,21 @@ std::string axisValue(std::string_view path, std::string_view value) {
 }
 
 std::string axisLabel(std::string_view path, std::string_view value) {
+    // A whole mapping ("lights.0={type: directional, ...}") is named by its type's word.
+    if (!value.empty() && value.front() == '{') {
+        const std::size_t at = value.find("type:");
+        if (at != std::string_view::npos) {
+            const std::size_t start = value.find_first_not_of(' ', at + 5);
+            const std::size_t end = value.find_first_of(",} ", start);
+            if (start != std::string_view::npos && end != std::string_view::npos) {
+                const std::string typePath = std::string(path) + ".type";
+                const std::string type(value.substr(start, end - start));
+                const std::string shown = axisValue(typePath, type);
+                if (shown != type) return shown;
+            }
+        }
+        return std::string(value);
+    }
     const std::string symbol = axisSymbol(path);
     const std::string shown = axisValue(path, value);
     return symbol.empty() ? shown : fmt::format("{} = {}", symbol, shown);

@@ -33,7 +33,8 @@ std::string axisValue(std::string_view path, std::string_view value);
 
 /// The lecture's label of `path` = `value`: "Ks = 0.5", "n = 27", "f_att = 1/d²" (a choice
 /// named in the lecture's words), the bare choice where the value has no symbol ("Blinn
-/// (N·H)ⁿ"); a path without a symbol is labelled by its last key.
+/// (N·H)ⁿ"); a path without a symbol is labelled by its last key; a whole mapping by its
+/// type's word ("lights.0" = "{type: directional, ...}" → "directional light").
 std::string axisLabel(std::string_view path, std::string_view value);
 
 }  // namespace illum
