@@ -52,8 +52,12 @@ grid flat-faces flat-faces --width 320 --height 240 --caption "" \
     --cols model.shading=phong,flat
 grid phong-blinn-4n phong-grid/sphere --width 200 --height 200 \
     --cols model.specular=phong,blinn,blinn --cols materials.sphere.n=27,27,108
-"$illum" eval "$scenes/exercise.yaml" --figure "$out/exercise-figure.png" --figure-t 0 >/dev/null &&
-    echo "$out/exercise-figure.png"
+# The exercise drawn, for the gallery and docs/exercise.md.
+for fig in "$out/exercise-figure.png" "$root/docs/images/exercise-figure.png"; do
+    "$illum" eval "$scenes/exercise.yaml" --figure "$fig" >/dev/null && echo "$fig"
+done
+"$illum" eval "$scenes/exercise.yaml" --figure "$root/docs/images/exercise-figure-half.svg" \
+    --figure-t 0.5 >/dev/null && echo "$root/docs/images/exercise-figure-half.svg"
 render ambient-only ambient-only --width 320 --height 240 --samples 4
 render diffuse-only diffuse-only --width 320 --height 240 --samples 4
 render ambient-diffuse ambient-diffuse --width 320 --height 240 --samples 4

@@ -350,10 +350,10 @@ void printTable(const Probe& probe, const std::vector<PointResult>& results) {
 // f_att(d) under each mode, with `light`'s kc, kl, kq, at 200 distances in [d0, d1].
 Plot attenuationPlot(const Light& light, double d0, double d1) {
     Plot plot;
-    plot.title = fmt::format("f_att(d), Kc = {}, Kl = {}, Kq = {}", light.constant, light.linear,
-                             light.quadratic);
-    plot.xLabel = "d";
-    plot.yLabel = "f_att";
+    plot.title = fmt::format(fmt::runtime(figureWord("attenuation.plot.title")), light.constant,
+                             light.linear, light.quadratic);
+    plot.xLabel = figureWord("attenuation.plot.x");
+    plot.yLabel = figureWord("attenuation.plot.y");
     plot.xMin = d0;
     plot.xMax = d1;
     for (const AttenuationMode mode : {AttenuationMode::none, AttenuationMode::linear,
@@ -361,7 +361,9 @@ Plot attenuationPlot(const Light& light, double d0, double d1) {
         Light l = light;
         l.attenuation = mode;
         PlotSeries s;
-        s.label = axisValue("lights.0.attenuation", nameOf(mode));
+        s.label = mode == AttenuationMode::polynomial
+                      ? figureWord("attenuation.plot.polynomial")
+                      : axisValue("lights.0.attenuation", nameOf(mode));
         for (int k = 0; k <= 200; ++k) {
             const double d = d0 + (d1 - d0) * k / 200.0;
             s.x.push_back(d);

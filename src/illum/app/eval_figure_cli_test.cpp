@@ -88,8 +88,8 @@ TEST(EvalFigureCli, AttenuationPlotOfTheFourModes) {
         out + " --distances 1:20");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const std::string svg = readText(out);
-    for (const char* label : {">1<", ">1/d<", ">1/d²<", "min(1, 1/(Kc + Kl·d + Kq·d²))",
-                              "Kc = 0.25, Kl = 0.1, Kq = 0.01"})
+    for (const char* label :
+         {">1<", ">1/d<", ">1/d²<", ">polynomial<", "polynomial: Kc = 0.25, Kl = 0.1, Kq = 0.01"})
         EXPECT_NE(svg.find(label), std::string::npos) << label;
     const auto bad = runIllum(
         "eval --point 0,0,0 --normal 0,1,0 --viewer 0,1,1 --light 0,1,0 --attenuation-plot " + out +

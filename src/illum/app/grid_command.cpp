@@ -42,7 +42,9 @@ std::vector<std::string> wrapText(const std::string& text, double width, double 
         const std::string word = text.substr(start, end - start);
         start = end + 1;
         if (word.empty()) continue;
-        const std::string longer = line.empty() ? word : line + " " + word;
+        std::string longer = line;
+        if (!longer.empty()) longer += ' ';
+        longer += word;
         if (!line.empty() && font.width(longer, size) > width) {
             lines.push_back(line);
             line = word;
@@ -199,7 +201,8 @@ Drawing composeGrid(const GridAxis& rows, const GridAxis& cols,
                     lines[k], size, TextAnchor::end, kInk});
         }
         for (int c = 0; c < nCols; ++c) {
-            DrawPicture cell = cells[static_cast<std::size_t>(r * nCols + c)];
+            DrawPicture cell = cells[static_cast<std::size_t>(r) * static_cast<std::size_t>(nCols) +
+                                     static_cast<std::size_t>(c)];
             cell.x = left + c * (cellW + gap);
             cell.y = rowTop;
             d.items.emplace_back(std::move(cell));

@@ -113,8 +113,9 @@ Drawing exerciseFigure(const Probe& probe, const SweepResult& result, double t) 
               small, TextAnchor::middle, kSurfaceColour));
 
     // The paths: the light's, and the viewer's beside it where the two lie on one line.
-    const auto [l0x, l0y] = view(light0);
-    const auto [l1x, l1y] = view(light1);
+    // Plain variables, not structured bindings: the lambdas below capture them.
+    const double l0x = view(light0).first, l0y = view(light0).second;
+    const double l1x = view(light1).first, l1y = view(light1).second;
     auto [v0x, v0y] = view(viewer0);
     auto [v1x, v1y] = view(viewer1);
     const auto nearLine = [&](double px, double py) {
@@ -168,9 +169,6 @@ Drawing exerciseFigure(const Probe& probe, const SweepResult& result, double t) 
     const auto [lnx, lny] = view(lightNow);
     auto [vnx, vny] = view(viewerNow);
     vny += viewerShift;
-    d.items.emplace_back(DrawCircle{lnx, lny, 12, {255, 210, 40}, true, kLightColour, 2.5});
-    d.items.emplace_back(DrawCircle{vnx, vny, 10, {255, 255, 255}, true, kViewerColour, 2.5});
-    d.items.emplace_back(DrawCircle{vnx, vny, 4, kViewerColour, true, {}, 0.0});
     // Their names beside them, the light's to the left and the viewer's to the right, each on
     // a white band so that it reads over the dashed paths.
     const Font& font = Font::figureFont();
@@ -179,13 +177,21 @@ Drawing exerciseFigure(const Probe& probe, const SweepResult& result, double t) 
         const double w = font.width(word, small);
         const double from = anchor == TextAnchor::end ? x - w : x;
         const double mid = baseline - 0.35 * small;
-        d.items.emplace_back(
-            DrawLine{{{from - 2, mid}, {from + w + 2, mid}}, {255, 255, 255}, small + 2, false, false});
+        // A band of round-capped thickness small + 2, its caps within the text's ends.
+        const double r = (small + 2) / 2;
+        d.items.emplace_back(DrawLine{{{from + r - 3, mid}, {from + w - r + 3, mid}},
+                                      {255, 255, 255},
+                                      small + 2,
+                                      false,
+                                      false});
         d.items.emplace_back(label(x, baseline, word, small, anchor, colour));
     };
     backed(lnx - 18, lny + 7, figureWord("exercise.light.path"), TextAnchor::end, kLightColour);
     backed(vnx + 16, vny + 7, figureWord("exercise.viewer.path"), TextAnchor::start, kViewerColour);
 
+    d.items.emplace_back(DrawCircle{lnx, lny, 12, {255, 210, 40}, true, kLightColour, 2.5});
+    d.items.emplace_back(DrawCircle{vnx, vny, 10, {255, 255, 255}, true, kViewerColour, 2.5});
+    d.items.emplace_back(DrawCircle{vnx, vny, 4, kViewerColour, true, {}, 0.0});
     // The plot of I(t) at each point, in the right panel.
     const double left = kPanelW + 120, right = kFigureW - 90, top = 110, bottom = kFigureH - 90;
     double iMin = 1e300, iMax = -1e300;

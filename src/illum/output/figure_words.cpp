@@ -54,6 +54,12 @@ const std::vector<std::pair<std::string_view, std::string_view>> kWords = {
     {"value.model.shading.gouraud", "Gouraud shading"},
     {"value.model.shading.phong", "Phong shading"},
     {"symbol.model.shadows", "shadows"},
+    // `illum eval --attenuation-plot`: its title (with Kc, Kl, Kq) and the polynomial's short
+    // name in its legend.
+    {"attenuation.plot.title", "f_att(d); polynomial: Kc = {}, Kl = {}, Kq = {}"},
+    {"attenuation.plot.polynomial", "polynomial"},
+    {"attenuation.plot.x", "d"},
+    {"attenuation.plot.y", "f_att"},
     // The default caption of a grid, in the lecture's manner ("Da esquerda para a direita,
     // n = 3, 5, ... De cima para baixo ks = ...").
     {"grid.caption.columns", "Left to right, {}."},
@@ -134,7 +140,7 @@ std::string axisLabel(std::string_view path, std::string_view value) {
             if (start != std::string_view::npos && end != std::string_view::npos) {
                 const std::string typePath = std::string(path) + ".type";
                 const std::string type(value.substr(start, end - start));
-                const std::string shown = axisValue(typePath, type);
+                std::string shown = axisValue(typePath, type);
                 if (shown != type) return shown;
             }
         }

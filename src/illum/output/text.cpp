@@ -45,7 +45,7 @@ void Rgb8Canvas::blend(int x, int y, const std::uint8_t colour[3], float alpha) 
 
 std::string figureFontPath() {
     const char* env = std::getenv("ILLUM_FONT");
-    const std::string path = env && *env ? std::string(env) : std::string(kDebianFont);
+    std::string path = env && *env ? std::string(env) : std::string(kDebianFont);
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
         throw Error(SourceLocation{path, 0, 0},
