@@ -162,8 +162,9 @@ TEST(GridCli, PathsOfOneAxisVaryTogether) {
 
 TEST(GridCli, OneAxisAndAnEmptyCaption) {
     const std::string out = gridTemp("row.svg");
-    const auto r = runIllum("grid " + sphereScene() +
-                            " -q --cols model.specular=phong,blinn --caption '' -o " + out);
+    // The scene after an axis is the scene, not the axis's second value.
+    const auto r = runIllum("grid --cols model.specular=phong,blinn " + sphereScene() +
+                            " -q --caption '' -o " + out);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     std::ifstream in(out);
     const std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -210,6 +211,9 @@ TEST(GridCli, BadInputWritesNothing) {
         "--rows materials.ball.n=1,2,3,4,5,6,7,8,9 --cols materials.ball.ks=0,0.1,0.2,"
         "0.3,0.4,0.5,0.6,0.7",
         2, "72 cells (9 x 8) is more than 64: --allow-large");
+    // Cells too large.
+    expectRefused("--cols materials.ball.n=1,2 --width 20000 --height 10", 2,
+                  "a cell of 20000x10 pixels: a figure's cells are at most 16384 pixels a side");
     // The figure's format.
     const auto r =
         runIllum("grid " + sphereScene() + " --cols materials.ball.n=1 -o " + gridTemp("fig.exr"));

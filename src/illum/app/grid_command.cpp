@@ -90,7 +90,7 @@ std::vector<std::string> labelLines(const GridAxis& axis, int i) {
     return lines;
 }
 
-int usageError(const std::string& message) {
+int gridUsage(const std::string& message) {
     fmt::print(stderr, "illum grid: error: {}\n", message);
     return kExitUsage;
 }
@@ -231,13 +231,20 @@ CLI::App* addGridCommand(CLI::App& app, GridFlags& f) {
         "      --cols materials.sphere.n=3,5,10,27,200 -o grid.png\n"
         "  illum grid scene.yaml --cols lights.0.attenuation=none,linear,quadratic -o att.svg");
     addSceneFlags(*cmd, f.scene);
+    addTimeFlag(*cmd, f.scene);
     cmd->add_option("--rows", f.rows,
                     "A scene path and its values, one row each: PATH=v1,v2,... (PATH as --set "
                     "names it); repeated, the paths vary together")
-        ->type_name("PATH=V,...");
+        ->type_name("PATH=V,...")
+        ->expected(1)
+        ->allow_extra_args(false)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     cmd->add_option("--cols", f.cols,
                     "A scene path and its values, one column each; repeated, they vary together")
-        ->type_name("PATH=V,...");
+        ->type_name("PATH=V,...")
+        ->expected(1)
+        ->allow_extra_args(false)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     cmd->add_option("-o,--output", f.output, "The figure: .png or .svg (panels embedded as PNG)")
         ->required();
     cmd->add_option("--title", f.title, "A title above the panels");
@@ -253,7 +260,7 @@ CLI::App* addGridCommand(CLI::App& app, GridFlags& f) {
 }
 
 int runGrid(const GridFlags& f) {
-    if (f.rows.empty() && f.cols.empty()) return usageError("give --rows, --cols or both");
+    if (f.rows.empty() && f.cols.empty()) return gridUsage("give --rows, --cols or both");
     GridAxis rows, cols;
     for (const auto& [flag, specs, axis] :
          {std::tuple{"--rows", &f.rows, &rows}, std::tuple{"--cols", &f.cols, &cols}}) {
@@ -261,11 +268,11 @@ int runGrid(const GridFlags& f) {
             try {
                 axis->paths.push_back(parseGridPath(spec));
             } catch (const Error& e) {
-                return usageError(fmt::format("{}: {}", flag, e.message()));
+                return gridUsage(fmt::format("{}: {}", flag, e.message()));
             }
             const GridPath& added = axis->paths.back();
             if (added.values.size() != axis->paths.front().values.size())
-                return usageError(fmt::format(
+                return gridUsage(fmt::format(
                     "{} {}: {} values, and the first {} has {} (the paths of one axis vary "
                     "together)",
                     flag, added.path, added.values.size(), flag,
@@ -276,18 +283,18 @@ int runGrid(const GridFlags& f) {
     for (const GridAxis* axis : {&rows, &cols})
         for (const GridPath& p : axis->paths) {
             if (std::find(seen.begin(), seen.end(), p.path) != seen.end())
-                return usageError(fmt::format("'{}' is varied twice", p.path));
+                return gridUsage(fmt::format("'{}' is varied twice", p.path));
             seen.push_back(p.path);
         }
     const int nRows = rows.size(), nCols = cols.size();
     const int cellCount = nRows * nCols;
     if (cellCount > kMaxGridCells && !f.allowLarge)
-        return usageError(
+        return gridUsage(
             fmt::format("{} cells ({} x {}) is more than {}: --allow-large renders "
                         "them",
                         cellCount, nRows, nCols, kMaxGridCells));
     if (!isDrawingPath(f.output))
-        return usageError(fmt::format("-o: '{}': a figure is written as .png or .svg", f.output));
+        return gridUsage(fmt::format("-o: '{}': a figure is written as .png or .svg", f.output));
     const std::filesystem::path parent = std::filesystem::path(f.output).parent_path();
     if (!parent.empty() && !std::filesystem::is_directory(parent)) {
         fmt::print(stderr, "illum grid: error: -o: the folder '{}' does not exist\n",
@@ -302,7 +309,7 @@ int runGrid(const GridFlags& f) {
     for (const auto& [flag, axis] : {std::pair{"--rows", &rows}, {"--cols", &cols}})
         for (const GridPath& p : axis->paths)
             if (const std::string problem = overridePathProblem(text, p.path); !problem.empty())
-                return usageError(fmt::format("{}: {}", flag, problem));
+                return gridUsage(fmt::format("{}: {}", flag, problem));
 
     // Every cell's scene, loaded and checked before anything renders.
     std::vector<SceneDescription> descriptions;
@@ -323,13 +330,24 @@ int runGrid(const GridFlags& f) {
             if (!description) return exitCode;
             descriptions.push_back(std::move(*description));
         }
+    // The figure is held whole in memory, as 8-bit cells and then the composed picture.
+    constexpr int kMaxCellSide = 16384;
     const int cellWidth = descriptions.front().output.width;
     const int cellHeight = descriptions.front().output.height;
     for (const SceneDescription& d : descriptions)
         if (d.output.width != cellWidth || d.output.height != cellHeight)
-            return usageError(fmt::format(
+            return gridUsage(fmt::format(
                 "the cells differ in size ({}x{} and {}x{}): every cell is one image size",
                 cellWidth, cellHeight, d.output.width, d.output.height));
+    if (cellWidth > kMaxCellSide || cellHeight > kMaxCellSide)
+        return gridUsage(
+            fmt::format("a cell of {}x{} pixels: a figure's cells are at most {} "
+                        "pixels a side",
+                        cellWidth, cellHeight, kMaxCellSide));
+    const double figurePixels = static_cast<double>(cellWidth) * cellHeight * cellCount;
+    if (figurePixels > 268435456.0)  // 2^28 pixels: 768 MiB at 3 bytes, as cells and figure
+        return gridUsage(fmt::format("{} cells of {}x{} pixels is more than 2^28 pixels in all",
+                                     cellCount, cellWidth, cellHeight));
 
     const StopSignals signals;
     try {
