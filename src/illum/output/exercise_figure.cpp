@@ -105,12 +105,13 @@ Drawing exerciseFigure(const Probe& probe, const SweepResult& result, double t) 
     const auto [sx1, sy1] = view(view.origin + (x1 + 0.08 * spanX) * view.right);
     d.items.emplace_back(DrawLine{{{sx0, sy0}, {sx1, sy1}}, kSurfaceColour, 5.0, false, false});
     const Material& m = probe.material;
-    d.items.emplace_back(
-        label((sx0 + sx1) / 2, sy0 + 72,
-              fmt::format("{} (Ka = {}, Kd = {}, Ks = {}, n = {})", figureWord("exercise.surface"),
-                          short6(m.ambient.r), short6(m.diffuse.r), short6(m.specular.r),
-                          short6(m.shininess.r)),
-              small, TextAnchor::middle, kSurfaceColour));
+    d.items.emplace_back(label((sx0 + sx1) / 2, sy0 + 72,
+                               fmt::format("{} ({}, {}, {}, {})", figureWord("exercise.surface"),
+                                           axisLabel("materials.m.ka", short6(m.ambient.r)),
+                                           axisLabel("materials.m.kd", short6(m.diffuse.r)),
+                                           axisLabel("materials.m.ks", short6(m.specular.r)),
+                                           axisLabel("materials.m.n", short6(m.shininess.r))),
+                               small, TextAnchor::middle, kSurfaceColour));
 
     // The paths: the light's, and the viewer's beside it where the two lie on one line.
     // Plain variables, not structured bindings: the lambdas below capture them.
