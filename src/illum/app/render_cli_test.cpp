@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // `illum render` end to end: outputs, exit codes, and that nothing is written on errors.
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -51,8 +52,11 @@ TEST(RenderCli, DefaultOutputNameIsTheSceneName) {
 TEST(RenderCli, EveryLectureSceneRenders) {
     for (const char* name :
          {"phong-grid", "ambient-only", "diffuse-only", "ambient-diffuse", "attenuation",
-          "attenuation-faces", "phong-vs-blinn", "rgb", "depth-cue"}) {
-        const std::string out = cliTemp(std::string(name) + ".png");
+          "attenuation-faces", "phong-vs-blinn", "rgb", "depth-cue", "phong-grid/sphere",
+          "near-far-light", "atmosphere", "specular-weight", "flat-faces"}) {
+        std::string file = name;
+        std::replace(file.begin(), file.end(), '/', '-');
+        const std::string out = cliTemp(file + ".png");
         const auto r = runIllum(std::string("render ") + ILLUM_SOURCE_DIR + "/examples/lecture/" +
                                 name + ".yaml -q --width 64 --height 36 -o " + out);
         EXPECT_EQ(r.exitCode, 0) << name << ": " << r.err;
