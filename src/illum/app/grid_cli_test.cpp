@@ -160,6 +160,30 @@ TEST(GridCli, PathsOfOneAxisVaryTogether) {
     EXPECT_EQ(panels, 2);
 }
 
+TEST(GridCli, LabelsStayAtLeastTwoPercentOfTheFigure) {
+    // Ten rows of narrow cells and a long column label: narrowed to fit its column the label
+    // would be under 2% of the figure's height, so it is kept at 2%.
+    const std::string out = gridTemp("tall.svg");
+    const auto r =
+        runIllum("grid " + sphereScene() +
+                 " -q --width 24 --height 24 --rows materials.ball.n=1,2,3,4,5,6,7,8,9,10"
+                 " --cols lights.0.attenuation=polynomial,none -o " +
+                 out);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::ifstream in(out);
+    const std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const double height = std::stod(svg.substr(svg.find("height=\"") + 8));
+    int labels = 0;
+    for (const char* label : {">f_att = min(1, 1/(Kc + Kl·d + Kq·d²))<", ">n = 10<"}) {
+        const auto at = svg.find(label);
+        ASSERT_NE(at, std::string::npos) << label;
+        const auto size = svg.rfind("font-size=\"", at);
+        EXPECT_GE(std::stod(svg.substr(size + 11)), 0.02 * height) << label;
+        ++labels;
+    }
+    EXPECT_EQ(labels, 2);
+}
+
 TEST(GridCli, OneAxisAndAnEmptyCaption) {
     const std::string out = gridTemp("row.svg");
     // The scene after an axis is the scene, not the axis's second value.

@@ -128,9 +128,13 @@ GridPath parseGridPath(const std::string& spec) {
     return axis;
 }
 
-Drawing composeGrid(const GridAxis& rows, const GridAxis& cols,
-                    const std::vector<DrawPicture>& cells, const std::string& title,
-                    const std::string& caption) {
+namespace {
+
+// composeGrid's layout with labels of at least `minSize` pixels; `labelSize` receives the
+// size used.
+Drawing layoutGrid(const GridAxis& rows, const GridAxis& cols,
+                   const std::vector<DrawPicture>& cells, const std::string& title,
+                   const std::string& caption, double minSize, double& labelSize) {
     const Font& font = Font::figureFont();
     const int nRows = rows.size(), nCols = cols.size();
     const int cellW = cells.front().width, cellH = cells.front().height;
@@ -149,6 +153,8 @@ Drawing composeGrid(const GridAxis& rows, const GridAxis& cols,
     for (const auto& lines : colLabels)
         for (const std::string& line : lines) widest = std::max(widest, font.width(line, size));
     if (widest > 0.96 * cellW) size = std::max(10.0, size * 0.96 * cellW / widest);
+    size = std::max(size, minSize);
+    labelSize = size;
     const double pad = std::round(0.6 * size);
     const double lineH = std::ceil(font.ascent(size) + font.descent(size));
     double rowLabelW = 0.0;
@@ -217,6 +223,20 @@ Drawing composeGrid(const GridAxis& rows, const GridAxis& cols,
     if (!captionLines.empty()) y += pad / 2;
     d.width = static_cast<int>(std::ceil(width));
     d.height = static_cast<int>(std::ceil(y));
+    return d;
+}
+
+}  // namespace
+
+Drawing composeGrid(const GridAxis& rows, const GridAxis& cols,
+                    const std::vector<DrawPicture>& cells, const std::string& title,
+                    const std::string& caption) {
+    double size = 0.0;
+    Drawing d = layoutGrid(rows, cols, cells, title, caption, 0.0, size);
+    // Labels narrowed to fit their columns may fall under 2% of the figure's height: then
+    // they are laid out again at 2.1% of it, wider than their columns if need be.
+    for (int pass = 0; pass < 3 && size < 0.02 * d.height; ++pass)
+        d = layoutGrid(rows, cols, cells, title, caption, 0.021 * d.height, size);
     return d;
 }
 
