@@ -33,6 +33,7 @@ struct EvalFlags {
     std::string figureT;             ///< the sweep's t the figure shows (default 0)
     std::string attenuationPlot;     ///< an SVG of f_att(d) under the four modes
     std::string distances = "1:20";  ///< its range of d, D0:D1
+    std::string lang;                ///< --lang: "en", "pt" or "" (the environment's)
 };
 
 /// Adds the `eval` subcommand to `app`, storing into `flags`.
