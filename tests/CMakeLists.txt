@@ -30,6 +30,9 @@ add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/io/obj_reader_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/explain_cli_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/eval_cli_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/app/grid_cli_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/app/eval_figure_cli_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/output/figure_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/i18n_cli_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/i18n/catalog_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/serve/viewer_api_test.cpp
@@ -63,7 +66,7 @@ endif()
 # The guided tour (docs/make-tour), in English and in Portuguese (docs/pt/tour.md, the same
 # slides), run into a scratch folder.
 add_test(NAME docs.make-tour
-    COMMAND bash -c "out=$(mktemp -d) && ${PROJECT_SOURCE_DIR}/docs/make-tour $<TARGET_FILE:illum_cli> \"$out\" >/dev/null && test $(ls \"$out\"/tour/*.png | wc -l) -eq 10 && grep -q '## Atmospheric attenuation' \"$out\"/tour.md && grep -q 'specular_R = f_att' \"$out\"/tour.md && ! grep -q 'error' \"$out\"/tour.md && grep -q '## Atenuação atmosférica' \"$out\"/pt/tour.md && grep -q 'especular_R = f_att' \"$out\"/pt/tour.md && ! grep -q 'diffuse_R\\|ambient_R\\|error' \"$out\"/pt/tour.md && test $(grep -c '^## ' \"$out\"/pt/tour.md) -eq $(grep -c '^## ' \"$out\"/tour.md) && rm -rf \"$out\"")
+    COMMAND bash -c "out=$(mktemp -d) && ${PROJECT_SOURCE_DIR}/docs/make-tour $<TARGET_FILE:illum_cli> \"$out\" >/dev/null && test $(ls \"$out\"/tour/*.png | wc -l) -eq 18 && test -s \"$out\"/tour/fatt.svg && grep -q '## Atmospheric attenuation' \"$out\"/tour.md && grep -q 'specular_R = f_att' \"$out\"/tour.md && ! grep -q 'error' \"$out\"/tour.md && grep -q '## Atenuação atmosférica' \"$out\"/pt/tour.md && grep -q 'especular_R = f_att' \"$out\"/pt/tour.md && ! grep -q 'diffuse_R\\|ambient_R\\|error' \"$out\"/pt/tour.md && test $(grep -c '^## ' \"$out\"/pt/tour.md) -eq $(grep -c '^## ' \"$out\"/tour.md) && rm -rf \"$out\"")
 
 # docs/pt/exercise.md quotes `illum eval --lang pt` as it prints now.
 add_test(NAME docs.exercise-pt
