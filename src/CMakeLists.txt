@@ -40,7 +40,8 @@ illum_layer(util SOURCES
     illum/util/atomic_file.cpp
     illum/util/file_text.cpp)
 target_include_directories(illum_layer_util PUBLIC ${PROJECT_BINARY_DIR}/generated)
-illum_layer(math LINKS illum_layer_util)
+illum_layer(math LINKS illum_layer_util SOURCES
+    illum/math/isa.cpp)
 illum_layer(shading LINKS illum_layer_math illum_layer_util SOURCES
     illum/shading/terms.cpp
     illum/shading/optics.cpp

@@ -17,7 +17,8 @@ ShadingContext::ShadingContext(const detail::SceneData& data, const Camera& came
       forward_(camera.forward()),
       miss_(data.description.depthCue ? data.description.depthCue->color
                                       : data.description.background),
-      offset_(kRelativeOffset * data.scale) {
+      offset_(kRelativeOffset * data.scale),
+      isa_(activeIsa()) {
     gouraud_ = std::make_unique<const GouraudCache>(data, *this);
 }
 

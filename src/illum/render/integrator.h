@@ -7,9 +7,11 @@
 //   integrator.cpp  this context, the maps, the local terms in double
 //   shadows.cpp     shadow rays: light visibility through glass and dissolve, their origins
 //   gouraud.cpp     the per-frame vertex terms of Gouraud meshes (gouraud.h)
-//   shade_four.cpp  four hits of one material at once in float lanes (the renderer's path)
+//   shade_lanes.h   hits of one material at once in float lanes (the renderer's path), and
+//                   packets of 16 primary rays grouped into lanes; compiled for 4, 8 and 16
+//                   lanes in shade_lanes_{sse,avx2,avx512}.cpp
 //   whitted.cpp     mirror and glass rays, traced in double to model.max_depth
-//   packet.cpp      packets of 16 primary rays: set-up, grouping into fours, storing lanes
+//   packet.cpp      packets of 16 primary rays: set-up, and the lane width's shading called
 // Internal to render.
 
 #include <embree3/rtcore.h>
@@ -18,6 +20,7 @@
 #include <memory>
 #include <span>
 
+#include "illum/math/isa.h"
 #include "illum/math/lanes.h"
 #include "illum/render/geometry.h"
 #include "illum/render/gouraud.h"
@@ -100,25 +103,31 @@ class ShadingContext {
         return infiniteViewer_ ? broadcast3<Real>(-forward_) : -direction;
     }
 
-    /// Where four hits take their normals from: a sphere (centre, radius) per lane where
-    /// `sphere` holds, else a fixed normal; `lanes` has the rest (flat, Gouraud, maps).
-    struct FourGeometry {
-        Mask4 sphere;
-        V3<Float4> center;
-        Float4 radius;
-        V3<Float4> normal;
-        V3<Float4> geometric;
-        const LaneGeometry* lanes[kLanes4] = {};
+    /// Where kLaneCount<Real> hits take their normals from: a sphere (centre, radius) per lane
+    /// where `sphere` holds, else a fixed normal; `lanes` has the rest (flat, Gouraud, maps).
+    template <typename Real>
+    struct LanesGeometry {
+        MaskOf<Real> sphere;
+        V3<Real> center;
+        Real radius;
+        V3<Real> normal;
+        V3<Real> geometric;
+        const LaneGeometry* lanes[kLaneCount<Real>] = {};
         bool flat = false;      ///< some lane is flat-shaded
         bool gouraud = false;   ///< every lane is Gouraud-shaded
         bool textured = false;  ///< some lane has maps
     };
 
-    /// What shadeFour computes for four hits.
-    struct FourResult {
-        V3<Float4> color, ambient, diffuse, specular, normal, reflected, transmitted;
-        Float4 depth, s0, nDotL;
+    /// What shadeLanes computes for kLaneCount<Real> hits.
+    template <typename Real>
+    struct LanesResult {
+        V3<Real> color, ambient, diffuse, specular, normal, reflected, transmitted;
+        Real depth, s0, nDotL;
     };
+
+    /// The instruction set (so the lane width) this context shades with: activeIsa() when it
+    /// was made.
+    Isa isa() const { return isa_; }
 
     /// SecondaryTerms of a hit at `position` of a material with kr or kt, reached by a ray
     /// along unit `direction`; `outward` is the surface's outward normal. `depth` is the depth
@@ -135,11 +144,21 @@ class ShadingContext {
     double offset() const { return offset_; }
 
   private:
-    /// The channels of four hits of one material at distances `t` along rays o + t·dir;
-    /// lanes from `active` on are padding (no shadow rays).
-    FourResult shadeFour(const V3<Float4>& o, const V3<Float4>& dir, Float4 t,
-                         const FourGeometry& g, int material, int active, bool aovs,
-                         std::uint64_t& shadowRays) const;
+    /// shadePacket in kLaneCount<Real> lanes (shade_lanes.h; instantiated for Float4, Float8
+    /// and Float16 in the files built for their instruction sets).
+    template <typename Real>
+    void shadePacketLanes(const RTCRayHit16& packet, const int* valid, PacketOutput& out,
+                          std::uint64_t& shadowRays) const;
+
+    /// The channels of kLaneCount<Real> hits of one material at distances `t` along rays
+    /// o + t·dir; lanes from `active` on are padding (no shadow rays).
+    template <typename Real>
+    LanesResult<Real> shadeLanes(const V3<Real>& o, const V3<Real>& dir, Real t,
+                                 const LanesGeometry<Real>& g, int material, int active, bool aovs,
+                                 std::uint64_t& shadowRays) const;
+
+    /// Room for `count` visibilities, the calling thread's own (grows, never shrinks).
+    static Rgb* visibilityBuffer(std::size_t count);
 
     const detail::SceneData& data_;
     bool infiniteViewer_;
@@ -148,6 +167,15 @@ class ShadingContext {
     Rgb miss_;
     double offset_;                                ///< ray offset off surfaces, scaled to the scene
     std::unique_ptr<const GouraudCache> gouraud_;  ///< built once per frame, after the rest
+    Isa isa_;
 };
+
+// The lane widths of shadePacket, each compiled in its own file for its instruction set.
+extern template void ShadingContext::shadePacketLanes<Float4>(const RTCRayHit16&, const int*,
+                                                              PacketOutput&, std::uint64_t&) const;
+extern template void ShadingContext::shadePacketLanes<Float8>(const RTCRayHit16&, const int*,
+                                                              PacketOutput&, std::uint64_t&) const;
+extern template void ShadingContext::shadePacketLanes<Float16>(const RTCRayHit16&, const int*,
+                                                               PacketOutput&, std::uint64_t&) const;
 
 }  // namespace illum

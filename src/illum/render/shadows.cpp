@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <algorithm>
 #include <limits>
+#include <vector>
 
 #include "illum/render/integrator.h"
 #include "illum/render/rays.h"
@@ -51,6 +52,13 @@ Rgb ShadingContext::lightVisibility(const Vec3& position, const Vec3& normal, co
         left -= t + offset_;
     }
     return through;
+}
+
+Rgb* ShadingContext::visibilityBuffer(std::size_t count) {
+    // Per thread, grown once to the most lanes × lights asked for, never per ray.
+    thread_local std::vector<Rgb> buffer;
+    if (buffer.size() < count) buffer.resize(count);
+    return buffer.data();
 }
 
 Vec3 ShadingContext::shadowOrigin(const LaneGeometry& g, const Vec3& p, const Vec3& facing) const {

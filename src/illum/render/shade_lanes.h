@@ -1,0 +1,323 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+// Shading a packet of 16 primary hits in float lanes, written once over the lane type and
+// compiled three times, each in a file of its own with the flags of its instruction set:
+// shade_lanes_sse.cpp (Float4, the baseline), shade_lanes_avx2.cpp (Float8, -mavx2 -mfma),
+// shade_lanes_avx512.cpp (Float16, -mavx512f …). ShadingContext::shadePacket (packet.cpp)
+// calls the one math/isa.h chose. Every lane is computed by the same operations in the same
+// order whatever the width (no FMA contraction: -ffp-contract=off), so the three give the
+// same bits; only which hits share a call differs.
+//
+// Include this header only in those three files. Their entry points are flattened (every
+// inline function they call is compiled into them), so that no inline function of another
+// header is emitted out of line from a file built for a wider instruction set, where the
+// linker could pick that copy for the baseline code too (the isa.symbols test checks it).
+// Internal to render.
+
+#include <algorithm>
+#include <array>
+
+#include "illum/render/integrator.h"
+#include "illum/shading/combine.h"
+#include "illum/shading/depth_cue.h"
+#include "illum/shading/terms_core.h"
+
+namespace illum {
+
+namespace detail {
+
+inline constexpr int kPacketLanes = 16;
+
+// Writes lane k of `r` into lane `lane` of `out`.
+template <typename Real>
+inline void storeLane(const ShadingContext::LanesResult<Real>& r, int k, int lane,
+                      PacketOutput& out) {
+    using C = PacketOutput;
+    const auto put3 = [&](int channel, const V3<Real>& v) {
+        out.value[channel][lane] = v.x[k];
+        out.value[channel + 1][lane] = v.y[k];
+        out.value[channel + 2][lane] = v.z[k];
+    };
+    put3(C::kColor, r.color);
+    if (!out.aovs) return;
+    put3(C::kAmbient, r.ambient);
+    put3(C::kDiffuse, r.diffuse);
+    put3(C::kSpecular, r.specular);
+    put3(C::kNormal, r.normal);
+    put3(C::kReflected, r.reflected);
+    put3(C::kTransmitted, r.transmitted);
+    out.value[C::kDepth][lane] = r.depth[k];
+    out.value[C::kS0][lane] = r.s0[k];
+    out.value[C::kNDotL][lane] = r.nDotL[k];
+}
+
+}  // namespace detail
+
+template <typename Real>
+[[gnu::flatten]] void ShadingContext::shadePacketLanes(const RTCRayHit16& packet, const int* valid,
+                                                       PacketOutput& out,
+                                                       std::uint64_t& shadowRays) const {
+    constexpr int kW = kLaneCount<Real>;
+    constexpr int kPacket = detail::kPacketLanes;
+    using Mask = MaskOf<Real>;
+    // The common case inside an object: every lane hit the same sphere, plane or box face
+    // (the same primitive of the same geometry of the same instance). Then each packet row of
+    // kW lanes is one group, loaded straight from Embree's arrays.
+    const unsigned inst0 = packet.hit.instID[0][0];
+    const unsigned geom0 = packet.hit.geomID[0];
+    const unsigned prim0 = packet.hit.primID[0];
+    bool uniform = geom0 != RTC_INVALID_GEOMETRY_ID &&
+                   data_.geometry->slot(inst0, geom0).kind != detail::GeometryKind::mesh;
+    for (int lane = 0; lane < kPacket && uniform; ++lane)
+        uniform = valid[lane] && packet.hit.geomID[lane] == geom0 &&
+                  packet.hit.primID[lane] == prim0 && packet.hit.instID[0][lane] == inst0;
+    if (uniform) {
+        const LaneGeometry one = geometryOf(data_, inst0, geom0, prim0);
+        LanesGeometry<Real> g;
+        g.sphere = Mask{} + (one.sphere ? -1 : 0);
+        g.center = {broadcast<Real>(one.cx), broadcast<Real>(one.cy), broadcast<Real>(one.cz)};
+        g.radius = broadcast<Real>(one.radius);
+        g.normal = {broadcast<Real>(one.nx), broadcast<Real>(one.ny), broadcast<Real>(one.nz)};
+        g.geometric = {broadcast<Real>(one.gx), broadcast<Real>(one.gy), broadcast<Real>(one.gz)};
+        for (int row = 0; row < kPacket; row += kW) {
+            const V3<Real> o{loadLanes<Real>(&packet.ray.org_x[row]),
+                             loadLanes<Real>(&packet.ray.org_y[row]),
+                             loadLanes<Real>(&packet.ray.org_z[row])};
+            const V3<Real> dir{loadLanes<Real>(&packet.ray.dir_x[row]),
+                               loadLanes<Real>(&packet.ray.dir_y[row]),
+                               loadLanes<Real>(&packet.ray.dir_z[row])};
+            const LanesResult<Real> r =
+                shadeLanes<Real>(o, dir, loadLanes<Real>(&packet.ray.tfar[row]), g, one.material,
+                                 kW, out.aovs, shadowRays);
+            if (out.aovs) {
+                for (int k = 0; k < kW; ++k) detail::storeLane(r, k, row + k, out);
+                continue;
+            }
+            storeLanes(&out.value[PacketOutput::kColor][row], r.color.x);
+            storeLanes(&out.value[PacketOutput::kColor + 1][row], r.color.y);
+            storeLanes(&out.value[PacketOutput::kColor + 2][row], r.color.z);
+        }
+        return;
+    }
+
+    std::array<LaneGeometry, kPacket> geometry;
+    std::array<int, kPacket> order;
+    // Groups are made of hits of one material shaded one way: Gouraud lanes apart.
+    const auto keyOf = [](const LaneGeometry& lg) {
+        return 2 * lg.material + (lg.gouraud ? 1 : 0);
+    };
+    int count = 0;
+    for (int lane = 0; lane < kPacket; ++lane) {
+        if (!valid[lane] || packet.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
+        const float ng[3] = {packet.hit.Ng_x[lane], packet.hit.Ng_y[lane], packet.hit.Ng_z[lane]};
+        geometry[lane] =
+            geometryOf(data_, packet.hit.instID[0][lane], packet.hit.geomID[lane],
+                       packet.hit.primID[lane], packet.hit.u[lane], packet.hit.v[lane], ng);
+        // Insertion by key: the hits of one group end up side by side.
+        const int key = keyOf(geometry[lane]);
+        int j = count++;
+        for (; j > 0 && keyOf(geometry[order[j - 1]]) > key; --j) order[j] = order[j - 1];
+        order[j] = lane;
+    }
+    for (int start = 0; start < count;) {
+        const int key = keyOf(geometry[order[start]]);
+        int end = start;
+        while (end < count && end - start < kW && keyOf(geometry[order[end]]) == key) ++end;
+        // Gather kW lanes; idle ones repeat the last hit (harmless work, no NaN).
+        int lanes[kW];
+        V3<Real> o{}, dir{};
+        Real t{};
+        LanesGeometry<Real> g{};
+        for (int k = 0; k < kW; ++k) {
+            const int lane = order[start + std::min(k, end - start - 1)];
+            lanes[k] = lane;
+            const LaneGeometry& lg = geometry[lane];
+            o.x[k] = packet.ray.org_x[lane];
+            o.y[k] = packet.ray.org_y[lane];
+            o.z[k] = packet.ray.org_z[lane];
+            dir.x[k] = packet.ray.dir_x[lane];
+            dir.y[k] = packet.ray.dir_y[lane];
+            dir.z[k] = packet.ray.dir_z[lane];
+            t[k] = packet.ray.tfar[lane];
+            g.sphere[k] = lg.sphere ? -1 : 0;
+            g.center.x[k] = lg.cx;
+            g.center.y[k] = lg.cy;
+            g.center.z[k] = lg.cz;
+            g.radius[k] = lg.radius;
+            g.normal.x[k] = lg.nx;
+            g.normal.y[k] = lg.ny;
+            g.normal.z[k] = lg.nz;
+            g.geometric.x[k] = lg.gx;
+            g.geometric.y[k] = lg.gy;
+            g.geometric.z[k] = lg.gz;
+            g.lanes[k] = &lg;
+            g.flat = g.flat || lg.flat;
+            g.textured = g.textured || lg.textured;
+        }
+        g.gouraud = (key & 1) != 0;
+        const LanesResult<Real> r =
+            shadeLanes<Real>(o, dir, t, g, key / 2, end - start, out.aovs, shadowRays);
+        for (int k = 0; k < end - start; ++k) detail::storeLane(r, k, lanes[k], out);
+        start = end;
+    }
+}
+
+template <typename Real>
+[[gnu::flatten, gnu::noinline]] ShadingContext::LanesResult<Real> ShadingContext::shadeLanes(
+    const V3<Real>& o, const V3<Real>& dir, Real t, const LanesGeometry<Real>& g, int material,
+    int active, bool aovs, std::uint64_t& shadowRays) const {
+    constexpr int kW = kLaneCount<Real>;
+    const SceneDescription& d = data_.description;
+    HitGeometryT<Real> hit =
+        hitGeometryT(o, dir, t, g.sphere, g.center, g.radius, g.normal, g.geometric);
+    const V3<Real> hitPoint = hit.position;
+    if (g.flat) {
+        // SPEC §8: flat faces are shaded at their centroids, L and V taken there.
+        for (int k = 0; k < kW; ++k) {
+            const LaneGeometry* lane = g.lanes[k];
+            if (!lane || !lane->flat) continue;
+            const Vec3 to = towardsCentroid(*lane, Vec3(o.x[k], o.y[k], o.z[k]));
+            hit.position.x[k] = lane->px;
+            hit.position.y[k] = lane->py;
+            hit.position.z[k] = lane->pz;
+            setLane(hit.direction, k, to);
+        }
+    }
+    const V3<Real>& p = hit.position;
+    const V3<Real>& n = hit.normal;
+    const V3<Real> v = toViewer(hit.direction);
+    const Material& m = d.materials[material];
+    const V3<Real> zero3{Real{}, Real{}, Real{}};
+
+    LanesResult<Real> r;
+    r.nDotL = Real{};
+    SumsT<Real> sums{zero3, zero3, zero3, zero3, zero3};
+    if (g.gouraud) {
+        // SPEC §8: the vertex terms of the frame, interpolated (no per-pixel model).
+        for (int k = 0; k < active; ++k) {
+            const LaneGeometry& lane = *g.lanes[k];
+            const bool front = lane.gx * dir.x[k] + lane.gy * dir.y[k] + lane.gz * dir.z[k] <= 0.0f;
+            const GouraudTermsT<float> terms = gouraud_->interpolate<float>(lane, front);
+            setLane(sums.ambient, k, terms.ambient);
+            setLane(sums.diffuse, k, terms.diffuse);
+            setLane(sums.specular, k, terms.specular);
+        }
+        if (m.emission != Rgb(0.0)) sums.emission = broadcast3<Real>(m.emission);
+        sums.total = sums.ambient + sums.diffuse + sums.specular + sums.emission;
+        if (aovs && !d.lights.empty()) {
+            const LightTermsT<Real> first =
+                lightTermsT(p, n, v, m, d.lights[0], d.model.specularModel,
+                            broadcast3<Real>(Rgb(1.0)), Detail::sums);
+            r.nDotL = first.nDotL;
+        }
+    } else {
+        // Shadow rays, lane by lane; per (lane, light) visibility in a buffer of the thread's.
+        const std::size_t lightCount = d.lights.size();
+        Rgb* visibility = nullptr;
+        if (d.shadows) {
+            visibility = visibilityBuffer(static_cast<std::size_t>(kW) * lightCount);
+            for (int k = 0; k < kW; ++k) {
+                Vec3 position(p.x[k], p.y[k], p.z[k]);
+                const Vec3 normal(n.x[k], n.y[k], n.z[k]);
+                if (g.lanes[k] && k < active)
+                    position = shadowOrigin(*g.lanes[k], position, normal);
+                for (std::size_t j = 0; j < lightCount; ++j)
+                    visibility[k * lightCount + j] =
+                        k < active ? lightVisibility(position, normal, d.lights[j], shadowRays)
+                                   : Rgb(1.0);
+            }
+        }
+        const auto visibilityOf = [&](std::size_t light) {
+            if (!d.shadows) return broadcast3<Real>(Rgb(1.0));
+            V3<Real> f{};
+            for (int k = 0; k < kW; ++k) {
+                const Rgb& c = visibility[k * lightCount + light];
+                setLane(f, k, c);
+            }
+            return f;
+        };
+        sums = shadeT<Real>(p, n, v, m, d.ambient, d.lights, d.model, visibilityOf, Detail::sums,
+                            [&r](std::size_t i, const LightTermsT<Real>& terms) {
+                                if (i == 0) r.nDotL = terms.nDotL;
+                            });
+    }
+    Real opacity = broadcast<Real>(m.opacity);
+    if (g.textured) {
+        // The material's maps, lane by lane: factors on the terms (they are linear in ka·Od,
+        // kd·Od and ks·Os) and on d.
+        V3<Real> fa = broadcast3<Real>(Rgb(1.0)), fd = fa, fs = fa, fe = fa;
+        for (int k = 0; k < active; ++k) {
+            const SurfaceFactors f = factorsAt(*g.lanes[k]);
+            setLane(fa, k, f.ambient);
+            setLane(fd, k, f.diffuse);
+            setLane(fs, k, f.specular);
+            setLane(fe, k, f.emission);
+            opacity[k] = static_cast<float>(f.opacity);
+        }
+        sums.ambient = sums.ambient * fa;
+        sums.diffuse = sums.diffuse * fd;
+        sums.specular = sums.specular * fs;
+        sums.emission = sums.emission * fe;
+        sums.total = sums.ambient + sums.diffuse + sums.specular + sums.emission;
+    }
+    r.s0 = broadcast<Real>(1.0);
+    if (d.depthCue || aovs) {
+        // The depth along the view axis (or, under radial depth cueing, the distance to the
+        // eye) of the point the ray met, for depth cueing and the depth AOV.
+        const bool radial = d.depthCue && d.depthCue->radial;
+        const V3<Real> fromEye = hitPoint - broadcast3<Real>(eye_);
+        r.depth = radial ? sqrtOf(dot(fromEye, fromEye)) : dot(fromEye, broadcast3<Real>(forward_));
+    }
+    if (d.depthCue) r.s0 = depthCueScaleT(*d.depthCue, r.depth);
+    if (aovs) {
+        r.ambient = sums.ambient;
+        r.diffuse = sums.diffuse;
+        r.specular = sums.specular;
+        r.normal = n;
+    }
+    r.reflected = r.transmitted = zero3;
+    const bool secondary =
+        d.maxDepth >= 1 && (m.reflection != Rgb(0.0) || m.transmission != Rgb(0.0));
+    bool dissolved = false;
+    for (int k = 0; k < active; ++k) dissolved = dissolved || opacity[k] < 1.0f;
+    dissolved = dissolved && d.maxDepth >= 1;
+    V3<Real> behind = zero3;
+    if (secondary || dissolved) {
+        // Mirrors, glass and dissolved surfaces: the secondary rays lane by lane, in double.
+        for (int k = 0; k < active; ++k) {
+            const Vec3 position(p.x[k], p.y[k], p.z[k]);
+            const Vec3 point(hitPoint.x[k], hitPoint.y[k], hitPoint.z[k]);
+            const Vec3 direction(hit.direction.x[k], hit.direction.y[k], hit.direction.z[k]);
+            const Vec3 sphereNormal =
+                g.sphere[k]
+                    ? glm::normalize(position - Vec3(g.center.x[k], g.center.y[k], g.center.z[k]))
+                    : Vec3(0.0);
+            const Vec3 outward = g.sphere[k]
+                                     ? sphereNormal
+                                     : Vec3(g.geometric.x[k], g.geometric.y[k], g.geometric.z[k]);
+            const Vec3 shadingOutward = g.sphere[k]  ? sphereNormal
+                                        : g.lanes[k] ? outwardShadingNormal(*g.lanes[k], position)
+                                                     : outward;
+            if (secondary) {
+                const SecondaryTerms st =
+                    secondaryTerms(position, outward, direction, m, 1, shadowRays, shadingOutward);
+                setLane(r.reflected, k, st.reflected);
+                setLane(r.transmitted, k, st.transmitted);
+            }
+            if (opacity[k] < 1.0f) {
+                // MTL's dissolve: what lies behind, along the same ray.
+                const Vec3 through = Vec3(dir.x[k], dir.y[k], dir.z[k]) /
+                                     glm::length(Vec3(dir.x[k], dir.y[k], dir.z[k]));
+                const Rgb c = traceSecondary(point + offset_ * through, through, 1, shadowRays);
+                setLane(behind, k, c);
+            }
+        }
+    }
+    r.color = combineT<Real>({sums.total, r.reflected, r.transmitted, dissolved, opacity, behind},
+                             d.depthCue ? &*d.depthCue : nullptr, r.s0)
+                  .color;
+    return r;
+}
+
+}  // namespace illum
