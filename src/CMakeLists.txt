@@ -34,6 +34,19 @@ function(illum_layer name)
     endif()
 endfunction()
 
+# The wider float lanes (math/isa.h), each in files of their own built for their instruction
+# set: the rest of the library stays x86-64 baseline (no -march), and these are called only
+# where the CPU has them, as Embree does. Kept out of unity batches, whose files share flags.
+set(ILLUM_ISA_FLAGS_avx2 -mavx2 -mfma)
+set(ILLUM_ISA_FLAGS_avx512 -mavx2 -mfma -mavx512f -mavx512dq -mavx512bw -mavx512vl)
+foreach(isa avx2 avx512)
+    set(ILLUM_ISA_SOURCES_${isa}
+        illum/scene/sphere_lanes_${isa}.cpp
+        illum/render/shade_lanes_${isa}.cpp)
+    set_source_files_properties(${ILLUM_ISA_SOURCES_${isa}} PROPERTIES
+        COMPILE_OPTIONS "${ILLUM_ISA_FLAGS_${isa}}" SKIP_UNITY_BUILD_INCLUSION ON)
+endforeach()
+
 # Bottom to top; LINKS names the layers each one uses.
 illum_layer(util SOURCES
     illum/util/error.cpp
@@ -55,6 +68,8 @@ illum_layer(scene LINKS illum_layer_shading illum_layer_image SOURCES
     illum/scene/camera.cpp
     illum/scene/scene.cpp
     illum/scene/analytic_shapes.cpp
+    illum/scene/sphere_lanes_avx2.cpp
+    illum/scene/sphere_lanes_avx512.cpp
     illum/scene/mesh.cpp
     illum/scene/texture.cpp)
 include(illum/io/sources.cmake)

@@ -56,6 +56,14 @@ inline Real broadcast(double value) {
     }
 }
 
+/// `value` in every lane, as it is (−0 stays −0, unlike 0 + value).
+template <typename Real>
+inline Real splat(float value) {
+    Real v;
+    for (int i = 0; i < kLaneCount<Real>; ++i) v[i] = value;
+    return v;
+}
+
 /// Lanes read from and written to `kLaneCount<Real>` consecutive floats (any alignment).
 template <typename Real>
 inline Real loadLanes(const float* p) {
@@ -108,6 +116,18 @@ inline bool anyOf(Mask m) {
         int any = 0;
         for (std::size_t i = 0; i < sizeof(Mask) / sizeof(int); ++i) any |= m[i];
         return any != 0;
+    }
+}
+
+/// Whether every lane of mask `m` holds.
+template <typename Mask>
+inline bool allOf(Mask m) {
+    if constexpr (std::is_same_v<Mask, bool>) {
+        return m;
+    } else {
+        int all = -1;
+        for (std::size_t i = 0; i < sizeof(Mask) / sizeof(int); ++i) all &= m[i];
+        return all == -1;
     }
 }
 

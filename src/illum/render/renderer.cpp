@@ -155,6 +155,25 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                     q[c] = channel < 0 ? 0.0f : values[channel + (scalar ? 0 : c)][lane] * scale;
             }
         };
+        // Writes a block's lanes (all lane 0's value where `one`), clipped to the tile: the
+        // colour row by row, then the AOVs pixel by pixel.
+        const auto writeBlock = [&](int bx, int by, const float(*values)[kLanes], float scale,
+                                    bool one) {
+            const int w = std::min(kBlock, x1 - bx);
+            const int h = std::min(kBlock, y1 - by);
+            for (int row = 0; row < h; ++row) {
+                float* p = image.at(bx, by + row);
+                for (int i = 0; i < w; ++i) {
+                    const int lane = one ? 0 : row * kBlock + i;
+                    for (int c = 0; c < 3; ++c)
+                        p[3 * i + c] = values[PacketOutput::kColor + c][lane] * scale;
+                }
+            }
+            if (!aovs) return;
+            for (int row = 0; row < h; ++row)
+                for (int i = 0; i < w; ++i)
+                    writePixel(bx + i, by + row, values, one ? 0 : row * kBlock + i, scale);
+        };
         for (int by = y0; by < y1; by += kBlock) {
             // Within a tile too: at many samples per pixel one tile can take long.
             if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
@@ -164,9 +183,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
             for (int bx = x0; bx < x1; bx += kBlock) {
                 if (!coverage[static_cast<std::size_t>(by / kBlock) * blocksX + bx / kBlock]) {
                     // No object's bounds reach this block: background only, nothing to trace.
-                    for (int y = by; y < std::min(by + kBlock, y1); ++y)
-                        for (int x = bx; x < std::min(bx + kBlock, x1); ++x)
-                            writePixel(x, y, missed.value, 0, 1.0f);
+                    writeBlock(bx, by, missed.value, 1.0f, true);
                     continue;
                 }
                 for (int c = 0; c < channels; ++c)
@@ -181,14 +198,8 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                         const float px[kBlock] = {
                             static_cast<float>(bx + ox), static_cast<float>(bx + 1 + ox),
                             static_cast<float>(bx + 2 + ox), static_cast<float>(bx + 3 + ox)};
-                        for (int row = 0; row < kBlock; ++row) {
-                            const int l = row * kBlock;
-                            camera.rawRays4(px, by + row + oy, &packet.ray.org_x[l],
-                                            &packet.ray.org_y[l], &packet.ray.org_z[l],
-                                            &packet.ray.dir_x[l], &packet.ray.dir_y[l],
-                                            &packet.ray.dir_z[l]);
-                        }
-                        resetPacketHits(packet);
+                        const double py[kBlock] = {by + oy, by + 1 + oy, by + 2 + oy, by + 3 + oy};
+                        context.primaryRays(camera, px, py, packet);
                         rtcIntersect16(valid, data.geometry->scene, &ictx, &packet);
                         std::memcpy(out.value, missed.value, sizeof(float) * kLanes * channels);
                         context.shadePacket(packet, valid, out, shadowRays);
@@ -197,10 +208,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                                 sum[c][lane] += out.value[c][lane];
                     }
                 }
-                for (int lane = 0; lane < kLanes; ++lane) {
-                    if (valid[lane])
-                        writePixel(bx + lane % kBlock, by + lane / kBlock, sum, lane, invSamples);
-                }
+                writeBlock(bx, by, sum, invSamples, false);
             }
         }
         shadowRaysTraced += shadowRays;

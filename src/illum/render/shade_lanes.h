@@ -17,6 +17,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cstring>
+#include <limits>
 
 #include "illum/render/integrator.h"
 #include "illum/shading/combine.h"
@@ -55,6 +57,24 @@ inline void storeLane(const ShadingContext::LanesResult<Real>& r, int k, int lan
 }  // namespace detail
 
 template <typename Real>
+[[gnu::flatten]] void ShadingContext::primaryRaysLanes(const Camera& camera, const float px[4],
+                                                       const double py[4],
+                                                       RTCRayHit16& packet) const {
+    constexpr int kW = kLaneCount<Real>;
+    using Mask = MaskOf<Real>;
+    camera.rawRays16<Real>(px, py, packet.ray.org_x, packet.ray.org_y, packet.ray.org_z,
+                           packet.ray.dir_x, packet.ray.dir_y, packet.ray.dir_z);
+    // resetPacketHits: tnear 0, tfar ∞, no hit.
+    const Mask invalid = Mask{} + static_cast<int>(RTC_INVALID_GEOMETRY_ID);
+    for (int first = 0; first < detail::kPacketLanes; first += kW) {
+        storeLanes(&packet.ray.tnear[first], Real{});
+        storeLanes(&packet.ray.tfar[first], splat<Real>(std::numeric_limits<float>::infinity()));
+        std::memcpy(&packet.hit.geomID[first], &invalid, sizeof invalid);
+        std::memcpy(&packet.hit.instID[0][first], &invalid, sizeof invalid);
+    }
+}
+
+template <typename Real>
 [[gnu::flatten]] void ShadingContext::shadePacketLanes(const RTCRayHit16& packet, const int* valid,
                                                        PacketOutput& out,
                                                        std::uint64_t& shadowRays) const {
@@ -69,9 +89,20 @@ template <typename Real>
     const unsigned prim0 = packet.hit.primID[0];
     bool uniform = geom0 != RTC_INVALID_GEOMETRY_ID &&
                    data_.geometry->slot(inst0, geom0).kind != detail::GeometryKind::mesh;
-    for (int lane = 0; lane < kPacket && uniform; ++lane)
-        uniform = valid[lane] && packet.hit.geomID[lane] == geom0 &&
-                  packet.hit.primID[lane] == prim0 && packet.hit.instID[0][lane] == inst0;
+    if (uniform) {
+        Mask same = Mask{} - 1;
+        const auto ids = [](const void* first) {
+            Mask m;
+            std::memcpy(&m, first, sizeof m);
+            return m;
+        };
+        for (int first = 0; first < kPacket; first += kW)
+            same &= (ids(&valid[first]) != 0) &
+                    (ids(&packet.hit.geomID[first]) == static_cast<int>(geom0)) &
+                    (ids(&packet.hit.primID[first]) == static_cast<int>(prim0)) &
+                    (ids(&packet.hit.instID[0][first]) == static_cast<int>(inst0));
+        uniform = allOf(same);
+    }
     if (uniform) {
         const LaneGeometry one = geometryOf(data_, inst0, geom0, prim0);
         LanesGeometry<Real> g;

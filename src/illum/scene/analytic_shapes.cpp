@@ -5,7 +5,8 @@
 #include <cstring>
 #include <limits>
 
-#include "illum/math/lanes.h"
+#include "illum/math/isa.h"
+#include "illum/scene/sphere_lanes.h"
 
 namespace illum::detail {
 
@@ -23,9 +24,6 @@ void sphereBounds(const RTCBoundsFunctionArguments* args) {
     b->upper_z = s->centerZ[i] + s->radius[i];
 }
 
-// Ray–sphere: |o + t·d − c|² = r². With oc = o − c, b = oc·d, q = oc·oc − r², a = d·d:
-// t = (−b ∓ sqrt(b² − a·q))/a; the nearer root inside (tnear, tfar), else the farther one
-// (a ray starting inside the sphere). Four lanes at a time where the packet allows.
 template <bool kOcclusion>
 inline void recordHit(RTCRayN* ray, RTCHitN* hit, unsigned n, unsigned i, float t, float nx,
                       float ny, float nz, unsigned primID, unsigned geomID, unsigned instID) {
@@ -42,89 +40,6 @@ inline void recordHit(RTCRayN* ray, RTCHitN* hit, unsigned n, unsigned i, float 
         RTCHitN_geomID(hit, n, i) = geomID;
         RTCHitN_instID(hit, n, i, 0) = instID;
     }
-}
-
-Float4 load4(const float* p) {
-    Float4 v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-}
-
-template <bool kOcclusion>
-void sphereIntersectN(int* valid, void* user, unsigned primID, unsigned geomID, RTCRayN* ray,
-                      RTCHitN* hit, unsigned n, unsigned instID) {
-    const auto* s = static_cast<const SphereSet*>(user);
-    const float cx = s->centerX[primID], cy = s->centerY[primID], cz = s->centerZ[primID];
-    const float r = s->radius[primID];
-    unsigned i = 0;
-    for (; i + 4 <= n; i += 4) {
-        Mask4 active;
-        std::memcpy(&active, valid + i, sizeof active);
-        if (!(active[0] | active[1] | active[2] | active[3])) continue;
-        const Float4 ox = load4(&RTCRayN_org_x(ray, n, i)) - cx;
-        const Float4 oy = load4(&RTCRayN_org_y(ray, n, i)) - cy;
-        const Float4 oz = load4(&RTCRayN_org_z(ray, n, i)) - cz;
-        const Float4 dx = load4(&RTCRayN_dir_x(ray, n, i));
-        const Float4 dy = load4(&RTCRayN_dir_y(ray, n, i));
-        const Float4 dz = load4(&RTCRayN_dir_z(ray, n, i));
-        const Float4 a = dx * dx + dy * dy + dz * dz;
-        const Float4 b = ox * dx + oy * dy + oz * dz;
-        const Float4 q = ox * ox + oy * oy + oz * oz - r * r;
-        const Float4 disc = b * b - a * q;
-        const Mask4 real = (active != 0) & (disc >= 0.0f);
-        if (!(real[0] | real[1] | real[2] | real[3])) continue;
-        const Float4 root = sqrtOf(maxOf(disc, Float4{}));
-        const Float4 tnear = load4(&RTCRayN_tnear(ray, n, i));
-        const Float4 tfar = load4(&RTCRayN_tfar(ray, n, i));
-        const Float4 t0 = (-b - root) / a;
-        const Float4 t1 = (-b + root) / a;
-        const Mask4 near = (t0 > tnear) & (t0 < tfar);
-        const Mask4 far = (t1 > tnear) & (t1 < tfar);
-        const Mask4 ok = real & (near | far);
-        const Float4 t = near ? t0 : t1;
-        for (unsigned k = 0; k < 4; ++k) {
-            if (!ok[k]) continue;
-            recordHit<kOcclusion>(ray, hit, n, i + k, t[k], ox[k] + t[k] * dx[k],
-                                  oy[k] + t[k] * dy[k], oz[k] + t[k] * dz[k], primID, geomID,
-                                  instID);
-        }
-    }
-    for (; i < n; ++i) {
-        if (!valid[i]) continue;
-        const float ox = RTCRayN_org_x(ray, n, i) - cx;
-        const float oy = RTCRayN_org_y(ray, n, i) - cy;
-        const float oz = RTCRayN_org_z(ray, n, i) - cz;
-        const float dx = RTCRayN_dir_x(ray, n, i);
-        const float dy = RTCRayN_dir_y(ray, n, i);
-        const float dz = RTCRayN_dir_z(ray, n, i);
-        const float a = dx * dx + dy * dy + dz * dz;
-        const float b = ox * dx + oy * dy + oz * dz;
-        const float q = ox * ox + oy * oy + oz * oz - r * r;
-        const float disc = b * b - a * q;
-        if (disc < 0.0f) continue;
-        const float root = std::sqrt(disc);
-        const float tnear = RTCRayN_tnear(ray, n, i);
-        const float tfar = RTCRayN_tfar(ray, n, i);
-        float t = (-b - root) / a;
-        if (!(t > tnear && t < tfar)) {
-            t = (-b + root) / a;
-            if (!(t > tnear && t < tfar)) continue;
-        }
-        recordHit<kOcclusion>(ray, hit, n, i, t, ox + t * dx, oy + t * dy, oz + t * dz, primID,
-                              geomID, instID);
-    }
-}
-
-void sphereIntersect(const RTCIntersectFunctionNArguments* args) {
-    sphereIntersectN<false>(args->valid, args->geometryUserPtr, args->primID, args->geomID,
-                            RTCRayHitN_RayN(args->rayhit, args->N),
-                            RTCRayHitN_HitN(args->rayhit, args->N), args->N,
-                            args->context->instID[0]);
-}
-
-void sphereOccluded(const RTCOccludedFunctionNArguments* args) {
-    sphereIntersectN<true>(args->valid, args->geometryUserPtr, args->primID, args->geomID,
-                           args->ray, nullptr, args->N, args->context->instID[0]);
 }
 
 void planeBounds(const RTCBoundsFunctionArguments* args) {
@@ -206,8 +121,23 @@ RTCGeometry newUserGeometry(RTCDevice device, void* user, std::size_t count,
 }  // namespace
 
 RTCGeometry newSphereGeometry(RTCDevice device, SphereSet& spheres) {
-    return newUserGeometry(device, &spheres, spheres.radius.size(), sphereBounds, sphereIntersect,
-                           sphereOccluded);
+    // The lane width of the instruction set the renderer uses (math/isa.h).
+    RTCIntersectFunctionN intersect = sphereIntersectCallback<Float4>;
+    RTCOccludedFunctionN occluded = sphereOccludedCallback<Float4>;
+    switch (activeIsa()) {
+        case Isa::avx512:
+            intersect = sphereIntersectAvx512;
+            occluded = sphereOccludedAvx512;
+            break;
+        case Isa::avx2:
+            intersect = sphereIntersectAvx2;
+            occluded = sphereOccludedAvx2;
+            break;
+        case Isa::sse:
+            break;
+    }
+    return newUserGeometry(device, &spheres, spheres.radius.size(), sphereBounds, intersect,
+                           occluded);
 }
 
 RTCGeometry newPlaneGeometry(RTCDevice device, PlaneSet& planes) {
