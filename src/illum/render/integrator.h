@@ -84,12 +84,6 @@ class ShadingContext {
     Breakdown localTerms(const SurfaceHit& hit, const Vec3& toViewer,
                          std::span<const Rgb> visibility, std::span<LightTerms> perLight) const;
 
-    /// Sets `packet`'s 16 rays through the image positions (px[i], py[r]) of a 4×4 block
-    /// (lane 4r + i; Camera::rawRays4 row by row, the same floats) and readies them for
-    /// tracing (resetPacketHits), in this context's lane width.
-    void primaryRays(const Camera& camera, const float px[4], const double py[4],
-                     RTCRayHit16& packet) const;
-
     /// Writes into `out` the shaded colour (shadows and depth cueing applied), and the AOV
     /// channels if asked, of every lane of `packet` that is valid and hit something; leaves
     /// other lanes alone.
@@ -150,11 +144,6 @@ class ShadingContext {
     double offset() const { return offset_; }
 
   private:
-    /// primaryRays in kLaneCount<Real> lanes (shade_lanes.h).
-    template <typename Real>
-    void primaryRaysLanes(const Camera& camera, const float px[4], const double py[4],
-                          RTCRayHit16& packet) const;
-
     /// shadePacket in kLaneCount<Real> lanes (shade_lanes.h; instantiated for Float4, Float8
     /// and Float16 in the files built for their instruction sets).
     template <typename Real>
@@ -181,19 +170,13 @@ class ShadingContext {
     Isa isa_;
 };
 
-// The lane widths of shadePacket and primaryRays, each compiled in its own file for its
+// The lane widths of shadePacket, each compiled in its own file for its
 // instruction set.
 extern template void ShadingContext::shadePacketLanes<Float4>(const RTCRayHit16&, const int*,
                                                               PacketOutput&, std::uint64_t&) const;
-extern template void ShadingContext::primaryRaysLanes<Float4>(const Camera&, const float*,
-                                                              const double*, RTCRayHit16&) const;
 extern template void ShadingContext::shadePacketLanes<Float8>(const RTCRayHit16&, const int*,
                                                               PacketOutput&, std::uint64_t&) const;
-extern template void ShadingContext::primaryRaysLanes<Float8>(const Camera&, const float*,
-                                                              const double*, RTCRayHit16&) const;
 extern template void ShadingContext::shadePacketLanes<Float16>(const RTCRayHit16&, const int*,
                                                                PacketOutput&, std::uint64_t&) const;
-extern template void ShadingContext::primaryRaysLanes<Float16>(const Camera&, const float*,
-                                                               const double*, RTCRayHit16&) const;
 
 }  // namespace illum

@@ -46,17 +46,10 @@ void ShadingContext::shadePacket(const RTCRayHit16& packet, const int* valid, Pa
     shadePacketLanes<Float4>(packet, valid, out, shadowRays);
 }
 
-void ShadingContext::primaryRays(const Camera& camera, const float px[4], const double py[4],
-                                 RTCRayHit16& packet) const {
-    switch (isa_) {
-        case Isa::avx512:
-            return primaryRaysLanes<Float16>(camera, px, py, packet);
-        case Isa::avx2:
-            return primaryRaysLanes<Float8>(camera, px, py, packet);
-        case Isa::sse:
-            break;
-    }
-    primaryRaysLanes<Float4>(camera, px, py, packet);
+void primaryRays(const Camera& camera, const float px[4], const double py[4], RTCRayHit16& packet) {
+    camera.rawRays16(px, py, packet.ray.org_x, packet.ray.org_y, packet.ray.org_z, packet.ray.dir_x,
+                     packet.ray.dir_y, packet.ray.dir_z);
+    resetPacketHits(packet);
 }
 
 }  // namespace illum

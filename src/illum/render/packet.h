@@ -7,6 +7,7 @@
 #include <embree3/rtcore.h>
 
 #include "illum/math/vec.h"
+#include "illum/scene/camera.h"
 
 namespace illum {
 
@@ -14,6 +15,10 @@ namespace illum {
 void initPacket(RTCRayHit16& packet);
 /// Readies a packet whose origins and directions are set for tracing: tnear 0, tfar ∞, no hit.
 void resetPacketHits(RTCRayHit16& packet);
+
+/// Sets `packet`'s 16 rays through the image positions (px[i], py[r]) of a 4×4 block, lane
+/// 4r + i (Camera::rawRays4 row by row, the same floats), ready for tracing.
+void primaryRays(const Camera& camera, const float px[4], const double py[4], RTCRayHit16& packet);
 
 /// What shading a packet produces, per lane, as planes: the colour and, when `aovs` is set,
 /// the terms and quantities the per-term images show.

@@ -199,7 +199,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                             static_cast<float>(bx + ox), static_cast<float>(bx + 1 + ox),
                             static_cast<float>(bx + 2 + ox), static_cast<float>(bx + 3 + ox)};
                         const double py[kBlock] = {by + oy, by + 1 + oy, by + 2 + oy, by + 3 + oy};
-                        context.primaryRays(camera, px, py, packet);
+                        primaryRays(camera, px, py, packet);
                         rtcIntersect16(valid, data.geometry->scene, &ictx, &packet);
                         std::memcpy(out.value, missed.value, sizeof(float) * kLanes * channels);
                         context.shadePacket(packet, valid, out, shadowRays);

@@ -18,7 +18,6 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
-#include <limits>
 
 #include "illum/render/integrator.h"
 #include "illum/shading/combine.h"
@@ -55,24 +54,6 @@ inline void storeLane(const ShadingContext::LanesResult<Real>& r, int k, int lan
 }
 
 }  // namespace detail
-
-template <typename Real>
-[[gnu::flatten]] void ShadingContext::primaryRaysLanes(const Camera& camera, const float px[4],
-                                                       const double py[4],
-                                                       RTCRayHit16& packet) const {
-    constexpr int kW = kLaneCount<Real>;
-    using Mask = MaskOf<Real>;
-    camera.rawRays16<Real>(px, py, packet.ray.org_x, packet.ray.org_y, packet.ray.org_z,
-                           packet.ray.dir_x, packet.ray.dir_y, packet.ray.dir_z);
-    // resetPacketHits: tnear 0, tfar ∞, no hit.
-    const Mask invalid = Mask{} + static_cast<int>(RTC_INVALID_GEOMETRY_ID);
-    for (int first = 0; first < detail::kPacketLanes; first += kW) {
-        storeLanes(&packet.ray.tnear[first], Real{});
-        storeLanes(&packet.ray.tfar[first], splat<Real>(std::numeric_limits<float>::infinity()));
-        std::memcpy(&packet.hit.geomID[first], &invalid, sizeof invalid);
-        std::memcpy(&packet.hit.instID[0][first], &invalid, sizeof invalid);
-    }
-}
 
 template <typename Real>
 [[gnu::flatten]] void ShadingContext::shadePacketLanes(const RTCRayHit16& packet, const int* valid,

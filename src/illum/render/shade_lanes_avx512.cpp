@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// shadePacket and primaryRays in 16 float lanes (Float16), compiled with -mavx512f -mavx512dq
+// shadePacket in 16 float lanes (Float16), compiled with -mavx512f -mavx512dq
 // -mavx512bw -mavx512vl (sources.cmake) and called only where the CPU has them (math/isa.h).
 #include "illum/render/shade_lanes.h"
 
@@ -7,7 +7,5 @@ namespace illum {
 
 template void ShadingContext::shadePacketLanes<Float16>(const RTCRayHit16&, const int*,
                                                         PacketOutput&, std::uint64_t&) const;
-template void ShadingContext::primaryRaysLanes<Float16>(const Camera&, const float*, const double*,
-                                                        RTCRayHit16&) const;
 
 }  // namespace illum

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// shadePacket and primaryRays in 4 float lanes (Float4): the x86-64 baseline, SSE2, no flags of its
+// shadePacket in 4 float lanes (Float4): the x86-64 baseline, SSE2, no flags of its
 // own.
 #include "illum/render/shade_lanes.h"
 
@@ -7,7 +7,5 @@ namespace illum {
 
 template void ShadingContext::shadePacketLanes<Float4>(const RTCRayHit16&, const int*,
                                                        PacketOutput&, std::uint64_t&) const;
-template void ShadingContext::primaryRaysLanes<Float4>(const Camera&, const float*, const double*,
-                                                       RTCRayHit16&) const;
 
 }  // namespace illum

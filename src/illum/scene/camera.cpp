@@ -61,4 +61,39 @@ void Camera::rawRays4(const float px[4], double py, float originX[4], float orig
     }
 }
 
+void Camera::rawRays16(const float px[4], const double py[4], float originX[16], float originY[16],
+                       float originZ[16], float directionX[16], float directionY[16],
+                       float directionZ[16]) const {
+    // rawRays4's operations, sx·r shared by the rows: each lane is rounded as there.
+    Float4 sx;
+    std::memcpy(&sx, px, sizeof sx);
+    sx = (sx * static_cast<float>(2.0 * invWidth_) - 1.0f) * static_cast<float>(halfWidth_);
+    const Float4 acrossX = sx * rightF_.x;
+    const Float4 acrossY = sx * rightF_.y;
+    const Float4 acrossZ = sx * rightF_.z;
+    const V3<float>& base = orthographic_ ? eyeF_ : forwardF_;
+    const V3<float>& fixed = orthographic_ ? forwardF_ : eyeF_;
+    float* varying[3] = {directionX, directionY, directionZ};
+    float* constant[3] = {originX, originY, originZ};
+    if (orthographic_) std::swap(varying, constant);
+    Float4 fixedX, fixedY, fixedZ;
+    for (int i = 0; i < 4; ++i) {
+        fixedX[i] = fixed.x;
+        fixedY[i] = fixed.y;
+        fixedZ[i] = fixed.z;
+    }
+    for (int row = 0; row < 4; ++row) {
+        const auto sy = static_cast<float>((1.0 - 2.0 * py[row] * invHeight_) * halfHeight_);
+        const Float4 x = (base.x + sy * upF_.x) + acrossX;
+        const Float4 y = (base.y + sy * upF_.y) + acrossY;
+        const Float4 z = (base.z + sy * upF_.z) + acrossZ;
+        std::memcpy(varying[0] + 4 * row, &x, sizeof x);
+        std::memcpy(varying[1] + 4 * row, &y, sizeof y);
+        std::memcpy(varying[2] + 4 * row, &z, sizeof z);
+        std::memcpy(constant[0] + 4 * row, &fixedX, sizeof fixedX);
+        std::memcpy(constant[1] + 4 * row, &fixedY, sizeof fixedY);
+        std::memcpy(constant[2] + 4 * row, &fixedZ, sizeof fixedZ);
+    }
+}
+
 }  // namespace illum

@@ -3,8 +3,6 @@
 
 // The pinhole (perspective) and orthographic cameras of docs/model.md §9.
 
-#include <utility>
-
 #include "illum/math/lanes.h"
 #include "illum/math/vec.h"
 #include "illum/scene/scene_description.h"
@@ -46,42 +44,11 @@ class Camera {
                   float originZ[4], float directionX[4], float directionY[4],
                   float directionZ[4]) const;
 
-    /// rawRays4 for a packet of four rows at once: row r at py[r], across at px[i], into lane
-    /// 4r + i of each 16-float output, computed kLaneCount<Real> lanes at a time (Float4,
-    /// Float8 or Float16) with the same float operations, so the same floats as rawRays4.
-    template <typename Real>
-    void rawRays16(const float px[4], const double py[4], float* originX, float* originY,
-                   float* originZ, float* directionX, float* directionY, float* directionZ) const {
-        constexpr int kW = kLaneCount<Real>;
-        const V3<float>& base = orthographic_ ? eyeF_ : forwardF_;
-        const V3<float>& fixed = orthographic_ ? forwardF_ : eyeF_;
-        float rowX[4], rowY[4], rowZ[4];
-        for (int row = 0; row < 4; ++row) {
-            const auto sy = static_cast<float>((1.0 - 2.0 * py[row] * invHeight_) * halfHeight_);
-            rowX[row] = base.x + sy * upF_.x;
-            rowY[row] = base.y + sy * upF_.y;
-            rowZ[row] = base.z + sy * upF_.z;
-        }
-        float* varying[3] = {directionX, directionY, directionZ};
-        float* constant[3] = {originX, originY, originZ};
-        if (orthographic_) std::swap(varying, constant);
-        for (int first = 0; first < 16; first += kW) {
-            Real sx, x, y, z;
-            for (int k = 0; k < kW; ++k) {
-                sx[k] = px[(first + k) % 4];
-                x[k] = rowX[(first + k) / 4];
-                y[k] = rowY[(first + k) / 4];
-                z[k] = rowZ[(first + k) / 4];
-            }
-            sx = (sx * static_cast<float>(2.0 * invWidth_) - 1.0f) * static_cast<float>(halfWidth_);
-            storeLanes(varying[0] + first, x + sx * rightF_.x);
-            storeLanes(varying[1] + first, y + sx * rightF_.y);
-            storeLanes(varying[2] + first, z + sx * rightF_.z);
-            storeLanes(constant[0] + first, splat<Real>(fixed.x));
-            storeLanes(constant[1] + first, splat<Real>(fixed.y));
-            storeLanes(constant[2] + first, splat<Real>(fixed.z));
-        }
-    }
+    /// rawRays4 for the four rows of a 4×4 packet at once: row r at py[r], across at px[i],
+    /// into lane 4r + i of each 16-float output (the same floats as rawRays4 row by row).
+    void rawRays16(const float px[4], const double py[4], float originX[16], float originY[16],
+                   float originZ[16], float directionX[16], float directionY[16],
+                   float directionZ[16]) const;
 
     const Vec3& eye() const { return eye_; }
     const Vec3& right() const { return right_; }
