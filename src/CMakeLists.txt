@@ -39,7 +39,11 @@ endfunction()
 # where the CPU has them, as Embree does. Kept out of unity batches, whose files share flags.
 set(ILLUM_ISA_FLAGS_avx2 -mavx2 -mfma)
 set(ILLUM_ISA_FLAGS_avx512 -mavx2 -mfma -mavx512f -mavx512dq -mavx512bw -mavx512vl)
+# Their entry points are flattened (render/shade_lanes.h says why), which GCC does only when
+# it optimises: these files are optimised in every configuration, Debug too.
+set(ILLUM_ISA_OPTIMISE $<$<NOT:$<CONFIG:Release,RelWithDebInfo,MinSizeRel>>:-O2>)
 foreach(isa avx2 avx512)
+    list(APPEND ILLUM_ISA_FLAGS_${isa} ${ILLUM_ISA_OPTIMISE})
     set(ILLUM_ISA_SOURCES_${isa}
         illum/scene/sphere_lanes_${isa}.cpp
         illum/render/shade_lanes_${isa}.cpp)

@@ -14,6 +14,7 @@ add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/io/animated_scene_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/render_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/golden_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/render/isa_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/output/image_io_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/render_cli_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/animation_cli_test.cpp
@@ -41,6 +42,15 @@ target_compile_definitions(illum_tests PRIVATE
     ILLUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(illum_tests illum_cli)
 gtest_discover_tests(illum_tests DISCOVERY_TIMEOUT 60)
+endif()
+
+# The files built for AVX2 and AVX-512 define only their own symbols (cmake/check_isa_symbols.cmake
+# says why). Their entry points are flattened, which GCC honours when it optimises.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT ILLUM_SANITIZE AND CMAKE_NM)
+    add_test(NAME isa.symbols
+        COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
+            "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:illum_layer_scene>,|>|$<JOIN:$<TARGET_OBJECTS:illum_layer_render>,|>"
+            -P ${PROJECT_SOURCE_DIR}/cmake/check_isa_symbols.cmake)
 endif()
 
 # Lint: the sources are clang-format clean and clang-tidy clean (naming, bugprone, performance).

@@ -1,0 +1,176 @@
+// SPDX-License-Identifier: Apache-2.0
+// The renderer's lane widths (math/isa.h): the instruction set ILLUM_ISA names, and the same
+// image from every instruction set this CPU runs. Each scene is rendered with the 4-lane
+// baseline (ILLUM_ISA=sse) and again with 8 lanes (avx2) and 16 (avx512) where the CPU has
+// them; the colour and every AOV must agree to 1e-6 (the lanes do the same float operations
+// per hit, so in practice the bits are equal). Where the CPU has only SSE there is nothing
+// to compare and the test says so.
+
+#include <cmath>
+#include <cstdlib>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "illum/image/aov.h"
+#include "illum/io/scene_yaml.h"
+#include "illum/math/isa.h"
+#include "illum/render/renderer.h"
+#include "illum/util/error.h"
+
+namespace illum {
+namespace {
+
+// Sets ILLUM_ISA for the lifetime of the guard, then puts back what was there.
+class IsaSetting {
+  public:
+    explicit IsaSetting(const char* value) {
+        if (const char* old = std::getenv("ILLUM_ISA")) old_ = old;
+        if (value)
+            setenv("ILLUM_ISA", value, 1);
+        else
+            unsetenv("ILLUM_ISA");
+    }
+    ~IsaSetting() {
+        if (old_)
+            setenv("ILLUM_ISA", old_->c_str(), 1);
+        else
+            unsetenv("ILLUM_ISA");
+    }
+    IsaSetting(const IsaSetting&) = delete;
+    IsaSetting& operator=(const IsaSetting&) = delete;
+
+  private:
+    std::optional<std::string> old_;
+};
+
+TEST(Isa, LaneCounts) {
+    EXPECT_EQ(laneCount(Isa::sse), 4);
+    EXPECT_EQ(laneCount(Isa::avx2), 8);
+    EXPECT_EQ(laneCount(Isa::avx512), 16);
+}
+
+TEST(Isa, BaselineAlwaysRunsAndTheWidestIsSupported) {
+    EXPECT_TRUE(isaSupported(Isa::sse));
+    EXPECT_TRUE(isaSupported(widestIsa()));
+    // The widest: nothing wider is supported.
+    if (widestIsa() == Isa::sse) EXPECT_FALSE(isaSupported(Isa::avx2));
+    if (widestIsa() != Isa::avx512) EXPECT_FALSE(isaSupported(Isa::avx512));
+    // AVX-512 implies AVX2 here (its files are built with -mavx2 -mfma too).
+    if (isaSupported(Isa::avx512)) EXPECT_TRUE(isaSupported(Isa::avx2));
+}
+
+TEST(Isa, SettingNamesTheInstructionSet) {
+    EXPECT_EQ(isaFromSetting("sse"), Isa::sse);
+    EXPECT_EQ(isaFromSetting(nullptr), widestIsa());
+    EXPECT_EQ(isaFromSetting(""), widestIsa());
+    EXPECT_EQ(isaFromSetting("auto"), widestIsa());
+    for (const Isa isa : {Isa::avx2, Isa::avx512})
+        if (isaSupported(isa)) EXPECT_EQ(isaFromSetting(std::string(nameOf(isa)).c_str()), isa);
+    const IsaSetting setting("sse");
+    EXPECT_EQ(activeIsa(), Isa::sse);
+}
+
+TEST(Isa, UnknownNameIsAnError) {
+    try {
+        isaFromSetting("avx3");
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_STREQ(e.what(),
+                     "error: ILLUM_ISA=avx3: unknown instruction set (expected auto, sse, avx2 "
+                     "or avx512)");
+    }
+    EXPECT_THROW(isaFromSetting("SSE"), Error);  // whole, case-sensitive names
+}
+
+TEST(Isa, InstructionSetTheCpuLacksIsAnError) {
+    bool lacking = false;
+    for (const Isa isa : {Isa::avx2, Isa::avx512}) {
+        if (isaSupported(isa)) continue;
+        lacking = true;
+        EXPECT_THROW(isaFromSetting(std::string(nameOf(isa)).c_str()), Error) << nameOf(isa);
+    }
+    if (!lacking) GTEST_SKIP() << "this CPU runs every instruction set illum has lanes for";
+}
+
+TEST(Isa, RenderWithABadSettingFails) {
+    const IsaSetting setting("avx3");
+    EXPECT_THROW(render(Scene(loadSceneString(defaultSceneText(), "phong-grid.yaml"))), Error);
+}
+
+struct IsaCase {
+    const char* scene;  // examples/<scene>.yaml
+    std::vector<std::string> overrides;
+    int samples;
+};
+
+// The colour and every AOV of `c` rendered with ILLUM_ISA=`isa`, at an odd size (partial
+// blocks and tiles at the edges), each image's pixels one after the other.
+std::vector<Image> renderWith(const char* isa, const IsaCase& c) {
+    const IsaSetting setting(isa);
+    // Built under the setting too: the sphere callbacks' width is chosen with the scene.
+    const Scene scene(loadSceneFile(
+        std::string(ILLUM_SOURCE_DIR) + "/examples/" + c.scene + ".yaml", c.overrides));
+    RenderOptions options;
+    options.width = 157;
+    options.height = 89;
+    options.samples = c.samples;
+    options.aovs = {Aov::ambient, Aov::diffuse, Aov::specular,  Aov::normal,     Aov::depth,
+                    Aov::s0,      Aov::nDotL,   Aov::reflected, Aov::transmitted};
+    std::vector<Image> images(1);
+    std::vector<Image> aovImages;
+    renderInto(scene, images[0], options, nullptr, &aovImages);
+    images.insert(images.end(), aovImages.begin(), aovImages.end());
+    return images;
+}
+
+class IsaEquality : public ::testing::TestWithParam<IsaCase> {};
+
+TEST_P(IsaEquality, EveryInstructionSetGivesTheBaselineImage) {
+    const IsaCase& c = GetParam();
+    const std::vector<Image> baseline = renderWith("sse", c);
+    int compared = 0;
+    for (const Isa isa : {Isa::avx2, Isa::avx512}) {
+        if (!isaSupported(isa)) continue;
+        ++compared;
+        const std::vector<Image> wide = renderWith(std::string(nameOf(isa)).c_str(), c);
+        ASSERT_EQ(wide.size(), baseline.size());
+        for (std::size_t i = 0; i < wide.size(); ++i) {
+            ASSERT_EQ(wide[i].pixels.size(), baseline[i].pixels.size());
+            double worst = 0.0;
+            std::size_t where = 0;
+            for (std::size_t p = 0; p < wide[i].pixels.size(); ++p) {
+                const double d = std::fabs(static_cast<double>(wide[i].pixels[p]) -
+                                           static_cast<double>(baseline[i].pixels[p]));
+                // NaN in one and not the other counts as a difference too.
+                if (d > worst || (std::isnan(d) && !std::isnan(worst))) {
+                    worst = d;
+                    where = p;
+                }
+            }
+            EXPECT_LE(worst, 1e-6)
+                << nameOf(isa) << ", " << (i == 0 ? "colour" : "AOV " + std::to_string(i))
+                << ": pixel " << where / 3 << " channel " << where % 3 << ": "
+                << wide[i].pixels[where] << " against " << baseline[i].pixels[where];
+        }
+    }
+    if (compared == 0) GTEST_SKIP() << "this CPU has only the SSE lanes: nothing to compare";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Examples, IsaEquality,
+    ::testing::Values(
+        IsaCase{"lecture/phong-grid", {}, 1},
+        IsaCase{"lecture/phong-grid", {"model.specular=blinn", "model.shadows=true"}, 4},
+        IsaCase{"lecture/ambient-only", {}, 1}, IsaCase{"lecture/diffuse-only", {}, 1},
+        IsaCase{"lecture/ambient-diffuse", {}, 1}, IsaCase{"lecture/attenuation", {}, 1},
+        IsaCase{"lecture/attenuation", {"lights.0.attenuation=linear"}, 1},
+        IsaCase{"lecture/attenuation-faces", {}, 1}, IsaCase{"lecture/phong-vs-blinn", {}, 1},
+        IsaCase{"lecture/rgb", {}, 1}, IsaCase{"lecture/depth-cue", {}, 1},
+        IsaCase{"lecture/refraction", {}, 1}, IsaCase{"mirror", {}, 1}, IsaCase{"meshes", {}, 1},
+        IsaCase{"obj/illum-models", {}, 4}));
+
+}  // namespace
+}  // namespace illum
