@@ -56,10 +56,16 @@ TEST(Isa, BaselineAlwaysRunsAndTheWidestIsSupported) {
     EXPECT_TRUE(isaSupported(Isa::sse));
     EXPECT_TRUE(isaSupported(widestIsa()));
     // The widest: nothing wider is supported.
-    if (widestIsa() == Isa::sse) EXPECT_FALSE(isaSupported(Isa::avx2));
-    if (widestIsa() != Isa::avx512) EXPECT_FALSE(isaSupported(Isa::avx512));
+    if (widestIsa() == Isa::sse) {
+        EXPECT_FALSE(isaSupported(Isa::avx2));
+    }
+    if (widestIsa() != Isa::avx512) {
+        EXPECT_FALSE(isaSupported(Isa::avx512));
+    }
     // AVX-512 implies AVX2 here (its files are built with -mavx2 -mfma too).
-    if (isaSupported(Isa::avx512)) EXPECT_TRUE(isaSupported(Isa::avx2));
+    if (isaSupported(Isa::avx512)) {
+        EXPECT_TRUE(isaSupported(Isa::avx2));
+    }
 }
 
 TEST(Isa, SettingNamesTheInstructionSet) {
@@ -67,8 +73,11 @@ TEST(Isa, SettingNamesTheInstructionSet) {
     EXPECT_EQ(isaFromSetting(nullptr), widestIsa());
     EXPECT_EQ(isaFromSetting(""), widestIsa());
     EXPECT_EQ(isaFromSetting("auto"), widestIsa());
-    for (const Isa isa : {Isa::avx2, Isa::avx512})
-        if (isaSupported(isa)) EXPECT_EQ(isaFromSetting(std::string(nameOf(isa)).c_str()), isa);
+    for (const Isa isa : {Isa::avx2, Isa::avx512}) {
+        if (isaSupported(isa)) {
+            EXPECT_EQ(isaFromSetting(std::string(nameOf(isa)).c_str()), isa);
+        }
+    }
     const IsaSetting setting("sse");
     EXPECT_EQ(activeIsa(), Isa::sse);
 }

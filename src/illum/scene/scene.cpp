@@ -43,6 +43,7 @@ using detail::GeometrySlot;
 using detail::SceneData;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr std::size_t kBigMesh = 200000;  // triangles: above, a faster build than HIGH
 
 void addBox(const ObjectDescription& box, int object, detail::TriangleSet& triangles) {
     const auto base = static_cast<unsigned>(triangles.vertices.size() / 3);
@@ -391,7 +392,8 @@ RTCGeometry newMeshGeometry(RTCDevice device, const TriangleMesh& mesh, float*& 
 // the rest in `meshes` (whose indices the slots record).
 void attachWorldMeshes(RTCDevice device, RTCScene scene, const SceneDescription& description,
                        std::vector<detail::MeshSet>& meshes, std::vector<GeometrySlot>& slots,
-                       std::vector<std::pair<Vec3, double>>& bounds, BoxBounds& box) {
+                       std::vector<std::pair<Vec3, double>>& bounds, BoxBounds& box,
+                       RTCBuildQuality bigMeshQuality) {
     std::size_t meshTriangles = 0;
     for (std::size_t i = 0; i < meshes.size(); ++i) {
         detail::MeshSet& m = meshes[i];
@@ -408,9 +410,9 @@ void attachWorldMeshes(RTCDevice device, RTCScene scene, const SceneDescription&
         what.mesh = static_cast<int>(i);
         attach(scene, g, what, slots);
     }
-    // Big meshes: the faster build (HIGH's spatial splits cost seconds for 10⁶ triangles and
-    // gain little for primary rays).
-    if (meshTriangles > 200000) rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_MEDIUM);
+    // Big meshes: a faster build than HIGH, whose spatial splits cost seconds for 10⁶
+    // triangles and gain little for primary rays (bench/README.md, "Embree build quality").
+    if (meshTriangles > kBigMesh) rtcSetSceneBuildQuality(scene, bigMeshQuality);
 }
 
 // One level: every object in world space in one Embree scene (no dynamic object).
@@ -433,7 +435,10 @@ std::shared_ptr<const Geometry> buildGeometry(const SceneDescription& descriptio
             addShape(o, object, sets);
     }
     attachShapes(d.device, d.scene, d.spheres, &d.planes, d.triangles, d.slots);
-    attachWorldMeshes(d.device, d.scene, description, d.meshes, d.slots, d.bounds, box);
+    // Built for one frame: LOW (Embree's Morton builder) builds S2's 10⁶ triangles in about a
+    // third of MEDIUM's time and traces its primary rays as fast, within the noise.
+    attachWorldMeshes(d.device, d.scene, description, d.meshes, d.slots, d.bounds, box,
+                      RTC_BUILD_QUALITY_LOW);
     d.lo = box.lo;
     d.hi = box.hi;
     d.builtScale = sceneScale(d.lo, d.hi, description.camera.eye);
@@ -466,7 +471,9 @@ std::shared_ptr<const GeometryPart> buildStaticPart(RTCDevice device,
             addShape(o, object, sets);
     }
     attachShapes(device, p.scene, p.spheres, nullptr, p.triangles, p.slots);
-    attachWorldMeshes(device, p.scene, description, p.meshes, p.slots, p.bounds, box);
+    // Shared by the frames of an animation: the better BVH pays over many renders.
+    attachWorldMeshes(device, p.scene, description, p.meshes, p.slots, p.bounds, box,
+                      RTC_BUILD_QUALITY_MEDIUM);
     p.lo = box.lo;
     p.hi = box.hi;
     rtcCommitScene(p.scene);
@@ -483,8 +490,8 @@ std::shared_ptr<const GeometryPart> buildMeshPart(RTCDevice device,
     p.device = device;
     p.mesh = mesh;
     p.scene = rtcNewScene(device);
-    rtcSetSceneBuildQuality(p.scene, mesh->triangleCount() > 200000 ? RTC_BUILD_QUALITY_MEDIUM
-                                                                    : RTC_BUILD_QUALITY_HIGH);
+    rtcSetSceneBuildQuality(p.scene, mesh->triangleCount() > kBigMesh ? RTC_BUILD_QUALITY_MEDIUM
+                                                                      : RTC_BUILD_QUALITY_HIGH);
     float* vertices = nullptr;
     RTCGeometry g = newMeshGeometry(device, *mesh, vertices);
     const std::vector<float>& src = mesh->positions;

@@ -4,7 +4,7 @@
 // The combining step, written once (SPEC §7.3, §6.1): what a ray sees at a hit is its local
 // terms plus kr·I(reflected) + kt·I(transmitted); a dissolved surface (MTL's d) blends that with
 // what lies behind it; depth cueing then blends the result with the atmosphere. Templates over
-// the arithmetic type: Float4 for the renderer's lanes, double for secondary rays and explain.
+// the arithmetic type: float lanes for the renderer, double for secondary rays and explain.
 
 #include "illum/math/lanes.h"
 #include "illum/math/vec.h"

@@ -23,7 +23,7 @@ struct DepthCue {
 /// clamped to sf in front of `front` and to sb beyond `back`.
 double depthCueScale(const DepthCue& cue, double depth);
 
-/// depthCueScale for any arithmetic type (double, or Float4 in the renderer).
+/// depthCueScale for any arithmetic type (double, or the renderer's float lanes).
 template <typename Real>
 inline Real depthCueScaleT(const DepthCue& cue, Real depth) {
     // The lecture's z decreases with distance from the observer: z0 = −depth, zf = −front,

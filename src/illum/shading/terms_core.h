@@ -2,8 +2,9 @@
 #pragma once
 
 // The model's formulas, written once as templates over the arithmetic type: `double` for the
-// breakdown (eval, explain, tests) and `Float4` for the renderer, which shades four hits of
-// one material at a time. terms.h wraps the double instantiation in the public API.
+// breakdown (eval, explain, tests) and float lanes for the renderer, which shades 4, 8 or 16
+// hits of one material at a time (Float4, Float8, Float16: math/isa.h). terms.h wraps the
+// double instantiation in the public API.
 
 #include <limits>
 #include <span>
