@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
+#include <new>
 
 #include "illum/render/integrator.h"
 #include "illum/shading/combine.h"
@@ -113,7 +114,13 @@ template <typename Real>
         return;
     }
 
-    std::array<LaneGeometry, kPacket> geometry;
+    // The hit lanes' geometry, constructed lane by lane as they are read: default-constructing
+    // all sixteen (their member initialisers) would clear 1.6 KB per packet for nothing.
+    union Lanes {
+        Lanes() {}  // NOLINT(modernize-use-equals-default): leaves the lanes unconstructed
+        LaneGeometry lane[kPacket];
+    } slots;
+    LaneGeometry* const geometry = slots.lane;
     std::array<int, kPacket> order;
     // Groups are made of hits of one material shaded one way: Gouraud lanes apart.
     const auto keyOf = [](const LaneGeometry& lg) {
@@ -123,9 +130,9 @@ template <typename Real>
     for (int lane = 0; lane < kPacket; ++lane) {
         if (!valid[lane] || packet.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
         const float ng[3] = {packet.hit.Ng_x[lane], packet.hit.Ng_y[lane], packet.hit.Ng_z[lane]};
-        geometry[lane] =
+        new (&geometry[lane]) LaneGeometry(
             geometryOf(data_, packet.hit.instID[0][lane], packet.hit.geomID[lane],
-                       packet.hit.primID[lane], packet.hit.u[lane], packet.hit.v[lane], ng);
+                       packet.hit.primID[lane], packet.hit.u[lane], packet.hit.v[lane], ng));
         // Insertion by key: the hits of one group end up side by side.
         const int key = keyOf(geometry[lane]);
         int j = count++;
@@ -138,9 +145,10 @@ template <typename Real>
         while (end < count && end - start < kW && keyOf(geometry[order[end]]) == key) ++end;
         // Gather kW lanes; idle ones repeat the last hit (harmless work, no NaN).
         int lanes[kW];
-        V3<Real> o{}, dir{};
-        Real t{};
-        LanesGeometry<Real> g{};
+        // Every lane of these is written below (not value-initialised: that clears 1 KB).
+        V3<Real> o, dir;
+        Real t;
+        LanesGeometry<Real> g;
         for (int k = 0; k < kW; ++k) {
             const int lane = order[start + std::min(k, end - start - 1)];
             lanes[k] = lane;
