@@ -49,6 +49,23 @@ add_custom_command(OUTPUT ${ILLUM_MESSAGES_CPP} ${ILLUM_MESSAGES_JSON}
     DEPENDS ${ILLUM_PO_FILE} ${PROJECT_SOURCE_DIR}/cmake/po_catalog.py
     COMMENT "Compiling the message catalogue (po/pt.po)" VERBATIM)
 
+# The wider float lanes (math/isa.h), each in files of their own built for their instruction
+# set: the rest of the library stays x86-64 baseline (no -march), and these are called only
+# where the CPU has them, as Embree does. Kept out of unity batches, whose files share flags.
+set(ILLUM_ISA_FLAGS_avx2 -mavx2 -mfma)
+set(ILLUM_ISA_FLAGS_avx512 -mavx2 -mfma -mavx512f -mavx512dq -mavx512bw -mavx512vl)
+# Their entry points are flattened (render/shade_lanes.h says why), which GCC does only when
+# it optimises: these files are optimised in every configuration, Debug too.
+set(ILLUM_ISA_OPTIMISE $<$<NOT:$<CONFIG:Release,RelWithDebInfo,MinSizeRel>>:-O2>)
+foreach(isa avx2 avx512)
+    list(APPEND ILLUM_ISA_FLAGS_${isa} ${ILLUM_ISA_OPTIMISE})
+    set(ILLUM_ISA_SOURCES_${isa}
+        illum/scene/sphere_lanes_${isa}.cpp
+        illum/render/shade_lanes_${isa}.cpp)
+    set_source_files_properties(${ILLUM_ISA_SOURCES_${isa}} PROPERTIES
+        COMPILE_OPTIONS "${ILLUM_ISA_FLAGS_${isa}}" SKIP_UNITY_BUILD_INCLUSION ON)
+endforeach()
+
 # Bottom to top; LINKS names the layers each one uses.
 illum_layer(util SOURCES
     illum/util/error.cpp
@@ -58,7 +75,8 @@ target_include_directories(illum_layer_util PUBLIC ${PROJECT_BINARY_DIR}/generat
 illum_layer(i18n LINKS illum_layer_util SOURCES
     illum/i18n/catalog.cpp
     ${ILLUM_MESSAGES_CPP})
-illum_layer(math LINKS illum_layer_util)
+illum_layer(math LINKS illum_layer_util SOURCES
+    illum/math/isa.cpp)
 illum_layer(shading LINKS illum_layer_math illum_layer_util SOURCES
     illum/shading/terms.cpp
     illum/shading/optics.cpp
@@ -72,6 +90,8 @@ illum_layer(scene LINKS illum_layer_shading illum_layer_image SOURCES
     illum/scene/camera.cpp
     illum/scene/scene.cpp
     illum/scene/analytic_shapes.cpp
+    illum/scene/sphere_lanes_avx2.cpp
+    illum/scene/sphere_lanes_avx512.cpp
     illum/scene/mesh.cpp
     illum/scene/texture.cpp)
 include(illum/io/sources.cmake)

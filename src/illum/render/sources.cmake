@@ -5,10 +5,13 @@ set(ILLUM_RENDER_SOURCES
     illum/render/integrator.cpp
     illum/render/shadows.cpp
     illum/render/gouraud.cpp
-    illum/render/shade_four.cpp
+    illum/render/shade_lanes_sse.cpp
+    illum/render/shade_lanes_avx2.cpp
+    illum/render/shade_lanes_avx512.cpp
     illum/render/whitted.cpp
     illum/render/packet.cpp
     illum/render/coverage.cpp
     illum/render/explain.cpp
     illum/render/renderer.cpp
     illum/render/limits.cpp)
+
