@@ -11,13 +11,16 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include <embree3/rtcore.h>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "illum/io/obj_reader.h"
@@ -214,6 +217,101 @@ BENCHMARK(BM_RenderAnimatedS2)
     ->Arg(1)
     ->Arg(0)
     ->ArgName("dynamic")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// Embree's build quality on S2's mesh alone (bench/README.md, "Embree build quality"): the
+// commit of a scene of its 1,000,000 triangles at LOW, MEDIUM or HIGH, and the 1920×1080
+// primary rays of S2's camera through the result (rtcIntersect16, one thread).
+const std::vector<float>& s2Positions() {
+    static const std::vector<float> positions = [] {
+        const s2::Mesh m = s2::make();
+        std::vector<float> p;
+        p.reserve(3 * m.positions.size());
+        for (const glm::dvec3& v : m.positions)
+            for (int c = 0; c < 3; ++c) p.push_back(static_cast<float>(v[c]));
+        return p;
+    }();
+    return positions;
+}
+const std::vector<std::uint32_t>& s2Indices() {
+    static const std::vector<std::uint32_t> indices = s2::make().indices;
+    return indices;
+}
+
+RTCScene buildS2Embree(RTCDevice device, RTCBuildQuality quality) {
+    RTCScene scene = rtcNewScene(device);
+    rtcSetSceneBuildQuality(scene, quality);
+    RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    rtcSetGeometryBuildQuality(g, quality);  // as illum sets both (src/illum/scene/scene.cpp)
+    const std::vector<float>& p = s2Positions();
+    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), p.size() / 3));
+    std::copy(p.begin(), p.end(), vertices);
+    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, s2Indices().data(), 0,
+                               3 * sizeof(std::uint32_t), s2Indices().size() / 3);
+    rtcCommitGeometry(g);
+    rtcAttachGeometry(scene, g);
+    rtcReleaseGeometry(g);
+    rtcCommitScene(scene);
+    return scene;
+}
+
+constexpr RTCBuildQuality kQualities[] = {RTC_BUILD_QUALITY_LOW, RTC_BUILD_QUALITY_MEDIUM,
+                                          RTC_BUILD_QUALITY_HIGH};
+
+void BM_EmbreeBuildS2(benchmark::State& state) {
+    RTCDevice device = rtcNewDevice("verbose=0");
+    s2Positions();  // generated once, outside the timing
+    s2Indices();
+    for (auto _ : state) rtcReleaseScene(buildS2Embree(device, kQualities[state.range(0)]));
+    rtcReleaseDevice(device);
+}
+BENCHMARK(BM_EmbreeBuildS2)
+    ->ArgName("quality")  // 0 LOW, 1 MEDIUM, 2 HIGH
+    ->DenseRange(0, 2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+void BM_EmbreeTraceS2(benchmark::State& state) {
+    RTCDevice device = rtcNewDevice("verbose=0");
+    RTCScene scene = buildS2Embree(device, kQualities[state.range(0)]);
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    alignas(64) RTCRayHit16 packet;
+    alignas(64) int valid[16];
+    for (int& v : valid) v = -1;
+    const double h = std::tan(23.141 * M_PI / 360.0), w = h * 1920.0 / 1080.0;
+    for (auto _ : state) {
+        for (int by = 0; by < 1080; by += 4) {
+            for (int bx = 0; bx < 1920; bx += 4) {
+                for (int l = 0; l < 16; ++l) {  // S2's camera: eye (0, 0, 20), looking down −z
+                    packet.ray.org_x[l] = packet.ray.org_y[l] = 0.0f;
+                    packet.ray.org_z[l] = 20.0f;
+                    packet.ray.dir_x[l] =
+                        static_cast<float>((2.0 * (bx + l % 4 + 0.5) / 1920.0 - 1.0) * w);
+                    packet.ray.dir_y[l] =
+                        static_cast<float>((1.0 - 2.0 * (by + l / 4 + 0.5) / 1080.0) * h);
+                    packet.ray.dir_z[l] = -1.0f;
+                    packet.ray.tnear[l] = 0.0f;
+                    packet.ray.tfar[l] = INFINITY;
+                    packet.ray.mask[l] = ~0u;
+                    packet.ray.flags[l] = 0;
+                    packet.ray.time[l] = 0.0f;
+                    packet.hit.geomID[l] = RTC_INVALID_GEOMETRY_ID;
+                }
+                rtcIntersect16(valid, scene, &context, &packet);
+                benchmark::DoNotOptimize(packet.hit.geomID[0]);
+            }
+        }
+    }
+    rtcReleaseScene(scene);
+    rtcReleaseDevice(device);
+}
+BENCHMARK(BM_EmbreeTraceS2)
+    ->ArgName("quality")
+    ->DenseRange(0, 2)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

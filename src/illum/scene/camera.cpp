@@ -2,6 +2,7 @@
 #include "illum/scene/camera.h"
 
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <utility>
 
@@ -82,7 +83,7 @@ void Camera::rawRays16(const float px[4], const double py[4], float originX[16],
         fixedY[i] = fixed.y;
         fixedZ[i] = fixed.z;
     }
-    for (int row = 0; row < 4; ++row) {
+    for (std::ptrdiff_t row = 0; row < 4; ++row) {
         const auto sy = static_cast<float>((1.0 - 2.0 * py[row] * invHeight_) * halfHeight_);
         const Float4 x = (base.x + sy * upF_.x) + acrossX;
         const Float4 y = (base.y + sy * upF_.y) + acrossY;

@@ -394,13 +394,18 @@ void attachWorldMeshes(RTCDevice device, RTCScene scene, const SceneDescription&
                        std::vector<detail::MeshSet>& meshes, std::vector<GeometrySlot>& slots,
                        std::vector<std::pair<Vec3, double>>& bounds, BoxBounds& box,
                        RTCBuildQuality bigMeshQuality) {
+    // Over kBigMesh triangles in all, the scene and each mesh geometry are built at
+    // `bigMeshQuality` (Embree builds a mesh's own BVH at its geometry's quality, MEDIUM unless
+    // set: the scene's alone changes little).
     std::size_t meshTriangles = 0;
+    for (const detail::MeshSet& m : meshes) meshTriangles += m.triangleCount;
+    const bool big = meshTriangles > kBigMesh;
     for (std::size_t i = 0; i < meshes.size(); ++i) {
         detail::MeshSet& m = meshes[i];
         const ObjectDescription& o = description.objects[static_cast<std::size_t>(m.object)];
-        meshTriangles += m.triangleCount;
         float* vertices = nullptr;
         RTCGeometry g = newMeshGeometry(device, *o.mesh, vertices);
+        if (big) rtcSetGeometryBuildQuality(g, bigMeshQuality);
         auto arrays = std::make_shared<detail::MeshArrays>();
         worldSpace(o, vertices, *arrays, m);
         m.owned = std::move(arrays);
@@ -412,7 +417,7 @@ void attachWorldMeshes(RTCDevice device, RTCScene scene, const SceneDescription&
     }
     // Big meshes: a faster build than HIGH, whose spatial splits cost seconds for 10⁶
     // triangles and gain little for primary rays (bench/README.md, "Embree build quality").
-    if (meshTriangles > kBigMesh) rtcSetSceneBuildQuality(scene, bigMeshQuality);
+    if (big) rtcSetSceneBuildQuality(scene, bigMeshQuality);
 }
 
 // One level: every object in world space in one Embree scene (no dynamic object).
