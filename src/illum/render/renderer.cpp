@@ -157,10 +157,11 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         };
         // Writes a block's lanes (all lane 0's value where `one`), clipped to the tile: the
         // colour row by row, then the AOVs pixel by pixel.
+        const int xEnd = x1, yEnd = y1;  // a lambda may not capture structured bindings (clang)
         const auto writeBlock = [&](int bx, int by, const float(*values)[kLanes], float scale,
                                     bool one) {
-            const int w = std::min(kBlock, x1 - bx);
-            const int h = std::min(kBlock, y1 - by);
+            const int w = std::min(kBlock, xEnd - bx);
+            const int h = std::min(kBlock, yEnd - by);
             for (int row = 0; row < h; ++row) {
                 float* p = image.at(bx, by + row);
                 for (int i = 0; i < w; ++i) {
