@@ -31,6 +31,7 @@ pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp libwebpmux libwebpdemux)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(tinyobjloader REQUIRED)
+find_package(assimp 5 REQUIRED)
 # Open MPI (Debian's mpi-default-dev) for illum-mpi; without it illum-mpi is not built.
 find_package(MPI COMPONENTS CXX)
 

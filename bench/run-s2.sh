@@ -3,7 +3,9 @@
 # Scene S2 of bench/README.md, "Scenes" (a 1,000,000-triangle mesh, 1920×1080, 1 spp, Blinn-Phong per pixel)
 # rendered by illum, Mesa's llvmpipe and POV-Ray 3.7 side by side, in interleaved rounds on
 # this machine; prints the medians, the ratios and illum's peak memory. make_s2 writes the
-# mesh first. Run through `scripts/setup.sh bench`, or directly: bench/run-s2.sh BUILD [ROUNDS].
+# mesh first, also as binary PLY and glTF, whose whole `illum render` (read through assimp) is
+# timed beside the OBJ's. Run through `scripts/setup.sh bench`, or directly:
+# bench/run-s2.sh BUILD [ROUNDS]; ILLUM_S2_NO_POVRAY=1 leaves POV-Ray out.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${1:-$root/build/release}
@@ -19,7 +21,10 @@ export LP_NUM_THREADS=2 ILLUM_S2_DIR=$out
 for tool in "$illum" "$bench" "$llvmpipe" "$make_s2"; do
     [ -x "$tool" ] || { echo "run-s2: $tool is missing (scripts/setup.sh bench builds it)" >&2; exit 1; }
 done
-command -v povray >/dev/null || { echo "run-s2: povray is missing (apt-get install povray)" >&2; exit 1; }
+povray=1
+[ -z "${ILLUM_S2_NO_POVRAY:-}" ] || povray=
+[ -z "$povray" ] || command -v povray >/dev/null ||
+    { echo "run-s2: povray is missing (apt-get install povray)" >&2; exit 1; }
 [ -x /usr/bin/time ] || { echo "run-s2: /usr/bin/time is missing (apt-get install time)" >&2; exit 1; }
 
 echo "generating S2 in $out" >&2
@@ -44,8 +49,13 @@ for round in $(seq "$rounds"); do
         -o "$out/illum.png"
     add illumP "$(ms_since "$t")"
     add illumM "$(awk '{printf "%.1f", $1 / 1024}' "$out/rss")"
+    for format in ply gltf; do  # the same mesh through assimp
+        t=$(now)
+        "$illum" render "$out/s2.$format" --scene "$out/s2.yaml" -q -o "$out/$format.png"
+        add "${format}P" "$(ms_since "$t")"
+    done
     t=$(now); "$llvmpipe" "$out/s2.obj" --frames 0 -o "$out/llvm.png" >/dev/null; add llvmP "$(ms_since "$t")"
-    if [ "$round" -le 3 ]; then  # POV-Ray takes seconds a round: three are enough
+    if [ -n "$povray" ] && [ "$round" -le 3 ]; then  # POV-Ray takes seconds a round: three are enough
         t=$(now)
         pov=$(cd "$out" && povray +Is2.pov +Opov.png +W1920 +H1080 +WT2 -A +Q3 -D +FN \
             File_Gamma=1.0 2>&1 | tr '\r' '\n')
@@ -68,7 +78,8 @@ mesh_mib=$(counter mesh_float_MiB)
 m() { printf '%s' "${samples[$1]}" | grep -v '^$' | median; }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN {printf "%.2f", a / b}'; }
 iR=$(m illumR) lR=$(m llvmR) pR=$(m povR) iP=$(m illumP) lP=$(m llvmP) pP=$(m povP)
-iM=$(m illumM) pParse=$(m povParse)
+iM=$(m illumM) pParse=$(m povParse) plyP=$(m plyP) gltfP=$(m gltfP)
+[ -n "$povray" ] || pR=1 pP=1 pParse=-
 budget=$(awk -v a="$mesh_mib" -v b="$scene_mib" 'BEGIN {printf "%.1f", 2.5 * (a + b)}')
 cat <<TABLE
 S2 "mesh", 1,000,000 triangles, 1920x1080, 1 spp, 2 threads, median of $rounds interleaved rounds ($(nproc) CPUs)
@@ -78,10 +89,14 @@ S2 "mesh", 1,000,000 triangles, 1920x1080, 1 spp, 2 threads, median of $rounds i
 | illum | $iR | $iP |
 | Mesa llvmpipe (OSMesa, back-face culling, per-fragment Blinn-Phong) | $lR | $lP |
 | POV-Ray 3.7 (mesh2, +Q3; parse $pParse ms) | $pR | $pP |
+| illum, the mesh as binary PLY (assimp) | | $plyP |
+| illum, the mesh as glTF 2.0 + .bin (assimp) | | $gltfP |
 
 ratios (peer time / illum time, higher is better for illum):
   render:        llvmpipe $(ratio "$lR" "$iR")x  POV-Ray $(ratio "$pR" "$iR")x
   whole process: llvmpipe $(ratio "$lP" "$iP")x  POV-Ray $(ratio "$pP" "$iP")x
+  whole process of the other formats against the OBJ's: PLY $(ratio "$plyP" "$iP")x  glTF $(ratio "$gltfP" "$iP")x
+  (their time / the OBJ's: above 1 is slower); llvmpipe against them: PLY $(ratio "$lP" "$plyP")x  glTF $(ratio "$lP" "$gltfP")x
 
 illum in-process: OBJ read $load ms, scene build (Embree BVH) $build_ms ms
 illum peak memory (whole process, max RSS): $iM MiB; mesh floats $mesh_mib MiB + built scene

@@ -5,7 +5,7 @@
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "ILLUM_FUZZ needs clang (cmake --preset asan uses clang++-14)")
 endif()
-foreach(target fuzz_obj fuzz_mtl fuzz_scene fuzz_set fuzz_probe)
+foreach(target fuzz_obj fuzz_mtl fuzz_scene fuzz_set fuzz_probe fuzz_model)
     add_executable(${target} ${target}.cpp)
     target_link_libraries(${target} PRIVATE illum_internal)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)

@@ -11,7 +11,9 @@ build=$(cd "${1:?usage: fuzz/run.sh BUILD_DIR [SECONDS] [TARGET...]}" && pwd)
 seconds=${2:-30}
 shift $(($# < 2 ? $# : 2))
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_obj fuzz_mtl fuzz_scene fuzz_set fuzz_probe)
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_obj fuzz_mtl fuzz_scene fuzz_set fuzz_probe fuzz_model)
+# fuzz_model's formats, in the order of its first byte (fuzz/fuzz_model.cpp).
+formats=(gltf glb ply stl dae fbx 3ds off)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
@@ -24,14 +26,35 @@ seed() {  # seed TARGET: the files its corpus starts from
             grep -v exercise.yaml ;;
         fuzz_set) ;;
         fuzz_probe) ls "$root"/examples/lecture/exercise.yaml "$root"/tests/bad-inputs/probe-*.yaml ;;
+        fuzz_model) ;;  # written by model_seeds
     esac
     if [ -d "$root/fuzz/seeds/${1#fuzz_}" ]; then ls "$root/fuzz/seeds/${1#fuzz_}"/*; fi
+}
+
+# model_seeds DIR: fuzz/seeds/models/* and the bad inputs of those formats into DIR, each
+# behind the byte that picks its format; with ILLUM_FUZZ_FORMAT set, only that format's files,
+# as they are.
+model_seeds() {
+    local f ext i
+    for f in "$root"/fuzz/seeds/models/* "$root"/tests/bad-inputs/*; do
+        ext=${f##*.}
+        ext=${ext,,}
+        for i in "${!formats[@]}"; do
+            [ "${formats[$i]}" = "$ext" ] || continue
+            if [ -n "${ILLUM_FUZZ_FORMAT:-}" ]; then
+                [ "$ext" = "$ILLUM_FUZZ_FORMAT" ] && cp "$f" "$1/"
+            else
+                { printf "\\$(printf %03o "$i")"; cat "$f"; } >"$1/$(basename "$f")"
+            fi
+        done
+    done
 }
 
 run() {  # run TARGET: SECONDS of fuzzing; prints one line, the log on a finding
     local t=$1 dir=$work/$1
     mkdir -p "$dir/seed" "$dir/corpus"
     seed "$t" | while read -r f; do cp "$f" "$dir/seed/"; done
+    if [ "$t" = fuzz_model ]; then model_seeds "$dir/seed"; fi
     local rc=0
     # The examples' texture paths resolve from the working folder's copies.
     (cd "$dir" && "$build/fuzz/$t" -max_total_time="$seconds" -max_len=8192 -timeout=20 \

@@ -23,7 +23,7 @@ mode=${1:-run}
 packages=(
     g++ cmake ninja-build pkg-config
     libgtest-dev libgmock-dev libbenchmark-dev
-    libembree-dev libtbb-dev libyaml-cpp-dev libtinyobjloader-dev libglm-dev
+    libembree-dev libtbb-dev libyaml-cpp-dev libtinyobjloader-dev libassimp-dev libglm-dev
     libspng-dev libwebp-dev libopenexr-dev libstb-dev libcli11-dev libfmt-dev nlohmann-json3-dev
     libcpp-httplib-dev
     pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
@@ -80,8 +80,8 @@ case "$mode" in
         cmake --preset asan
         cmake --build --preset asan
         ctest --preset asan
-        # All five at once (each gets less of the 2 cores, the wall time stays 15 s).
-        ILLUM_FUZZ_JOBS=5 "$here/fuzz/run.sh" "$here/build/asan" "${ILLUM_FUZZ_SECONDS:-15}"
+        # All six at once (each gets less of the 2 cores, the wall time stays 15 s).
+        ILLUM_FUZZ_JOBS=6 "$here/fuzz/run.sh" "$here/build/asan" "${ILLUM_FUZZ_SECONDS:-15}"
         ;;
     bench)
         npm ci --prefix tests/web --no-audit --no-fund --loglevel=error

@@ -12,7 +12,8 @@ configure_file(illum/io/default_scene.cpp.in ${PROJECT_BINARY_DIR}/generated/def
 # src/illum/NAME, and src/ itself is on no layer's include path. So an include of a higher
 # layer (or of one not linked) does not build.
 set(ILLUM_PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp fmt::fmt embree TBB::tbb
-    PkgConfig::SPNG PkgConfig::WEBP PkgConfig::STB OpenEXR::OpenEXR tinyobjloader::tinyobjloader)
+    PkgConfig::SPNG PkgConfig::WEBP PkgConfig::STB OpenEXR::OpenEXR tinyobjloader::tinyobjloader
+    assimp::assimp)
 set(ILLUM_LAYERS)
 function(illum_layer name)
     cmake_parse_arguments(L "" "" "SOURCES;LINKS" ${ARGN})

@@ -32,7 +32,7 @@ def _yaml(value):
 
 
 class Scene:
-    """A scene file (YAML), an OBJ model with its generated scene, YAML text, or the
+    """A scene file (YAML), a model (OBJ, glTF, PLY, ...) with its generated scene, YAML text, or the
     lecture's sphere grid; with the overrides set on it so far."""
 
     def __init__(self, document):
@@ -40,7 +40,8 @@ class Scene:
 
     @classmethod
     def load(cls, path):
-        """A scene file (.yaml) or an OBJ model (.obj, framed and lit)."""
+        """A scene file (.yaml) or a model (.obj, .gltf, .glb, .ply, .stl, .dae, .fbx, .3ds,
+        .off; framed and lit)."""
         return cls(_illum.SceneDocument.open(str(path)))
 
     @classmethod

@@ -49,7 +49,7 @@ struct SceneDocument::State {
         switch (kind) {
             case Kind::file:
                 state->animation = std::make_shared<const AnimatedScene>(
-                    isObjPath(state->source)
+                    isModelPath(state->source)
                         ? loadAnimatedObjScene(state->source, "", state->overrides)
                         : AnimatedScene::fromFile(state->source, state->overrides));
                 break;

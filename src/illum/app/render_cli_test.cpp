@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // `illum render` end to end: outputs, exit codes, and that nothing is written on errors.
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -117,6 +118,52 @@ TEST(RenderCli, AnObjModelRendersWithItsOwnScene) {
     // --scene without an OBJ is a usage error.
     r = runIllum("render --scene " + overlay + " -o " + out);
     EXPECT_EQ(r.exitCode, 2);
+}
+
+TEST(RenderCli, OtherModelFormatsRenderWithTheirOwnScene) {
+    // A PLY quad with vertex colours (red, green, blue, white corners) and an OFF quad, framed
+    // and lit as an OBJ is; --set reaches the PLY's vertex-colors material, --scene overlays.
+    const std::string dir = cliTemp("models-cli");
+    fs::create_directories(dir);
+    std::ofstream(dir + "/tri.ply")
+        << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+           "property float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
+           "element face 2\nproperty list uchar int vertex_indices\nend_header\n"
+           "0 0 0 255 0 0\n1 0 0 0 255 0\n1 1 0 0 0 255\n0 1 0 255 255 255\n3 0 1 2\n3 0 2 3\n";
+    std::ofstream(dir + "/quad.off") << "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n";
+    const std::string out = dir + "/m.pfm";
+    for (const char* model : {"/tri.ply", "/quad.off"}) {
+        fs::remove(out);
+        const auto r = runIllum("render " + dir + model + " -q --width 32 --height 18 -o " + out);
+        ASSERT_EQ(r.exitCode, 0) << model << ": " << r.err;
+        const Image image = readPfm(out);
+        // The model fills the middle of the frame: not the background there.
+        const Rgb px = image.rgb(16, 9);
+        EXPECT_GT(std::abs(px.r - 0.05) + std::abs(px.g - 0.055) + std::abs(px.b - 0.065), 0.05)
+            << model;
+    }
+    // kd = 0, ka·Ia = 0.1 (the generated ambient): the centre is ka·Ia·Od with Od a vertex
+    // colour mix, no channel above 0.1 (no highlight: ks = 0 too).
+    const std::string overlay = dir + "/dim.yaml";
+    std::ofstream(overlay) << "output: {width: 32, height: 18, encoding: linear}\n";
+    fs::remove(out);
+    auto r = runIllum("render " + dir + "/tri.ply -q --scene " + overlay +
+                      " --set materials.vertex-colors.kd=0 --set materials.vertex-colors.ks=0 -o " +
+                      out);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const Rgb centre = readPfm(out).rgb(16, 9);
+    for (int c = 0; c < 3; ++c) EXPECT_LE(centre[c], 0.1 + 1e-6) << c;
+    EXPECT_GT(centre.r + centre.g + centre.b, 0.05);
+
+    // A binary STL that promises 5 facets and holds 1: exit 1, the file named, nothing written.
+    std::string stl(80, ' ');
+    stl += std::string("\x05\0\0\0", 4) + std::string(50, '\0');
+    std::ofstream(dir + "/cut.stl", std::ios::binary) << stl;
+    fs::remove(out);
+    r = runIllum("render " + dir + "/cut.stl -o " + out);
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_EQ(r.err.rfind(dir + "/cut.stl: error: cannot import the model: ", 0), 0u) << r.err;
+    EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(RenderCli, ObjProblemsAreWarningsOrPositionedErrors) {

@@ -29,10 +29,12 @@
 namespace illum::app {
 
 void addSceneFlags(CLI::App& cmd, SceneFlags& f) {
-    cmd.add_option("scene", f.scene,
-                   "Scene file (YAML) or a Wavefront OBJ model; none: the lecture's sphere grid");
+    cmd.add_option(
+        "scene", f.scene,
+        "Scene file (YAML) or a model (.obj, .gltf, .glb, .ply, .stl, .dae, .fbx, .3ds, .off); "
+        "none: the lecture's sphere grid");
     cmd.add_option("--scene", f.overlay,
-                   "With an OBJ model: a scene file whose values replace the generated scene's "
+                   "With a model: a scene file whose values replace the generated scene's "
                    "(camera, lights, materials, model, output; its objects are added)")
         ->type_name("FILE");
     cmd.add_option("--set", f.overrides,

@@ -79,8 +79,9 @@ int reportError(const Error& e, const SceneFlags& flags, const char* command,
 
 std::optional<AnimatedScene> loadAnimatedScene(const SceneFlags& flags, const char* command,
                                                int& exitCode, std::string* message) {
-    if (!flags.overlay.empty() && !isObjPath(flags.scene)) {
-        say(fmt::format("illum {}: error: --scene: only with an OBJ model (the scene file is the "
+    if (!flags.overlay.empty() && !isModelPath(flags.scene)) {
+        say(fmt::format("illum {}: error: --scene: only with a model file (OBJ, glTF, PLY, ...; "
+                        "the scene file is the "
                         "positional argument otherwise)",
                         command),
             message);
@@ -91,7 +92,7 @@ std::optional<AnimatedScene> loadAnimatedScene(const SceneFlags& flags, const ch
     try {
         return flags.scene.empty()
                    ? AnimatedScene::fromString(defaultSceneText(), "phong-grid.yaml", overrides)
-               : isObjPath(flags.scene)
+               : isModelPath(flags.scene)
                    ? loadAnimatedObjScene(flags.scene, flags.overlay, overrides)
                    : AnimatedScene::fromFile(flags.scene, overrides);
     } catch (const Error& e) {

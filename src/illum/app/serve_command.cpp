@@ -25,8 +25,10 @@ CLI::App* addServeCommand(CLI::App& app, ServeFlags& f) {
         "  illum serve                                   # the lecture's sphere grid\n"
         "  illum serve examples/lecture/depth-cue.yaml --port 8081\n"
         "  illum serve model.obj --host 0.0.0.0          # reachable from other machines");
-    cmd->add_option("scene", f.scene,
-                    "Scene file (YAML) or a Wavefront OBJ model; none: the lecture's sphere grid");
+    cmd->add_option(
+        "scene", f.scene,
+        "Scene file (YAML) or a model (.obj, .gltf, .glb, .ply, .stl, .dae, .fbx, .3ds, .off); "
+        "none: the lecture's sphere grid");
     cmd->add_option("--set", f.overrides,
                     "Override a scene value before serving, key.path=value (repeatable)");
     cmd->add_option("--host", f.host, "Address to listen on (default 127.0.0.1: this machine only)")

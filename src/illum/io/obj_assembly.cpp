@@ -146,6 +146,47 @@ void triangulateDistinct(const std::vector<Chunk>& chunks, const Counts& counts,
     }
 }
 
+// The p and l statements' vertices as the mesh's points and segments (a polyline of k
+// vertices: k − 1 segments): the OBJ's own vertices where `use.direct` kept them, else a
+// vertex of their own per OBJ vertex used (normal (0, 0, 1), unused: points and tubes take
+// theirs from their shape; uv (0, 0)).
+void appendPointsAndLines(const std::vector<Chunk>& chunks, const Counts& counts,
+                          const CornerUse& use, TriangleMesh& mesh) {
+    const bool any = std::any_of(chunks.begin(), chunks.end(), [](const Chunk& c) {
+        return !c.pointV.empty() || !c.lineV.empty();
+    });
+    if (!any) return;
+    std::vector<float> positions;
+    std::vector<std::uint32_t> vertexOf;
+    if (!use.direct) {
+        positions = gather(chunks, &Chunk::v, counts.v, 3);
+        vertexOf.assign(counts.v.back(), std::numeric_limits<std::uint32_t>::max());
+    }
+    const auto vertex = [&](Index v) {
+        const auto at = static_cast<std::size_t>(v);
+        if (use.direct) return static_cast<std::uint32_t>(at);
+        std::uint32_t& out = vertexOf[at];
+        if (out == std::numeric_limits<std::uint32_t>::max()) {
+            out = static_cast<std::uint32_t>(mesh.positions.size() / 3);
+            mesh.positions.insert(mesh.positions.end(), &positions[3 * at], &positions[3 * at] + 3);
+            if (!mesh.normals.empty()) mesh.normals.insert(mesh.normals.end(), {0.0f, 0.0f, 1.0f});
+            if (!mesh.uvs.empty()) mesh.uvs.insert(mesh.uvs.end(), {0.0f, 0.0f});
+        }
+        return out;
+    };
+    for (const Chunk& c : chunks) {
+        for (const Index v : c.pointV) mesh.points.push_back(vertex(v));
+        std::size_t at = 0;
+        for (const std::uint32_t size : c.lineSize) {
+            for (std::uint32_t k = 1; k < size; ++k) {
+                mesh.segments.push_back(vertex(c.lineV[at + k - 1]));
+                mesh.segments.push_back(vertex(c.lineV[at + k]));
+            }
+            at += size;
+        }
+    }
+}
+
 }  // namespace
 
 Counts countElements(const std::vector<Chunk>& chunks) {
@@ -197,6 +238,28 @@ CornerUse resolveIndices(std::vector<Chunk>& chunks, const Counts& counts, const
             c.corners[slotIndex] = static_cast<Index>(std::min<std::int64_t>(absolute, kMaxIndex));
         }
         if (relativeBad) return;
+        // p and l: relative indices made absolute, then every one checked, at its token.
+        for (const Chunk::RelativeElement& r : c.relativeElements) {
+            const std::int64_t absolute = static_cast<std::int64_t>(before[0]) + r.local;
+            const std::uint32_t offset = r.line ? c.lineVAt[r.at] : c.pointAt[r.at];
+            if (absolute < 0) {
+                fail(rangeError[i], c.begin + offset,
+                     "relative vertex index points before the first vertex");
+                return;
+            }
+            (r.line ? c.lineV : c.pointV)[r.at] =
+                static_cast<Index>(std::min<std::int64_t>(absolute, kMaxIndex));
+        }
+        for (const bool line : {false, true}) {
+            const std::vector<Index>& vs = line ? c.lineV : c.pointV;
+            const std::vector<std::uint32_t>& offsets = line ? c.lineVAt : c.pointAt;
+            for (std::size_t k = 0; k < vs.size() && !rangeError[i]; ++k)
+                if (static_cast<std::size_t>(vs[k]) >= count[0])
+                    fail(rangeError[i], c.begin + offsets[k],
+                         fmt::format("vertex index {} out of range (the file has {} {})",
+                                     static_cast<std::int64_t>(vs[k]) + 1, count[0],
+                                     count[0] == 1 ? "vertex" : "vertices"));
+        }
         for (std::size_t at = 0; at < c.corners.size(); at += 3) {
             const Index* idx = &c.corners[at];
             for (std::size_t a = 0; a < 3; ++a) {
@@ -274,6 +337,27 @@ std::vector<std::uint32_t> buildGroups(const std::vector<Chunk>& chunks, const C
             groupOfFace[counts.faces[i] + f] = current;
         }
     }
+    // The points' and segments' groups: the usemtl in force at each, in file order.
+    std::uint32_t carried = kNone;  // at the start of the chunk
+    for (const Chunk& c : chunks) {
+        std::uint32_t g = carried;
+        std::size_t next = 0;
+        for (std::size_t k = 0; k < c.pointV.size(); ++k) {
+            for (; next < c.usemtl.size() && c.usemtlElements[next].first <= k; ++next)
+                g = groupOf(c.usemtl[next].second, c.usemtlAt[next]);
+            if (g == kNone) g = groupOf("", nullptr);
+            mesh.pointGroup.push_back(g);
+        }
+        g = carried;
+        next = 0;
+        for (std::size_t l = 0; l < c.lineSize.size(); ++l) {
+            for (; next < c.usemtl.size() && c.usemtlElements[next].second <= l; ++next)
+                g = groupOf(c.usemtl[next].second, c.usemtlAt[next]);
+            if (g == kNone) g = groupOf("", nullptr);
+            mesh.segmentGroup.insert(mesh.segmentGroup.end(), c.lineSize[l] - 1, g);
+        }
+        if (!c.usemtl.empty()) carried = groupOf(c.usemtl.back().second, c.usemtlAt.back());
+    }
     return groupOfFace;
 }
 
@@ -289,6 +373,7 @@ void triangulate(const std::vector<Chunk>& chunks, const Counts& counts, const C
         triangulateDirect(chunks, counts, use, faceGroups, mesh);
     else
         triangulateDistinct(chunks, counts, use, faceGroups, mesh);
+    appendPointsAndLines(chunks, counts, use, mesh);
 }
 
 void finishMesh(TriangleMesh& mesh, const std::string& name, std::vector<Warning>& warnings) {
@@ -317,7 +402,8 @@ void finishMesh(TriangleMesh& mesh, const std::string& name, std::vector<Warning
         warnings.push_back(
             {SourceLocation{name, 0, 0},
              fmt::format("{} degenerate triangles (zero area) skipped", mesh.skippedDegenerate)});
-    if (mesh.triangleCount() == 0) throw Error(SourceLocation{name, 0, 0}, "the OBJ has no faces");
+    if (!mesh.drawsAnything())
+        throw Error(SourceLocation{name, 0, 0}, "the OBJ has no faces, points or lines");
 }
 
 void reportIgnored(const std::vector<Chunk>& chunks, const Positions& where,

@@ -37,17 +37,19 @@ CornerUse resolveIndices(std::vector<Chunk>& chunks, const Counts& counts, const
                          std::vector<Warning>& warnings);
 
 /// The usemtl names as the mesh's groups, in first-use order, with their lines; the group of
-/// each face (in file order), or nothing when the file has no usemtl.
+/// each face (in file order), or nothing when the file has no usemtl; the groups of the
+/// points and segments into the mesh's pointGroup and segmentGroup.
 std::vector<std::uint32_t> buildGroups(const std::vector<Chunk>& chunks, const Counts& counts,
                                        const Positions& where, TriangleMesh& mesh);
 
 /// The faces as triangle fans (0, k − 1, k), with the vertices they use: the OBJ's own where
-/// `use.direct` allows, else one per distinct (v, vt, vn).
+/// `use.direct` allows, else one per distinct (v, vt, vn); then the p statements' points and
+/// the l statements' segments.
 void triangulate(const std::vector<Chunk>& chunks, const Counts& counts, const CornerUse& use,
                  const std::vector<std::uint32_t>& faceGroups, TriangleMesh& mesh);
 
 /// The file's normals made unit length (a zero one drops them all, with a warning), and the
-/// degenerate triangles removed (a warning); throws when no face is left.
+/// degenerate triangles removed (a warning); throws when no face, point or line is left.
 void finishMesh(TriangleMesh& mesh, const std::string& name, std::vector<Warning>& warnings);
 
 /// A warning per keyword illum does not use, at its first line, with its count.

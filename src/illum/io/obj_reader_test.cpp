@@ -105,21 +105,62 @@ TEST_F(ObjFiles, MalformedFilesNameLineAndColumn) {
               "m.obj:2:3: error: relative vertex index points before the first vertex");
     EXPECT_EQ(errorOf("v 0 0 0\nf 99999999999 1 1\n"),
               "m.obj:2:3: error: index out of range (illum reads up to 2,147,483,647 of each)");
-    EXPECT_EQ(errorOf("v 0 0 0\n"), "m.obj: error: the OBJ has no faces");
-    EXPECT_EQ(errorOf("\x01\x02garbage\xff\n"), "m.obj: error: the OBJ has no faces");
+    EXPECT_EQ(errorOf("v 0 0 0\n"), "m.obj: error: the OBJ has no faces, points or lines");
+    EXPECT_EQ(errorOf("\x01\x02garbage\xff\n"),
+              "m.obj: error: the OBJ has no faces, points or lines");
 }
 
 TEST_F(ObjFiles, UnsupportedStatementsAndDegenerateFacesAreCountedWarnings) {
     const ObjModel m = readObjString(
-        "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\nl 2 3\nf 1 2 3\nf 1 1 2\ncurv 0 1 1 2\n", "m.obj");
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 1 2\ncurv 0 1 1 2\ncurv 0 1 1 2\n", "m.obj");
     EXPECT_EQ(m.mesh.triangleCount(), 1u);
-    ASSERT_EQ(m.warnings.size(), 3u);
+    ASSERT_EQ(m.warnings.size(), 2u);
     EXPECT_EQ(toString(m.warnings[0]),
               "m.obj: warning: 1 degenerate triangles (zero area) skipped");
     EXPECT_EQ(toString(m.warnings[1]),
-              "m.obj:8: warning: 'curv' is not supported by illum; 1 such line ignored");
-    EXPECT_EQ(toString(m.warnings[2]),
-              "m.obj:4: warning: 'l' is not supported by illum; 2 such lines ignored");
+              "m.obj:6: warning: 'curv' is not supported by illum; 2 such lines ignored");
+}
+
+TEST_F(ObjFiles, PointsAndPolylinesAreKept) {
+    // p: each index a point; l: a polyline of k vertices is k − 1 segments (v/vt allowed, vt
+    // unused); negative indices count back; usemtl groups them as it does faces.
+    const ObjModel m = readObjString(
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nvt 0 0\n"
+        "p 1 -1\nusemtl red\nl 1/1 2 3\nusemtl blue\np 2\nl -1 -2\n",
+        "m.obj");
+    EXPECT_EQ(m.mesh.triangleCount(), 0u);
+    EXPECT_EQ(m.mesh.points, (std::vector<std::uint32_t>{0, 3, 1}));
+    EXPECT_EQ(m.mesh.segments, (std::vector<std::uint32_t>{0, 1, 1, 2, 3, 2}));
+    ASSERT_EQ(m.mesh.groups, (std::vector<std::string>{"", "red", "blue"}));
+    EXPECT_EQ(m.mesh.pointGroup, (std::vector<std::uint32_t>{0, 0, 2}));
+    EXPECT_EQ(m.mesh.segmentGroup, (std::vector<std::uint32_t>{1, 1, 2}));
+    EXPECT_TRUE(m.warnings.empty());
+}
+
+TEST_F(ObjFiles, PointsBesideFacesWithTheirOwnCornersGetVerticesOfTheirOwn) {
+    // The face's corners pair v with different vn: vertices per distinct corner; the point's
+    // vertex 4 is added as a vertex of its own, at its position.
+    const ObjModel m = readObjString(
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 5 6 7\nvn 0 0 1\nf 1//1 2//1 3//1\np 4\n", "m.obj");
+    EXPECT_EQ(m.mesh.triangleCount(), 1u);
+    ASSERT_EQ(m.mesh.points.size(), 1u);
+    const std::size_t v = m.mesh.points[0];
+    EXPECT_EQ(m.mesh.positions[3 * v], 5.0f);
+    EXPECT_EQ(m.mesh.positions[3 * v + 2], 7.0f);
+    EXPECT_EQ(m.mesh.normals.size(), m.mesh.positions.size());
+}
+
+TEST_F(ObjFiles, MalformedPointsAndLinesNameLineAndColumn) {
+    EXPECT_EQ(errorOf("v 0 0 0\nl 1\n"),
+              "m.obj:2:1: error: a line needs at least 2 vertices (got 1)");
+    EXPECT_EQ(errorOf("v 0 0 0\np\n"), "m.obj:2:1: error: a point needs a vertex index");
+    EXPECT_EQ(errorOf("v 0 0 0\np 1 3\n"),
+              "m.obj:2:5: error: vertex index 3 out of range (the file has 1 vertex)");
+    EXPECT_EQ(errorOf("v 0 0 0\nl 1 -2\n"),
+              "m.obj:2:5: error: relative vertex index points before the first vertex");
+    EXPECT_EQ(errorOf("v 0 0 0\np 0\n"), "m.obj:2:3: error: OBJ indices start at 1; 0 is invalid");
+    EXPECT_EQ(errorOf("v 0 0 0\nl 1 1x\n"),
+              "m.obj:2:6: error: malformed line vertex (expected v or v/vt)");
 }
 
 TEST_F(ObjFiles, MtlKeysMapOntoTheLecturesModel) {

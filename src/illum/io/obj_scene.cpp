@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "illum/io/model_reader.h"
 #include "illum/io/scene_yaml.h"
 
 namespace illum {
@@ -117,20 +118,20 @@ std::string objSceneText(const std::string& objPath, const ObjModel& model) {
 SceneDescription loadObjScene(const std::string& objPath, const std::string& overlayPath,
                               const std::vector<std::string>& overrides) {
     // Held while the scene loads, so that the mesh object reuses this reading.
-    const std::shared_ptr<const ObjModel> model = loadObjCached(objPath);
+    const std::shared_ptr<const ObjModel> model = loadModelCached(objPath);
     return loadSceneWithDefaults(objSceneText(objPath, *model), objPath, overlayPath, overrides);
 }
 
 AnimatedScene loadAnimatedObjScene(const std::string& objPath, const std::string& overlayPath,
                                    const std::vector<std::string>& overrides) {
-    const std::shared_ptr<const ObjModel> model = loadObjCached(objPath);
+    const std::shared_ptr<const ObjModel> model = loadModelCached(objPath);
     return AnimatedScene::withDefaults(objSceneText(objPath, *model), objPath, overlayPath,
                                        overrides);
 }
 
 std::string exportObjScene(const std::string& objPath, const std::string& overlayPath,
                            const std::vector<std::string>& overrides) {
-    const std::shared_ptr<const ObjModel> model = loadObjCached(objPath);
+    const std::shared_ptr<const ObjModel> model = loadModelCached(objPath);
     return exportSceneWithDefaults(objSceneText(objPath, *model), objPath, overlayPath, overrides);
 }
 

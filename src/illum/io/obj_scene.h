@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "illum/io/animated_scene.h"
+#include "illum/io/model_reader.h"
 #include "illum/io/obj_reader.h"
 #include "illum/scene/scene_description.h"
 

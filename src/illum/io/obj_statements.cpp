@@ -72,6 +72,50 @@ bool parseFace(const char*& p, const char* end, const char* lineStart, Chunk& ch
     return true;
 }
 
+// p v1 v2 ... (points) and l v1 v2 ... (a polyline; each vertex v or v/vt, vt not used).
+bool parseElements(const char*& p, const char* end, const char* lineStart, bool line,
+                   Chunk& chunk) {
+    std::uint32_t count = 0;
+    std::vector<Index>& out = line ? chunk.lineV : chunk.pointV;
+    std::vector<std::uint32_t>& at = line ? chunk.lineVAt : chunk.pointAt;
+    for (;;) {
+        skipSpaces(p, end);
+        if (atLineEnd(p, end)) break;
+        const char* start = p;
+        std::int64_t raw = 0;
+        if (!readInteger(p, end, raw)) return fail(chunk.error, start, "expected a vertex index");
+        if (raw == 0) return fail(chunk.error, start, "OBJ indices start at 1; 0 is invalid");
+        if (raw > kMaxIndex || raw < -kMaxIndex)
+            return fail(chunk.error, start,
+                        "index out of range (illum reads up to 2,147,483,647 of each)");
+        if (line && p < end && *p == '/') {
+            ++p;
+            std::int64_t vt = 0;
+            if (!readInteger(p, end, vt))
+                return fail(chunk.error, p, "expected a texture coordinate index");
+        }
+        if (!atTokenEnd(p, end))
+            return fail(chunk.error, p,
+                        line ? "malformed line vertex (expected v or v/vt)"
+                             : "malformed point (expected a vertex index)");
+        if (raw > 0) {
+            out.push_back(static_cast<Index>(raw - 1));
+        } else {
+            chunk.relativeElements.push_back(
+                {line, out.size(), static_cast<std::int64_t>(chunk.v.size() / 3) + raw});
+            out.push_back(0);
+        }
+        at.push_back(static_cast<std::uint32_t>(start - chunk.begin));
+        ++count;
+    }
+    if (line && count < 2)
+        return fail(chunk.error, lineStart,
+                    fmt::format("a line needs at least 2 vertices (got {})", count));
+    if (!line && count < 1) return fail(chunk.error, lineStart, "a point needs a vertex index");
+    if (line) chunk.lineSize.push_back(count);
+    return true;
+}
+
 // vt u [v [w]]: v defaults to 0, w is ignored.
 void parseTexcoord(const char*& p, const char* end, Chunk& chunk) {
     float u = 0.0f, v = 0.0f;
@@ -100,8 +144,11 @@ void parseChunk(Chunk& chunk) {
                 parseTexcoord(p, end, chunk);
             } else if (key == "f") {
                 parseFace(p, end, lineStart, chunk);
+            } else if (key == "p" || key == "l") {
+                parseElements(p, end, lineStart, key == "l", chunk);
             } else if (key == "usemtl") {
                 chunk.usemtlAt.push_back(lineStart);
+                chunk.usemtlElements.emplace_back(chunk.pointV.size(), chunk.lineSize.size());
                 chunk.usemtl.emplace_back(chunk.faceSize.size(), restOfLine(p, end));
             } else if (key == "mtllib") {
                 chunk.mtllib.emplace_back(lineStart, restOfLine(p, end));

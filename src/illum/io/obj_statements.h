@@ -2,8 +2,8 @@
 #pragma once
 
 // The OBJ reader's first stage (an internal header of the io layer): the text in chunks of
-// whole lines, each read in parallel into its statements — v, vt, vn, f, usemtl, mtllib, and
-// the keywords illum ignores. Indices stay as written (relative ones are noted for
+// whole lines, each read in parallel into its statements — v, vt, vn, f, p, l, usemtl,
+// mtllib, and the keywords illum ignores. Indices stay as written (relative ones are noted for
 // resolveIndices, obj_assembly.h).
 
 #include <cstddef>
@@ -36,9 +36,28 @@ struct Chunk {
     std::vector<std::pair<std::size_t, std::int64_t>> relative;
     std::vector<std::uint32_t> faceSize;
     std::vector<std::uint32_t> faceAt;  ///< offset of the face's line from `begin`
+    /// p statements' vertices (0-based, as written; relative ones noted in `relativeElements`)
+    /// and the offset of each from `begin`, for errors.
+    std::vector<Index> pointV;
+    std::vector<std::uint32_t> pointAt;
+    /// l statements' vertices (a vt after a vertex is read and not used), their offsets, and
+    /// the vertex count of each statement (a polyline of count − 1 segments).
+    std::vector<Index> lineV;
+    std::vector<std::uint32_t> lineVAt;
+    std::vector<std::uint32_t> lineSize;
+    /// Negative indices of p and l: (true for l, position in pointV or lineV, position among
+    /// the chunk's own vertices).
+    struct RelativeElement {
+        bool line = false;
+        std::size_t at = 0;
+        std::int64_t local = 0;
+    };
+    std::vector<RelativeElement> relativeElements;
     std::size_t lines = 0;
     std::vector<std::pair<std::size_t, std::string>> usemtl;  ///< (local face, name)
-    std::vector<const char*> usemtlAt;                        ///< each one's line
+    /// Per usemtl: the chunk's p vertices and l statements before it.
+    std::vector<std::pair<std::size_t, std::size_t>> usemtlElements;
+    std::vector<const char*> usemtlAt;  ///< each one's line
     std::vector<std::pair<const char*, std::string>> mtllib;
     /// keyword → (its first line, count)
     std::map<std::string, std::pair<const char*, std::size_t>> ignored;

@@ -12,7 +12,7 @@
 #include <fmt/format.h>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "illum/io/obj_reader.h"
+#include "illum/io/model_reader.h"
 #include "illum/io/scene_yaml_parts.h"
 
 namespace illum::scene_yaml {
@@ -167,7 +167,7 @@ std::vector<std::string> meshKeys(const std::string& type) {
     std::vector<std::string> keys = {"type", "material", "transform", "shading"};
     if (type == "mesh")
         keys.insert(keys.end(), {"file", "vertices", "indices", "normals", "uvs", "crease",
-                                 "default_material"});
+                                 "default_material", "point_radius"});
     if (type == "icosphere") keys.insert(keys.end(), {"subdivisions", "center", "radius"});
     if (type == "torus") keys.insert(keys.end(), {"major", "minor", "segments", "sides", "center"});
     if (type == "cube") keys.insert(keys.end(), {"center", "size"});
@@ -187,8 +187,9 @@ struct MeshSource {
 MeshSource readMeshData(const YAML::Node& node, const MapReader& map, SceneDescription& scene,
                         const Source& file) {
     MeshSource source;
-    require(map.has("file") != map.has("vertices"), node, file,
-            "a mesh needs either 'file' (an OBJ) or 'vertices' and 'indices'");
+    require(
+        map.has("file") != map.has("vertices"), node, file,
+        "a mesh needs either 'file' (a model: OBJ, glTF, PLY, ...) or 'vertices' and 'indices'");
     if (!map.has("file")) {
         source.mesh = readInlineMesh(map, file);
         return source;
@@ -196,7 +197,7 @@ MeshSource readMeshData(const YAML::Node& node, const MapReader& map, SceneDescr
     const std::string path = resolvePath(file, readString(map.get("file"), file));
     source.objPath = path;
     try {
-        source.obj = loadObjCached(path);
+        source.obj = loadModelCached(path);
     } catch (const Error& e) {
         if (e.location().line > 0) throw;  // a position inside the OBJ
         fail(map.get("file"), file, e.message() + " ('" + path + "')");
@@ -326,6 +327,11 @@ void readMeshObject(const YAML::Node& node, const std::string& type, SceneDescri
     if (map.has("transform")) object.transform = readTransform(map.get("transform"), file);
     object.transform = object.transform * source.placement;
     if (map.has("shading")) object.shading = readEnum<ShadingMode>(map.get("shading"), file);
+    if (map.has("point_radius")) {
+        object.pointRadius = readNumber(map.get("point_radius"), file);
+        require(object.pointRadius > 0.0 && std::isfinite(object.pointRadius),
+                map.get("point_radius"), file, "point_radius must be > 0");
+    }
     object.material = readMaterialRef(map, scene, file);
     const int fallback = readMaterialRef(map, scene, file, "default_material");
     assignGroupMaterials(object, source, fallback, scene);

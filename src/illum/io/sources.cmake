@@ -17,4 +17,5 @@ set(ILLUM_IO_SOURCES
     illum/io/mtl_reader.cpp
     illum/io/texture_cache.cpp
     illum/io/obj_scene.cpp
+    illum/io/assimp_reader.cpp
     illum/io/pfm_reader.cpp)

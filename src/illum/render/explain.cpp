@@ -62,8 +62,10 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y, std::optional<in
 
     // The breakdown in double precision, from the same hit.
     e.hit = true;
-    const LaneGeometry g = geometryOf(data, packet.hit.instID[0][0], geomID, packet.hit.primID[0],
-                                      packet.hit.u[0], packet.hit.v[0]);
+    const float ng[3] = {packet.hit.Ng_x[0], packet.hit.Ng_y[0], packet.hit.Ng_z[0]};
+    const LaneGeometry g =
+        geometryOf(data, packet.hit.instID[0][0], geomID, packet.hit.primID[0], packet.hit.u[0],
+                   packet.hit.v[0], lineNg(data, packet.hit.instID[0][0], geomID, ng));
     e.object = g.object;
     e.material = g.material;
     const Vec3 origin(packet.ray.org_x[0], packet.ray.org_y[0], packet.ray.org_z[0]);

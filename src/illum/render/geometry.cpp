@@ -36,6 +36,49 @@ LaneGeometry geometryOf(const detail::SceneData& d, unsigned instID, unsigned ge
             g.object = slot.triangles->object[primID];
             setNormal(slot.triangles->faceNormal[primID]);
             break;
+        case detail::GeometryKind::points: {
+            // A sphere of its own: the normal and position come from the centre, exactly, as
+            // for a sphere object.
+            const detail::PointSet& s = *slot.points;
+            const float* c = &s.xyzr[4 * static_cast<std::size_t>(primID)];
+            g.material = s.material[primID];
+            g.object = s.object[primID];
+            g.sphere = true;
+            g.cx = c[0];
+            g.cy = c[1];
+            g.cz = c[2];
+            g.radius = c[3];
+            if (!s.colors.empty()) {
+                const float* k = &s.colors[3 * static_cast<std::size_t>(primID)];
+                g.colored = g.textured = true;
+                g.cr = k[0];
+                g.cg = k[1];
+                g.cb = k[2];
+            }
+            break;
+        }
+        case detail::GeometryKind::lines: {
+            // A round tube: Embree's Ng is the swept surface's normal at the hit.
+            const detail::LineSet& s = *slot.lines;
+            g.material = s.material[primID];
+            g.object = s.object[primID];
+            Vec3 n(0.0, 1.0, 0.0);
+            if (ng) {
+                const Vec3 raw(ng[0], ng[1], ng[2]);
+                if (glm::length(raw) > 0.0) n = glm::normalize(raw);
+            }
+            setNormal(n);
+            if (!s.colors.empty()) {
+                // Along the segment by Embree's curve parameter u.
+                const float* a = &s.colors[3 * static_cast<std::size_t>(s.first[primID])];
+                const float* b = a + 3;
+                g.colored = g.textured = true;
+                g.cr = (1.0f - u) * a[0] + u * b[0];
+                g.cg = (1.0f - u) * a[1] + u * b[1];
+                g.cb = (1.0f - u) * a[2] + u * b[2];
+            }
+            break;
+        }
         case detail::GeometryKind::mesh: {
             const int index = slot.mesh;
             const detail::MeshSet& m = d.geometry->meshes[static_cast<std::size_t>(index)];
@@ -93,6 +136,15 @@ LaneGeometry geometryOf(const detail::SceneData& d, unsigned instID, unsigned ge
                     g.nz = nz / nl;
                 }
                 g.gouraud = m.mode == ShadingMode::gouraud;
+            }
+            if (!m.source->colors.empty()) {
+                const float* a = m.source->colors.data() + 3 * static_cast<std::size_t>(t[0]);
+                const float* b = m.source->colors.data() + 3 * static_cast<std::size_t>(t[1]);
+                const float* c = m.source->colors.data() + 3 * static_cast<std::size_t>(t[2]);
+                g.colored = g.textured = true;
+                g.cr = w0 * a[0] + u * b[0] + v * c[0];
+                g.cg = w0 * a[1] + u * b[1] + v * c[1];
+                g.cb = w0 * a[2] + u * b[2] + v * c[2];
             }
             if (m.textured && d.description.materialMaps[g.material].any()) {
                 g.textured = true;

@@ -61,14 +61,27 @@ struct LaneGeometry {
     bool gouraud = false;  ///< colours interpolated from the vertices
     bool textured = false;
     float u = 0, v = 0;  ///< texture coordinates (textured meshes)
+    /// The model's vertex colours at the hit, multiplying Od (`textured` is then set, so that
+    /// the factors are taken): docs/formats.md, "Vertex colours".
+    bool colored = false;
+    float cr = 1, cg = 1, cb = 1;
 };
 
 /// The hit of primitive `primID` of geometry `geomID` (of the child that top-level instance
 /// `instID` instances, or of the scene itself where instID is RTC_INVALID_GEOMETRY_ID) at
 /// barycentrics (u, v); `ng` is Embree's geometric normal of the hit where the caller has it
-/// (saves reading the corners; ignored for an instanced mesh, whose Ng is in object space).
+/// (saves reading the corners; ignored for an instanced mesh, whose Ng is in object space;
+/// a line's tube takes its normal from it, and without it has none worth shading: callers
+/// that shade pass it).
 LaneGeometry geometryOf(const detail::SceneData& data, unsigned instID, unsigned geomID,
                         unsigned primID, float u = 0.0f, float v = 0.0f, const float* ng = nullptr);
+
+/// `ng` where the hit is a line's tube (which takes its normal from it), else null: the
+/// paths that trace one ray at a time read a mesh's face normal from its corners, as before.
+inline const float* lineNg(const detail::SceneData& data, unsigned instID, unsigned geomID,
+                           const float* ng) {
+    return data.geometry->slot(instID, geomID).kind == detail::GeometryKind::lines ? ng : nullptr;
+}
 
 /// The outward geometric normal at `position` on the surface `g` describes (for refraction:
 /// which side is inside).

@@ -40,6 +40,12 @@ SurfaceFactors ShadingContext::factorsAt(const LaneGeometry& g) const {
     if (maps.specular) f.specular = rgb(maps.specular);
     if (maps.emission) f.emission = rgb(maps.emission);
     if (maps.opacity) f.opacity *= maps.opacity.sampleScalar(g.u, g.v);
+    if (g.colored) {
+        // Vertex colours multiply Od: ka·Od and kd·Od (docs/formats.md, "Vertex colours").
+        const Rgb c(g.cr, g.cg, g.cb);
+        f.ambient *= c;
+        f.diffuse *= c;
+    }
     return f;
 }
 

@@ -15,6 +15,9 @@ namespace {
 constexpr double kBytesPerTriangle = 80.0;
 constexpr double kBytesPerVertex = 24.0;
 constexpr double kGouraudBytesPerVertex = 72.0;
+// A point's or segment's FLOAT4 vertices (one or two), material, object and colour, and
+// Embree's BVH over it: about a triangle's.
+constexpr double kBytesPerPointOrSegment = 80.0;
 // A pessimistic rate: rays per second per thread, shading included (S1 and S2 run at 20–50).
 constexpr double kRaysPerSecondPerThread = 4e6;
 
@@ -29,7 +32,9 @@ ResourceEstimate estimateRender(const SceneDescription& scene, int width, int he
     for (const ObjectDescription& o : scene.objects) {
         if (!o.mesh) continue;
         bytes += kBytesPerTriangle * static_cast<double>(o.mesh->triangleCount()) +
-                 kBytesPerVertex * static_cast<double>(o.mesh->vertexCount());
+                 kBytesPerVertex * static_cast<double>(o.mesh->vertexCount()) +
+                 kBytesPerPointOrSegment *
+                     static_cast<double>(o.mesh->points.size() + o.mesh->segmentCount());
         const ShadingMode mode = o.shading.value_or(scene.shading);
         if (mode == ShadingMode::gouraud)
             bytes += kGouraudBytesPerVertex * static_cast<double>(o.mesh->vertexCount());

@@ -75,8 +75,11 @@ void ShadingContext::shadePacket(const RTCRayHit16& packet, const int* valid, Pa
     const unsigned inst0 = packet.hit.instID[0][0];
     const unsigned geom0 = packet.hit.geomID[0];
     const unsigned prim0 = packet.hit.primID[0];
+    // (Not a mesh's triangle, whose normal is interpolated, nor a line's tube, whose normal
+    // varies across the segment.)
     bool uniform = geom0 != RTC_INVALID_GEOMETRY_ID &&
-                   data_.geometry->slot(inst0, geom0).kind != detail::GeometryKind::mesh;
+                   data_.geometry->slot(inst0, geom0).kind != detail::GeometryKind::mesh &&
+                   data_.geometry->slot(inst0, geom0).kind != detail::GeometryKind::lines;
     for (int lane = 0; lane < kPacket && uniform; ++lane)
         uniform = valid[lane] && packet.hit.geomID[lane] == geom0 &&
                   packet.hit.primID[lane] == prim0 && packet.hit.instID[0][lane] == inst0;

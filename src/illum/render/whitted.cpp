@@ -53,8 +53,10 @@ Rgb ShadingContext::traceSecondary(const Vec3& origin, const Vec3& direction, in
     rtcIntersect1(data_.geometry->scene, &ictx, &rh);
     ++rays;
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return miss_;
+    const float ng[3] = {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z};
     const LaneGeometry g =
-        geometryOf(data_, rh.hit.instID[0], rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v);
+        geometryOf(data_, rh.hit.instID[0], rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v,
+                   lineNg(data_, rh.hit.instID[0], rh.hit.geomID, ng));
     const SurfaceHit h = surfaceHitOf(origin, direction, static_cast<double>(rh.ray.tfar), g);
     std::vector<Rgb>& visibility = secondaryVisibility();
     visibility.assign(d.lights.size(), Rgb(1.0));

@@ -104,6 +104,8 @@ void computeNormals(TriangleMesh& mesh, double creaseDegrees) {
                 mesh.uvs.push_back(mesh.uvs[uv]);
                 mesh.uvs.push_back(mesh.uvs[uv + 1]);
             }
+            if (!mesh.colors.empty())
+                for (int k = 0; k < 3; ++k) mesh.colors.push_back(mesh.colors[at + k]);
             normals.insert(normals.end(), bits.begin(), bits.end());
         }
         mesh.indices[c] = it->second;

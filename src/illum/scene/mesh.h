@@ -35,12 +35,23 @@ struct TriangleMesh {
     std::vector<std::string> groups{std::string()};
     std::vector<int> groupLines{0};     ///< the line of each group's first usemtl (0: none)
     std::size_t skippedDegenerate = 0;  ///< zero-area triangles left out when built
+    /// r, g, b per vertex (linear, ≥ 0), multiplying Od (a model's vertex colours), or empty.
+    std::vector<float> colors;
+    /// Vertices drawn as spheres (OBJ `p`, point clouds), and pairs of vertices drawn as
+    /// round tubes (OBJ `l`, line sets): docs/scene-format.md, "point_radius".
+    std::vector<std::uint32_t> points;
+    std::vector<std::uint32_t> segments;
+    std::vector<std::uint32_t> pointGroup;    ///< per point: index into groups; empty: all 0
+    std::vector<std::uint32_t> segmentGroup;  ///< per segment: index into groups; empty: all 0
 
     std::size_t vertexCount() const { return positions.size() / 3; }
     std::size_t triangleCount() const { return indices.size() / 3; }
+    std::size_t segmentCount() const { return segments.size() / 2; }
     std::uint32_t groupOf(std::size_t triangle) const {
         return faceGroup.empty() ? 0u : faceGroup[triangle];
     }
+    /// True when it draws something: a triangle, a point or a segment.
+    bool drawsAnything() const { return !indices.empty() || !points.empty() || !segments.empty(); }
 };
 
 /// Gives `mesh` area-weighted vertex normals where it has none: each corner averages the

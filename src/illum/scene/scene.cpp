@@ -127,7 +127,9 @@ bool sameMesh(const std::shared_ptr<const TriangleMesh>& a,
     if (a == b) return true;
     if (!a || !b) return false;
     return a->positions == b->positions && a->normals == b->normals && a->uvs == b->uvs &&
-           a->indices == b->indices && a->faceGroup == b->faceGroup;
+           a->indices == b->indices && a->faceGroup == b->faceGroup && a->colors == b->colors &&
+           a->points == b->points && a->segments == b->segments && a->pointGroup == b->pointGroup &&
+           a->segmentGroup == b->segmentGroup;
 }
 
 // True when `y` (of `b`) builds the same geometry as `x` (of `a`): the same shape, material,
@@ -137,7 +139,8 @@ bool sameObject(const SceneDescription& a, const ObjectDescription& x, const Sce
     if (x.type != y.type || x.dynamic != y.dynamic || x.material != y.material ||
         x.center != y.center || x.radius != y.radius || x.point != y.point ||
         x.normal != y.normal || x.min != y.min || x.max != y.max || x.transform != y.transform ||
-        !sameMesh(x.mesh, y.mesh) || x.groupMaterials != y.groupMaterials)
+        x.pointRadius != y.pointRadius || !sameMesh(x.mesh, y.mesh) ||
+        x.groupMaterials != y.groupMaterials)
         return false;
     return x.type != ObjectType::mesh ||
            (x.shading.value_or(a.shading) == y.shading.value_or(b.shading) &&
@@ -185,11 +188,14 @@ struct BoxBounds {
     }
 };
 
-// Where sphere, plane and box objects go: the arrays of one Embree scene.
+// Where sphere, plane and box objects and meshes' points and lines go: the arrays of one
+// Embree scene.
 struct ShapeSets {
     detail::SphereSet& spheres;
     detail::PlaneSet* planes;  ///< null where planes go elsewhere (a static child)
     detail::TriangleSet& triangles;
+    detail::PointSet& points;
+    detail::LineSet& lines;
     std::vector<std::pair<Vec3, double>>& bounds;
     BoxBounds& box;
     bool* unbounded;
@@ -238,6 +244,69 @@ void addShape(const ObjectDescription& o, int object, ShapeSets& sets) {
             break;
     }
 }
+
+// A mesh object's points and line segments, in world space, into `sets`: radii from
+// point_radius or its default (kDefaultPointRadius of the world-space bounding box of the
+// vertices they use), the material of each one's group.
+void addPointsAndLines(const ObjectDescription& o, int object, ShapeSets& sets) {
+    const TriangleMesh& mesh = *o.mesh;
+    if (mesh.points.empty() && mesh.segments.empty()) return;
+    const auto world = [&](std::uint32_t v) {
+        const std::size_t at = 3 * static_cast<std::size_t>(v);
+        const glm::dvec4 w = o.transform * glm::dvec4(mesh.positions[at], mesh.positions[at + 1],
+                                                      mesh.positions[at + 2], 1.0);
+        return Vec3(w.x, w.y, w.z);
+    };
+    BoxBounds used;
+    for (const std::uint32_t v : mesh.points) used.grow(world(v));
+    for (const std::uint32_t v : mesh.segments) used.grow(world(v));
+    const double diagonal = glm::length(used.hi - used.lo);
+    // At least 10⁻⁶ of the coordinates' size and 10⁻¹² (a float sphere smaller than that is
+    // below the precision of its own intersection: its radius squared underflows).
+    const double magnitude =
+        std::max({std::abs(used.lo.x), std::abs(used.lo.y), std::abs(used.lo.z),
+                  std::abs(used.hi.x), std::abs(used.hi.y), std::abs(used.hi.z), diagonal});
+    const bool sized = diagonal > 0.0 && std::isfinite(diagonal);
+    const double wanted = o.pointRadius > 0.0 ? o.pointRadius
+                          : sized             ? kDefaultPointRadius * diagonal
+                                              : kDefaultPointRadius;
+    const double radius =
+        std::isfinite(magnitude) ? std::max({wanted, 1e-6 * magnitude, 1e-12}) : wanted;
+    const auto materialOf = [&](const std::vector<std::uint32_t>& groups, std::size_t i) {
+        if (o.groupMaterials.empty()) return o.material;
+        const std::uint32_t g = groups.empty() ? 0u : groups[i];
+        return g < o.groupMaterials.size() ? o.groupMaterials[g] : o.material;
+    };
+    const bool colored = !mesh.colors.empty();
+    const auto push = [&](std::vector<float>& xyzr, std::vector<float>& colors, std::uint32_t v) {
+        const Vec3 p = world(v);
+        xyzr.insert(xyzr.end(), {static_cast<float>(p.x), static_cast<float>(p.y),
+                                 static_cast<float>(p.z), static_cast<float>(radius)});
+        if (colored) {
+            const std::size_t at = 3 * static_cast<std::size_t>(v);
+            colors.insert(colors.end(), &mesh.colors[at], &mesh.colors[at] + 3);
+        }
+        sets.box.grow(p - radius);
+        sets.box.grow(p + radius);
+    };
+    for (std::size_t i = 0; i < mesh.points.size(); ++i) {
+        push(sets.points.xyzr, sets.points.colors, mesh.points[i]);
+        sets.points.material.push_back(materialOf(mesh.pointGroup, i));
+        sets.points.object.push_back(object);
+    }
+    for (std::size_t s = 0; s < mesh.segmentCount(); ++s) {
+        sets.lines.first.push_back(static_cast<unsigned>(sets.lines.xyzr.size() / 4));
+        push(sets.lines.xyzr, sets.lines.colors, mesh.segments[2 * s]);
+        push(sets.lines.xyzr, sets.lines.colors, mesh.segments[2 * s + 1]);
+        sets.lines.material.push_back(materialOf(mesh.segmentGroup, s));
+        sets.lines.object.push_back(object);
+    }
+    sets.bounds.emplace_back(0.5 * (used.lo + used.hi), 0.5 * diagonal + radius);
+}
+
+// True when mesh object `o` has triangles (a MeshSet of its own); its points and lines go
+// with the shapes.
+bool hasTriangles(const ObjectDescription& o) { return o.mesh && o.mesh->triangleCount() > 0; }
 
 // A mesh object's MeshSet, without its positions and normals.
 detail::MeshSet meshSetOf(const SceneDescription& description, const ObjectDescription& o,
@@ -346,7 +415,31 @@ void attach(RTCScene scene, RTCGeometry g, const GeometrySlot& what,
 // The spheres, planes (where given) and boxes' triangles as Embree geometries of `scene`.
 void attachShapes(RTCDevice device, RTCScene scene, detail::SphereSet& spheres,
                   detail::PlaneSet* planes, detail::TriangleSet& triangles,
-                  std::vector<GeometrySlot>& slots) {
+                  std::vector<GeometrySlot>& slots, detail::PointSet& points,
+                  detail::LineSet& lines) {
+    if (!points.material.empty()) {
+        RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+        rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4,
+                                   points.xyzr.data(), 0, 4 * sizeof(float),
+                                   points.material.size());
+        checkEmbree(device, "make the points");
+        GeometrySlot what;
+        what.kind = GeometryKind::points;
+        what.points = &points;
+        attach(scene, g, what, slots);
+    }
+    if (!lines.material.empty()) {
+        RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE);
+        rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4,
+                                   lines.xyzr.data(), 0, 4 * sizeof(float), lines.xyzr.size() / 4);
+        rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, lines.first.data(),
+                                   0, sizeof(unsigned), lines.first.size());
+        checkEmbree(device, "make the lines");
+        GeometrySlot what;
+        what.kind = GeometryKind::lines;
+        what.lines = &lines;
+        attach(scene, g, what, slots);
+    }
     if (!spheres.radius.empty()) {
         GeometrySlot what;
         what.kind = GeometryKind::spheres;
@@ -423,16 +516,19 @@ std::shared_ptr<const Geometry> buildGeometry(const SceneDescription& descriptio
 
     // The finite part's size sets the ray offset scale and the planes' extent.
     BoxBounds box;
-    ShapeSets sets{d.spheres, &d.planes, d.triangles, d.bounds, box, &d.unbounded};
+    ShapeSets sets{d.spheres, &d.planes, d.triangles, d.points,
+                   d.lines,   d.bounds,  box,         &d.unbounded};
     for (std::size_t index = 0; index < description.objects.size(); ++index) {
         const ObjectDescription& o = description.objects[index];
         const auto object = static_cast<int>(index);
-        if (o.type == ObjectType::mesh)
-            d.meshes.push_back(meshSetOf(description, o, object));
-        else
+        if (o.type == ObjectType::mesh) {
+            if (hasTriangles(o)) d.meshes.push_back(meshSetOf(description, o, object));
+            addPointsAndLines(o, object, sets);
+        } else {
             addShape(o, object, sets);
+        }
     }
-    attachShapes(d.device, d.scene, d.spheres, &d.planes, d.triangles, d.slots);
+    attachShapes(d.device, d.scene, d.spheres, &d.planes, d.triangles, d.slots, d.points, d.lines);
     attachWorldMeshes(d.device, d.scene, description, d.meshes, d.slots, d.bounds, box);
     d.lo = box.lo;
     d.hi = box.hi;
@@ -455,17 +551,19 @@ std::shared_ptr<const GeometryPart> buildStaticPart(RTCDevice device,
     rtcSetSceneBuildQuality(p.scene, RTC_BUILD_QUALITY_HIGH);
     BoxBounds box;
     bool unbounded = false;
-    ShapeSets sets{p.spheres, nullptr, p.triangles, p.bounds, box, &unbounded};
+    ShapeSets sets{p.spheres, nullptr, p.triangles, p.points, p.lines, p.bounds, box, &unbounded};
     for (std::size_t index = 0; index < description.objects.size(); ++index) {
         const ObjectDescription& o = description.objects[index];
         if (!inStaticChild(o)) continue;
         const auto object = static_cast<int>(index);
-        if (o.type == ObjectType::mesh)
-            p.meshes.push_back(meshSetOf(description, o, object));
-        else
+        if (o.type == ObjectType::mesh) {
+            if (hasTriangles(o)) p.meshes.push_back(meshSetOf(description, o, object));
+            addPointsAndLines(o, object, sets);
+        } else {
             addShape(o, object, sets);
+        }
     }
-    attachShapes(device, p.scene, p.spheres, nullptr, p.triangles, p.slots);
+    attachShapes(device, p.scene, p.spheres, nullptr, p.triangles, p.slots, p.points, p.lines);
     attachWorldMeshes(device, p.scene, description, p.meshes, p.slots, p.bounds, box);
     p.lo = box.lo;
     p.hi = box.hi;
@@ -564,7 +662,8 @@ std::shared_ptr<const Geometry> buildTwoLevel(const SceneDescription& descriptio
         box.hi = d.staticPart->hi;
     }
     d.meshParts.assign(d.meshes.size(), nullptr);
-    ShapeSets sets{d.spheres, &d.planes, d.triangles, d.bounds, box, &d.unbounded};
+    ShapeSets sets{d.spheres, &d.planes, d.triangles, d.points,
+                   d.lines,   d.bounds,  box,         &d.unbounded};
     for (std::size_t index = 0; index < description.objects.size(); ++index) {
         const ObjectDescription& o = description.objects[index];
         if (inStaticChild(o)) continue;
@@ -573,6 +672,8 @@ std::shared_ptr<const Geometry> buildTwoLevel(const SceneDescription& descriptio
             addShape(o, object, sets);
             continue;
         }
+        addPointsAndLines(o, object, sets);
+        if (!hasTriangles(o)) continue;
         // World-space positions and normals of our own for shading, the object-space ones
         // in the child for Embree.
         detail::MeshSet m = meshSetOf(description, o, object);
@@ -592,10 +693,12 @@ std::shared_ptr<const Geometry> buildTwoLevel(const SceneDescription& descriptio
     d.planes.extent = static_cast<float>(1e4 * d.builtScale);
 
     std::vector<GeometrySlot> frameSlots;
-    if (!d.spheres.radius.empty() || !d.planes.point.empty() || !d.triangles.indices.empty()) {
+    if (!d.spheres.radius.empty() || !d.planes.point.empty() || !d.triangles.indices.empty() ||
+        !d.points.material.empty() || !d.lines.material.empty()) {
         d.frameChild = rtcNewScene(d.device);
         rtcSetSceneBuildQuality(d.frameChild, RTC_BUILD_QUALITY_HIGH);
-        attachShapes(d.device, d.frameChild, d.spheres, &d.planes, d.triangles, frameSlots);
+        attachShapes(d.device, d.frameChild, d.spheres, &d.planes, d.triangles, frameSlots,
+                     d.points, d.lines);
         rtcCommitScene(d.frameChild);
         checkEmbree(d.device, "build the dynamic objects");
     }

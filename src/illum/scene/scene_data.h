@@ -46,6 +46,24 @@ struct TriangleSet {
     std::vector<int> object;       ///< per triangle
 };
 
+/// Mesh objects' points (OBJ `p`, point clouds) as Embree sphere points, in world space.
+struct PointSet {
+    std::vector<float> xyzr;    ///< x, y, z, radius per point (Embree's FLOAT4 vertices)
+    std::vector<float> colors;  ///< r, g, b per point (vertex colours, × Od), or empty
+    std::vector<int> material;  ///< per point
+    std::vector<int> object;    ///< per point
+};
+
+/// Mesh objects' line segments (OBJ `l`, line sets) as Embree round linear curves, in world
+/// space: two vertices of their own per segment, segment s from vertex 2s to 2s + 1.
+struct LineSet {
+    std::vector<float> xyzr;      ///< x, y, z, radius per vertex (FLOAT4)
+    std::vector<unsigned> first;  ///< per segment: its first vertex, 2s (Embree's index)
+    std::vector<float> colors;    ///< r, g, b per vertex, or empty
+    std::vector<int> material;    ///< per segment
+    std::vector<int> object;      ///< per segment
+};
+
 /// What a MeshSet's pointers point into where that is neither its source mesh nor Embree's
 /// vertex buffer; shared by the MeshSet's copies (frames that share a static child).
 struct MeshArrays {
@@ -100,7 +118,7 @@ struct MeshSet {
     }
 };
 
-enum class GeometryKind { spheres, planes, triangles, mesh };
+enum class GeometryKind { spheres, planes, triangles, mesh, points, lines };
 
 /// What one Embree geometry is, and where its arrays are: the table a hit's (instID, geomID)
 /// resolves through (Geometry::slot).
@@ -109,6 +127,8 @@ struct GeometrySlot {
     const SphereSet* spheres = nullptr;
     const PlaneSet* planes = nullptr;
     const TriangleSet* triangles = nullptr;
+    const PointSet* points = nullptr;
+    const LineSet* lines = nullptr;
     int mesh = -1;  ///< index into Geometry::meshes, or −1
 };
 
@@ -120,6 +140,8 @@ struct GeometryPart {
     RTCScene scene = nullptr;
     SphereSet spheres;
     TriangleSet triangles;
+    PointSet points;
+    LineSet lines;
     std::vector<MeshSet> meshes;      ///< the static child's meshes (world space)
     std::vector<GeometrySlot> slots;  ///< per geomID of `scene`; mesh: index into `meshes`
     std::vector<std::pair<Vec3, double>> bounds;  ///< as Geometry::bounds, of these objects
@@ -148,6 +170,8 @@ struct Geometry {
     SphereSet spheres;         ///< one level: all of them; two: `frameChild`'s
     PlaneSet planes;
     TriangleSet triangles;
+    PointSet points;  ///< one level: all of them; two: `frameChild`'s (the dynamic ones)
+    LineSet lines;
     std::vector<MeshSet> meshes;      ///< every mesh object, world space (the static ones first)
     std::vector<GeometrySlot> slots;  ///< what each Embree geometry is (see `slot`)
     std::vector<unsigned> firstSlot;  ///< two levels: per top-level instID, its first slot

@@ -58,6 +58,10 @@ struct EnumNames<ObjectType> {
                                                                     {ObjectType::mesh, "mesh"}}};
 };
 
+/// A mesh's points and lines without point_radius: this fraction of the diagonal of its
+/// world-space bounding box (1/200).
+constexpr double kDefaultPointRadius = 0.005;
+
 struct ObjectDescription {
     ObjectType type = ObjectType::sphere;
     int material = 0;  ///< index into SceneDescription::materials
@@ -73,6 +77,9 @@ struct ObjectDescription {
     /// mesh: the scene material of each of the mesh's groups (TriangleMesh::groups).
     std::vector<int> groupMaterials;
     std::optional<ShadingMode> shading;  ///< mesh: its own mode, else model.shading
+    /// mesh: the radius of its points' spheres and its lines' tubes, in world units; 0: the
+    /// default, kDefaultPointRadius of its bounding box's diagonal (docs/scene-format.md).
+    double pointRadius = 0.0;
     /// Some of its values change over time (an animated scene, docs/animation.md): a mesh is
     /// then built as an Embree instance of its own object-space BVH, so that a frame that
     /// changes only its transform rebuilds the top level and not the mesh.

@@ -1,0 +1,522 @@
+// SPDX-License-Identifier: Apache-2.0
+// Models through assimp (model_reader.h): the import with assimp's validation on, its
+// meshes flattened into one TriangleMesh (points and line segments kept), and its materials
+// mapped onto the lecture's model by the rules of docs/formats.md, "Materials".
+
+#include <assimp/material.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <algorithm>
+#include <array>
+#include <assimp/Importer.hpp>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <new>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string_view>
+
+#include <fmt/format.h>
+
+#include "illum/io/file_cache.h"
+#include "illum/io/model_reader.h"
+#include "illum/util/file_text.h"
+
+namespace illum {
+
+namespace {
+
+constexpr std::array<const char*, 8> kAssimpExtensions = {"gltf", "glb", "ply", "stl",
+                                                          "dae",  "fbx", "3ds", "off"};
+
+std::string lowerExtension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    if (!ext.empty()) ext.erase(0, 1);
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext;
+}
+
+// The import's steps: validation first (a malformed scene is an error, never a crash
+// later), triangles from polygons (points and lines stay), the node hierarchy applied to
+// the vertices (one world-space mesh per material), shared vertices joined (STL writes
+// every corner apart, which would make every edge a crease).
+constexpr unsigned kImportFlags = aiProcess_ValidateDataStructure | aiProcess_Triangulate |
+                                  aiProcess_PreTransformVertices | aiProcess_JoinIdenticalVertices |
+                                  aiProcess_FindInvalidData;
+
+// Where assimp's message names a line ("... line 12 ..."), that line.
+int lineIn(const std::string& message) {
+    static const std::regex kLine(R"(\bline[: ]+([0-9]{1,9})\b)", std::regex::icase);
+    std::smatch m;
+    if (!std::regex_search(message, m, kLine)) return 0;
+    return std::stoi(m[1].str());
+}
+
+// Colours are kept in [0, 10⁶] (a file's absurd value would otherwise fail the generated
+// scene's own range checks, far from the file), exponents in [0, 10⁴].
+constexpr double kMaxColor = 1e6;
+constexpr double kMaxShininess = 10000.0;
+
+Rgb colorOf(const aiColor4D& c) { return glm::clamp(Rgb(c.r, c.g, c.b), Rgb(0.0), Rgb(kMaxColor)); }
+
+bool getColor(const aiMaterial& m, const char* key, unsigned type, unsigned index, Rgb& out) {
+    aiColor4D c;
+    if (m.Get(key, type, index, c) != AI_SUCCESS) return false;
+    out = colorOf(c);
+    return std::isfinite(out.r) && std::isfinite(out.g) && std::isfinite(out.b);
+}
+
+bool getFloat(const aiMaterial& m, const char* key, unsigned type, unsigned index, double& out) {
+    ai_real f = 0;
+    if (m.Get(key, type, index, f) != AI_SUCCESS || !std::isfinite(f)) return false;
+    out = f;
+    return true;
+}
+
+// A material's texture `type` (its first), as a file beside the model.
+struct TextureFile {
+    std::string path;  ///< as the file names it; empty: none
+    bool embedded = false;
+};
+
+TextureFile textureOf(const aiMaterial& m, aiTextureType type, const aiScene& scene) {
+    TextureFile out;
+    aiString file;
+    if (m.GetTextureCount(type) == 0 || m.GetTexture(type, 0, &file) != AI_SUCCESS) return out;
+    const std::string name = file.C_Str();
+    if (name.empty()) return out;
+    if (name[0] == '*' || scene.GetEmbeddedTexture(file.C_Str()) != nullptr) {
+        out.embedded = true;
+        return out;
+    }
+    out.path = name;
+    return out;
+}
+
+std::string nameOfMaterial(const aiMaterial& m, unsigned index) {
+    aiString name;
+    if (m.Get(AI_MATKEY_NAME, name) == AI_SUCCESS && name.length > 0) return name.C_Str();
+    return fmt::format("material-{}", index);
+}
+
+// glTF's metallic-roughness (docs/formats.md, "glTF 2.0"): kd·Od = base·(1 − metallic),
+// ks·Os = F0 = mix(0.04, base, metallic), n = 2/α² − 2 with α = roughness² (Blinn-Phong's
+// exponent of the Beckmann width α), at most 10,000.
+void metallicRoughness(const aiMaterial& a, Material& m) {
+    Rgb base(1.0);
+    if (!getColor(a, AI_MATKEY_BASE_COLOR, base)) getColor(a, AI_MATKEY_COLOR_DIFFUSE, base);
+    base = glm::max(base, Rgb(0.0));
+    double metallic = 1.0, roughness = 1.0;  // glTF's defaults
+    getFloat(a, AI_MATKEY_METALLIC_FACTOR, metallic);
+    getFloat(a, AI_MATKEY_ROUGHNESS_FACTOR, roughness);
+    metallic = std::clamp(metallic, 0.0, 1.0);
+    roughness = std::clamp(roughness, 0.0, 1.0);
+    m.ambient = Rgb(1.0);
+    m.diffuse = Rgb(1.0);
+    m.diffuseColor = base * (1.0 - metallic);
+    m.specular = Rgb(1.0);
+    m.specularColor = Rgb(0.04) * (1.0 - metallic) + base * metallic;
+    const double alpha = roughness * roughness;
+    // α² ≤ 2/(kMax + 2) would give n ≥ kMax (and α = 0 infinity): the cap.
+    const double n =
+        alpha * alpha <= 2.0 / (kMaxShininess + 2.0) ? kMaxShininess : 2.0 / (alpha * alpha) - 2.0;
+    m.shininess = Rgb(n);
+}
+
+// Phong-style properties (docs/formats.md, "Phong-style materials"), as the MTL reader maps
+// Ka, Kd, Ks: the colours in Od and Os with kd = ks = 1, ka = Ka/Kd per channel.
+void phongStyle(const aiMaterial& a, Material& m) {
+    Rgb kd(0.8);
+    getColor(a, AI_MATKEY_COLOR_DIFFUSE, kd);
+    kd = glm::max(kd, Rgb(0.0));
+    Rgb ka = kd;
+    const bool hasAmbient = getColor(a, AI_MATKEY_COLOR_AMBIENT, ka);
+    ka = glm::max(ka, Rgb(0.0));
+    // Many exporters write an ambient of 0 meaning "none": the lecture's ka = kd then.
+    if (!hasAmbient || ka == Rgb(0.0)) ka = kd;
+    Rgb ks(0.0);
+    getColor(a, AI_MATKEY_COLOR_SPECULAR, ks);
+    ks = glm::max(ks, Rgb(0.0));
+    double strength = 1.0;
+    if (getFloat(a, AI_MATKEY_SHININESS_STRENGTH, strength))
+        ks = glm::min(ks * std::clamp(strength, 0.0, kMaxColor), Rgb(kMaxColor));
+    m.diffuse = Rgb(1.0);
+    m.diffuseColor = kd;
+    for (int c = 0; c < 3; ++c)
+        m.ambient[c] = kd[c] > 0.0 ? std::min(ka[c] / kd[c], kMaxColor) : 0.0;
+    m.specular = Rgb(1.0);
+    m.specularColor = ks;
+    double n = 10.0;  // the MTL reader's default Ns
+    getFloat(a, AI_MATKEY_SHININESS, n);
+    m.shininess = Rgb(std::clamp(n, 0.0, kMaxShininess));
+}
+
+ObjMaterial materialOf(const aiMaterial& a, unsigned index, const aiScene& scene,
+                       const std::string& name, const std::string& folder,
+                       std::vector<Warning>& warnings) {
+    ObjMaterial out;
+    out.name = name;
+    out.where = {name, 0, 0};
+    Material& m = out.material;
+    double ignored = 0.0;
+    const bool pbr = getFloat(a, AI_MATKEY_METALLIC_FACTOR, ignored);
+    if (pbr)
+        metallicRoughness(a, m);
+    else
+        phongStyle(a, m);
+    Rgb ke(0.0);
+    if (getColor(a, AI_MATKEY_COLOR_EMISSIVE, ke)) m.emission = glm::max(ke, Rgb(0.0));
+    double opacity = 1.0;
+    if (getFloat(a, AI_MATKEY_OPACITY, opacity)) m.opacity = std::clamp(opacity, 0.0, 1.0);
+    double ior = 0.0;
+    if (getFloat(a, AI_MATKEY_REFRACTI, ior) && ior > 0.0) m.ior = std::min(ior, 100.0);
+    int shading = 0;
+    if (a.Get(AI_MATKEY_SHADING_MODEL, shading) == AI_SUCCESS &&
+        (shading == aiShadingMode_NoShading)) {
+        // Unlit (glTF's KHR_materials_unlit, "no shading"): the colour as it is.
+        m.emission = m.diffuseColor;
+        m.ambient = m.diffuse = m.specular = Rgb(0.0);
+    }
+    // The colour texture: glTF's base colour, else the diffuse one; multiplies kd·Od (and
+    // ka·Od, as MTL's map_Kd without map_Ka).
+    TextureFile color = textureOf(a, aiTextureType_BASE_COLOR, scene);
+    if (color.path.empty() && !color.embedded) color = textureOf(a, aiTextureType_DIFFUSE, scene);
+    if (color.embedded) {
+        warnings.push_back({SourceLocation{name, 0, 0},
+                            fmt::format("material '{}': its colour texture is embedded in the "
+                                        "file, which illum does not read; ignored",
+                                        out.name)});
+    } else if (!color.path.empty()) {
+        const std::string path = resolveFilePath(folder, color.path);
+        try {
+            out.maps.diffuse.texture = loadTexture(path);
+            out.mapPaths[1] = path;
+        } catch (const Error& e) {
+            warnings.push_back({SourceLocation{name, 0, 0},
+                                fmt::format("material '{}': the texture '{}' cannot be read "
+                                            "({}); ignored",
+                                            out.name, path, e.message())});
+        }
+    }
+    (void)index;
+    return out;
+}
+
+// The generated scene's default material with Od = 1, for a model whose only colours are
+// its vertices' (docs/formats.md, "Vertex colours").
+ObjMaterial vertexColorMaterial(const std::string& file) {
+    ObjMaterial out;
+    out.name = "vertex-colors";
+    out.where = {file, 0, 0};
+    out.material.ambient = Rgb(1.0);
+    out.material.diffuse = Rgb(0.72);
+    out.material.specular = Rgb(0.25);
+    out.material.shininess = Rgb(40.0);
+    return out;
+}
+
+void appendVertex(const aiVector3D& v, std::vector<float>& out) {
+    out.push_back(v.x);
+    out.push_back(v.y);
+    out.push_back(v.z);
+}
+
+// `placeholders`: the format has no materials (PLY, STL, OFF), so that assimp's are its
+// placeholders (unnamed, or named AI_DEFAULT_MATERIAL_NAME), whatever their names.
+ObjModel modelOf(const aiScene& scene, const std::string& name, const std::string& folder,
+                 bool placeholders) {
+    ObjModel model;
+    TriangleMesh& mesh = model.mesh;
+    // The groups: one per material the meshes use (assimp's placeholder material: the
+    // scene's default, group ""), in first-use order.
+    mesh.groups.clear();
+    mesh.groupLines.clear();
+    std::map<unsigned, std::uint32_t> groupOfMaterial;
+    std::set<std::string> names;
+    bool allNormals = true, anyUvs = false, anyColors = false;
+    std::size_t vertexTotal = 0;
+    for (unsigned i = 0; i < scene.mNumMeshes; ++i) {
+        const aiMesh& am = *scene.mMeshes[i];
+        allNormals = allNormals && am.HasNormals();
+        anyUvs = anyUvs || am.HasTextureCoords(0);
+        anyColors = anyColors || am.HasVertexColors(0);
+        vertexTotal += am.mNumVertices;
+    }
+    mesh.positions.reserve(3 * vertexTotal);
+    bool anyTriangle = false;
+    for (unsigned i = 0; i < scene.mNumMeshes; ++i) {
+        const aiMesh& am = *scene.mMeshes[i];
+        const unsigned materialIndex = am.mMaterialIndex;
+        auto [it, added] =
+            groupOfMaterial.try_emplace(materialIndex, static_cast<std::uint32_t>(0));
+        if (added) {
+            it->second = static_cast<std::uint32_t>(mesh.groups.size());
+            std::string group;
+            const aiMaterial* am2 =
+                materialIndex < scene.mNumMaterials ? scene.mMaterials[materialIndex] : nullptr;
+            const std::string materialName =
+                am2 ? nameOfMaterial(*am2, materialIndex) : std::string(AI_DEFAULT_MATERIAL_NAME);
+            if (placeholders || materialName == AI_DEFAULT_MATERIAL_NAME || !am2) {
+                group = am.HasVertexColors(0) ? "vertex-colors" : "";
+                if (!group.empty() && names.insert(group).second)
+                    model.materials.push_back(vertexColorMaterial(name));
+            } else {
+                group = materialName;
+                for (int k = 2; !names.insert(group).second; ++k)
+                    group = fmt::format("{}#{}", materialName, k);
+                model.materials.push_back(
+                    materialOf(*am2, materialIndex, scene, group, folder, model.warnings));
+                model.materials.back().where = {name, 0, 0};
+            }
+            mesh.groups.push_back(group);
+            mesh.groupLines.push_back(0);
+        }
+        const std::uint32_t group = it->second;
+        const auto base = static_cast<std::uint32_t>(mesh.positions.size() / 3);
+        for (unsigned v = 0; v < am.mNumVertices; ++v) {
+            appendVertex(am.mVertices[v], mesh.positions);
+            if (allNormals) appendVertex(am.mNormals[v], mesh.normals);
+            if (anyUvs) {
+                const bool has = am.HasTextureCoords(0);
+                mesh.uvs.push_back(has ? am.mTextureCoords[0][v].x : 0.0f);
+                mesh.uvs.push_back(has ? am.mTextureCoords[0][v].y : 0.0f);
+            }
+            if (anyColors) {
+                const aiColor4D c =
+                    am.HasVertexColors(0) ? am.mColors[0][v] : aiColor4D(1.0f, 1.0f, 1.0f, 1.0f);
+                for (const float x : {c.r, c.g, c.b})
+                    mesh.colors.push_back(std::isfinite(x) ? std::max(x, 0.0f) : 0.0f);
+            }
+        }
+        for (unsigned f = 0; f < am.mNumFaces; ++f) {
+            const aiFace& face = am.mFaces[f];
+            switch (face.mNumIndices) {
+                case 1:
+                    mesh.points.push_back(base + face.mIndices[0]);
+                    mesh.pointGroup.push_back(group);
+                    break;
+                case 2:
+                    mesh.segments.push_back(base + face.mIndices[0]);
+                    mesh.segments.push_back(base + face.mIndices[1]);
+                    mesh.segmentGroup.push_back(group);
+                    break;
+                case 3:
+                    for (int k = 0; k < 3; ++k) mesh.indices.push_back(base + face.mIndices[k]);
+                    mesh.faceGroup.push_back(group);
+                    anyTriangle = true;
+                    break;
+                default:
+                    break;  // aiProcess_Triangulate leaves none
+            }
+        }
+    }
+    (void)anyTriangle;
+    if (mesh.groups.empty()) {
+        mesh.groups.emplace_back();
+        mesh.groupLines.push_back(0);
+    }
+    // One group: no per-primitive groups needed.
+    if (mesh.groups.size() == 1) {
+        mesh.faceGroup.clear();
+        mesh.pointGroup.clear();
+        mesh.segmentGroup.clear();
+    }
+    // Normals: unit length; a zero or non-finite one drops them all (computed instead).
+    for (std::size_t v = 0; v < mesh.normals.size(); v += 3) {
+        float* n = &mesh.normals[v];
+        const float length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        if (!(length > 0.0f) || !std::isfinite(length)) {
+            model.warnings.push_back(
+                {SourceLocation{name, 0, 0},
+                 "some normals are zero or not finite: all normals are computed instead"});
+            mesh.normals.clear();
+            break;
+        }
+        for (int k = 0; k < 3; ++k) n[k] /= length;
+    }
+    removeDegenerate(mesh);
+    if (mesh.skippedDegenerate > 0)
+        model.warnings.push_back(
+            {SourceLocation{name, 0, 0},
+             fmt::format("{} degenerate triangles (zero area) skipped", mesh.skippedDegenerate)});
+    // Coordinates as a scene file bounds its numbers: finite and within ±10¹⁵ (beyond, the
+    // model's size and the rays' offsets overflow).
+    constexpr float kMaxCoordinate = 1e15f;
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i)
+        if (!(std::abs(mesh.positions[i]) <= kMaxCoordinate))
+            throw Error(SourceLocation{name, 0, 0},
+                        fmt::format("vertex {} is not finite or beyond ±1e15", i / 3 + 1));
+    if (!mesh.drawsAnything())
+        throw Error(SourceLocation{name, 0, 0}, "the model has no faces, points or lines");
+    return model;
+}
+
+// A mesh of vertices without faces (a PLY point cloud, which assimp 5.2 reads so and its
+// validation then rejects) gets a point per vertex. Runs before validation: it reads only
+// the counts and pointers it checks.
+void pointCloudFaces(const aiScene& scene) {
+    if (!scene.mMeshes) return;
+    for (unsigned i = 0; i < scene.mNumMeshes; ++i) {
+        aiMesh* mesh = scene.mMeshes[i];
+        if (!mesh || mesh->mNumFaces != 0 || mesh->mFaces || mesh->mNumVertices == 0 ||
+            !mesh->mVertices)
+            continue;
+        mesh->mFaces = new aiFace[mesh->mNumVertices];
+        mesh->mNumFaces = mesh->mNumVertices;
+        for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+            mesh->mFaces[v].mNumIndices = 1;
+            mesh->mFaces[v].mIndices = new unsigned[1]{v};
+        }
+        mesh->mPrimitiveTypes = aiPrimitiveType_POINT;
+    }
+}
+
+// The post-processing steps on what the reader imported (assimp's own validation first).
+const aiScene* postProcess(Assimp::Importer& importer, const aiScene* scene) {
+    if (!scene) return nullptr;
+    pointCloudFaces(*scene);
+    return importer.ApplyPostProcessing(kImportFlags | aiProcess_RemoveComponent);
+}
+
+ObjModel importWith(Assimp::Importer& importer, const aiScene* scene, const std::string& name,
+                    const std::string& folder, const std::string& ext) {
+    if (!scene) {
+        const std::string message = importer.GetErrorString();
+        throw Error(SourceLocation{name, lineIn(message), 0},
+                    fmt::format("cannot import the model: {}",
+                                message.empty() ? "assimp gave no reason" : message));
+    }
+    if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)
+        throw Error(SourceLocation{name, 0, 0}, "cannot import the model: it is incomplete");
+    return modelOf(*scene, name, folder, ext == "ply" || ext == "stl" || ext == "off");
+}
+
+// PLY and OFF headers declare their element counts, which assimp's readers loop over (and
+// allocate for) before they find the file shorter: a count beyond what the rest of the file
+// could hold (one byte an element at the least) is an error at its line, before assimp runs.
+// `head` is the file's start (its header), `size` the whole file's size.
+void checkDeclaredCounts(std::string_view head, std::uint64_t size, const std::string& ext,
+                         const std::string& name) {
+    std::uint64_t declared = 0;  // elements (PLY), vertices + faces (OFF)
+    std::uint64_t largest = 0;
+    constexpr std::uint64_t kMaxCount = std::numeric_limits<std::uint64_t>::max();
+    int declaredLine = 0;
+    std::uint64_t headerEnd = 0;  // the offset after the header's last line
+    bool sawOff = false;
+    std::size_t at = 0;
+    for (int line = 1; at < head.size() && headerEnd == 0; ++line) {
+        const std::size_t end = std::min(head.find('\n', at), head.size());
+        std::istringstream words{std::string(head.substr(at, end - at))};
+        at = end + 1;
+        std::string first;
+        if (!(words >> first) || first[0] == '#') continue;
+        if (ext == "ply") {
+            std::string kind;
+            std::uint64_t count = 0;
+            if (first == "end_header") headerEnd = at;
+            if (first == "element" && words >> kind >> count) {
+                declared = count > kMaxCount - declared ? kMaxCount : declared + count;
+                if (count >= largest) {  // the error names the largest count's line
+                    largest = count;
+                    declaredLine = line;
+                }
+            }
+            continue;
+        }
+        // OFF: "[ST][C][N][4][n]OFF" and "vertices faces edges", on its line or the next.
+        if (!sawOff) {
+            if (first.find("OFF") == std::string::npos) return;  // assimp will say
+            sawOff = true;
+            if (!(words >> first)) continue;
+        }
+        std::uint64_t vertices = 0, faces = 0;
+        std::istringstream counts(first);
+        if (!(counts >> vertices) || !(words >> faces)) return;
+        declared = faces > kMaxCount - vertices ? kMaxCount : vertices + faces;
+        declaredLine = line;
+        headerEnd = at;
+    }
+    if (declaredLine == 0 || headerEnd == 0 || headerEnd > size) return;
+    const std::uint64_t left = size - headerEnd;
+    if (declared > left)
+        throw Error(SourceLocation{name, declaredLine, 0},
+                    fmt::format("the header declares {} elements, more than the {} bytes after "
+                                "it can hold",
+                                declared, left));
+}
+
+void configure(Assimp::Importer& importer) {
+    // Cameras, lights, animations and bones are not used: dropped before validation.
+    importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_CAMERAS | aiComponent_LIGHTS |
+                                                            aiComponent_ANIMATIONS |
+                                                            aiComponent_BONEWEIGHTS);
+}
+
+}  // namespace
+
+const char* assimpExtensions() { return ".gltf, .glb, .ply, .stl, .dae, .fbx, .3ds, .off"; }
+
+bool isAssimpPath(const std::string& path) {
+    const std::string ext = lowerExtension(path);
+    return std::find_if(kAssimpExtensions.begin(), kAssimpExtensions.end(),
+                        [&](const char* e) { return ext == e; }) != kAssimpExtensions.end();
+}
+
+bool isModelPath(const std::string& path) {
+    return lowerExtension(path) == "obj" || isAssimpPath(path);
+}
+
+ObjModel readAssimpFile(const std::string& path) {
+    if (!std::filesystem::is_regular_file(path))
+        throw Error(SourceLocation{path, 0, 0}, "cannot open the model file");
+    const std::string ext = lowerExtension(path);
+    if (ext == "ply" || ext == "off") {
+        std::ifstream in(path, std::ios::binary);
+        std::string head(1 << 16, '\0');
+        in.read(head.data(), static_cast<std::streamsize>(head.size()));
+        head.resize(static_cast<std::size_t>(in.gcount()));
+        checkDeclaredCounts(head, std::filesystem::file_size(path), ext, path);
+    }
+    Assimp::Importer importer;
+    configure(importer);
+    try {
+        const aiScene* scene = postProcess(importer, importer.ReadFile(path, 0));
+        return importWith(importer, scene, path, std::filesystem::path(path).parent_path().string(),
+                          ext);
+    } catch (const std::bad_alloc&) {
+        throw Error(SourceLocation{path, 0, 0}, "cannot import the model: out of memory");
+    }
+}
+
+ObjModel readAssimpMemory(const void* data, std::size_t size, const std::string& extension,
+                          const std::string& name, const std::string& folder) {
+    if (extension == "ply" || extension == "off")
+        checkDeclaredCounts(
+            std::string_view(static_cast<const char*>(data), std::min<std::size_t>(size, 1 << 16)),
+            size, extension, name);
+    Assimp::Importer importer;
+    configure(importer);
+    try {
+        const aiScene* scene =
+            postProcess(importer, importer.ReadFileFromMemory(data, size, 0, extension.c_str()));
+        return importWith(importer, scene, name, folder, extension);
+    } catch (const std::bad_alloc&) {
+        throw Error(SourceLocation{name, 0, 0}, "cannot import the model: out of memory");
+    }
+}
+
+std::shared_ptr<const ObjModel> loadModelCached(const std::string& path) {
+    if (!isAssimpPath(path)) return loadObjCached(path);
+    return cachedLoad<ObjModel>(
+        path, [&] { return std::make_shared<const ObjModel>(readAssimpFile(path)); });
+}
+
+}  // namespace illum

@@ -1,0 +1,406 @@
+// SPDX-License-Identifier: Apache-2.0
+// The formats read through assimp (docs/formats.md), each from a small file written here:
+// STL (ASCII, binary), PLY (ASCII with colours, a binary point cloud, lines), OFF, glTF (JSON
+// with a data: buffer, binary .glb), Collada; FBX and 3DS written by assimp's own exporters
+// from a scene built here. Materials are checked against the tables of docs/formats.md, the
+// expected values worked out by hand from the rules there.
+
+#include <assimp/material.h>
+#include <assimp/scene.h>
+
+#include <array>
+#include <assimp/Exporter.hpp>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "illum/io/model_reader.h"
+
+namespace illum {
+namespace {
+
+constexpr double kTol = 1e-6;
+
+void expectRgb(const Rgb& got, const Rgb& want, const char* what) {
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[c], kTol) << what << " channel " << c;
+}
+
+ObjModel read(const std::string& bytes, const std::string& extension) {
+    return readAssimpMemory(bytes.data(), bytes.size(), extension, "m." + extension);
+}
+
+std::string errorOf(const std::string& bytes, const std::string& extension) {
+    try {
+        read(bytes, extension);
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+template <typename T>
+void put(std::string& out, T value) {
+    char raw[sizeof(T)];
+    std::memcpy(raw, &value, sizeof(T));
+    out.append(raw, sizeof(T));
+}
+
+const ObjMaterial* materialNamed(const ObjModel& m, const std::string& name) {
+    for (const ObjMaterial& om : m.materials)
+        if (om.name == name) return &om;
+    return nullptr;
+}
+
+TEST(AssimpReader, ExtensionsPickTheReader) {
+    for (const char* p :
+         {"a.gltf", "a.GLB", "b/c.ply", "x.stl", "x.dae", "x.fbx", "x.3ds", "x.off"}) {
+        EXPECT_TRUE(isAssimpPath(p)) << p;
+        EXPECT_TRUE(isModelPath(p)) << p;
+    }
+    EXPECT_FALSE(isAssimpPath("a.obj"));
+    EXPECT_TRUE(isModelPath("a.OBJ"));
+    EXPECT_FALSE(isModelPath("scene.yaml"));
+    EXPECT_FALSE(isModelPath("model.blend"));  // assimp reads it, illum does not offer it
+}
+
+TEST(AssimpReader, AsciiStlIsOneTriangleWithTheDefaultMaterial) {
+    const ObjModel m = read(
+        "solid t\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 2 0 0\n"
+        "   vertex 0 3 0\n  endloop\n endfacet\nendsolid t\n",
+        "stl");
+    ASSERT_EQ(m.mesh.triangleCount(), 1u);
+    ASSERT_EQ(m.mesh.groups.size(), 1u);
+    EXPECT_EQ(m.mesh.groups[0], "");  // assimp's placeholder: the scene's default material
+    EXPECT_TRUE(m.materials.empty());
+    float hi[3] = {0, 0, 0};
+    for (std::size_t i = 0; i < m.mesh.positions.size(); ++i)
+        hi[i % 3] = std::max(hi[i % 3], m.mesh.positions[i]);
+    EXPECT_EQ(hi[0], 2.0f);
+    EXPECT_EQ(hi[1], 3.0f);
+}
+
+// Binary STL: an 80-byte header, the facet count, 50 bytes a facet.
+std::string binaryStl(std::uint32_t declared, int written) {
+    std::string s(80, ' ');
+    put(s, declared);
+    for (int f = 0; f < written; ++f) {
+        for (float x : {0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f}) put(s, x);
+        put(s, std::uint16_t{0});
+    }
+    return s;
+}
+
+TEST(AssimpReader, BinaryStl) {
+    const ObjModel m = read(binaryStl(2, 2), "stl");
+    // Two copies of one triangle, their identical vertices joined.
+    EXPECT_EQ(m.mesh.triangleCount(), 2u);
+    EXPECT_EQ(m.mesh.vertexCount(), 3u);
+}
+
+TEST(AssimpReader, PlyVertexColoursAreOdWithTheVertexColourMaterial) {
+    const ObjModel m = read(
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+        "property float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
+        "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+        "0 0 0 255 0 0\n1 0 0 0 255 0\n0 1 0 0 0 51\n3 0 1 2\n",
+        "ply");
+    ASSERT_EQ(m.mesh.triangleCount(), 1u);
+    ASSERT_EQ(m.mesh.colors.size(), 9u);
+    // Each vertex's colour, the byte over 255; which vertex is which by its position.
+    for (std::size_t v = 0; v < 3; ++v) {
+        const float x = m.mesh.positions[3 * v], y = m.mesh.positions[3 * v + 1];
+        const float* c = &m.mesh.colors[3 * v];
+        if (x == 1.0f) {
+            EXPECT_EQ(c[1], 1.0f);
+        } else if (y == 1.0f) {
+            EXPECT_NEAR(c[2], 0.2, 1e-6);
+        } else {
+            EXPECT_EQ(c[0], 1.0f);
+        }
+    }
+    ASSERT_EQ(m.mesh.groups.size(), 1u);
+    EXPECT_EQ(m.mesh.groups[0], "vertex-colors");
+    const ObjMaterial* vc = materialNamed(m, "vertex-colors");
+    ASSERT_NE(vc, nullptr);
+    // docs/formats.md, "Vertex colours": the generated default with white Od.
+    expectRgb(vc->material.diffuseColor, Rgb(1.0), "Od");
+    expectRgb(vc->material.ambient, Rgb(1.0), "ka");
+    expectRgb(vc->material.diffuse, Rgb(0.72), "kd");
+}
+
+TEST(AssimpReader, BinaryPlyPointCloudIsPoints) {
+    std::string s =
+        "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\n"
+        "property float y\nproperty float z\nend_header\n";
+    for (float x : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f}) put(s, x);
+    const ObjModel m = read(s, "ply");
+    EXPECT_EQ(m.mesh.triangleCount(), 0u);
+    EXPECT_EQ(m.mesh.points.size(), 4u);
+    EXPECT_TRUE(m.mesh.drawsAnything());
+}
+
+TEST(AssimpReader, PlyEdgesAreLineSegments) {
+    const ObjModel m = read(
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+        "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+        "end_header\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n",
+        "ply");
+    // A "face" of two indices is a line for assimp.
+    EXPECT_EQ(m.mesh.triangleCount(), 0u);
+    EXPECT_EQ(m.mesh.segmentCount(), 1u);
+}
+
+TEST(AssimpReader, OffQuadIsTwoTriangles) {
+    const ObjModel m = read("OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n", "off");
+    EXPECT_EQ(m.mesh.triangleCount(), 2u);
+    EXPECT_EQ(m.mesh.vertexCount(), 4u);
+}
+
+std::string base64(const std::string& in) {
+    static const char* kDigits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    for (std::size_t i = 0; i < in.size(); i += 3) {
+        const auto byte = [&](std::size_t k) {
+            return k < in.size() ? static_cast<std::uint32_t>(static_cast<unsigned char>(in[k]))
+                                 : 0u;
+        };
+        const std::uint32_t n = (byte(i) << 16) | (byte(i + 1) << 8) | byte(i + 2);
+        out += kDigits[(n >> 18) & 63];
+        out += kDigits[(n >> 12) & 63];
+        out += i + 1 < in.size() ? kDigits[(n >> 6) & 63] : '=';
+        out += i + 2 < in.size() ? kDigits[n & 63] : '=';
+    }
+    return out;
+}
+
+// One triangle's three float positions.
+std::string triangleBuffer() {
+    std::string b;
+    for (float x : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f}) put(b, x);
+    return b;
+}
+
+// glTF's JSON for one triangle with material `material` ("" for none); `uri` names the
+// buffer ("" for a .glb's own).
+std::string gltfJson(const std::string& uri, const std::string& material) {
+    const std::string buffer = uri.empty()
+                                   ? R"({"byteLength": 36})"
+                                   : fmt::format(R"({{"byteLength": 36, "uri": "{}"}})", uri);
+    return fmt::format(
+        R"({{"asset": {{"version": "2.0"}}, "scene": 0, "scenes": [{{"nodes": [0]}}],
+"nodes": [{{"mesh": 0}}],
+"meshes": [{{"primitives": [{{"attributes": {{"POSITION": 0}}{}}}]}}],
+"materials": [{}],
+"buffers": [{}],
+"bufferViews": [{{"buffer": 0, "byteLength": 36}}],
+"accessors": [{{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+  "min": [0, 0, 0], "max": [1, 1, 0]}}]}})",
+        material.empty() ? "" : R"(, "material": 0)", material, buffer);
+}
+
+// base colour b = (0.8, 0.4, 0.2), metallic m = 0.25, roughness r = 0.5.
+const char* kMetal =
+    R"({"name": "metal", "pbrMetallicRoughness": {"baseColorFactor": [0.8, 0.4, 0.2, 1],
+ "metallicFactor": 0.25, "roughnessFactor": 0.5}, "emissiveFactor": [0.1, 0, 0]})";
+
+void expectMetal(const ObjModel& m) {
+    ASSERT_EQ(m.mesh.triangleCount(), 1u);
+    const ObjMaterial* metal = materialNamed(m, "metal");
+    ASSERT_NE(metal, nullptr);
+    ASSERT_EQ(m.mesh.groups.size(), 1u);
+    EXPECT_EQ(m.mesh.groups[0], "metal");
+    const Material& x = metal->material;
+    // kd·Od = b·(1 − m) = 0.75·(0.8, 0.4, 0.2) = (0.6, 0.3, 0.15), kd = 1.
+    expectRgb(x.diffuse, Rgb(1.0), "kd");
+    expectRgb(x.diffuseColor, Rgb(0.6, 0.3, 0.15), "Od");
+    // ks·Os = F0 = 0.04·0.75 + b·0.25 = 0.03 + (0.2, 0.1, 0.05) = (0.23, 0.13, 0.08).
+    expectRgb(x.specular, Rgb(1.0), "ks");
+    expectRgb(x.specularColor, Rgb(0.23, 0.13, 0.08), "Os");
+    expectRgb(x.ambient, Rgb(1.0), "ka");
+    // α = r² = 0.25, n = 2/α² − 2 = 2/0.0625 − 2 = 30.
+    expectRgb(x.shininess, Rgb(30.0), "n");
+    expectRgb(x.emission, Rgb(0.1, 0.0, 0.0), "Ke");
+}
+
+TEST(AssimpReader, GltfMetallicRoughnessFollowsTheTable) {
+    expectMetal(
+        read(gltfJson("data:application/octet-stream;base64," + base64(triangleBuffer()), kMetal),
+             "gltf"));
+}
+
+TEST(AssimpReader, GlbMetallicRoughnessFollowsTheTable) {
+    std::string json = gltfJson("", kMetal);
+    while (json.size() % 4 != 0) json += ' ';
+    const std::string bin = triangleBuffer();  // 36 bytes: a multiple of 4
+    std::string glb;
+    put(glb, std::uint32_t{0x46546C67});  // "glTF"
+    put(glb, std::uint32_t{2});
+    put(glb, static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
+    put(glb, static_cast<std::uint32_t>(json.size()));
+    put(glb, std::uint32_t{0x4E4F534A});  // "JSON"
+    glb += json;
+    put(glb, static_cast<std::uint32_t>(bin.size()));
+    put(glb, std::uint32_t{0x004E4942});  // "BIN"
+    glb += bin;
+    expectMetal(read(glb, "glb"));
+}
+
+TEST(AssimpReader, GltfRoughnessZeroIsCapped) {
+    const ObjModel m =
+        read(gltfJson("data:application/octet-stream;base64," + base64(triangleBuffer()),
+                      R"({"name": "mirror", "pbrMetallicRoughness": {"metallicFactor": 1,
+                     "roughnessFactor": 0}})"),
+             "gltf");
+    const ObjMaterial* mirror = materialNamed(m, "mirror");
+    ASSERT_NE(mirror, nullptr);
+    // α = 0: 2/α² − 2 is infinite; the cap is 10,000. Base colour 1, metallic 1: F0 = 1, Od 0.
+    expectRgb(mirror->material.shininess, Rgb(10000.0), "n");
+    expectRgb(mirror->material.specularColor, Rgb(1.0), "Os");
+    expectRgb(mirror->material.diffuseColor, Rgb(0.0), "Od");
+}
+
+TEST(AssimpReader, ColladaPhongFollowsTheTable) {
+    const ObjModel m = read(R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+ <asset><unit meter="1"/><up_axis>Y_UP</up_axis></asset>
+ <library_effects><effect id="fx"><profile_COMMON><technique sid="t"><phong>
+  <emission><color>0 0 0.5 1</color></emission>
+  <ambient><color>0.25 0.25 0.5 1</color></ambient>
+  <diffuse><color>0.5 0.25 1 1</color></diffuse>
+  <specular><color>0.4 0.4 0.4 1</color></specular>
+  <shininess><float>20</float></shininess>
+ </phong></technique></profile_COMMON></effect></library_effects>
+ <library_materials><material id="paint" name="paint"><instance_effect url="#fx"/></material></library_materials>
+ <library_geometries><geometry id="g"><mesh>
+  <source id="p"><float_array id="pa" count="9">0 0 0 1 0 0 0 1 0</float_array>
+   <technique_common><accessor source="#pa" count="3" stride="3">
+    <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+   </accessor></technique_common></source>
+  <vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
+  <triangles material="m" count="1"><input semantic="VERTEX" source="#v" offset="0"/><p>0 1 2</p></triangles>
+ </mesh></geometry></library_geometries>
+ <library_visual_scenes><visual_scene id="s"><node id="n">
+  <instance_geometry url="#g"><bind_material><technique_common>
+   <instance_material symbol="m" target="#paint"/></technique_common></bind_material></instance_geometry>
+ </node></visual_scene></library_visual_scenes>
+ <scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>
+)",
+                            "dae");
+    ASSERT_EQ(m.mesh.triangleCount(), 1u);
+    const ObjMaterial* paint = materialNamed(m, "paint");
+    ASSERT_NE(paint, nullptr);
+    const Material& x = paint->material;
+    // kd = 1, Od = Kd; ka = Ka/Kd per channel = (0.25/0.5, 0.25/0.25, 0.5/1) = (0.5, 1, 0.5).
+    expectRgb(x.diffuse, Rgb(1.0), "kd");
+    expectRgb(x.diffuseColor, Rgb(0.5, 0.25, 1.0), "Od");
+    expectRgb(x.ambient, Rgb(0.5, 1.0, 0.5), "ka");
+    expectRgb(x.specular, Rgb(1.0), "ks");
+    expectRgb(x.specularColor, Rgb(0.4), "Os");
+    expectRgb(x.shininess, Rgb(20.0), "n");
+    expectRgb(x.emission, Rgb(0.0, 0.0, 0.5), "Ke");
+}
+
+// A one-triangle scene with one material (diffuse (0.5, 0.25, 0.125), ambient (0.25, 0.125,
+// 0.0625), specular 0.5, shininess 8), exported by assimp as `format`.
+std::string exported(const char* format) {
+    aiScene scene;
+    scene.mRootNode = new aiNode();
+    scene.mRootNode->mNumMeshes = 1;
+    scene.mRootNode->mMeshes = new unsigned[1]{0};
+    scene.mNumMeshes = 1;
+    scene.mMeshes = new aiMesh*[1];
+    auto* mesh = new aiMesh();
+    scene.mMeshes[0] = mesh;
+    mesh->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+    mesh->mNumVertices = 3;
+    mesh->mVertices = new aiVector3D[3]{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    mesh->mNormals = new aiVector3D[3]{{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+    mesh->mNumFaces = 1;
+    mesh->mFaces = new aiFace[1];
+    mesh->mFaces[0].mNumIndices = 3;
+    mesh->mFaces[0].mIndices = new unsigned[3]{0, 1, 2};
+    mesh->mMaterialIndex = 0;
+    scene.mNumMaterials = 1;
+    scene.mMaterials = new aiMaterial*[1];
+    auto* material = new aiMaterial();
+    scene.mMaterials[0] = material;
+    const aiString name("brick");
+    material->AddProperty(&name, AI_MATKEY_NAME);
+    const aiColor3D kd(0.5f, 0.25f, 0.125f), ks(0.5f, 0.5f, 0.5f), ka(0.25f, 0.125f, 0.0625f);
+    material->AddProperty(&kd, 1, AI_MATKEY_COLOR_DIFFUSE);
+    material->AddProperty(&ka, 1, AI_MATKEY_COLOR_AMBIENT);
+    material->AddProperty(&ks, 1, AI_MATKEY_COLOR_SPECULAR);
+    const float n = 8.0f;
+    material->AddProperty(&n, 1, AI_MATKEY_SHININESS);
+    Assimp::Exporter exporter;
+    const aiExportDataBlob* blob = exporter.ExportToBlob(&scene, format);
+    EXPECT_NE(blob, nullptr) << exporter.GetErrorString();
+    if (!blob) return {};
+    return std::string(static_cast<const char*>(blob->data), blob->size);
+}
+
+// `name`: the material's name as the format wrote it back.
+void expectBrick(const ObjModel& m, const char* name) {
+    ASSERT_EQ(m.mesh.triangleCount(), 1u);
+    const ObjMaterial* brick = materialNamed(m, name);
+    ASSERT_NE(brick, nullptr);
+    expectRgb(brick->material.diffuse, Rgb(1.0), "kd");
+    expectRgb(brick->material.diffuseColor, Rgb(0.5, 0.25, 0.125), "Od");
+    // ka = Ka/Kd per channel: (0.25/0.5, 0.125/0.25, 0.0625/0.125) = 0.5.
+    expectRgb(brick->material.ambient, Rgb(0.5), "ka");
+    expectRgb(brick->material.specular, Rgb(1.0), "ks");
+}
+
+// (ASCII FBX: assimp 5.2 cannot read back the binary FBX it writes.)
+TEST(AssimpReader, FbxPhong) { expectBrick(read(exported("fbxa"), "fbx"), "brick"); }
+
+// (assimp's 3DS exporter numbers the names it writes.)
+TEST(AssimpReader, ThreeDsPhong) { expectBrick(read(exported("3ds"), "3ds"), "brick_0"); }
+
+TEST(AssimpReader, ImportErrorsNameTheFile) {
+    // Truncated: the header promises 5 facets, 1 follows.
+    EXPECT_EQ(errorOf(binaryStl(5, 1), "stl").rfind("m.stl: error: cannot import the model: ", 0),
+              0u)
+        << errorOf(binaryStl(5, 1), "stl");
+    EXPECT_EQ(
+        errorOf("\x01\x02\xff garbage", "ply").rfind("m.ply: error: cannot import the model", 0),
+        0u);
+    EXPECT_EQ(errorOf("OFF\n0 0 0\n", "off").rfind("m.off: error: ", 0), 0u);
+}
+
+TEST(AssimpReader, HugeDeclaredCountsAreErrorsBeforeTheImport) {
+    // "0 0 0\n" is the 6 bytes after the header: 2,000,000,000 vertices cannot be there.
+    EXPECT_EQ(errorOf("ply\nformat ascii 1.0\nelement vertex 2000000000\nproperty float x\n"
+                      "property float y\nproperty float z\nend_header\n0 0 0\n",
+                      "ply"),
+              "m.ply:3: error: the header declares 2000000000 elements, more than the 6 bytes "
+              "after it can hold");
+    EXPECT_EQ(errorOf("OFF\n# c\n1000000000 5 0\n0 0 0\n", "off"),
+              "m.off:3: error: the header declares 1000000005 elements, more than the 6 bytes "
+              "after it can hold");
+}
+
+TEST(AssimpReader, CoordinatesBeyondTheScenesBoundsAreErrors) {
+    EXPECT_EQ(errorOf("OFF\n3 1 0\n0 0 0\n1e30 0 0\n0 1 0\n3 0 1 2\n", "off"),
+              "m.off: error: vertex 2 is not finite or beyond ±1e15");
+}
+
+TEST(AssimpReader, MissingFileIsAnError) {
+    try {
+        readAssimpFile("/nonexistent/model.ply");
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_STREQ(e.what(), "/nonexistent/model.ply: error: cannot open the model file");
+    }
+}
+
+}  // namespace
+}  // namespace illum
