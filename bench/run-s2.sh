@@ -75,7 +75,7 @@ counter() {
 scene_mib=$(counter scene_MiB)
 mesh_mib=$(counter mesh_float_MiB)
 
-m() { printf '%s' "${samples[$1]}" | grep -v '^$' | median; }
+m() { printf '%s' "${samples[$1]:-}" | { grep -v '^$' || true; } | median; }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN {printf "%.2f", a / b}'; }
 iR=$(m illumR) lR=$(m llvmR) pR=$(m povR) iP=$(m illumP) lP=$(m llvmP) pP=$(m povP)
 iM=$(m illumM) pParse=$(m povParse) plyP=$(m plyP) gltfP=$(m gltfP)

@@ -14,6 +14,8 @@ targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(fuzz_obj fuzz_mtl fuzz_scene fuzz_set fuzz_probe fuzz_model)
 # fuzz_model's formats, in the order of its first byte (fuzz/fuzz_model.cpp).
 formats=(gltf glb ply stl dae fbx 3ds off)
+# Leaks inside Debian's libassimp (not ours to fix) are suppressed: fuzz/lsan.supp.
+export LSAN_OPTIONS=suppressions=$root/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 

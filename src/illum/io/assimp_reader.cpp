@@ -36,7 +36,7 @@ namespace {
 constexpr std::array<const char*, 8> kAssimpExtensions = {"gltf", "glb", "ply", "stl",
                                                           "dae",  "fbx", "3ds", "off"};
 
-std::string lowerExtension(const std::string& path) {
+std::string modelExtension(const std::string& path) {
     std::string ext = std::filesystem::path(path).extension().string();
     if (!ext.empty()) ext.erase(0, 1);
     std::transform(ext.begin(), ext.end(), ext.begin(),
@@ -159,9 +159,9 @@ void phongStyle(const aiMaterial& a, Material& m) {
     m.shininess = Rgb(std::clamp(n, 0.0, kMaxShininess));
 }
 
-ObjMaterial materialOf(const aiMaterial& a, unsigned index, const aiScene& scene,
-                       const std::string& name, const std::string& folder,
-                       std::vector<Warning>& warnings) {
+ObjMaterial assimpMaterial(const aiMaterial& a, unsigned index, const aiScene& scene,
+                           const std::string& name, const std::string& folder,
+                           std::vector<Warning>& warnings) {
     ObjMaterial out;
     out.name = name;
     out.where = {name, 0, 0};
@@ -273,7 +273,7 @@ ObjModel modelOf(const aiScene& scene, const std::string& name, const std::strin
                 for (int k = 2; !names.insert(group).second; ++k)
                     group = fmt::format("{}#{}", materialName, k);
                 model.materials.push_back(
-                    materialOf(*am2, materialIndex, scene, group, folder, model.warnings));
+                    assimpMaterial(*am2, materialIndex, scene, group, folder, model.warnings));
                 model.materials.back().where = {name, 0, 0};
             }
             mesh.groups.push_back(group);
@@ -408,9 +408,23 @@ void checkDeclaredCounts(std::string_view head, std::uint64_t size, const std::s
     std::uint64_t declared = 0;  // elements (PLY), vertices + faces (OFF)
     std::uint64_t largest = 0;
     constexpr std::uint64_t kMaxCount = std::numeric_limits<std::uint64_t>::max();
+    const auto add = [](std::uint64_t a, std::uint64_t b) {
+        return b > kMaxCount - a ? kMaxCount : a + b;
+    };
+    // Binary PLY: each element's properties' smallest size (a list: its count's), so that
+    // the bytes needed are Σ count × size; ASCII and OFF: a byte an element.
+    bool binary = false;
+    std::vector<std::pair<std::uint64_t, std::uint64_t>> elements;  // (count, bytes each)
+    const auto sizeOf = [](const std::string& type) -> std::uint64_t {
+        if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
+        if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
+        if (type == "double" || type == "float64") return 8;
+        return 4;  // int, uint, float and their sized names
+    };
     int declaredLine = 0;
     std::uint64_t headerEnd = 0;  // the offset after the header's last line
     bool sawOff = false;
+    std::vector<std::uint64_t> offCounts;
     std::size_t at = 0;
     for (int line = 1; at < head.size() && headerEnd == 0; ++line) {
         const std::size_t end = std::min(head.find('\n', at), head.size());
@@ -421,9 +435,16 @@ void checkDeclaredCounts(std::string_view head, std::uint64_t size, const std::s
         if (ext == "ply") {
             std::string kind;
             std::uint64_t count = 0;
-            if (first == "end_header") headerEnd = at;
+            if (first == "end_header") headerEnd = std::min(at, head.size());
+            if (first == "format" && words >> kind) binary = kind.rfind("binary", 0) == 0;
+            if (first == "property" && !elements.empty() && words >> kind) {
+                std::string countType;
+                elements.back().second +=
+                    sizeOf(kind == "list" && words >> countType ? countType : kind);
+            }
             if (first == "element" && words >> kind >> count) {
-                declared = count > kMaxCount - declared ? kMaxCount : declared + count;
+                elements.emplace_back(count, 0);
+                declared = add(declared, count);
                 if (count >= largest) {  // the error names the largest count's line
                     largest = count;
                     declaredLine = line;
@@ -431,26 +452,45 @@ void checkDeclaredCounts(std::string_view head, std::uint64_t size, const std::s
             }
             continue;
         }
-        // OFF: "[ST][C][N][4][n]OFF" and "vertices faces edges", on its line or the next.
+        // OFF: "[ST][C][N][4][n]OFF", then "vertices faces edges" on that line or the next
+        // ones (assimp reads them across line ends too).
         if (!sawOff) {
             if (first.find("OFF") == std::string::npos) return;  // assimp will say
             sawOff = true;
             if (!(words >> first)) continue;
         }
-        std::uint64_t vertices = 0, faces = 0;
-        std::istringstream counts(first);
-        if (!(counts >> vertices) || !(words >> faces)) return;
-        declared = faces > kMaxCount - vertices ? kMaxCount : vertices + faces;
-        declaredLine = line;
-        headerEnd = at;
+        do {
+            std::istringstream number(first);
+            std::uint64_t n = 0;
+            if (!(number >> n)) return;
+            offCounts.push_back(n);
+            if (offCounts.size() == 1) declaredLine = line;
+        } while (offCounts.size() < 2 && words >> first);
+        if (offCounts.size() == 2) {
+            declared = add(offCounts[0], offCounts[1]);
+            headerEnd = std::min(at, head.size());
+        }
     }
+    // assimp 5.2's PLY reader runs past the end of a header without end_header (a crash
+    // fuzz_model found: fuzz/README.md, "Findings").
+    if (ext == "ply" && headerEnd == 0)
+        throw Error(SourceLocation{name, 0, 0},
+                    "the PLY header has no end_header line (in its first 64 KiB)");
     if (declaredLine == 0 || headerEnd == 0 || headerEnd > size) return;
     const std::uint64_t left = size - headerEnd;
-    if (declared > left)
+    std::uint64_t needed = declared;
+    if (binary) {
+        needed = 0;
+        for (const auto& [count, bytes] : elements) {
+            const std::uint64_t each = std::max<std::uint64_t>(bytes, 1);
+            needed = add(needed, count > kMaxCount / each ? kMaxCount : count * each);
+        }
+    }
+    if (needed > left)
         throw Error(SourceLocation{name, declaredLine, 0},
-                    fmt::format("the header declares {} elements, more than the {} bytes after "
-                                "it can hold",
-                                declared, left));
+                    fmt::format("the header declares {} elements, at least {} bytes, but {} "
+                                "follow it",
+                                declared, needed, left));
 }
 
 void configure(Assimp::Importer& importer) {
@@ -465,19 +505,19 @@ void configure(Assimp::Importer& importer) {
 const char* assimpExtensions() { return ".gltf, .glb, .ply, .stl, .dae, .fbx, .3ds, .off"; }
 
 bool isAssimpPath(const std::string& path) {
-    const std::string ext = lowerExtension(path);
+    const std::string ext = modelExtension(path);
     return std::find_if(kAssimpExtensions.begin(), kAssimpExtensions.end(),
                         [&](const char* e) { return ext == e; }) != kAssimpExtensions.end();
 }
 
 bool isModelPath(const std::string& path) {
-    return lowerExtension(path) == "obj" || isAssimpPath(path);
+    return modelExtension(path) == "obj" || isAssimpPath(path);
 }
 
 ObjModel readAssimpFile(const std::string& path) {
     if (!std::filesystem::is_regular_file(path))
         throw Error(SourceLocation{path, 0, 0}, "cannot open the model file");
-    const std::string ext = lowerExtension(path);
+    const std::string ext = modelExtension(path);
     if (ext == "ply" || ext == "off") {
         std::ifstream in(path, std::ios::binary);
         std::string head(1 << 16, '\0');

@@ -26,17 +26,17 @@
 namespace illum {
 namespace {
 
-constexpr double kTol = 1e-6;
+constexpr double kModelTol = 1e-6;
 
-void expectRgb(const Rgb& got, const Rgb& want, const char* what) {
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[c], kTol) << what << " channel " << c;
+void expectModelRgb(const Rgb& got, const Rgb& want, const char* what) {
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[c], kModelTol) << what << " channel " << c;
 }
 
 ObjModel read(const std::string& bytes, const std::string& extension) {
     return readAssimpMemory(bytes.data(), bytes.size(), extension, "m." + extension);
 }
 
-std::string errorOf(const std::string& bytes, const std::string& extension) {
+std::string importErrorOf(const std::string& bytes, const std::string& extension) {
     try {
         read(bytes, extension);
     } catch (const Error& e) {
@@ -130,9 +130,9 @@ TEST(AssimpReader, PlyVertexColoursAreOdWithTheVertexColourMaterial) {
     const ObjMaterial* vc = materialNamed(m, "vertex-colors");
     ASSERT_NE(vc, nullptr);
     // docs/formats.md, "Vertex colours": the generated default with white Od.
-    expectRgb(vc->material.diffuseColor, Rgb(1.0), "Od");
-    expectRgb(vc->material.ambient, Rgb(1.0), "ka");
-    expectRgb(vc->material.diffuse, Rgb(0.72), "kd");
+    expectModelRgb(vc->material.diffuseColor, Rgb(1.0), "Od");
+    expectModelRgb(vc->material.ambient, Rgb(1.0), "ka");
+    expectModelRgb(vc->material.diffuse, Rgb(0.72), "kd");
 }
 
 TEST(AssimpReader, BinaryPlyPointCloudIsPoints) {
@@ -218,15 +218,15 @@ void expectMetal(const ObjModel& m) {
     EXPECT_EQ(m.mesh.groups[0], "metal");
     const Material& x = metal->material;
     // kd·Od = b·(1 − m) = 0.75·(0.8, 0.4, 0.2) = (0.6, 0.3, 0.15), kd = 1.
-    expectRgb(x.diffuse, Rgb(1.0), "kd");
-    expectRgb(x.diffuseColor, Rgb(0.6, 0.3, 0.15), "Od");
+    expectModelRgb(x.diffuse, Rgb(1.0), "kd");
+    expectModelRgb(x.diffuseColor, Rgb(0.6, 0.3, 0.15), "Od");
     // ks·Os = F0 = 0.04·0.75 + b·0.25 = 0.03 + (0.2, 0.1, 0.05) = (0.23, 0.13, 0.08).
-    expectRgb(x.specular, Rgb(1.0), "ks");
-    expectRgb(x.specularColor, Rgb(0.23, 0.13, 0.08), "Os");
-    expectRgb(x.ambient, Rgb(1.0), "ka");
+    expectModelRgb(x.specular, Rgb(1.0), "ks");
+    expectModelRgb(x.specularColor, Rgb(0.23, 0.13, 0.08), "Os");
+    expectModelRgb(x.ambient, Rgb(1.0), "ka");
     // α = r² = 0.25, n = 2/α² − 2 = 2/0.0625 − 2 = 30.
-    expectRgb(x.shininess, Rgb(30.0), "n");
-    expectRgb(x.emission, Rgb(0.1, 0.0, 0.0), "Ke");
+    expectModelRgb(x.shininess, Rgb(30.0), "n");
+    expectModelRgb(x.emission, Rgb(0.1, 0.0, 0.0), "Ke");
 }
 
 TEST(AssimpReader, GltfMetallicRoughnessFollowsTheTable) {
@@ -261,9 +261,9 @@ TEST(AssimpReader, GltfRoughnessZeroIsCapped) {
     const ObjMaterial* mirror = materialNamed(m, "mirror");
     ASSERT_NE(mirror, nullptr);
     // α = 0: 2/α² − 2 is infinite; the cap is 10,000. Base colour 1, metallic 1: F0 = 1, Od 0.
-    expectRgb(mirror->material.shininess, Rgb(10000.0), "n");
-    expectRgb(mirror->material.specularColor, Rgb(1.0), "Os");
-    expectRgb(mirror->material.diffuseColor, Rgb(0.0), "Od");
+    expectModelRgb(mirror->material.shininess, Rgb(10000.0), "n");
+    expectModelRgb(mirror->material.specularColor, Rgb(1.0), "Os");
+    expectModelRgb(mirror->material.diffuseColor, Rgb(0.0), "Od");
 }
 
 TEST(AssimpReader, ColladaPhongFollowsTheTable) {
@@ -299,18 +299,18 @@ TEST(AssimpReader, ColladaPhongFollowsTheTable) {
     ASSERT_NE(paint, nullptr);
     const Material& x = paint->material;
     // kd = 1, Od = Kd; ka = Ka/Kd per channel = (0.25/0.5, 0.25/0.25, 0.5/1) = (0.5, 1, 0.5).
-    expectRgb(x.diffuse, Rgb(1.0), "kd");
-    expectRgb(x.diffuseColor, Rgb(0.5, 0.25, 1.0), "Od");
-    expectRgb(x.ambient, Rgb(0.5, 1.0, 0.5), "ka");
-    expectRgb(x.specular, Rgb(1.0), "ks");
-    expectRgb(x.specularColor, Rgb(0.4), "Os");
-    expectRgb(x.shininess, Rgb(20.0), "n");
-    expectRgb(x.emission, Rgb(0.0, 0.0, 0.5), "Ke");
+    expectModelRgb(x.diffuse, Rgb(1.0), "kd");
+    expectModelRgb(x.diffuseColor, Rgb(0.5, 0.25, 1.0), "Od");
+    expectModelRgb(x.ambient, Rgb(0.5, 1.0, 0.5), "ka");
+    expectModelRgb(x.specular, Rgb(1.0), "ks");
+    expectModelRgb(x.specularColor, Rgb(0.4), "Os");
+    expectModelRgb(x.shininess, Rgb(20.0), "n");
+    expectModelRgb(x.emission, Rgb(0.0, 0.0, 0.5), "Ke");
 }
 
 // A one-triangle scene with one material (diffuse (0.5, 0.25, 0.125), ambient (0.25, 0.125,
 // 0.0625), specular 0.5, shininess 8), exported by assimp as `format`.
-std::string exported(const char* format) {
+std::string exportedByAssimp(const char* format) {
     aiScene scene;
     scene.mRootNode = new aiNode();
     scene.mRootNode->mNumMeshes = 1;
@@ -352,44 +352,68 @@ void expectBrick(const ObjModel& m, const char* name) {
     ASSERT_EQ(m.mesh.triangleCount(), 1u);
     const ObjMaterial* brick = materialNamed(m, name);
     ASSERT_NE(brick, nullptr);
-    expectRgb(brick->material.diffuse, Rgb(1.0), "kd");
-    expectRgb(brick->material.diffuseColor, Rgb(0.5, 0.25, 0.125), "Od");
+    expectModelRgb(brick->material.diffuse, Rgb(1.0), "kd");
+    expectModelRgb(brick->material.diffuseColor, Rgb(0.5, 0.25, 0.125), "Od");
     // ka = Ka/Kd per channel: (0.25/0.5, 0.125/0.25, 0.0625/0.125) = 0.5.
-    expectRgb(brick->material.ambient, Rgb(0.5), "ka");
-    expectRgb(brick->material.specular, Rgb(1.0), "ks");
+    expectModelRgb(brick->material.ambient, Rgb(0.5), "ka");
+    expectModelRgb(brick->material.specular, Rgb(1.0), "ks");
 }
 
 // (ASCII FBX: assimp 5.2 cannot read back the binary FBX it writes.)
-TEST(AssimpReader, FbxPhong) { expectBrick(read(exported("fbxa"), "fbx"), "brick"); }
+TEST(AssimpReader, FbxPhong) { expectBrick(read(exportedByAssimp("fbxa"), "fbx"), "brick"); }
 
 // (assimp's 3DS exporter numbers the names it writes.)
-TEST(AssimpReader, ThreeDsPhong) { expectBrick(read(exported("3ds"), "3ds"), "brick_0"); }
+TEST(AssimpReader, ThreeDsPhong) { expectBrick(read(exportedByAssimp("3ds"), "3ds"), "brick_0"); }
 
 TEST(AssimpReader, ImportErrorsNameTheFile) {
     // Truncated: the header promises 5 facets, 1 follows.
-    EXPECT_EQ(errorOf(binaryStl(5, 1), "stl").rfind("m.stl: error: cannot import the model: ", 0),
-              0u)
-        << errorOf(binaryStl(5, 1), "stl");
     EXPECT_EQ(
-        errorOf("\x01\x02\xff garbage", "ply").rfind("m.ply: error: cannot import the model", 0),
-        0u);
-    EXPECT_EQ(errorOf("OFF\n0 0 0\n", "off").rfind("m.off: error: ", 0), 0u);
+        importErrorOf(binaryStl(5, 1), "stl").rfind("m.stl: error: cannot import the model: ", 0),
+        0u)
+        << importErrorOf(binaryStl(5, 1), "stl");
+    EXPECT_EQ(importErrorOf("\x01\x02\xff garbage", "ply"),
+              "m.ply: error: the PLY header has no end_header line (in its first 64 KiB)");
+    EXPECT_EQ(importErrorOf("ply\n\x01\x02\xff garbage\nend_header\n", "ply")
+                  .rfind("m.ply: error: cannot import the model: ", 0),
+              0u);
+    EXPECT_EQ(importErrorOf("OFF\n0 0 0\n", "off").rfind("m.off: error: ", 0), 0u);
 }
 
 TEST(AssimpReader, HugeDeclaredCountsAreErrorsBeforeTheImport) {
     // "0 0 0\n" is the 6 bytes after the header: 2,000,000,000 vertices cannot be there.
-    EXPECT_EQ(errorOf("ply\nformat ascii 1.0\nelement vertex 2000000000\nproperty float x\n"
-                      "property float y\nproperty float z\nend_header\n0 0 0\n",
-                      "ply"),
-              "m.ply:3: error: the header declares 2000000000 elements, more than the 6 bytes "
-              "after it can hold");
-    EXPECT_EQ(errorOf("OFF\n# c\n1000000000 5 0\n0 0 0\n", "off"),
-              "m.off:3: error: the header declares 1000000005 elements, more than the 6 bytes "
-              "after it can hold");
+    EXPECT_EQ(importErrorOf("ply\nformat ascii 1.0\nelement vertex 2000000000\nproperty float x\n"
+                            "property float y\nproperty float z\nend_header\n0 0 0\n",
+                            "ply"),
+              "m.ply:3: error: the header declares 2000000000 elements, at least 2000000000 "
+              "bytes, but 6 follow it");
+    EXPECT_EQ(importErrorOf("OFF\n# c\n1000000000 5 0\n0 0 0\n", "off"),
+              "m.off:3: error: the header declares 1000000005 elements, at least 1000000005 "
+              "bytes, but 6 follow it");
+    // The counts on two lines (fuzz_model's out-of-memory input): 6 bytes follow.
+    EXPECT_EQ(importErrorOf("OFF\n1000000000\n7 0\n0 0 0\n", "off"),
+              "m.off:2: error: the header declares 1000000007 elements, at least 1000000007 "
+              "bytes, but 6 follow it");
+    // Binary: 4 vertices of 3 floats are 48 bytes; 12 follow.
+    std::string cut =
+        "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\n"
+        "property float y\nproperty float z\nend_header\n";
+    cut += std::string(12, '\0');
+    EXPECT_EQ(importErrorOf(cut, "ply"),
+              "m.ply:3: error: the header declares 4 elements, at least 48 bytes, but 12 follow "
+              "it");
+}
+
+TEST(AssimpReader, PlyWithoutEndHeaderIsAnErrorBeforeTheImport) {
+    // fuzz_model's crash: assimp's reader ran past such a header.
+    EXPECT_EQ(importErrorOf("ply\nformat binary_little_endian 1.0\nelement vertex 4\n"
+                            "property float x\ne\x88nd_header\n" +
+                                std::string(16, '\0'),
+                            "ply"),
+              "m.ply: error: the PLY header has no end_header line (in its first 64 KiB)");
 }
 
 TEST(AssimpReader, CoordinatesBeyondTheScenesBoundsAreErrors) {
-    EXPECT_EQ(errorOf("OFF\n3 1 0\n0 0 0\n1e30 0 0\n0 1 0\n3 0 1 2\n", "off"),
+    EXPECT_EQ(importErrorOf("OFF\n3 1 0\n0 0 0\n1e30 0 0\n0 1 0\n3 0 1 2\n", "off"),
               "m.off: error: vertex 2 is not finite or beyond ±1e15");
 }
 

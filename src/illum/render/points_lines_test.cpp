@@ -19,10 +19,10 @@
 namespace illum {
 namespace {
 
-constexpr double kKa = 0.2, kKd = 0.6;
-const Rgb kOd(1.0, 0.5, 0.25);
+constexpr double kPointKa = 0.2, kPointKd = 0.6;
+const Rgb kPointOd(1.0, 0.5, 0.25);
 
-std::string writeFile(const std::string& name, const std::string& text) {
+std::string writeModelFile(const std::string& name, const std::string& text) {
     const std::filesystem::path dir = std::filesystem::temp_directory_path() / "illum-points";
     std::filesystem::create_directories(dir);
     const std::string path = (dir / name).string();
@@ -32,7 +32,7 @@ std::string writeFile(const std::string& name, const std::string& text) {
 
 // An 8×8 orthographic view of height 4 down −z, a directional light along −z (L = (0, 0, 1)),
 // Ia = Ip = 1, the model at the origin with point_radius 1.
-Scene sceneOf(const std::string& modelPath, const Rgb& od = kOd) {
+Scene pointSceneOf(const std::string& modelPath, const Rgb& od = kPointOd) {
     const std::string text = fmt::format(
         "camera: {{eye: [0, 0, 10], look_at: [0, 0, 0], up: [0, 1, 0], type: "
         "orthographic, height: 4}}\n"
@@ -41,7 +41,7 @@ Scene sceneOf(const std::string& modelPath, const Rgb& od = kOd) {
         "materials: {{m: {{ka: {}, kd: {}, ks: 0, color: [{}, {}, {}]}}}}\n"
         "objects: [{{type: mesh, file: \"{}\", material: m, point_radius: 1}}]\n"
         "output: {{width: 8, height: 8, encoding: linear}}\n",
-        kKa, kKd, od.r, od.g, od.b, modelPath);
+        kPointKa, kPointKd, od.r, od.g, od.b, modelPath);
     return Scene(loadSceneString(text, "points.yaml"));
 }
 
@@ -49,50 +49,51 @@ Scene sceneOf(const std::string& modelPath, const Rgb& od = kOd) {
 // pixel (4, 4) looks along −z through (0.25, −0.25). On the unit sphere at the origin
 // N = (0.25, −0.25, √0.875); on the tube along x, N = (0, −0.25, √0.9375).
 // SPEC §3: I = ka·Ia·Od + kd·Ip·Od·(N·L) with N·L = N_z.
-const double kSphereI = kKa + kKd * std::sqrt(0.875);  // 0.761249
-const double kTubeI = kKa + kKd * std::sqrt(0.9375);   // 0.780948
+const double kSphereI = kPointKa + kPointKd * std::sqrt(0.875);  // 0.761249
+const double kTubeI = kPointKa + kPointKd * std::sqrt(0.9375);   // 0.780948
 
-void expectPixel(const Image& image, int x, int y, const Rgb& want) {
+void expectPointPixel(const Image& image, int x, int y, const Rgb& want) {
     const Rgb got = image.rgb(x, y);
     for (int c = 0; c < 3; ++c)
         EXPECT_NEAR(got[c], want[c], 2e-4) << "pixel " << x << "," << y << " channel " << c;
 }
 
 TEST(PointsAndLines, ObjPointIsAShadedSphere) {
-    const Scene scene = sceneOf(writeFile("point.obj", "v 0 0 0\np 1\n"));
+    const Scene scene = pointSceneOf(writeModelFile("point.obj", "v 0 0 0\np 1\n"));
     const Image image = render(scene);
-    expectPixel(image, 4, 4, kOd * kSphereI);
+    expectPointPixel(image, 4, 4, kPointOd * kSphereI);
     // (−1.75, 1.75) from the axis: outside the sphere, the background.
-    expectPixel(image, 0, 0, Rgb(0.0));
+    expectPointPixel(image, 0, 0, Rgb(0.0));
     const PixelExplanation e = explainPixel(scene, 4, 4);
     ASSERT_TRUE(e.hit);
     EXPECT_NEAR(e.surface.normal.z, std::sqrt(0.875), 1e-5);
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(e.breakdown.total[c], kOd[c] * kSphereI, 1e-5);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(e.breakdown.total[c], kPointOd[c] * kSphereI, 1e-5);
 }
 
 TEST(PointsAndLines, ObjLineIsAShadedTube) {
-    const Scene scene = sceneOf(writeFile("line.obj", "v -3 0 0\nv 3 0 0\nl 1 2\n"));
+    const Scene scene = pointSceneOf(writeModelFile("line.obj", "v -3 0 0\nv 3 0 0\nl 1 2\n"));
     const Image image = render(scene);
-    expectPixel(image, 4, 4, kOd * kTubeI);
-    expectPixel(image, 0, 4, kOd * kTubeI);  // the same row further along the tube
+    expectPointPixel(image, 4, 4, kPointOd * kTubeI);
+    expectPointPixel(image, 0, 4, kPointOd * kTubeI);  // the same row further along the tube
     // Row 1 is 1.25 above the axis: outside the tube.
-    expectPixel(image, 4, 1, Rgb(0.0));
+    expectPointPixel(image, 4, 1, Rgb(0.0));
     const PixelExplanation e = explainPixel(scene, 4, 4);
     ASSERT_TRUE(e.hit);
     EXPECT_NEAR(e.surface.normal.y, -0.25, 1e-3);
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(e.breakdown.total[c], kOd[c] * kTubeI, 2e-4);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(e.breakdown.total[c], kPointOd[c] * kTubeI, 2e-4);
 }
 
 TEST(PointsAndLines, PlyPointCloudVertexColoursAreOd) {
     // One point, its colour (255, 51, 0): Od = (1, 0.2, 0) times the material's white.
-    const Scene scene = sceneOf(
-        writeFile("cloud.ply",
-                  "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
-                  "property float z\nproperty uchar red\nproperty uchar green\n"
-                  "property uchar blue\nend_header\n0 0 0 255 51 0\n"),
+    const Scene scene = pointSceneOf(
+        writeModelFile(
+            "cloud.ply",
+            "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+            "property float z\nproperty uchar red\nproperty uchar green\n"
+            "property uchar blue\nend_header\n0 0 0 255 51 0\n"),
         Rgb(1.0));
     const Image image = render(scene);
-    expectPixel(image, 4, 4, Rgb(1.0, 0.2, 0.0) * kSphereI);
+    expectPointPixel(image, 4, 4, Rgb(1.0, 0.2, 0.0) * kSphereI);
     const PixelExplanation e = explainPixel(scene, 4, 4);
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(e.factors.diffuse[c], Rgb(1.0, 0.2, 0.0)[c], 1e-6) << c;
 }
@@ -101,7 +102,7 @@ TEST(PointsAndLines, DefaultRadiusIsAFractionOfTheModel) {
     // Two points 8 apart: the bounding box's diagonal is 8, the radius 8/200 = 0.04. A view of
     // height 0.1 on the second one, 9×9 pixels: pixel 7's centre is (2·7.5/9 − 1)·0.05 =
     // 0.0333 from the point (inside), pixel 8's 0.0444 (outside). ka = 1, no light: I = Od = 1.
-    const std::string path = writeFile("two.obj", "v -4 0 0\nv 4 0 0\np 1 2\n");
+    const std::string path = writeModelFile("two.obj", "v -4 0 0\nv 4 0 0\np 1 2\n");
     const std::string text = fmt::format(
         "camera: {{eye: [4, 0, 10], look_at: [4, 0, 0], type: orthographic, height: 0.1}}\n"
         "ambient: 1\nlights: []\n"
@@ -112,9 +113,9 @@ TEST(PointsAndLines, DefaultRadiusIsAFractionOfTheModel) {
     const SceneDescription d = loadSceneString(text, "two.yaml");
     EXPECT_EQ(d.objects[0].pointRadius, 0.0);
     const Image image = render(Scene(d));
-    expectPixel(image, 4, 4, Rgb(1.0));
-    expectPixel(image, 7, 4, Rgb(1.0));
-    expectPixel(image, 8, 4, Rgb(0.0));
+    expectPointPixel(image, 4, 4, Rgb(1.0));
+    expectPointPixel(image, 7, 4, Rgb(1.0));
+    expectPointPixel(image, 8, 4, Rgb(0.0));
 }
 
 }  // namespace
