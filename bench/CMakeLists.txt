@@ -20,3 +20,6 @@ if(OSMESA_LIBRARY AND OSMESA_INCLUDE)
     target_include_directories(llvmpipe_s2 PRIVATE ${OSMESA_INCLUDE})
     target_link_libraries(llvmpipe_s2 PRIVATE ${OSMESA_LIBRARY} PkgConfig::SPNG glm::glm illum_options)
 endif()
+# Adaptive anti-aliasing's RMSE and time against uniform sampling (bench/run-adaptive.sh).
+add_executable(adaptive_bench adaptive_bench.cpp)
+target_link_libraries(adaptive_bench PRIVATE illum_internal fmt::fmt illum_warnings)

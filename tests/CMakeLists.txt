@@ -20,6 +20,7 @@ add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/app/frame_sequence.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/explain_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/aov_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/render/adaptive_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/whitted_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/mesh_render_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/scene/instancing_test.cpp

@@ -123,7 +123,8 @@ class Scene:
 
     def render(self, width=None, height=None, samples=None, threads=0, aov=None, time=None):
         """Renders the scene: a float32 array of shape (height, width, 3). With `aov` (a list
-        of ambient, diffuse, specular, reflected, transmitted, normal, depth, s0, n_dot_l) a
+        of ambient, diffuse, specular, reflected, transmitted, normal, depth, s0, n_dot_l,
+        samples) a
         dict of arrays instead: "image" and one per AOV. `time`: seconds into the animation,
         in [0, duration] (None: 0)."""
         aovs = [aov] if isinstance(aov, str) else list(aov or [])

@@ -185,7 +185,7 @@ Rendering SceneDocument::render(const RenderSettings& settings) const {
         if (!aov)
             throw Error(
                 fmt::format("unknown AOV '{}' (expected ambient, diffuse, specular, "
-                            "reflected, transmitted, normal, depth, s0 or n_dot_l)",
+                            "reflected, transmitted, normal, depth, s0, n_dot_l or samples)",
                             name));
         options.aovs.push_back(*aov);
     }

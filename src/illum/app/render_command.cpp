@@ -62,6 +62,9 @@ CLI::App* addRenderCommand(CLI::App& app, RenderFlags& f) {
         "  illum render model.obj -o model.png            # framed, lit, MTL materials");
     addSceneFlags(*cmd, f.scene);
     cmd->add_option("-o,--output", f.output, "Output image (default: <scene name>.png)");
+    cmd->add_flag("--adaptive", f.scene.adaptive,
+                  "Adaptive anti-aliasing: 1 sample per pixel, then --samples (9 if 1) where "
+                  "neighbours differ (= --set output.adaptive=true)");
     cmd->add_option("--threads", f.threads, "Worker threads (default: every core)")
         ->check(CLI::Range(1, 1024));
     cmd->add_flag("-q,--quiet", f.quiet, "No progress bar and no closing line");
@@ -140,11 +143,18 @@ int renderStill(const RenderFlags& f, const AnimatedScene& animated, const std::
             std::chrono::duration<double>(std::chrono::steady_clock::now() - writeStart).count();
         if (!f.quiet) {
             const SceneDescription& d = scene.description();
+            const double pixels = static_cast<double>(d.output.width) * d.output.height;
+            const std::string spp =
+                d.output.adaptive
+                    ? fmt::format("adaptive 1 or {} spp ({:.1f}% refined)",
+                                  adaptiveRefinedSamples(d.output.samples),
+                                  100.0 * static_cast<double>(stats.refinedPixels) / pixels)
+                    : fmt::format("{} spp", d.output.samples);
             fmt::print(
                 stderr,
-                "illum: {}x{}, {} spp, rendered in {:.1f} ms ({:.1f} Mrays/s), written in "
+                "illum: {}x{}, {}, rendered in {:.1f} ms ({:.1f} Mrays/s), written in "
                 "{:.1f} ms -> {}\n",
-                d.output.width, d.output.height, d.output.samples, stats.seconds * 1e3,
+                d.output.width, d.output.height, spp, stats.seconds * 1e3,
                 static_cast<double>(stats.primaryRays + stats.shadowRays) / stats.seconds * 1e-6,
                 writeSeconds * 1e3, output);
         }

@@ -18,6 +18,7 @@ struct SceneFlags {
     std::optional<int> width;            ///< absent: the scene's own
     std::optional<int> height;
     std::optional<int> samples;
+    bool adaptive = false;       ///< --adaptive (render): output.adaptive=true
     std::optional<double> time;  ///< --time: the instant of an animated scene (render, explain)
 };
 

@@ -31,7 +31,8 @@ void printWarnings(const SceneDescription& scene) {
 
 namespace {
 
-// The overrides of `flags`: its --set, then --width, --height and --samples as overrides like
+// The overrides of `flags`: its --set, then --width, --height, --samples and --adaptive as
+// overrides like
 // any other, validated the same way; `flagOf` maps each of the latter to its flag.
 std::vector<std::string> overridesOf(const SceneFlags& flags,
                                      std::vector<std::pair<std::string, std::string>>* flagOf) {
@@ -42,6 +43,10 @@ std::vector<std::string> overridesOf(const SceneFlags& flags,
         if (!value) continue;
         overrides.push_back(fmt::format("{}={}", key, *value));
         if (flagOf) flagOf->emplace_back("--set " + overrides.back(), flag);
+    }
+    if (flags.adaptive) {
+        overrides.emplace_back("output.adaptive=true");
+        if (flagOf) flagOf->emplace_back("--set " + overrides.back(), "--adaptive");
     }
     return overrides;
 }

@@ -15,13 +15,25 @@ namespace illum {
 /// before depth cueing; `normal` is N facing the viewer; `depth` the distance along the view
 /// axis (radial under radial depth cueing); `s0` the depth-cue scale; `n_dot_l` N·L of the
 /// first light; reflected and transmitted kr·I(reflected) and kt·Tc·I(transmitted). Misses
-/// give 0 (s0: 0 under depth cueing, else 1).
-enum class Aov { ambient, diffuse, specular, reflected, transmitted, normal, depth, s0, nDotL };
+/// give 0 (s0: 0 under depth cueing, else 1). `samples` is the number of samples the pixel
+/// averages (varying under adaptive sampling).
+enum class Aov {
+    ambient,
+    diffuse,
+    specular,
+    reflected,
+    transmitted,
+    normal,
+    depth,
+    s0,
+    nDotL,
+    samples
+};
 
-/// The AOVs' names in flags, file names, EXR layers and the viewer: ambient, …, n_dot_l.
+/// The AOVs' names in flags, file names, EXR layers and the viewer: ambient, …, samples.
 template <>
 struct EnumNames<Aov> {
-    static constexpr std::array<EnumName<Aov>, 9> kTable = {{{Aov::ambient, "ambient"},
+    static constexpr std::array<EnumName<Aov>, 10> kTable = {{{Aov::ambient, "ambient"},
                                                              {Aov::diffuse, "diffuse"},
                                                              {Aov::specular, "specular"},
                                                              {Aov::reflected, "reflected"},
@@ -29,12 +41,13 @@ struct EnumNames<Aov> {
                                                              {Aov::normal, "normal"},
                                                              {Aov::depth, "depth"},
                                                              {Aov::s0, "s0"},
-                                                             {Aov::nDotL, "n_dot_l"}}};
+                                                             {Aov::nDotL, "n_dot_l"},
+                                                             {Aov::samples, "samples"}}};
 };
 
 /// Every AOV, in the enum's order.
-inline constexpr std::array<Aov, 9> kAllAovs = [] {
-    std::array<Aov, 9> all{};
+inline constexpr std::array<Aov, 10> kAllAovs = [] {
+    std::array<Aov, 10> all{};
     for (std::size_t i = 0; i < all.size(); ++i) all[i] = EnumNames<Aov>::kTable[i].value;
     return all;
 }();

@@ -69,7 +69,8 @@ void readModel(const YAML::Node& node, SceneDescription& scene, const Source& fi
 }
 
 OutputSettings readOutput(const YAML::Node& node, const Source& file) {
-    const MapReader map(node, file, "output", {"width", "height", "samples", "encoding"});
+    const MapReader map(node, file, "output",
+                        {"width", "height", "samples", "encoding", "adaptive", "adaptive_threshold"});
     OutputSettings out;
     for (const auto& [key, target] : {std::pair{"width", &out.width}, {"height", &out.height}}) {
         if (!map.has(key)) continue;
@@ -86,6 +87,14 @@ OutputSettings readOutput(const YAML::Node& node, const Source& file) {
                             kMaxSamples, out.samples));
     }
     if (map.has("encoding")) out.encoding = readEnum<Encoding>(map.get("encoding"), file);
+    if (map.has("adaptive")) out.adaptive = readBool(map.get("adaptive"), file);
+    if (map.has("adaptive_threshold")) {
+        out.adaptiveThreshold = readInt(map.get("adaptive_threshold"), file);
+        require(out.adaptiveThreshold >= 0 && out.adaptiveThreshold <= 255,
+                map.get("adaptive_threshold"), file,
+                fmt::format("adaptive_threshold must be in [0, 255] 8-bit codes (got {})",
+                            out.adaptiveThreshold));
+    }
     return out;
 }
 

@@ -187,13 +187,14 @@ std::string pngBytes(const Image& image, Encoding encoding, bool fast) {
 void prepareAovForPng(Aov aov, Image& image, Encoding& encoding) {
     if (aov == Aov::normal) {
         for (float& v : image.pixels) v = 0.5f * (v + 1.0f);
-    } else if (aov == Aov::depth) {
+    } else if (aov == Aov::depth || aov == Aov::samples) {
         float farthest = 0.0f;
         for (float v : image.pixels) farthest = std::max(farthest, v);
         if (farthest > 0.0f)
             for (float& v : image.pixels) v /= farthest;
     }
-    if (aov == Aov::normal || aov == Aov::depth || aov == Aov::s0 || aov == Aov::nDotL)
+    if (aov == Aov::normal || aov == Aov::depth || aov == Aov::s0 || aov == Aov::nDotL ||
+        aov == Aov::samples)
         encoding = Encoding::linear;
 }
 

@@ -43,7 +43,7 @@ void writePng8(const std::vector<std::uint8_t>& rgb, int width, int height, cons
 std::string pngBytes(const Image& image, Encoding encoding, bool fast = false);
 
 /// 8-bit AOVs of data rather than colour are written linearly and mapped into [0, 1]: normals
-/// as (N + 1)/2, depth divided by the farthest depth in the image.
+/// as (N + 1)/2, depth and samples divided by the image's largest.
 void prepareAovForPng(Aov aov, Image& image, Encoding& encoding);
 
 }  // namespace illum

@@ -13,6 +13,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "illum/image/srgb.h"
 #include "illum/render/coverage.h"
 #include "illum/render/integrator.h"
 #include "illum/scene/camera.h"
@@ -26,13 +27,15 @@ namespace {
 constexpr int kTile = 16;  // pixels per tile side
 constexpr int kBlock = 4;  // a packet covers kBlock × kBlock pixels
 constexpr int kLanes = kBlock * kBlock;
+// aovChannel's answer for the samples AOV, which is no channel of the packets.
+constexpr int kSamplesChannel = -2;
 
 }  // namespace
 
 namespace {
 
 // The first of PacketOutput's channels holding `aov`, and whether it is a scalar; −1 for the
-// AOVs that are always zero so far.
+// AOVs that are always zero so far, kSamplesChannel for the samples count.
 int aovChannel(Aov aov, bool& scalar) {
     scalar = false;
     switch (aov) {
@@ -57,9 +60,74 @@ int aovChannel(Aov aov, bool& scalar) {
             return PacketOutput::kReflected;
         case Aov::transmitted:
             return PacketOutput::kTransmitted;
+        case Aov::samples:
+            scalar = true;
+            return kSamplesChannel;
     }
     return -1;
 }
+
+// What a pixel's first sample hit, for adaptive refinement: 0 for nothing, else one number
+// per (object, material) pair ((object + 1)·materials + material, exact below 2³² pairs).
+std::uint32_t hitIdentity(const detail::SceneData& data, const RTCRayHit16& packet, int lane) {
+    const unsigned geom = packet.hit.geomID[lane];
+    if (geom == RTC_INVALID_GEOMETRY_ID) return 0;
+    const unsigned prim = packet.hit.primID[lane];
+    const detail::GeometrySlot& slot = data.geometry->slot(packet.hit.instID[0][lane], geom);
+    int object = 0;
+    int material = 0;
+    switch (slot.kind) {
+        case detail::GeometryKind::spheres:
+            object = slot.spheres->object[prim];
+            material = slot.spheres->material[prim];
+            break;
+        case detail::GeometryKind::planes:
+            object = slot.planes->object[prim];
+            material = slot.planes->material[prim];
+            break;
+        case detail::GeometryKind::triangles:
+            object = slot.triangles->object[prim];
+            material = slot.triangles->material[prim];
+            break;
+        case detail::GeometryKind::mesh: {
+            const detail::MeshSet& m = data.geometry->meshes[static_cast<std::size_t>(slot.mesh)];
+            object = m.object;
+            material = m.materialOf(prim);
+            break;
+        }
+    }
+    const auto materials = static_cast<std::uint32_t>(data.description.materials.size());
+    return (static_cast<std::uint32_t>(object) + 1u) * std::max(materials, 1u) +
+           static_cast<std::uint32_t>(material);
+}
+
+// A colour as 8-bit sRGB codes, R | G << 8 | B << 16: what adaptive sampling compares.
+std::uint32_t packSrgb8(float r, float g, float b) {
+    return static_cast<std::uint32_t>(toByte(r, Encoding::srgb)) |
+           static_cast<std::uint32_t>(toByte(g, Encoding::srgb)) << 8 |
+           static_cast<std::uint32_t>(toByte(b, Encoding::srgb)) << 16;
+}
+
+// Whether two packed colours differ by more than `threshold` codes in some channel.
+bool srgb8Differs(std::uint32_t a, std::uint32_t b, int threshold) {
+    for (int shift = 0; shift < 24; shift += 8) {
+        const int d = static_cast<int>((a >> shift) & 255u) - static_cast<int>((b >> shift) & 255u);
+        if (d > threshold || -d > threshold) return true;
+    }
+    return false;
+}
+
+// Adaptive sampling's first pass over a region of the image: each pixel's colour in 8-bit
+// sRGB and what it hit, row-major from (x0, y0) with `stride` pixels a row.
+struct FirstPassView {
+    std::uint32_t* rgb = nullptr;
+    std::uint32_t* id = nullptr;
+    int x0 = 0, y0 = 0, stride = 0;
+    std::size_t at(int x, int y) const {
+        return static_cast<std::size_t>(y - y0) * static_cast<std::size_t>(stride) +
+               static_cast<std::size_t>(x - x0);
+    }
+};
 
 }  // namespace
 
@@ -91,12 +159,16 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     const int width = options.width.value_or(desc.output.width);
     const int height = options.height.value_or(desc.output.height);
     const int samples = options.samples.value_or(desc.output.samples);
+    const bool adaptive = options.adaptive.value_or(desc.output.adaptive);
+    const int threshold = options.adaptiveThreshold.value_or(desc.output.adaptiveThreshold);
     const int k = static_cast<int>(std::lround(std::sqrt(std::max(samples, 1))));
     if (width < 1 || height < 1 || width > 65536 || height > 65536 || k * k != samples)
         throw Error(
             fmt::format("cannot render {}x{} pixels at {} samples per pixel (sizes 1 to "
                         "65536, samples a square k*k)",
                         width, height, samples));
+    if (threshold < 0 || threshold > 255)
+        throw Error(fmt::format("adaptive_threshold must be in [0, 255] (got {})", threshold));
     const Camera camera(desc.camera, width, height);
     const ShadingContext context(data, camera);
 
@@ -112,107 +184,332 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     const int channels = aovs ? PacketOutput::kCount : 3;
     const bool depthCue = desc.depthCue.has_value();
     const int tileCount = renderTileCount(width, height);
+    // Adaptive sampling takes two passes over the tiles: the first sample, then refinement.
+    const int passes = adaptive ? 2 : 1;
     std::atomic<int> tilesDone{0};
     std::atomic<bool> cancelled{false};
     std::mutex progressMutex;
     std::atomic<std::uint64_t> shadowRaysTraced{0};
-    const float invSamples = 1.0f / static_cast<float>(k * k);
+    std::atomic<std::uint64_t> refinedPixels{0};
+    // Refined pixels take the k×k strata of uniform sampling (samples: 1 takes 3×3); with an
+    // odd k the centre stratum's sample is the first pass's, which is kept.
+    const int refineCount = adaptive ? adaptiveRefinedSamples(samples) : samples;
+    const int refineSide = static_cast<int>(std::lround(std::sqrt(refineCount)));
+    const bool keepCentre = refineSide % 2 == 1;
+    const int centre = refineCount / 2;
 
     const int blocksX = (width + kBlock - 1) / kBlock;
     const std::vector<std::uint8_t> coverage = blockCoverage(data, camera, width, height, kBlock);
     const Rgb miss = context.missColor();
+    const auto covered = [&](int bx, int by) {
+        return coverage[static_cast<std::size_t>(by / kBlock) * blocksX + bx / kBlock] != 0;
+    };
+    const std::uint32_t missRgb = packSrgb8(static_cast<float>(miss.r),
+                                            static_cast<float>(miss.g), static_cast<float>(miss.b));
 
-    const auto renderTile = [&](int tile) {
-        if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
-            cancelled = true;
-            return;
-        }
-        const auto [x0, y0, x1, y1] = renderTileRect(width, height, tile);
-        std::uint64_t shadowRays = 0;
+    // The first pass of adaptive sampling, for the whole image (tiles from elsewhere keep
+    // their own, of the tile and the blocks around it).
+    std::vector<std::uint32_t> firstRgb, firstId;
+    FirstPassView whole;
+    if (adaptive && !options.nextTile) {
+        firstRgb.resize(static_cast<std::size_t>(width) * height);
+        firstId.resize(firstRgb.size());
+        whole = {firstRgb.data(), firstId.data(), 0, 0, width};
+    }
+
+    // A thread's state for one tile: the packet, the sums of its lanes and the refined pixels'.
+    struct TileWork {
         RTCIntersectContext ictx;
-        rtcInitIntersectContext(&ictx);
-        ictx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
         alignas(64) RTCRayHit16 packet;
         alignas(64) int valid[kLanes];
-        initPacket(packet);
         float sum[PacketOutput::kCount][kLanes];
         PacketOutput out;
-        out.aovs = aovs;
         PacketOutput missed;
-        missed.aovs = aovs;
-        for (int lane = 0; lane < kLanes; ++lane) missed.setMiss(lane, miss, depthCue);
-        // Writes lane sums (divided by the sample count) to the image and the AOV images.
-        const auto writePixel = [&](int x, int y, const float(*values)[kLanes], int lane,
-                                    float scale) {
-            float* p = image.at(x, y);
-            for (int c = 0; c < 3; ++c) p[c] = values[PacketOutput::kColor + c][lane] * scale;
+        std::uint64_t shadowRays = 0;
+        // Adaptive: each lane's refined pixel (its index in `refined`) and sample, and those
+        // pixels' sums.
+        int lanePixel[kLanes];
+        int laneSample[kLanes];
+        int refined[kTile * kTile];
+        float refinedSum[PacketOutput::kCount][kTile * kTile];
+        // Tiles from elsewhere: the first pass of the tile and one block around it.
+        std::uint32_t ownRgb[(kTile + 2 * kBlock) * (kTile + 2 * kBlock)];
+        std::uint32_t ownId[(kTile + 2 * kBlock) * (kTile + 2 * kBlock)];
+    };
+    const auto initWork = [&](TileWork& w) {
+        rtcInitIntersectContext(&w.ictx);
+        w.ictx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+        initPacket(w.packet);
+        w.out.aovs = aovs;
+        w.missed.aovs = aovs;
+        for (int lane = 0; lane < kLanes; ++lane) w.missed.setMiss(lane, miss, depthCue);
+    };
+    // Writes channel sums (values[c·stride + index], scaled) to the image and the AOV images;
+    // `count` is the samples AOV's value.
+    const auto writePixel = [&](int x, int y, const float* values, int stride, int index,
+                                float scale, int count) {
+        float* p = image.at(x, y);
+        for (int c = 0; c < 3; ++c) p[c] = values[(PacketOutput::kColor + c) * stride + index] * scale;
+        if (!aovs) return;
+        for (std::size_t a = 0; a < options.aovs.size(); ++a) {
+            bool scalar = false;
+            const int channel = aovChannel(options.aovs[a], scalar);
+            float* q = (*aovImages)[a].at(x, y);
+            for (int c = 0; c < 3; ++c) {
+                if (channel == kSamplesChannel)
+                    q[c] = static_cast<float>(count);
+                else
+                    q[c] = channel < 0 ? 0.0f
+                                       : values[(channel + (scalar ? 0 : c)) * stride + index] * scale;
+            }
+        }
+    };
+    // Traces and shades the packet's lanes, whose rays are set, into w.out.
+    const auto tracePacket = [&](TileWork& w) {
+        resetPacketHits(w.packet);
+        rtcIntersect16(w.valid, data.geometry->scene, &w.ictx, &w.packet);
+        std::memcpy(w.out.value, w.missed.value, sizeof(float) * kLanes * channels);
+        context.shadePacket(w.packet, w.valid, w.out, w.shadowRays);
+    };
+    // The sums of `side`×`side` stratified samples of the block at (bx, by) into w.sum, its
+    // lanes inside [0, x1) × [0, y1) valid.
+    const auto traceBlock = [&](TileWork& w, int bx, int by, int x1, int y1, int side) {
+        for (int c = 0; c < channels; ++c)
+            for (int lane = 0; lane < kLanes; ++lane) w.sum[c][lane] = 0.0f;
+        for (int lane = 0; lane < kLanes; ++lane)
+            w.valid[lane] = (bx + lane % kBlock < x1 && by + lane / kBlock < y1) ? -1 : 0;
+        for (int sy = 0; sy < side; ++sy) {
+            for (int sx = 0; sx < side; ++sx) {
+                // Stratified k×k: sample (sx, sy) at the centre of its stratum.
+                const double ox = (sx + 0.5) / side;
+                const double oy = (sy + 0.5) / side;
+                const float px[kBlock] = {
+                    static_cast<float>(bx + ox), static_cast<float>(bx + 1 + ox),
+                    static_cast<float>(bx + 2 + ox), static_cast<float>(bx + 3 + ox)};
+                for (int row = 0; row < kBlock; ++row) {
+                    const int l = row * kBlock;
+                    camera.rawRays4(px, by + row + oy, &w.packet.ray.org_x[l],
+                                    &w.packet.ray.org_y[l], &w.packet.ray.org_z[l],
+                                    &w.packet.ray.dir_x[l], &w.packet.ray.dir_y[l],
+                                    &w.packet.ray.dir_z[l]);
+                }
+                tracePacket(w);
+                for (int c = 0; c < channels; ++c)
+                    for (int lane = 0; lane < kLanes; ++lane) w.sum[c][lane] += w.out.value[c][lane];
+            }
+        }
+    };
+    const auto stopped = [&] {
+        if (options.cancel && options.cancel->load(std::memory_order_relaxed)) cancelled = true;
+        return cancelled.load(std::memory_order_relaxed);
+    };
+    const auto finishTile = [&](TileWork& w, int tile, bool last) {
+        shadowRaysTraced += w.shadowRays;
+        if (last && options.tileDone) options.tileDone(tile);
+        const int done = ++tilesDone;
+        if (options.progress && (done % 64 == 0 || done == passes * tileCount)) {
+            const std::lock_guard lock(progressMutex);
+            options.progress(static_cast<double>(done) / (passes * tileCount));
+        }
+    };
+
+    // Uniform sampling: every pixel k×k.
+    const auto uniformTile = [&](int tile) {
+        if (stopped()) return;
+        const auto [x0, y0, x1, y1] = renderTileRect(width, height, tile);
+        TileWork w;
+        initWork(w);
+        for (int by = y0; by < y1; by += kBlock) {
+            // Within a tile too: at many samples per pixel one tile can take long.
+            if (stopped()) return;
+            for (int bx = x0; bx < x1; bx += kBlock) {
+                if (!covered(bx, by)) {
+                    // No object's bounds reach this block: background only, nothing to trace.
+                    for (int y = by; y < std::min(by + kBlock, y1); ++y)
+                        for (int x = bx; x < std::min(bx + kBlock, x1); ++x)
+                            writePixel(x, y, &w.missed.value[0][0], kLanes, 0, 1.0f, k * k);
+                    continue;
+                }
+                traceBlock(w, bx, by, x1, y1, k);
+                const float invSamples = 1.0f / static_cast<float>(k * k);
+                for (int lane = 0; lane < kLanes; ++lane) {
+                    if (w.valid[lane])
+                        writePixel(bx + lane % kBlock, by + lane / kBlock, &w.sum[0][0], kLanes,
+                                   lane, invSamples, k * k);
+                }
+            }
+        }
+        finishTile(w, tile, true);
+    };
+
+    // Adaptive, first pass: one sample per pixel of the blocks in [bx0, bx1) × [by0, by1),
+    // into `view`, and into the image inside `write` (the tile's own pixels). A block's
+    // sample is the same whichever tile traces it: the block and its valid lanes are.
+    const auto firstPass = [&](TileWork& w, const FirstPassView& view, int bx0, int by0, int bx1,
+                               int by1, const RenderTile& write) {
+        const auto inside = [&](int x, int y) {
+            return x >= write.x0 && x < write.x1 && y >= write.y0 && y < write.y1;
+        };
+        for (int by = by0; by < by1; by += kBlock) {
+            for (int bx = bx0; bx < bx1; bx += kBlock) {
+                if (!covered(bx, by)) {
+                    for (int y = by; y < std::min(by + kBlock, height); ++y) {
+                        for (int x = bx; x < std::min(bx + kBlock, width); ++x) {
+                            view.rgb[view.at(x, y)] = missRgb;
+                            view.id[view.at(x, y)] = 0;
+                            if (inside(x, y))
+                                writePixel(x, y, &w.missed.value[0][0], kLanes, 0, 1.0f, 1);
+                        }
+                    }
+                    continue;
+                }
+                traceBlock(w, bx, by, width, height, 1);
+                for (int lane = 0; lane < kLanes; ++lane) {
+                    if (!w.valid[lane]) continue;
+                    const int x = bx + lane % kBlock;
+                    const int y = by + lane / kBlock;
+                    view.rgb[view.at(x, y)] =
+                        packSrgb8(w.sum[PacketOutput::kColor][lane],
+                                  w.sum[PacketOutput::kColor + 1][lane],
+                                  w.sum[PacketOutput::kColor + 2][lane]);
+                    view.id[view.at(x, y)] = hitIdentity(data, w.packet, lane);
+                    if (inside(x, y)) writePixel(x, y, &w.sum[0][0], kLanes, lane, 1.0f, 1);
+                }
+            }
+        }
+    };
+
+    // Adaptive, second pass: the tile's pixels whose first sample differs from a neighbour's
+    // (in `view`, which holds the tile and the pixels around it) get refineSide² samples.
+    const auto refineTile = [&](TileWork& w, const FirstPassView& view, int tile) {
+        const RenderTile r = renderTileRect(width, height, tile);
+        int count = 0;
+        for (int y = r.y0; y < r.y1; ++y) {
+            for (int x = r.x0; x < r.x1; ++x) {
+                // Where no object's bounds reach, every sample is the background.
+                if (!covered(x - x % kBlock, y - y % kBlock)) continue;
+                const std::uint32_t rgb = view.rgb[view.at(x, y)];
+                const std::uint32_t id = view.id[view.at(x, y)];
+                bool differs = false;
+                for (int ny = std::max(y - 1, 0); ny <= std::min(y + 1, height - 1) && !differs;
+                     ++ny) {
+                    for (int nx = std::max(x - 1, 0); nx <= std::min(x + 1, width - 1); ++nx) {
+                        const std::size_t n = view.at(nx, ny);
+                        if (view.id[n] != id || srgb8Differs(view.rgb[n], rgb, threshold)) {
+                            differs = true;
+                            break;
+                        }
+                    }
+                }
+                if (differs) w.refined[count++] = (y - r.y0) * kTile + (x - r.x0);
+            }
+        }
+        if (count == 0) return;
+        refinedPixels += static_cast<std::uint64_t>(count);
+        for (int c = 0; c < channels; ++c)
+            for (int i = 0; i < count; ++i) w.refinedSum[c][i] = 0.0f;
+        constexpr int kRefined = kTile * kTile;
+        // The first pass's sample of refined pixel i (the centre stratum's), added to its sums.
+        const auto addCentre = [&](int i, int x, int y) {
+            const float* p = image.at(x, y);
+            for (int c = 0; c < 3; ++c) w.refinedSum[PacketOutput::kColor + c][i] += p[c];
             if (!aovs) return;
             for (std::size_t a = 0; a < options.aovs.size(); ++a) {
                 bool scalar = false;
                 const int channel = aovChannel(options.aovs[a], scalar);
-                float* q = (*aovImages)[a].at(x, y);
-                for (int c = 0; c < 3; ++c)
-                    q[c] = channel < 0 ? 0.0f : values[channel + (scalar ? 0 : c)][lane] * scale;
+                if (channel < 0) continue;
+                const float* q = (*aovImages)[a].at(x, y);
+                for (int c = 0; c < (scalar ? 1 : 3); ++c) w.refinedSum[channel + c][i] += q[c];
             }
         };
-        for (int by = y0; by < y1; by += kBlock) {
-            // Within a tile too: at many samples per pixel one tile can take long.
-            if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
-                cancelled = true;
-                return;
+        const auto pixelOf = [&](int i, int& x, int& y) {
+            x = r.x0 + w.refined[i] % kTile;
+            y = r.y0 + w.refined[i] / kTile;
+        };
+        int lanes = 0;
+        // Traces the lanes set so far and adds them to their pixels' sums, in sample order
+        // (a pixel's samples are summed in the order uniform sampling sums them).
+        const auto flush = [&] {
+            for (int lane = 0; lane < kLanes; ++lane) w.valid[lane] = lane < lanes ? -1 : 0;
+            tracePacket(w);
+            for (int lane = 0; lane < lanes; ++lane) {
+                const int i = w.lanePixel[lane];
+                if (keepCentre && w.laneSample[lane] == centre + 1) {
+                    int x = 0, y = 0;
+                    pixelOf(i, x, y);
+                    addCentre(i, x, y);
+                }
+                for (int c = 0; c < channels; ++c) w.refinedSum[c][i] += w.out.value[c][lane];
             }
-            for (int bx = x0; bx < x1; bx += kBlock) {
-                if (!coverage[static_cast<std::size_t>(by / kBlock) * blocksX + bx / kBlock]) {
-                    // No object's bounds reach this block: background only, nothing to trace.
-                    for (int y = by; y < std::min(by + kBlock, y1); ++y)
-                        for (int x = bx; x < std::min(bx + kBlock, x1); ++x)
-                            writePixel(x, y, missed.value, 0, 1.0f);
-                    continue;
-                }
-                for (int c = 0; c < channels; ++c)
-                    for (int lane = 0; lane < kLanes; ++lane) sum[c][lane] = 0.0f;
-                for (int lane = 0; lane < kLanes; ++lane)
-                    valid[lane] = (bx + lane % kBlock < x1 && by + lane / kBlock < y1) ? -1 : 0;
-                for (int sy = 0; sy < k; ++sy) {
-                    for (int sx = 0; sx < k; ++sx) {
-                        // Stratified k×k: sample (sx, sy) at the centre of its stratum.
-                        const double ox = (sx + 0.5) / k;
-                        const double oy = (sy + 0.5) / k;
-                        const float px[kBlock] = {
-                            static_cast<float>(bx + ox), static_cast<float>(bx + 1 + ox),
-                            static_cast<float>(bx + 2 + ox), static_cast<float>(bx + 3 + ox)};
-                        for (int row = 0; row < kBlock; ++row) {
-                            const int l = row * kBlock;
-                            camera.rawRays4(px, by + row + oy, &packet.ray.org_x[l],
-                                            &packet.ray.org_y[l], &packet.ray.org_z[l],
-                                            &packet.ray.dir_x[l], &packet.ray.dir_y[l],
-                                            &packet.ray.dir_z[l]);
-                        }
-                        resetPacketHits(packet);
-                        rtcIntersect16(valid, data.geometry->scene, &ictx, &packet);
-                        std::memcpy(out.value, missed.value, sizeof(float) * kLanes * channels);
-                        context.shadePacket(packet, valid, out, shadowRays);
-                        for (int c = 0; c < channels; ++c)
-                            for (int lane = 0; lane < kLanes; ++lane)
-                                sum[c][lane] += out.value[c][lane];
-                    }
-                }
-                for (int lane = 0; lane < kLanes; ++lane) {
-                    if (valid[lane])
-                        writePixel(bx + lane % kBlock, by + lane / kBlock, sum, lane, invSamples);
-                }
+            lanes = 0;
+        };
+        for (int i = 0; i < count; ++i) {
+            if (stopped()) return;
+            int x = 0, y = 0;
+            pixelOf(i, x, y);
+            for (int s = 0; s < refineCount; ++s) {
+                if (keepCentre && s == centre) continue;
+                const double ox = (s % refineSide + 0.5) / refineSide;
+                const double oy = (s / refineSide + 0.5) / refineSide;
+                // One ray, computed as rawRays4 computes a block's (the same floats).
+                const float px[4] = {static_cast<float>(x + ox), 0.0f, 0.0f, 0.0f};
+                float o[3][4], d[3][4];
+                camera.rawRays4(px, y + oy, o[0], o[1], o[2], d[0], d[1], d[2]);
+                w.packet.ray.org_x[lanes] = o[0][0];
+                w.packet.ray.org_y[lanes] = o[1][0];
+                w.packet.ray.org_z[lanes] = o[2][0];
+                w.packet.ray.dir_x[lanes] = d[0][0];
+                w.packet.ray.dir_y[lanes] = d[1][0];
+                w.packet.ray.dir_z[lanes] = d[2][0];
+                w.lanePixel[lanes] = i;
+                w.laneSample[lanes] = s;
+                if (++lanes == kLanes) flush();
             }
         }
-        shadowRaysTraced += shadowRays;
-        if (options.tileDone) options.tileDone(tile);
-        const int done = ++tilesDone;
-        if (options.progress && (done % 64 == 0 || done == tileCount)) {
-            const std::lock_guard lock(progressMutex);
-            options.progress(static_cast<double>(done) / tileCount);
+        if (lanes > 0) flush();
+        const float invSamples = 1.0f / static_cast<float>(refineCount);
+        for (int i = 0; i < count; ++i) {
+            int x = 0, y = 0;
+            pixelOf(i, x, y);
+            writePixel(x, y, &w.refinedSum[0][0], kRefined, i, invSamples, refineCount);
         }
     };
 
-    const auto run = [&] {
+    // Adaptive, the whole image: the first pass over every tile, then the second.
+    const auto firstPassTile = [&](int tile) {
+        if (stopped()) return;
+        const RenderTile r = renderTileRect(width, height, tile);
+        TileWork w;
+        initWork(w);
+        firstPass(w, whole, r.x0, r.y0, r.x1, r.y1, r);
+        finishTile(w, tile, false);
+    };
+    const auto refineWholeTile = [&](int tile) {
+        if (stopped()) return;
+        TileWork w;
+        initWork(w);
+        refineTile(w, whole, tile);
+        finishTile(w, tile, true);
+    };
+    // Adaptive, tiles from elsewhere: both passes, the first over the tile and the blocks
+    // around it (the neighbours of its edge pixels), as the whole image's would trace them.
+    const auto adaptiveOwnTile = [&](int tile) {
+        if (stopped()) return;
+        const RenderTile r = renderTileRect(width, height, tile);
+        TileWork w;
+        initWork(w);
+        const int bx0 = std::max(r.x0 - kBlock, 0);
+        const int by0 = std::max(r.y0 - kBlock, 0);
+        const int bx1 = std::min(r.x1 + kBlock, width);
+        const int by1 = std::min(r.y1 + kBlock, height);
+        const FirstPassView own{w.ownRgb, w.ownId, bx0, by0, kTile + 2 * kBlock};
+        firstPass(w, own, bx0, by0, bx1, by1, r);
+        tilesDone++;
+        refineTile(w, own, tile);
+        finishTile(w, tile, true);
+    };
+
+    const auto forEachTile = [&](const auto& renderTile) {
         if (options.nextTile) {
             // Tiles handed out from elsewhere: as many takers as the arena has threads.
             const int takers = tbb::this_task_arena::max_concurrency();
@@ -227,6 +524,16 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                               for (int t = r.begin(); t != r.end(); ++t) renderTile(t);
                           });
     };
+    const auto run = [&] {
+        if (!adaptive) {
+            forEachTile(uniformTile);
+        } else if (options.nextTile) {
+            forEachTile(adaptiveOwnTile);
+        } else {
+            forEachTile(firstPassTile);
+            if (!cancelled) forEachTile(refineWholeTile);
+        }
+    };
     if (options.threads > 0) {
         tbb::task_arena arena(options.threads);
         arena.execute(run);
@@ -238,7 +545,11 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     if (stats) {
         stats->seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        stats->primaryRays = static_cast<std::uint64_t>(width) * height * k * k;
+        const auto pixels = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height);
+        stats->refinedPixels = refinedPixels;
+        stats->primaryRays =
+            adaptive ? pixels + refinedPixels * static_cast<std::uint64_t>(refineCount - (keepCentre ? 1 : 0))
+                     : pixels * static_cast<std::uint64_t>(k * k);
         stats->shadowRays = shadowRaysTraced;
     }
 }

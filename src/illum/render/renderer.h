@@ -29,6 +29,9 @@ struct RenderOptions {
     /// The image size and samples per pixel, instead of the scene's output settings (a
     /// viewer's preview, a library caller's size); checked like the scene's.
     std::optional<int> width, height, samples;
+    /// Adaptive anti-aliasing and its threshold, instead of the scene's output settings.
+    std::optional<bool> adaptive;
+    std::optional<int> adaptiveThreshold;
     /// Some tiles only (distributed rendering): the render's threads take the tiles to render
     /// from here, concurrently, until it returns −1; the pixels of the other tiles are left as
     /// they were. A tile's pixels are the same however the tiles are handed out.
@@ -36,6 +39,10 @@ struct RenderOptions {
     /// With nextTile: called once each tile is written, from the thread that rendered it.
     std::function<void(int)> tileDone;
 };
+
+/// The samples adaptive sampling takes at a refined pixel for the `samples` setting: samples
+/// itself (k×k), or 9 (3×3) where it is 1.
+constexpr int adaptiveRefinedSamples(int samples) { return samples > 1 ? samples : 9; }
 
 /// The tiles renderInto cuts a width × height image into, in row-major order.
 struct RenderTile {
@@ -47,6 +54,7 @@ RenderTile renderTileRect(int width, int height, int tile);
 struct RenderStats {
     double seconds = 0.0;
     std::uint64_t primaryRays = 0;
+    std::uint64_t refinedPixels = 0;  ///< adaptive: the pixels given more than one sample
     std::uint64_t shadowRays = 0;
 };
 

@@ -66,7 +66,7 @@ TEST(ViewerApi, SceneSendsTheChoicesAndTheSrgbDecoding) {
     EXPECT_EQ(o["attenuation"], json({"none", "linear", "quadratic", "polynomial"}));
     EXPECT_EQ(o["light_types"], json({"point", "directional", "spot"}));
     EXPECT_EQ(o["aovs"], json({"ambient", "diffuse", "specular", "reflected", "transmitted",
-                               "normal", "depth", "s0", "n_dot_l"}));
+                               "normal", "depth", "s0", "n_dot_l", "samples"}));
     EXPECT_EQ(o["encoding"], json({"srgb", "linear"}));
     EXPECT_EQ(o["viewer"], json({"local", "infinite"}));
     EXPECT_EQ(o["projection"], json({"perspective", "orthographic"}));

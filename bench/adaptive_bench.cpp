@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: Apache-2.0
+// Adaptive anti-aliasing's quality and time (bench/README.md, "Adaptive anti-aliasing"): for
+// scene S1, the refraction example and the OBJ example, the RMSE in 8-bit sRGB codes against
+// a 16×16-sample reference, and the render time, at 1 spp, uniform 4 and 16 spp and adaptive
+// (output.adaptive at its defaults); medians of interleaved rounds, 2 threads.
+//
+//   adaptive_bench SOURCE_DIR [ROUNDS] [S1|refraction|obj ...]
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "illum/image/srgb.h"
+#include "illum/io/scene_yaml.h"
+#include "illum/render/renderer.h"
+#include "illum/scene/scene.h"
+
+namespace {
+
+struct Config {
+    const char* name;
+    std::vector<std::string> overrides;
+};
+
+const std::vector<Config>& configs() {
+    static const std::vector<Config> all = {
+        {"1 spp", {"output.samples=1", "output.adaptive=false"}},
+        {"uniform 4 spp", {"output.samples=4", "output.adaptive=false"}},
+        {"uniform 16 spp", {"output.samples=16", "output.adaptive=false"}},
+        {"adaptive", {"output.samples=1", "output.adaptive=true"}},
+    };
+    return all;
+}
+
+illum::SceneDescription load(const std::string& root, const std::string& scene,
+                             const std::vector<std::string>& overrides) {
+    if (scene == "S1")
+        return illum::loadSceneString(illum::defaultSceneText(), "phong-grid.yaml", overrides);
+    if (scene == "refraction")
+        return illum::loadSceneFile(root + "/examples/lecture/refraction.yaml", overrides);
+    return illum::loadSceneFile(root + "/examples/obj/illum-models.yaml", overrides);
+}
+
+// The root mean square difference of two images' 8-bit sRGB codes, over every channel.
+double rmse8(const illum::Image& a, const illum::Image& b) {
+    const std::vector<std::uint8_t> x = illum::toRgb8(a, illum::Encoding::srgb);
+    const std::vector<std::uint8_t> y = illum::toRgb8(b, illum::Encoding::srgb);
+    double sum = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        const double d = static_cast<double>(x[i]) - static_cast<double>(y[i]);
+        sum += d * d;
+    }
+    return std::sqrt(sum / static_cast<double>(x.size()));
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 2) {
+        std::fprintf(stderr, "usage: adaptive_bench SOURCE_DIR [ROUNDS] [S1|refraction|obj ...]\n");
+        return 2;
+    }
+    const std::string root = argv[1];
+    const int rounds = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
+    std::vector<std::string> scenes;
+    for (int i = 3; i < argc; ++i) scenes.emplace_back(argv[i]);
+    if (scenes.empty()) scenes = {"S1", "refraction", "obj"};
+    illum::RenderOptions options;
+    options.threads = 2;
+
+    fmt::print("| scene | sampling | RMSE (8-bit sRGB) | render (ms) | time / 1 spp | refined |\n");
+    fmt::print("|---|---|---|---|---|---|\n");
+    for (const std::string& name : scenes) {
+        const illum::Scene reference(load(root, name, {"output.samples=256"}));
+        const illum::Image truth = illum::render(reference, options);
+        std::vector<illum::Scene> built;
+        for (const Config& c : configs()) built.emplace_back(load(root, name, c.overrides));
+        std::vector<std::vector<double>> ms(built.size());
+        std::vector<illum::Image> images(built.size());
+        std::vector<illum::RenderStats> stats(built.size());
+        for (std::size_t i = 0; i < built.size(); ++i)  // warm-up
+            illum::renderInto(built[i], images[i], options, &stats[i]);
+        for (int round = 0; round < rounds; ++round) {
+            for (std::size_t i = 0; i < built.size(); ++i) {
+                const auto start = std::chrono::steady_clock::now();
+                illum::renderInto(built[i], images[i], options, &stats[i]);
+                ms[i].push_back(std::chrono::duration<double, std::milli>(
+                                    std::chrono::steady_clock::now() - start)
+                                    .count());
+            }
+        }
+        const double base = median(ms[0]);
+        const illum::OutputSettings& out = built[0].description().output;
+        for (std::size_t i = 0; i < built.size(); ++i) {
+            const double t = median(ms[i]);
+            const double refined = 100.0 * static_cast<double>(stats[i].refinedPixels) /
+                                   (static_cast<double>(out.width) * out.height);
+            fmt::print("| {} {}x{} | {} | {:.3f} | {:.1f} | {:.2f} | {} |\n", name, out.width,
+                       out.height, configs()[i].name, rmse8(images[i], truth), t, t / base,
+                       configs()[i].overrides[1] == "output.adaptive=true"
+                           ? fmt::format("{:.1f}%", refined)
+                           : "");
+        }
+        std::fflush(stdout);
+    }
+    return 0;
+}

@@ -1,0 +1,197 @@
+// SPDX-License-Identifier: Apache-2.0
+// Adaptive anti-aliasing (docs/scene-format.md, `output.adaptive`): which pixels get more
+// samples, what their values are, and that the image is the same for any thread count and
+// any order of the tiles.
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "illum/io/scene_yaml.h"
+#include "illum/render/renderer.h"
+
+namespace illum {
+namespace {
+
+// The sphere grid at a small size, with overrides.
+Scene adaptiveGrid(const std::vector<std::string>& extra) {
+    std::vector<std::string> overrides = {"output.width=200", "output.height=120",
+                                          "output.adaptive=true"};
+    overrides.insert(overrides.end(), extra.begin(), extra.end());
+    return Scene(loadSceneString(defaultSceneText(), "phong-grid.yaml", overrides));
+}
+
+struct Rendered {
+    Image image;
+    Image samples;  // the samples AOV
+};
+
+Rendered renderWithSamples(const Scene& scene, RenderOptions options,
+                           RenderStats* stats = nullptr) {
+    options.aovs = {Aov::samples};
+    Rendered r;
+    std::vector<Image> aovs;
+    renderInto(scene, r.image, options, stats, &aovs);
+    r.samples = std::move(aovs.at(0));
+    return r;
+}
+
+TEST(AdaptiveSampling, SameBitsForAnyThreadCountAndTileOrder) {
+    for (const char* samples : {"output.samples=1", "output.samples=4"}) {
+        const Scene scene = adaptiveGrid({samples});
+        RenderOptions one;
+        one.threads = 1;
+        const Rendered a = renderWithSamples(scene, one);
+        for (const int threads : {2, 7}) {
+            RenderOptions many;
+            many.threads = threads;
+            const Rendered b = renderWithSamples(scene, many);
+            EXPECT_TRUE(a.image.pixels == b.image.pixels) << samples << ", " << threads;
+            EXPECT_TRUE(a.samples.pixels == b.samples.pixels) << samples << ", " << threads;
+        }
+        // Tiles handed out from elsewhere, last first (as illum-mpi's ranks take them): each
+        // tile's first pass then covers its neighbours' edge pixels itself.
+        RenderOptions handed;
+        handed.threads = 3;
+        std::atomic<int> next{renderTileCount(200, 120)};
+        handed.nextTile = [&next] { return --next; };
+        const Rendered c = renderWithSamples(scene, handed);
+        EXPECT_TRUE(a.image.pixels == c.image.pixels) << samples;
+        EXPECT_TRUE(a.samples.pixels == c.samples.pixels) << samples;
+    }
+}
+
+TEST(AdaptiveSampling, PixelsAreTheFirstSampleOrTheUniformAverage) {
+    // Unrefined pixels are the 1-spp image's; refined ones the uniform k×k image's (their
+    // samples at the same strata, summed in the same order; with odd k the centre stratum's
+    // sample is the first pass's).
+    for (const int samples : {4, 9}) {
+        const std::string spp = "output.samples=" + std::to_string(samples);
+        const Rendered adaptive = renderWithSamples(adaptiveGrid({spp}), {});
+        const Image first = render(adaptiveGrid({"output.adaptive=false", "output.samples=1"}));
+        const Image uniform = render(adaptiveGrid({"output.adaptive=false", spp}));
+        int refined = 0;
+        for (int y = 0; y < 120; ++y) {
+            for (int x = 0; x < 200; ++x) {
+                const float count = adaptive.samples.at(x, y)[0];
+                ASSERT_TRUE(count == 1.0f || count == static_cast<float>(samples));
+                const Image& expected = count == 1.0f ? first : uniform;
+                refined += count > 1.0f;
+                for (int c = 0; c < 3; ++c)
+                    ASSERT_NEAR(adaptive.image.at(x, y)[c], expected.at(x, y)[c], 1e-6)
+                        << x << "," << y << " at " << count << " samples";
+            }
+        }
+        // The 15 silhouettes (2π·14.6 pixels round at this size, 1 unit = 120/8.19 pixels)
+        // and, this small, much of the shading's gradients: neither none nor all.
+        EXPECT_GT(refined, 15 * 2 * 90) << samples;
+        EXPECT_LT(refined, 200 * 120 / 2) << samples;
+    }
+}
+
+// A flat-coloured sphere (ambient only: ka·Ia·Od everywhere on it, SPEC §3.1) on a black
+// background, radius 1 at distance 10 under a 40° field of view, 64×64 pixels: its silhouette
+// is a circle of radius tan(asin(1/10))/tan(20°)·32 = 0.10050/0.36397·32 ≈ 8.836 pixels about
+// the image centre (32, 32).
+const char* kFlatSphere = R"(
+camera: {eye: [0, 0, 10], look_at: [0, 0, 0], up: [0, 1, 0], fov_y: 40}
+ambient: [1, 1, 1]
+lights: []
+materials:
+  a: {ka: 1, kd: 0, ks: 0, color: [0.8, 0.4, 0.2]}
+  b: {ka: 1, kd: 0, ks: 0, color: [0.8, 0.4, 0.2]}
+objects:
+  - {type: sphere, center: [0, 0, 0], radius: 1, material: a}
+output: {width: 64, height: 64, samples: 16, adaptive: true}
+)";
+
+TEST(AdaptiveSampling, EdgePixelsGetMoreSamplesThanFlatOnes) {
+    RenderStats stats;
+    const Rendered r =
+        renderWithSamples(Scene(loadSceneString(kFlatSphere, "flat.yaml")), {}, &stats);
+    // Inside the sphere and far outside every neighbour has the same colour and hit: 1 sample.
+    EXPECT_EQ(r.samples.at(32, 32)[0], 1.0f);
+    EXPECT_EQ(r.samples.at(2, 2)[0], 1.0f);
+    EXPECT_EQ(r.samples.at(32, 28)[0], 1.0f);
+    // Rows 31 to 33 (centres 0.5 and 1.5 off the middle) cross the circle at x + 0.5 =
+    // 32 ± √(8.836² − 1.5²) = 32 ± 8.71 at least and 32 ± 8.822 at most: pixel centres 22.5
+    // and 41.5 miss, 23.5 and 40.5 hit. So pixels 22 and 23 differ in what they hit, as do
+    // 40 and 41: all four are refined, and 21 and 24 (whose neighbours agree) are not.
+    EXPECT_EQ(r.samples.at(22, 32)[0], 16.0f);
+    EXPECT_EQ(r.samples.at(23, 32)[0], 16.0f);
+    EXPECT_EQ(r.samples.at(40, 32)[0], 16.0f);
+    EXPECT_EQ(r.samples.at(41, 32)[0], 16.0f);
+    EXPECT_EQ(r.samples.at(21, 32)[0], 1.0f);
+    EXPECT_EQ(r.samples.at(24, 32)[0], 1.0f);
+    EXPECT_EQ(r.samples.at(39, 32)[0], 1.0f);
+    EXPECT_EQ(r.samples.at(42, 32)[0], 1.0f);
+    // An edge pixel mixes sphere (0.8, 0.4, 0.2) and background (0): strictly between.
+    EXPECT_GT(r.image.at(23, 32)[0], 0.0f);
+    EXPECT_LT(r.image.at(23, 32)[0], 0.8f);
+    EXPECT_EQ(r.image.at(32, 32)[0], 0.8f);
+    // The stats count the first pass (one ray a pixel) and 16 more at each refined pixel
+    // (4×4 strata: none of them at the pixel's centre, where the first sample was).
+    int refined = 0;
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) refined += r.samples.at(x, y)[0] > 1.0f;
+    EXPECT_EQ(stats.refinedPixels, static_cast<std::uint64_t>(refined));
+    EXPECT_EQ(stats.primaryRays, 64u * 64u + 16u * static_cast<std::uint64_t>(refined));
+}
+
+TEST(AdaptiveSampling, ADifferentHitRefinesWhereTheColourIsTheSame) {
+    // Two spheres side by side of one colour, of one material or of two: colour alone would
+    // refine only the outer silhouette; the objects differ, so where they meet is refined.
+    std::string one = kFlatSphere;
+    one.replace(one.find("  - {type: sphere"), std::string::npos,
+                "  - {type: sphere, center: [-1, 0, 0], radius: 1, material: a}\n"
+                "  - {type: sphere, center: [1, 0, 0], radius: 1, material: MAT}\n"
+                "output: {width: 64, height: 64, samples: 4, adaptive: true}\n");
+    std::string same = one;
+    same.replace(same.find("MAT"), 3, "a");
+    std::string other = one;
+    other.replace(other.find("MAT"), 3, "b");
+    const Rendered a = renderWithSamples(Scene(loadSceneString(same, "same.yaml")), {});
+    const Rendered b = renderWithSamples(Scene(loadSceneString(other, "other.yaml")), {});
+    // The spheres touch at the origin, seen at the image centre (between pixels 31 and 32,
+    // whose centres 31.5 and 32.5 see the left and the right sphere). Within one sphere, a
+    // pixel away from every silhouette (22: the left sphere's centre is at 32 − 0.1/0.36397·32
+    // ≈ 23.2) is flat.
+    for (const Rendered* r : {&a, &b}) {
+        EXPECT_EQ(r->samples.at(31, 32)[0], 4.0f);
+        EXPECT_EQ(r->samples.at(32, 32)[0], 4.0f);
+        EXPECT_EQ(r->image.at(31, 32)[0], r->image.at(32, 32)[0]);
+    }
+    EXPECT_EQ(a.samples.at(22, 32)[0], 1.0f);
+    EXPECT_EQ(b.samples.at(22, 32)[0], 1.0f);
+}
+
+TEST(AdaptiveSampling, ThresholdDecidesColourEdges) {
+    // The shaded grid: with the largest threshold only what the pixels hit refines (the
+    // silhouettes); with 0 every change of code does (the shading gradients too).
+    const auto refinedAt = [](int threshold) {
+        const Rendered r = renderWithSamples(
+            adaptiveGrid({"output.adaptive_threshold=" + std::to_string(threshold)}), {});
+        return std::count_if(r.samples.pixels.begin(), r.samples.pixels.end(),
+                             [](float v) { return v > 1.0f; });
+    };
+    const auto strict = refinedAt(0);
+    const auto normal = refinedAt(4);
+    const auto loose = refinedAt(255);
+    EXPECT_GT(strict, normal);
+    EXPECT_GT(normal, loose);
+    EXPECT_GT(loose, 0);
+}
+
+TEST(AdaptiveSampling, UniformSamplesAovIsTheSampleCount) {
+    const Rendered r =
+        renderWithSamples(adaptiveGrid({"output.adaptive=false", "output.samples=9"}), {});
+    EXPECT_TRUE(std::all_of(r.samples.pixels.begin(), r.samples.pixels.end(),
+                            [](float v) { return v == 9.0f; }));
+}
+
+}  // namespace
+}  // namespace illum
