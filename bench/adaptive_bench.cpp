@@ -5,6 +5,8 @@
 // (output.adaptive at its defaults); medians of interleaved rounds, 2 threads.
 //
 //   adaptive_bench SOURCE_DIR [ROUNDS] [S1|refraction|obj ...]
+//   adaptive_bench SOURCE_DIR --profile ROUNDS SCENE CONFIG   (renders one of the samplings
+//       ROUNDS times and nothing else, for a profiler; CONFIG 0-3 in the table's order)
 
 #include <algorithm>
 #include <chrono>
@@ -73,6 +75,14 @@ int main(int argc, char** argv) {
         return 2;
     }
     const std::string root = argv[1];
+    if (argc == 6 && std::string(argv[2]) == "--profile") {
+        const illum::Scene scene(load(root, argv[4], configs().at(std::stoul(argv[5])).overrides));
+        illum::RenderOptions options;
+        options.threads = 2;
+        illum::Image image;
+        for (int i = 0; i < std::atoi(argv[3]); ++i) illum::renderInto(scene, image, options);
+        return 0;
+    }
     const int rounds = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
     std::vector<std::string> scenes;
     for (int i = 3; i < argc; ++i) scenes.emplace_back(argv[i]);

@@ -2,11 +2,14 @@
 #include "illum/render/renderer.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <mutex>
+#include <optional>
 
 #include <fmt/format.h>
 #include <tbb/blocked_range.h>
@@ -29,6 +32,8 @@ constexpr int kBlock = 4;  // a packet covers kBlock × kBlock pixels
 constexpr int kLanes = kBlock * kBlock;
 // aovChannel's answer for the samples AOV, which is no channel of the packets.
 constexpr int kSamplesChannel = -2;
+// Adaptive sampling with tiles handed out: the pixels of a tile and one block around it.
+constexpr int kOwn = (kTile + 2 * kBlock) * (kTile + 2 * kBlock);
 
 }  // namespace
 
@@ -101,32 +106,115 @@ std::uint32_t hitIdentity(const detail::SceneData& data, const RTCRayHit16& pack
            static_cast<std::uint32_t>(material);
 }
 
-// A colour as 8-bit sRGB codes, R | G << 8 | B << 16: what adaptive sampling compares.
-std::uint32_t packSrgb8(float r, float g, float b) {
-    return static_cast<std::uint32_t>(toByte(r, Encoding::srgb)) |
-           static_cast<std::uint32_t>(toByte(g, Encoding::srgb)) << 8 |
-           static_cast<std::uint32_t>(toByte(b, Encoding::srgb)) << 16;
-}
+// Adaptive sampling's first pass over a region of the image, in byte planes: each pixel's
+// colour in 8-bit sRGB codes (planes 0-2) and the four bytes of what it hit (hitIdentity,
+// planes 3-6). The whole image's is stored tile after tile (`tilesX` of them a row), each
+// tile's kTile × kTile pixels row-major, so that a tile's writes stay in its few cache
+// lines; a tile's own region (tilesX 0) row-major from (x0, y0), `stride` pixels a row.
+// Either way the kTile pixels of a tile's row are contiguous.
+constexpr int kColorPlanes = 3;
+constexpr int kPlanes = kColorPlanes + 4;
 
-// Whether two packed colours differ by more than `threshold` codes in some channel.
-bool srgb8Differs(std::uint32_t a, std::uint32_t b, int threshold) {
-    for (int shift = 0; shift < 24; shift += 8) {
-        const int d = static_cast<int>((a >> shift) & 255u) - static_cast<int>((b >> shift) & 255u);
-        if (d > threshold || -d > threshold) return true;
-    }
-    return false;
-}
-
-// Adaptive sampling's first pass over a region of the image: each pixel's colour in 8-bit
-// sRGB and what it hit, row-major from (x0, y0) with `stride` pixels a row.
 struct FirstPassView {
-    std::uint32_t* rgb = nullptr;
-    std::uint32_t* id = nullptr;
+    std::uint8_t* plane[kPlanes] = {};
+    int tilesX = 0;
     int x0 = 0, y0 = 0, stride = 0;
     std::size_t at(int x, int y) const {
+        if (tilesX > 0) {
+            const auto tile =
+                static_cast<std::size_t>(y / kTile) * static_cast<std::size_t>(tilesX) +
+                static_cast<std::size_t>(x / kTile);
+            return tile * (kTile * kTile) +
+                   static_cast<std::size_t>((y % kTile) * kTile + x % kTile);
+        }
         return static_cast<std::size_t>(y - y0) * static_cast<std::size_t>(stride) +
                static_cast<std::size_t>(x - x0);
     }
+    void set(int x, int y, const std::uint8_t* color, std::uint32_t hit) const {
+        const std::size_t i = at(x, y);
+        for (int c = 0; c < kColorPlanes; ++c) plane[c][i] = color[c];
+        for (int b = 0; b < 4; ++b)
+            plane[kColorPlanes + b][i] = static_cast<std::uint8_t>(hit >> (8 * b));
+    }
+};
+
+// 8-bit sRGB codes for adaptive sampling's comparison, from a table of 4096 steps of the
+// linear value: within one code of toByte's (the steps are 0.8 codes at the steepest, near
+// black), and no search.
+class SrgbCodes {
+  public:
+    SrgbCodes() {
+        for (int i = 0; i <= kSteps; ++i)
+            table_[static_cast<std::size_t>(i)] =
+                toByte(static_cast<float>((i + 0.5) / kSteps), Encoding::srgb);
+    }
+    std::uint8_t of(float linear) const {
+        // NaN and negatives → 0, as toByte; 1 and above → the last entry (255).
+        const float scaled = linear * static_cast<float>(kSteps);
+        const int i = scaled > 0.0f ? static_cast<int>(std::min(scaled, float{kSteps})) : 0;
+        return table_[static_cast<std::size_t>(i)];
+    }
+
+  private:
+    static constexpr int kSteps = 4096;
+    std::array<std::uint8_t, kSteps + 1> table_{};
+};
+
+// A row of a tile, 16 bytes, in GCC's portable vector extension (SSE2 or NEON).
+static_assert(kTile == 16);
+using TileRow = std::uint8_t __attribute__((vector_size(16)));
+
+TileRow loadRow(const std::uint8_t* p) {
+    TileRow v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+
+// The whole image's first pass, kept from one render to the next (a viewer or a benchmark
+// renders frame after frame): fresh pages for a large image cost as much as the comparisons.
+// One buffer of at most kKeptWords is kept; concurrent renders take their own.
+class FirstPassMemory {
+  public:
+    /// For `pixels`, the image's tiles' pixels (whole tiles).
+    explicit FirstPassMemory(std::size_t pixels) : words_((kPlanes * pixels + 3) / 4) {
+        {
+            const std::lock_guard lock(mutex_);
+            if (keptWords_ >= words_) {
+                buffer_ = std::move(kept_);
+                words_ = keptWords_;
+                keptWords_ = 0;
+            }
+        }
+        // Not zeroed: the first pass writes every pixel before the second reads it.
+        if (!buffer_) buffer_.reset(new std::uint32_t[words_]);
+    }
+    ~FirstPassMemory() {
+        if (words_ > kKeptWords) return;
+        const std::lock_guard lock(mutex_);
+        if (words_ > keptWords_) {
+            kept_ = std::move(buffer_);
+            keptWords_ = words_;
+        }
+    }
+    FirstPassMemory(const FirstPassMemory&) = delete;
+    FirstPassMemory& operator=(const FirstPassMemory&) = delete;
+
+    /// A view of the whole image, `tilesX` tiles wide.
+    FirstPassView view(int tilesX, std::size_t pixels) const {
+        FirstPassView v;
+        auto* bytes = reinterpret_cast<std::uint8_t*>(buffer_.get());
+        for (int c = 0; c < kPlanes; ++c) v.plane[c] = bytes + static_cast<std::size_t>(c) * pixels;
+        v.tilesX = tilesX;
+        return v;
+    }
+
+  private:
+    static constexpr std::size_t kKeptWords = std::size_t{1} << 24;  // 64 MiB: 8K images
+    std::size_t words_;
+    std::unique_ptr<std::uint32_t[]> buffer_;
+    static inline std::mutex mutex_;
+    static inline std::unique_ptr<std::uint32_t[]> kept_;
+    static inline std::size_t keptWords_ = 0;
 };
 
 }  // namespace
@@ -204,17 +292,20 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     const auto covered = [&](int bx, int by) {
         return coverage[static_cast<std::size_t>(by / kBlock) * blocksX + bx / kBlock] != 0;
     };
-    const std::uint32_t missRgb = packSrgb8(static_cast<float>(miss.r),
-                                            static_cast<float>(miss.g), static_cast<float>(miss.b));
+    static const SrgbCodes codes;
+    // The first pass's codes of the pixels of blocks that see only the background.
+    const std::uint8_t missRgb[3] = {codes.of(static_cast<float>(miss.r)),
+                                     codes.of(static_cast<float>(miss.g)),
+                                     codes.of(static_cast<float>(miss.b))};
 
     // The first pass of adaptive sampling, for the whole image (tiles from elsewhere keep
     // their own, of the tile and the blocks around it).
-    std::vector<std::uint32_t> firstRgb, firstId;
+    std::optional<FirstPassMemory> firstMemory;
     FirstPassView whole;
     if (adaptive && !options.nextTile) {
-        firstRgb.resize(static_cast<std::size_t>(width) * height);
-        firstId.resize(firstRgb.size());
-        whole = {firstRgb.data(), firstId.data(), 0, 0, width};
+        const std::size_t pixels = static_cast<std::size_t>(tileCount) * kTile * kTile;
+        firstMemory.emplace(pixels);
+        whole = firstMemory->view((width + kTile - 1) / kTile, pixels);
     }
 
     // A thread's state for one tile: the packet, the sums of its lanes and the refined pixels'.
@@ -233,8 +324,11 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         int refined[kTile * kTile];
         float refinedSum[PacketOutput::kCount][kTile * kTile];
         // Tiles from elsewhere: the first pass of the tile and one block around it.
-        std::uint32_t ownRgb[(kTile + 2 * kBlock) * (kTile + 2 * kBlock)];
-        std::uint32_t ownId[(kTile + 2 * kBlock) * (kTile + 2 * kBlock)];
+        std::uint8_t own[kPlanes][kOwn];
+        // The second pass's neighbourhoods: the first pass of the tile and one pixel around
+        // it (clamped to the image), and which pixels differ from a neighbour.
+        std::uint8_t pad[kPlanes][kTile + 2][kTile + 2];
+        TileRow differs[kTile];
     };
     const auto initWork = [&](TileWork& w) {
         rtcInitIntersectContext(&w.ictx);
@@ -249,7 +343,8 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     const auto writePixel = [&](int x, int y, const float* values, int stride, int index,
                                 float scale, int count) {
         float* p = image.at(x, y);
-        for (int c = 0; c < 3; ++c) p[c] = values[(PacketOutput::kColor + c) * stride + index] * scale;
+        for (int c = 0; c < 3; ++c)
+            p[c] = values[(PacketOutput::kColor + c) * stride + index] * scale;
         if (!aovs) return;
         for (std::size_t a = 0; a < options.aovs.size(); ++a) {
             bool scalar = false;
@@ -259,8 +354,9 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                 if (channel == kSamplesChannel)
                     q[c] = static_cast<float>(count);
                 else
-                    q[c] = channel < 0 ? 0.0f
-                                       : values[(channel + (scalar ? 0 : c)) * stride + index] * scale;
+                    q[c] = channel < 0
+                               ? 0.0f
+                               : values[(channel + (scalar ? 0 : c)) * stride + index] * scale;
             }
         }
     };
@@ -295,7 +391,8 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                 }
                 tracePacket(w);
                 for (int c = 0; c < channels; ++c)
-                    for (int lane = 0; lane < kLanes; ++lane) w.sum[c][lane] += w.out.value[c][lane];
+                    for (int lane = 0; lane < kLanes; ++lane)
+                        w.sum[c][lane] += w.out.value[c][lane];
             }
         }
     };
@@ -355,8 +452,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                 if (!covered(bx, by)) {
                     for (int y = by; y < std::min(by + kBlock, height); ++y) {
                         for (int x = bx; x < std::min(bx + kBlock, width); ++x) {
-                            view.rgb[view.at(x, y)] = missRgb;
-                            view.id[view.at(x, y)] = 0;
+                            view.set(x, y, missRgb, 0);
                             if (inside(x, y))
                                 writePixel(x, y, &w.missed.value[0][0], kLanes, 0, 1.0f, 1);
                         }
@@ -364,15 +460,21 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                     continue;
                 }
                 traceBlock(w, bx, by, width, height, 1);
+                // One primitive hit by every lane (inside an object) is one identity.
+                bool one = true;
+                for (int lane = 1; lane < kLanes && one; ++lane)
+                    one = w.packet.hit.geomID[lane] == w.packet.hit.geomID[0] &&
+                          w.packet.hit.primID[lane] == w.packet.hit.primID[0] &&
+                          w.packet.hit.instID[0][lane] == w.packet.hit.instID[0][0];
+                const std::uint32_t first = hitIdentity(data, w.packet, 0);
                 for (int lane = 0; lane < kLanes; ++lane) {
                     if (!w.valid[lane]) continue;
                     const int x = bx + lane % kBlock;
                     const int y = by + lane / kBlock;
-                    view.rgb[view.at(x, y)] =
-                        packSrgb8(w.sum[PacketOutput::kColor][lane],
-                                  w.sum[PacketOutput::kColor + 1][lane],
-                                  w.sum[PacketOutput::kColor + 2][lane]);
-                    view.id[view.at(x, y)] = hitIdentity(data, w.packet, lane);
+                    const std::uint8_t color[3] = {codes.of(w.sum[PacketOutput::kColor][lane]),
+                                                   codes.of(w.sum[PacketOutput::kColor + 1][lane]),
+                                                   codes.of(w.sum[PacketOutput::kColor + 2][lane])};
+                    view.set(x, y, color, one ? first : hitIdentity(data, w.packet, lane));
                     if (inside(x, y)) writePixel(x, y, &w.sum[0][0], kLanes, lane, 1.0f, 1);
                 }
             }
@@ -383,25 +485,56 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     // (in `view`, which holds the tile and the pixels around it) get refineSide² samples.
     const auto refineTile = [&](TileWork& w, const FirstPassView& view, int tile) {
         const RenderTile r = renderTileRect(width, height, tile);
+        bool any = false;
+        for (int by = r.y0; by < r.y1 && !any; by += kBlock)
+            for (int bx = r.x0; bx < r.x1 && !any; bx += kBlock) any = covered(bx, by);
+        // Where no object's bounds reach, every sample is the background: nothing to refine.
+        if (!any) return;
+        // The neighbourhoods, padded: pixel (x, y) of the tile is pad[y − y0 + 1][x − x0 + 1];
+        // beyond the image a pixel is its own neighbour (no difference).
+        const bool full = r.x0 + kTile <= width;
+        for (int py = 0; py < kTile + 2; ++py) {
+            const int y = std::clamp(r.y0 - 1 + py, 0, height - 1);
+            const auto copy = [&](int px, int x) {
+                const std::size_t i = view.at(std::clamp(x, 0, width - 1), y);
+                for (int c = 0; c < kPlanes; ++c) w.pad[c][py][px] = view.plane[c][i];
+            };
+            copy(0, r.x0 - 1);
+            copy(kTile + 1, r.x0 + kTile);
+            if (full) {  // the row's kTile pixels are contiguous
+                const std::size_t i = view.at(r.x0, y);
+                for (int c = 0; c < kPlanes; ++c)
+                    std::memcpy(&w.pad[c][py][1], view.plane[c] + i, kTile);
+            } else {
+                for (int px = 1; px <= kTile; ++px) copy(px, r.x0 - 1 + px);
+            }
+        }
+        // A pixel differs where one of its 8 neighbours hit another object or material, or
+        // is more than `threshold` codes away in a channel (rows of 16, which vectorise).
+        const TileRow limit = TileRow{} + static_cast<std::uint8_t>(threshold);
+        for (int ty = 0; ty < kTile; ++ty) {
+            TileRow flag{};
+            for (int dy = -1; dy <= 1; ++dy) {
+                for (int dx = -1; dx <= 1; ++dx) {
+                    if (dx == 0 && dy == 0) continue;
+                    for (int c = 0; c < kPlanes; ++c) {
+                        const TileRow a = loadRow(&w.pad[c][ty + 1][1]);
+                        const TileRow b = loadRow(&w.pad[c][ty + 1 + dy][1 + dx]);
+                        // Lanes of a comparison are 0 or all ones.
+                        if (c < kColorPlanes)
+                            flag |= reinterpret_cast<TileRow>((a > b ? a - b : b - a) > limit);
+                        else
+                            flag |= reinterpret_cast<TileRow>(a != b);
+                    }
+                }
+            }
+            w.differs[ty] = flag;
+        }
         int count = 0;
         for (int y = r.y0; y < r.y1; ++y) {
             for (int x = r.x0; x < r.x1; ++x) {
-                // Where no object's bounds reach, every sample is the background.
-                if (!covered(x - x % kBlock, y - y % kBlock)) continue;
-                const std::uint32_t rgb = view.rgb[view.at(x, y)];
-                const std::uint32_t id = view.id[view.at(x, y)];
-                bool differs = false;
-                for (int ny = std::max(y - 1, 0); ny <= std::min(y + 1, height - 1) && !differs;
-                     ++ny) {
-                    for (int nx = std::max(x - 1, 0); nx <= std::min(x + 1, width - 1); ++nx) {
-                        const std::size_t n = view.at(nx, ny);
-                        if (view.id[n] != id || srgb8Differs(view.rgb[n], rgb, threshold)) {
-                            differs = true;
-                            break;
-                        }
-                    }
-                }
-                if (differs) w.refined[count++] = (y - r.y0) * kTile + (x - r.x0);
+                if (w.differs[y - r.y0][x - r.x0] != 0 && covered(x - x % kBlock, y - y % kBlock))
+                    w.refined[count++] = (y - r.y0) * kTile + (x - r.x0);
             }
         }
         if (count == 0) return;
@@ -502,7 +635,11 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         const int by0 = std::max(r.y0 - kBlock, 0);
         const int bx1 = std::min(r.x1 + kBlock, width);
         const int by1 = std::min(r.y1 + kBlock, height);
-        const FirstPassView own{w.ownRgb, w.ownId, bx0, by0, kTile + 2 * kBlock};
+        FirstPassView own;
+        for (int c = 0; c < kPlanes; ++c) own.plane[c] = w.own[c];
+        own.x0 = bx0;
+        own.y0 = by0;
+        own.stride = kTile + 2 * kBlock;
         firstPass(w, own, bx0, by0, bx1, by1, r);
         tilesDone++;
         refineTile(w, own, tile);
@@ -548,7 +685,8 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         const auto pixels = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height);
         stats->refinedPixels = refinedPixels;
         stats->primaryRays =
-            adaptive ? pixels + refinedPixels * static_cast<std::uint64_t>(refineCount - (keepCentre ? 1 : 0))
+            adaptive ? pixels + refinedPixels *
+                                    static_cast<std::uint64_t>(refineCount - (keepCentre ? 1 : 0))
                      : pixels * static_cast<std::uint64_t>(k * k);
         stats->shadowRays = shadowRaysTraced;
     }
