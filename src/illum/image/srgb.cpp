@@ -88,13 +88,6 @@ std::uint8_t toByte(float value, Encoding encoding) {
     return encodeChannelFast(value, encoding, srgbThresholds(), srgbBuckets());
 }
 
-void toBytes(const float* values, std::size_t count, Encoding encoding, std::uint8_t* out) {
-    const auto& t = srgbThresholds();
-    const auto& buckets = srgbBuckets();
-    for (std::size_t i = 0; i < count; ++i)
-        out[i] = encodeChannelFast(values[i], encoding, t, buckets);
-}
-
 std::vector<std::uint8_t> toRgb8(const Image& image, Encoding encoding) {
     std::vector<std::uint8_t> out(image.pixels.size());
     const auto& t = srgbThresholds();

@@ -33,9 +33,6 @@ const std::array<float, 256>& srgbDecodeTable();
 /// linearly, rounded to the nearest code.
 std::uint8_t toByte(float value, Encoding encoding);
 
-/// toByte of `count` values into `out`.
-void toBytes(const float* values, std::size_t count, Encoding encoding, std::uint8_t* out);
-
 /// 8-bit RGB of the whole image, toByte per channel (in parallel).
 std::vector<std::uint8_t> toRgb8(const Image& image, Encoding encoding);
 

@@ -133,13 +133,13 @@ TEST(AdaptiveSampling, EdgePixelsGetMoreSamplesThanFlatOnes) {
     EXPECT_GT(r.image.at(23, 32)[0], 0.0f);
     EXPECT_LT(r.image.at(23, 32)[0], 0.8f);
     EXPECT_EQ(r.image.at(32, 32)[0], 0.8f);
-    // The stats count the first pass (one ray a pixel) and 16 more at each refined pixel
-    // (4×4 strata: none of them at the pixel's centre, where the first sample was).
+    // The stats count the first pass (one ray a pixel, 64² = 4096) and 16 more at each refined
+    // pixel (4×4 strata: none of them at the pixel's centre, where the first sample was).
     int refined = 0;
     for (int y = 0; y < 64; ++y)
         for (int x = 0; x < 64; ++x) refined += r.samples.at(x, y)[0] > 1.0f;
     EXPECT_EQ(stats.refinedPixels, static_cast<std::uint64_t>(refined));
-    EXPECT_EQ(stats.primaryRays, 64u * 64u + 16u * static_cast<std::uint64_t>(refined));
+    EXPECT_EQ(stats.primaryRays, std::uint64_t{4096} + 16u * static_cast<std::uint64_t>(refined));
 }
 
 TEST(AdaptiveSampling, ADifferentHitRefinesWhereTheColourIsTheSame) {

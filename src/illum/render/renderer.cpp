@@ -124,7 +124,7 @@ struct FirstPassView {
             const auto tile =
                 static_cast<std::size_t>(y / kTile) * static_cast<std::size_t>(tilesX) +
                 static_cast<std::size_t>(x / kTile);
-            return tile * (kTile * kTile) +
+            return tile * static_cast<std::size_t>(kTile) * kTile +
                    static_cast<std::size_t>((y % kTile) * kTile + x % kTile);
         }
         return static_cast<std::size_t>(y - y0) * static_cast<std::size_t>(stride) +
@@ -178,11 +178,12 @@ class FirstPassMemory {
     /// For `pixels`, the image's tiles' pixels (whole tiles).
     explicit FirstPassMemory(std::size_t pixels) : words_((kPlanes * pixels + 3) / 4) {
         {
-            const std::lock_guard lock(mutex_);
-            if (keptWords_ >= words_) {
-                buffer_ = std::move(kept_);
-                words_ = keptWords_;
-                keptWords_ = 0;
+            Kept& k = kept();
+            const std::lock_guard lock(k.mutex);
+            if (k.words >= words_) {
+                buffer_ = std::move(k.buffer);
+                words_ = k.words;
+                k.words = 0;
             }
         }
         // Not zeroed: the first pass writes every pixel before the second reads it.
@@ -190,10 +191,11 @@ class FirstPassMemory {
     }
     ~FirstPassMemory() {
         if (words_ > kKeptWords) return;
-        const std::lock_guard lock(mutex_);
-        if (words_ > keptWords_) {
-            kept_ = std::move(buffer_);
-            keptWords_ = words_;
+        Kept& k = kept();
+        const std::lock_guard lock(k.mutex);
+        if (words_ > k.words) {
+            k.buffer = std::move(buffer_);
+            k.words = words_;
         }
     }
     FirstPassMemory(const FirstPassMemory&) = delete;
@@ -210,11 +212,17 @@ class FirstPassMemory {
 
   private:
     static constexpr std::size_t kKeptWords = std::size_t{1} << 24;  // 64 MiB: 8K images
+    struct Kept {
+        std::mutex mutex;
+        std::unique_ptr<std::uint32_t[]> buffer;
+        std::size_t words = 0;
+    };
+    static Kept& kept() {
+        static Kept k;
+        return k;
+    }
     std::size_t words_;
     std::unique_ptr<std::uint32_t[]> buffer_;
-    static inline std::mutex mutex_;
-    static inline std::unique_ptr<std::uint32_t[]> kept_;
-    static inline std::size_t keptWords_ = 0;
 };
 
 }  // namespace
@@ -582,8 +590,11 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
             pixelOf(i, x, y);
             for (int s = 0; s < refineCount; ++s) {
                 if (keepCentre && s == centre) continue;
-                const double ox = (s % refineSide + 0.5) / refineSide;
-                const double oy = (s / refineSide + 0.5) / refineSide;
+                // Stratum (sx, sy) = (s mod k, ⌊s / k⌋), at its centre.
+                const int sx = s % refineSide;
+                const int sy = s / refineSide;
+                const double ox = (sx + 0.5) / refineSide;
+                const double oy = (sy + 0.5) / refineSide;
                 // One ray, computed as rawRays4 computes a block's (the same floats).
                 const float px[4] = {static_cast<float>(x + ox), 0.0f, 0.0f, 0.0f};
                 float o[3][4], d[3][4];
