@@ -25,15 +25,15 @@ Scene adaptiveGrid(const std::vector<std::string>& extra) {
     return Scene(loadSceneString(defaultSceneText(), "phong-grid.yaml", overrides));
 }
 
-struct Rendered {
+struct AdaptiveRender {
     Image image;
     Image samples;  // the samples AOV
 };
 
-Rendered renderWithSamples(const Scene& scene, RenderOptions options,
-                           RenderStats* stats = nullptr) {
+AdaptiveRender renderWithSamples(const Scene& scene, RenderOptions options,
+                                 RenderStats* stats = nullptr) {
     options.aovs = {Aov::samples};
-    Rendered r;
+    AdaptiveRender r;
     std::vector<Image> aovs;
     renderInto(scene, r.image, options, stats, &aovs);
     r.samples = std::move(aovs.at(0));
@@ -45,11 +45,11 @@ TEST(AdaptiveSampling, SameBitsForAnyThreadCountAndTileOrder) {
         const Scene scene = adaptiveGrid({samples});
         RenderOptions one;
         one.threads = 1;
-        const Rendered a = renderWithSamples(scene, one);
+        const AdaptiveRender a = renderWithSamples(scene, one);
         for (const int threads : {2, 7}) {
             RenderOptions many;
             many.threads = threads;
-            const Rendered b = renderWithSamples(scene, many);
+            const AdaptiveRender b = renderWithSamples(scene, many);
             EXPECT_TRUE(a.image.pixels == b.image.pixels) << samples << ", " << threads;
             EXPECT_TRUE(a.samples.pixels == b.samples.pixels) << samples << ", " << threads;
         }
@@ -59,7 +59,7 @@ TEST(AdaptiveSampling, SameBitsForAnyThreadCountAndTileOrder) {
         handed.threads = 3;
         std::atomic<int> next{renderTileCount(200, 120)};
         handed.nextTile = [&next] { return --next; };
-        const Rendered c = renderWithSamples(scene, handed);
+        const AdaptiveRender c = renderWithSamples(scene, handed);
         EXPECT_TRUE(a.image.pixels == c.image.pixels) << samples;
         EXPECT_TRUE(a.samples.pixels == c.samples.pixels) << samples;
     }
@@ -71,7 +71,7 @@ TEST(AdaptiveSampling, PixelsAreTheFirstSampleOrTheUniformAverage) {
     // sample is the first pass's).
     for (const int samples : {4, 9}) {
         const std::string spp = "output.samples=" + std::to_string(samples);
-        const Rendered adaptive = renderWithSamples(adaptiveGrid({spp}), {});
+        const AdaptiveRender adaptive = renderWithSamples(adaptiveGrid({spp}), {});
         const Image first = render(adaptiveGrid({"output.adaptive=false", "output.samples=1"}));
         const Image uniform = render(adaptiveGrid({"output.adaptive=false", spp}));
         int refined = 0;
@@ -111,7 +111,7 @@ output: {width: 64, height: 64, samples: 16, adaptive: true}
 
 TEST(AdaptiveSampling, EdgePixelsGetMoreSamplesThanFlatOnes) {
     RenderStats stats;
-    const Rendered r =
+    const AdaptiveRender r =
         renderWithSamples(Scene(loadSceneString(kFlatSphere, "flat.yaml")), {}, &stats);
     // Inside the sphere and far outside every neighbour has the same colour and hit: 1 sample.
     EXPECT_EQ(r.samples.at(32, 32)[0], 1.0f);
@@ -154,13 +154,13 @@ TEST(AdaptiveSampling, ADifferentHitRefinesWhereTheColourIsTheSame) {
     same.replace(same.find("MAT"), 3, "a");
     std::string other = one;
     other.replace(other.find("MAT"), 3, "b");
-    const Rendered a = renderWithSamples(Scene(loadSceneString(same, "same.yaml")), {});
-    const Rendered b = renderWithSamples(Scene(loadSceneString(other, "other.yaml")), {});
+    const AdaptiveRender a = renderWithSamples(Scene(loadSceneString(same, "same.yaml")), {});
+    const AdaptiveRender b = renderWithSamples(Scene(loadSceneString(other, "other.yaml")), {});
     // The spheres touch at the origin, seen at the image centre (between pixels 31 and 32,
     // whose centres 31.5 and 32.5 see the left and the right sphere). Within one sphere, a
     // pixel away from every silhouette (22: the left sphere's centre is at 32 − 0.1/0.36397·32
     // ≈ 23.2) is flat.
-    for (const Rendered* r : {&a, &b}) {
+    for (const AdaptiveRender* r : {&a, &b}) {
         EXPECT_EQ(r->samples.at(31, 32)[0], 4.0f);
         EXPECT_EQ(r->samples.at(32, 32)[0], 4.0f);
         EXPECT_EQ(r->image.at(31, 32)[0], r->image.at(32, 32)[0]);
@@ -173,7 +173,7 @@ TEST(AdaptiveSampling, ThresholdDecidesColourEdges) {
     // The shaded grid: with the largest threshold only what the pixels hit refines (the
     // silhouettes); with 0 every change of code does (the shading gradients too).
     const auto refinedAt = [](int threshold) {
-        const Rendered r = renderWithSamples(
+        const AdaptiveRender r = renderWithSamples(
             adaptiveGrid({"output.adaptive_threshold=" + std::to_string(threshold)}), {});
         return std::count_if(r.samples.pixels.begin(), r.samples.pixels.end(),
                              [](float v) { return v > 1.0f; });
@@ -187,7 +187,7 @@ TEST(AdaptiveSampling, ThresholdDecidesColourEdges) {
 }
 
 TEST(AdaptiveSampling, UniformSamplesAovIsTheSampleCount) {
-    const Rendered r =
+    const AdaptiveRender r =
         renderWithSamples(adaptiveGrid({"output.adaptive=false", "output.samples=9"}), {});
     EXPECT_TRUE(std::all_of(r.samples.pixels.begin(), r.samples.pixels.end(),
                             [](float v) { return v == 9.0f; }));
