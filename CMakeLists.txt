@@ -31,6 +31,7 @@ pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp libwebpmux libwebpdemux)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(tinyobjloader REQUIRED)
+find_package(FastFloat REQUIRED)  # header-only: the OBJ reader's numbers
 # Open MPI (Debian's mpi-default-dev) for illum-mpi; without it illum-mpi is not built.
 find_package(MPI COMPONENTS CXX)
 
@@ -53,6 +54,14 @@ target_compile_options(illum_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshado
 if(ILLUM_WERROR)
     target_compile_options(illum_warnings INTERFACE -Werror)
 endif()
+
+# Python runs the message catalogue's generator (cmake/po_catalog.py) and, where pybind11 is
+# installed, is built against by python/: Debian's interpreter, which Debian's pybind11, NumPy
+# and pytest are built for (not one that a version manager puts first on PATH).
+if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 add_subdirectory(src)
 option(ILLUM_BUILD_PYTHON "Build the Python module when Python and pybind11 are found" ON)

@@ -12,7 +12,8 @@ configure_file(illum/io/default_scene.cpp.in ${PROJECT_BINARY_DIR}/generated/def
 # src/illum/NAME, and src/ itself is on no layer's include path. So an include of a higher
 # layer (or of one not linked) does not build.
 set(ILLUM_PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp fmt::fmt embree TBB::tbb
-    PkgConfig::SPNG PkgConfig::WEBP PkgConfig::STB OpenEXR::OpenEXR tinyobjloader::tinyobjloader)
+    PkgConfig::SPNG PkgConfig::WEBP PkgConfig::STB OpenEXR::OpenEXR tinyobjloader::tinyobjloader
+    $<BUILD_INTERFACE:FastFloat::fast_float>)
 set(ILLUM_LAYERS)
 function(illum_layer name)
     cmake_parse_arguments(L "" "" "SOURCES;LINKS" ${ARGN})
@@ -34,13 +35,48 @@ function(illum_layer name)
     endif()
 endfunction()
 
+# The message catalogue (illum/i18n/catalog.h): po/pt.po, checked by msgfmt and compiled at
+# build time into a C++ table and the page's messages.json (embedded with web/ below).
+find_program(ILLUM_MSGFMT msgfmt REQUIRED)
+set(ILLUM_PO_FILE ${PROJECT_SOURCE_DIR}/po/pt.po)
+set(ILLUM_MESSAGES_CPP ${PROJECT_BINARY_DIR}/generated/i18n_messages.cpp)
+set(ILLUM_MESSAGES_JSON ${PROJECT_BINARY_DIR}/generated/web/messages.json)
+add_custom_command(OUTPUT ${ILLUM_MESSAGES_CPP} ${ILLUM_MESSAGES_JSON}
+    COMMAND ${ILLUM_MSGFMT} --check -o /dev/null ${ILLUM_PO_FILE}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/generated/web
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/cmake/po_catalog.py ${ILLUM_PO_FILE}
+            ${ILLUM_MESSAGES_CPP} ${ILLUM_MESSAGES_JSON}
+    DEPENDS ${ILLUM_PO_FILE} ${PROJECT_SOURCE_DIR}/cmake/po_catalog.py
+    COMMENT "Compiling the message catalogue (po/pt.po)" VERBATIM)
+
+# The wider float lanes (math/isa.h), each in files of their own built for their instruction
+# set: the rest of the library stays x86-64 baseline (no -march), and these are called only
+# where the CPU has them, as Embree does. Kept out of unity batches, whose files share flags.
+set(ILLUM_ISA_FLAGS_avx2 -mavx2 -mfma)
+set(ILLUM_ISA_FLAGS_avx512 -mavx2 -mfma -mavx512f -mavx512dq -mavx512bw -mavx512vl)
+# Their entry points are flattened (render/shade_lanes.h says why), which GCC does only when
+# it optimises: these files are optimised in every configuration, Debug too.
+set(ILLUM_ISA_OPTIMISE $<$<NOT:$<CONFIG:Release,RelWithDebInfo,MinSizeRel>>:-O2>)
+foreach(isa avx2 avx512)
+    list(APPEND ILLUM_ISA_FLAGS_${isa} ${ILLUM_ISA_OPTIMISE})
+    set(ILLUM_ISA_SOURCES_${isa}
+        illum/scene/sphere_lanes_${isa}.cpp
+        illum/render/shade_lanes_${isa}.cpp)
+    set_source_files_properties(${ILLUM_ISA_SOURCES_${isa}} PROPERTIES
+        COMPILE_OPTIONS "${ILLUM_ISA_FLAGS_${isa}}" SKIP_UNITY_BUILD_INCLUSION ON)
+endforeach()
+
 # Bottom to top; LINKS names the layers each one uses.
 illum_layer(util SOURCES
     illum/util/error.cpp
     illum/util/atomic_file.cpp
     illum/util/file_text.cpp)
 target_include_directories(illum_layer_util PUBLIC ${PROJECT_BINARY_DIR}/generated)
-illum_layer(math LINKS illum_layer_util)
+illum_layer(i18n LINKS illum_layer_util SOURCES
+    illum/i18n/catalog.cpp
+    ${ILLUM_MESSAGES_CPP})
+illum_layer(math LINKS illum_layer_util SOURCES
+    illum/math/isa.cpp)
 illum_layer(shading LINKS illum_layer_math illum_layer_util SOURCES
     illum/shading/terms.cpp
     illum/shading/optics.cpp
@@ -54,6 +90,8 @@ illum_layer(scene LINKS illum_layer_shading illum_layer_image SOURCES
     illum/scene/camera.cpp
     illum/scene/scene.cpp
     illum/scene/analytic_shapes.cpp
+    illum/scene/sphere_lanes_avx2.cpp
+    illum/scene/sphere_lanes_avx512.cpp
     illum/scene/mesh.cpp
     illum/scene/texture.cpp)
 include(illum/io/sources.cmake)
@@ -61,11 +99,15 @@ illum_layer(io LINKS illum_layer_scene SOURCES ${ILLUM_IO_SOURCES}
     ${PROJECT_BINARY_DIR}/generated/default_scene.cpp)
 include(illum/render/sources.cmake)
 illum_layer(render LINKS illum_layer_scene SOURCES ${ILLUM_RENDER_SOURCES})
-illum_layer(output LINKS illum_layer_render SOURCES
+illum_layer(output LINKS illum_layer_render illum_layer_i18n SOURCES
     illum/output/image_io.cpp
     illum/output/breakdown_json.cpp
     illum/output/explain_format.cpp
     illum/output/svg_plot.cpp
+    illum/output/text.cpp
+    illum/output/drawing.cpp
+    illum/output/figure_words.cpp
+    illum/output/exercise_figure.cpp
     illum/output/video_writer.cpp)
 illum_layer(api LINKS illum_layer_io illum_layer_output SOURCES
     illum/api/document.cpp)
@@ -106,7 +148,8 @@ target_link_libraries(illum_internal INTERFACE illum illum_options ${ILLUM_PRIVA
 # Kept out of libillum so that the library does not depend on cpp-httplib.
 set(ILLUM_WEB_FILES ${PROJECT_SOURCE_DIR}/web/index.html ${PROJECT_SOURCE_DIR}/web/app.js
     ${PROJECT_SOURCE_DIR}/web/widgets.js ${PROJECT_SOURCE_DIR}/web/camera.js
-    ${PROJECT_SOURCE_DIR}/web/timeline.js ${PROJECT_SOURCE_DIR}/web/style.css)
+    ${PROJECT_SOURCE_DIR}/web/timeline.js ${PROJECT_SOURCE_DIR}/web/style.css
+    ${PROJECT_SOURCE_DIR}/web/i18n.js ${ILLUM_MESSAGES_JSON})
 add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/generated/web_assets.cpp
     COMMAND ${CMAKE_COMMAND} -DOUTPUT=${PROJECT_BINARY_DIR}/generated/web_assets.cpp
             "-DFILES=${ILLUM_WEB_FILES}" -P ${PROJECT_SOURCE_DIR}/cmake/embed_web.cmake
@@ -126,6 +169,7 @@ add_library(illum_app STATIC
     illum/app/flag_values.cpp
     illum/app/render_command.cpp
     illum/app/explain_command.cpp
+    illum/app/grid_command.cpp
     illum/app/scene_loading.cpp
     illum/app/render_parts.cpp
     illum/app/render_frames.cpp

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // `illum render` end to end: outputs, exit codes, and that nothing is written on errors.
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -74,8 +75,11 @@ TEST(RenderCli, DefaultOutputNameIsTheSceneName) {
 TEST(RenderCli, EveryLectureSceneRenders) {
     for (const char* name :
          {"phong-grid", "ambient-only", "diffuse-only", "ambient-diffuse", "attenuation",
-          "attenuation-faces", "phong-vs-blinn", "rgb", "depth-cue"}) {
-        const std::string out = cliTemp(std::string(name) + ".png");
+          "attenuation-faces", "phong-vs-blinn", "rgb", "depth-cue", "phong-grid/sphere",
+          "near-far-light", "atmosphere", "specular-weight", "flat-faces"}) {
+        std::string file = name;
+        std::replace(file.begin(), file.end(), '/', '-');
+        const std::string out = cliTemp(file + ".png");
         const auto r = runIllum(std::string("render ") + ILLUM_SOURCE_DIR + "/examples/lecture/" +
                                 name + ".yaml -q --width 64 --height 36 -o " + out);
         EXPECT_EQ(r.exitCode, 0) << name << ": " << r.err;
@@ -169,6 +173,40 @@ TEST(RenderCli, ObjProblemsAreWarningsOrPositionedErrors) {
     r = runIllum("render " + dir + "/none.obj -o " + badOut);
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("cannot open the OBJ file"), std::string::npos) << r.err;
+}
+
+// An OBJ whose size implies more memory than --max-memory is refused before it is read; one
+// being read stops on Ctrl-C (exit 130) with nothing written.
+TEST(RenderCli, ChecksAnObjsMemoryFirstAndStopsItsReadOnCtrlC) {
+    const std::string dir = cliTemp("obj-limits");
+    fs::create_directories(dir);
+    const std::string obj = dir + "/big.obj";
+    {
+        // About 200 MB of vertices and faces: a second or more to read on 2 cores.
+        std::string block;
+        for (int i = 0; i < 20000; ++i)
+            block += fmt::format("v {}.125 {}.25 0.5\nv {}.5 {}.75 1.5\nv 2.5 3.5 {}.5\n", i, i, i,
+                                 i, i);
+        for (int i = 0; i < 20000; ++i)
+            block += fmt::format("f {} {} {}\n", 3 * i + 1, 3 * i + 2, 3 * i + 3);
+        std::ofstream file(obj, std::ios::binary);
+        while (file.tellp() < 200'000'000) file << block;
+    }
+    const std::string out = dir + "/out.png";
+    fs::remove(out);
+    auto r = runIllum("render " + obj + " --max-memory 100 -q -o " + out);
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find(obj + ": error: the file is "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("MiB --max-memory allows"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+    const std::string script =
+        fmt::format("{} render {} -q -o {} & pid=$!; sleep 0.2; kill -INT $pid; wait $pid; echo $?",
+                    ILLUM_CLI_PATH, obj, out);
+    r = testing::runCommand("bash -c '" + script + "'");
+    EXPECT_EQ(r.out, "130\n") << r.err;
+    EXPECT_NE(r.err.find("interrupted: stopped, nothing written"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+    fs::remove_all(dir);
 }
 
 // A render long enough to interrupt (seconds), signalled after it has started: it must stop

@@ -16,6 +16,8 @@
 #include "illum/image/aov.h"
 #include "illum/image/image.h"
 #include "illum/io/animated_scene.h"
+#include "illum/io/load_limits.h"
+#include "illum/output/video_writer.h"
 #include "illum/scene/scene_description.h"
 
 namespace illum::app {
@@ -70,6 +72,11 @@ std::optional<std::vector<Aov>> parseAovFlag(const std::string& list);
 std::optional<int> checkLimits(const SceneDescription& description, const RenderFlags& flags,
                                int aovCount, int frames);
 
+/// The memory limit of `--max-memory` (80 % of the available memory without it), for model
+/// files before they are read, and Ctrl-C's flag, so that a model's read stops on it: set
+/// around loading a scene (with StopSignals living).
+LoadLimits loadLimitsOf(const RenderFlags& flags);
+
 /// "out.png" + "diffuse" + "exr" → "out.diffuse.exr".
 std::string aovPath(const std::string& output, const std::string& name, const std::string& ext);
 
@@ -83,9 +90,27 @@ void writeImageAndAovs(const Image& image, std::vector<Image>& aovImages,
 std::vector<std::string> outputFiles(const std::string& output, const std::vector<Aov>& aovs,
                                      const RenderFlags& flags);
 
-/// Renders the frames of `scene` that the flags name into `output` (a '#' pattern or a
-/// video), as docs/animation.md describes.
+/// What a render writes, decided from the flags and the scene as `illum render` decides it
+/// (illum-mpi's rank 0 too): one image at an instant, or frames (a '#' pattern or a video).
+struct OutputPlan {
+    std::string output;                ///< -o, or the default name
+    bool animation = false;            ///< frames: a '#' pattern or a video
+    std::optional<VideoFormat> video;  ///< a video's format
+    std::vector<int> frames;  ///< animation: the frames to render (--frames, --skip-existing)
+    std::size_t wanted = 0;   ///< animation: the frames --frames names, before --skip-existing
+    int step = 1;             ///< animation: --frames' step (a video's rate is fps / step)
+    double time = 0.0;        ///< one image: the instant (--time, else 0)
+};
+
+/// The plan, or nullopt with `exitCode` set (2 for a flag that does not fit, 3 for a missing
+/// folder) and the message, "`program` render: error: …", printed (into `*message` if given).
+std::optional<OutputPlan> planOutput(const RenderFlags& flags, const AnimatedScene& scene,
+                                     const std::vector<Aov>& aovs, const char* program,
+                                     int& exitCode, std::string* message = nullptr);
+
+/// Renders the frames of `plan` (an animation) into its output, as docs/animation.md
+/// describes.
 int runFrames(const RenderFlags& flags, const AnimatedScene& scene, const std::vector<Aov>& aovs,
-              const std::string& output);
+              const OutputPlan& plan);
 
 }  // namespace illum::app

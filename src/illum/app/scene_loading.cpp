@@ -9,6 +9,8 @@
 #include <fmt/format.h>
 
 #include "illum/app/exit_codes.h"
+#include "illum/app/render_parts.h"
+#include "illum/io/load_limits.h"
 #include "illum/io/obj_scene.h"
 #include "illum/io/scene_yaml.h"
 
@@ -37,6 +39,10 @@ namespace {
 std::vector<std::string> overridesOf(const SceneFlags& flags,
                                      std::vector<std::pair<std::string, std::string>>* flagOf) {
     std::vector<std::string> overrides = flags.overrides;
+    for (const auto& [spec, flag] : flags.flagOverrides) {
+        overrides.push_back(spec);
+        if (flagOf) flagOf->emplace_back("--set " + spec, flag);
+    }
     for (const auto& [flag, key, value] : {std::tuple{"--width", "output.width", flags.width},
                                            {"--height", "output.height", flags.height},
                                            {"--samples", "output.samples", flags.samples}}) {
@@ -64,6 +70,7 @@ void say(const std::string& text, std::string* message) {
 // naming it, any other the file's.
 int reportError(const Error& e, const SceneFlags& flags, const char* command,
                 std::string* message) {
+    if (dynamic_cast<const LoadInterrupted*>(&e)) return stoppedExit("nothing written");
     if (!isOverrideError(e)) {
         say(e.what(), message);
         return kExitBadInput;

@@ -11,10 +11,13 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -42,7 +45,19 @@ namespace {
 
 using namespace illum::app;
 
-enum Tag : int { kRequest = 1, kGrant = 2, kResult = 3, kTiles = 4 };
+enum Tag : int {
+    kRequest = 1,
+    kGrant = 2,
+    kResult = 3,
+    kTiles = 4,
+    kInWindow = 5,
+    kFrame = 6,
+    kFrameData = 7
+};
+
+// How a frame list is shared: tiles of each frame over every rank, or whole frames a rank
+// (`--units`; auto: frames for an animation of at least two frames a rank, else tiles).
+enum class Units { automatic, tiles, frames };
 
 // A chunk of tiles [first, last) of frame `frame`; first < 0: the frame has no more.
 struct Grant {
@@ -108,6 +123,127 @@ MPI_Datatype tileType(FrameImages& images, int first, int last) {
     return type;
 }
 
+// The images' memory that the ranks on rank 0's node share (an MPI-3 shared-memory window
+// allocated by rank 0, the colour then each AOV, each laid out as an Image): such a rank copies
+// each tile it renders into the window and tells rank 0 that a chunk is there, and rank 0 copies
+// it into its own images, so that no tile goes through MPI's messages. The ranks on other nodes
+// send their tiles as messages (tileType). ILLUM_MPI_SHARED=0 turns the window off (the tests
+// compare both paths).
+class NodeWindow {
+  public:
+    NodeWindow(int worldRank) {
+        const char* use = std::getenv("ILLUM_MPI_SHARED");
+        const bool wanted = !(use && std::strcmp(use, "0") == 0);
+        // Every rank takes part in the split; world rank 0 comes first in its node's group.
+        MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, worldRank, MPI_INFO_NULL, &node_);
+        int mine = worldRank == 0 && wanted ? 1 : 0, withRoot = 0;
+        MPI_Allreduce(&mine, &withRoot, 1, MPI_INT, MPI_MAX, node_);
+        int size = 1;
+        MPI_Comm_size(node_, &size);
+        if (!withRoot || size < 2) {
+            MPI_Comm_free(&node_);
+            node_ = MPI_COMM_NULL;
+        }
+    }
+    NodeWindow(const NodeWindow&) = delete;
+    NodeWindow& operator=(const NodeWindow&) = delete;
+    ~NodeWindow() {
+        release();
+        if (node_ != MPI_COMM_NULL) MPI_Comm_free(&node_);
+    }
+
+    /// Whether this rank shares the window with rank 0.
+    bool active() const { return node_ != MPI_COMM_NULL; }
+
+    /// Room for `images` planes of width × height (collective over the node's ranks, which all
+    /// ask for the same size frame after frame; a new size allocates anew).
+    void ensure(int width, int height, std::size_t images) {
+        if (!active()) return;
+        const std::size_t floats = static_cast<std::size_t>(width) * height * 3 * images;
+        if (win_ != MPI_WIN_NULL && floats == floats_ && width == width_) return;
+        release();
+        int nodeRank = 0;
+        MPI_Comm_rank(node_, &nodeRank);
+        const MPI_Aint bytes = nodeRank == 0 ? static_cast<MPI_Aint>(floats * sizeof(float)) : 0;
+        void* mine = nullptr;
+        MPI_Win_allocate_shared(bytes, sizeof(float), MPI_INFO_NULL, node_, &mine, &win_);
+        MPI_Aint size = 0;
+        int unit = 0;
+        MPI_Win_shared_query(win_, 0, &size, &unit, &base_);
+        MPI_Win_lock_all(MPI_MODE_NOCHECK, win_);
+        floats_ = floats;
+        width_ = width;
+        height_ = height;
+    }
+
+    /// Tiles [first, last) between `images` and the window: in (toWindow) or out.
+    void copy(std::vector<Image*>& images, int first, int last, bool toWindow) const {
+        const std::size_t plane = static_cast<std::size_t>(width_) * height_ * 3;
+        for (std::size_t k = 0; k < images.size(); ++k) {
+            float* const window = static_cast<float*>(base_) + k * plane;
+            for (int t = first; t < last; ++t) {
+                const RenderTile r = renderTileRect(width_, height_, t);
+                const std::size_t floats = static_cast<std::size_t>(r.x1 - r.x0) * 3;
+                for (int y = r.y0; y < r.y1; ++y) {
+                    float* shared = window + (static_cast<std::size_t>(y) * width_ + r.x0) * 3;
+                    float* own = images[k]->at(r.x0, y);
+                    if (toWindow) {
+                        std::memcpy(shared, own, floats * sizeof(float));
+                    } else {
+                        std::memcpy(own, shared, floats * sizeof(float));
+                    }
+                }
+            }
+        }
+    }
+
+    /// A memory barrier over the window (after writing, before telling; after hearing, before
+    /// reading).
+    void sync() const { MPI_Win_sync(win_); }
+
+  private:
+    void release() {
+        if (win_ == MPI_WIN_NULL) return;
+        MPI_Win_unlock_all(win_);
+        MPI_Win_free(&win_);
+        base_ = nullptr;
+    }
+
+    MPI_Comm node_ = MPI_COMM_NULL;
+    MPI_Win win_ = MPI_WIN_NULL;
+    void* base_ = nullptr;
+    std::size_t floats_ = 0;
+    int width_ = 0, height_ = 0;
+};
+
+// Rank 0's receiving thread's wait for the next message: MPI_Iprobe, and while nothing comes
+// a sleep backing off from 50 µs to 1 ms, so that waking to poll takes no time from the
+// rendering threads (a request waits at most a millisecond).
+class Poller {
+  public:
+    /// Whether a message is there (its envelope in `status`); false after a sleep.
+    bool next(MPI_Status& status) {
+        int flag = 0;
+        MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
+        if (flag) {
+            idle_ = 50;
+            return true;
+        }
+        std::this_thread::sleep_for(std::chrono::microseconds(idle_));
+        idle_ = std::min(idle_ * 2, 1000);
+        return false;
+    }
+
+  private:
+    int idle_ = 50;  // µs
+};
+
+// A rank's 4-byte request for work, received (its content is the rank, for reading traces).
+void takeRequest(const MPI_Status& status) {
+    int asked = 0;
+    MPI_Recv(&asked, 1, MPI_INT, status.MPI_SOURCE, kRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+}
+
 // The test hook of docs/distributed.md: ILLUM_MPI_TEST_EXIT_RANK=k makes rank k exit in the
 // middle of its first frame, as a crashed or killed rank would.
 bool exitsForTest(int rank) {
@@ -126,34 +262,26 @@ struct Stats {
 // One frame on rank 0: its threads take single tiles from the shared counter; a second
 // thread answers the other ranks' requests with chunks from the same counter and unpacks
 // their results, polling so that it spins no core.
-void renderFrameRoot(const Scene& scene, FrameImages& images, RenderOptions options, int frame,
-                     int ranks, Stats& stats) {
+void renderFrameRoot(const Scene& scene, FrameImages& images, const NodeWindow& window,
+                     RenderOptions options, int frame, int ranks, Stats& stats) {
     const int width = images.image.width, height = images.image.height;
+    std::vector<Image*> planes = images.all();
     const int total = renderTileCount(width, height);
     std::atomic<int> next{0};
     std::atomic<int> completed{0};
     std::atomic<bool> failed{false};
     std::thread comm([&] {
         int toldDone = 0;
-        int idle = 50;  // µs
+        Poller poll;
         while ((completed.load() < total || toldDone < ranks - 1) && !failed.load()) {
-            int flag = 0;
             MPI_Status status;
-            MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
-            if (!flag) {
+            if (!poll.next(status)) {
                 if (cancelRender.load()) return;
-                // Idle: back off from 50 µs to 1 ms, so that waking to poll takes no time from
-                // the rendering threads (a request waits at most a millisecond).
-                std::this_thread::sleep_for(std::chrono::microseconds(idle));
-                idle = std::min(idle * 2, 1000);
                 continue;
             }
-            idle = 50;
             const auto start = std::chrono::steady_clock::now();
             if (status.MPI_TAG == kRequest) {
-                int asked = 0;
-                MPI_Recv(&asked, 1, MPI_INT, status.MPI_SOURCE, kRequest, MPI_COMM_WORLD,
-                         MPI_STATUS_IGNORE);
+                takeRequest(status);
                 Grant g{frame, -1, -1};
                 const int remaining = total - std::min(next.load(), total);
                 const int chunk = std::max(1, remaining / (4 * ranks));
@@ -166,6 +294,14 @@ void renderFrameRoot(const Scene& scene, FrameImages& images, RenderOptions opti
                 }
                 MPI_Send(&g, 3, MPI_INT, status.MPI_SOURCE, kGrant, MPI_COMM_WORLD);
                 ++stats.requests;
+            } else if (status.MPI_TAG == kInWindow) {
+                // A chunk another rank of this node copied into the window.
+                Grant g;
+                MPI_Recv(&g, 3, MPI_INT, status.MPI_SOURCE, kInWindow, MPI_COMM_WORLD,
+                         MPI_STATUS_IGNORE);
+                window.sync();
+                window.copy(planes, g.first, g.last, false);
+                completed += g.last - g.first;
             } else if (status.MPI_TAG == kResult) {
                 // The chunk's header, then its tiles straight into the images.
                 Grant g;
@@ -205,8 +341,9 @@ void renderFrameRoot(const Scene& scene, FrameImages& images, RenderOptions opti
 
 // One frame on another rank: chunks asked from rank 0 as the threads run out, each sent back
 // once all its tiles are rendered. MPI calls are serialised by one lock.
-void renderFrameWorker(const Scene& scene, FrameImages& images, RenderOptions options, int rank,
-                       Stats& stats) {
+void renderFrameWorker(const Scene& scene, FrameImages& images, const NodeWindow& window,
+                       RenderOptions options, int rank, Stats& stats) {
+    std::vector<Image*> planes = images.all();
     std::mutex mutex;
     std::vector<int> queue;                     // tiles granted, not yet taken
     std::map<int, std::pair<int, int>> chunks;  // first → (last, tiles still rendering)
@@ -234,6 +371,8 @@ void renderFrameWorker(const Scene& scene, FrameImages& images, RenderOptions op
     };
     options.tileDone = [&](int tile) {
         if (testExit) std::_Exit(3);
+        // On rank 0's node the tile goes into the window now, by the thread that rendered it.
+        if (window.active()) window.copy(planes, tile, tile + 1, true);
         const std::lock_guard<std::mutex> lock(mutex);
         ++stats.tiles;
         if (!requests.empty()) {
@@ -249,6 +388,11 @@ void renderFrameWorker(const Scene& scene, FrameImages& images, RenderOptions op
         if (--it->second.second > 0) return;
         const Grant g{0, it->first, it->second.first};
         chunks.erase(it);
+        if (window.active()) {
+            window.sync();
+            MPI_Send(&g, 3, MPI_INT, 0, kInWindow, MPI_COMM_WORLD);
+            return;
+        }
         // The header, then the tiles from the image itself, sent without waiting: the thread
         // goes on rendering while rank 0 takes them (the tiles are not written again).
         MPI_Send(&g, 3, MPI_INT, 0, kResult, MPI_COMM_WORLD);
@@ -263,6 +407,175 @@ void renderFrameWorker(const Scene& scene, FrameImages& images, RenderOptions op
     MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
     stats.busy += secondsSince(start);
 }
+
+// Frames as the units of work: rank 0 hands out the indices of the frame list one at a time
+// as ranks ask (its own main thread takes them from the same counter), every rank renders a
+// whole frame with its threads on the scene it builds from its own previous frame, and sends
+// it to rank 0 (a header, then each image as one message). Rank 0 writes the frames in list
+// order as they become complete (a video needs the order), rendering one itself whenever the
+// next to write is not there yet.
+struct FrameUnits {
+    const AnimatedScene& scene;
+    const RenderFlags& flags;
+    const std::vector<double>& times;
+    const std::vector<Aov>& aovs;
+    std::optional<SceneDescription> first;  // frame 0's, read and checked already
+    int rank = 0;
+    int ranks = 1;
+    Stats& stats;
+
+    // The scene of list entry `index` (a message and MPI_Abort on an error: a frame's error is
+    // this rank's alone, and the others must not wait for it).
+    SceneDescription descriptionOf(std::size_t index) {
+        if (index == 0 && first) {
+            SceneDescription d = std::move(*first);
+            first.reset();
+            return d;
+        }
+        int exitCode = kExitOk;
+        std::string message;
+        std::optional<SceneDescription> d =
+            sceneAt(scene, flags.scene, times[index], "render", exitCode, false, &message);
+        if (!d) {
+            fmt::print(stderr, "illum-mpi: rank {}: {}\n", rank, message);
+            MPI_Abort(MPI_COMM_WORLD, exitCode);
+        }
+        return std::move(*d);
+    }
+
+    // Renders list entry `index` into `images`, building on `previous`.
+    void render(std::size_t index, std::optional<Scene>& previous, FrameImages& images) {
+        Scene current(descriptionOf(index), previous ? &*previous : nullptr);
+        const OutputSettings& out = current.description().output;
+        images.allocate(out.width, out.height, aovs.size());
+        RenderOptions options;
+        options.cancel = &cancelRender;
+        options.threads = flags.threads;
+        options.aovs = aovs;
+        const auto start = std::chrono::steady_clock::now();
+        renderInto(current, images.image, options, nullptr, &images.aovs);
+        if (cancelRender.load()) throw Error("interrupted");
+        stats.busy += secondsSince(start);
+        ++stats.tiles;  // frames, in this mode
+        previous = std::move(current);
+    }
+
+    void worker() {
+        std::optional<Scene> previous;
+        FrameImages images;
+        const bool testExit = exitsForTest(rank);
+        for (;;) {
+            int asking = rank;
+            MPI_Send(&asking, 1, MPI_INT, 0, kRequest, MPI_COMM_WORLD);
+            Grant g;
+            MPI_Recv(&g, 3, MPI_INT, 0, kGrant, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+            if (g.frame < 0) return;
+            if (testExit) std::_Exit(3);
+            render(static_cast<std::size_t>(g.frame), previous, images);
+            MPI_Send(&g, 3, MPI_INT, 0, kFrame, MPI_COMM_WORLD);
+            for (Image* img : images.all())
+                MPI_Send(img->pixels.data(), static_cast<int>(img->pixels.size()), MPI_FLOAT, 0,
+                         kFrameData, MPI_COMM_WORLD);
+        }
+    }
+
+    void root(int width, int height, const std::function<void(FrameImages&, std::size_t)>& write) {
+        const int total = static_cast<int>(times.size());
+        std::atomic<int> next{0};
+        std::mutex mutex;
+        std::condition_variable arrived;
+        std::map<int, FrameImages> ready;  // complete, not yet written
+        std::vector<FrameImages> spare;    // written, for reuse
+        std::atomic<bool> stop{false};
+        const auto take = [&] {
+            FrameImages images;
+            if (!spare.empty()) {
+                images = std::move(spare.back());
+                spare.pop_back();
+            }
+            images.allocate(width, height, aovs.size());
+            return images;
+        };
+        std::thread comm([&] {
+            int toldDone = 0, outstanding = 0;
+            Poller poll;
+            while ((toldDone < ranks - 1 || outstanding > 0) && !stop.load()) {
+                MPI_Status status;
+                if (!poll.next(status)) continue;
+                const auto start = std::chrono::steady_clock::now();
+                if (status.MPI_TAG == kRequest) {
+                    takeRequest(status);
+                    Grant g{next.fetch_add(1), 0, 0};
+                    if (g.frame >= total) {
+                        g.frame = -1;
+                        ++toldDone;
+                    } else {
+                        ++outstanding;
+                    }
+                    MPI_Send(&g, 3, MPI_INT, status.MPI_SOURCE, kGrant, MPI_COMM_WORLD);
+                    ++stats.requests;
+                } else if (status.MPI_TAG == kFrame) {
+                    Grant g;
+                    MPI_Recv(&g, 3, MPI_INT, status.MPI_SOURCE, kFrame, MPI_COMM_WORLD,
+                             MPI_STATUS_IGNORE);
+                    FrameImages images;
+                    {
+                        const std::lock_guard<std::mutex> lock(mutex);
+                        images = take();
+                    }
+                    for (Image* img : images.all())
+                        MPI_Recv(img->pixels.data(), static_cast<int>(img->pixels.size()),
+                                 MPI_FLOAT, status.MPI_SOURCE, kFrameData, MPI_COMM_WORLD,
+                                 MPI_STATUS_IGNORE);
+                    {
+                        const std::lock_guard<std::mutex> lock(mutex);
+                        ready.emplace(g.frame, std::move(images));
+                        --outstanding;
+                    }
+                    arrived.notify_one();
+                }
+                stats.schedule += secondsSince(start);
+                ++stats.messages;
+            }
+        });
+        try {
+            std::optional<Scene> previous;
+            for (int written = 0; written < total;) {
+                std::unique_lock<std::mutex> lock(mutex);
+                if (auto it = ready.find(written); it != ready.end()) {
+                    FrameImages images = std::move(it->second);
+                    ready.erase(it);
+                    lock.unlock();
+                    write(images, static_cast<std::size_t>(written));
+                    ++written;
+                    lock.lock();
+                    spare.push_back(std::move(images));
+                    continue;
+                }
+                if (next.load() < total) {
+                    const int index = next.fetch_add(1);
+                    if (index < total) {
+                        FrameImages images = take();
+                        lock.unlock();
+                        render(static_cast<std::size_t>(index), previous, images);
+                        lock.lock();
+                        ready.emplace(index, std::move(images));
+                        continue;
+                    }
+                }
+                // The next frame to write is another rank's: wait for it (a rank that dies
+                // ends the job through mpirun; Ctrl-C raises the flag).
+                arrived.wait_for(lock, std::chrono::milliseconds(50));
+                if (cancelRender.load()) throw Error("interrupted");
+            }
+        } catch (...) {
+            stop = true;
+            comm.join();
+            throw;
+        }
+        comm.join();
+    }
+};
 
 // Every rank's outcome of a step: 0, or the exit code of the first rank that failed, whose
 // message rank 0 prints with its rank.
@@ -293,90 +606,45 @@ int agree(int rank, int ranks, int exitCode, const std::string& message) {
     return code;
 }
 
-int runMpi(const RenderFlags& f, int rank, int ranks) {
+int runMpi(const RenderFlags& f, Units units, int rank, int ranks) {
     std::string message;
     int exitCode = kExitOk;
     const std::optional<std::vector<Aov>> aovs = parseAovFlag(f.aovs);
     if (!aovs) return kExitUsage;  // the same on every rank: each printed nothing else
     SceneFlags sceneFlags = f.scene;
     if (!f.only.empty()) sceneFlags.overrides.push_back("model.terms=[" + f.only + "]");
-    const std::optional<AnimatedScene> scene =
-        loadAnimatedScene(sceneFlags, "render", exitCode, &message);
+    // Ctrl-C (mpirun passes it on) stops a model's read too; its size is checked first.
+    const StopSignals signals;
+    std::optional<AnimatedScene> scene;
+    {
+        const ScopedLoadLimits limits(loadLimitsOf(f));
+        scene = loadAnimatedScene(sceneFlags, "render", exitCode, &message);
+    }
     if (const int code = agree(rank, ranks, exitCode, message)) return code;
 
     // What to write, decided on rank 0 as `illum render` decides it.
-    const std::string output = outputOf(f, *scene);
+    message.clear();
+    exitCode = kExitOk;
+    std::optional<OutputPlan> plan;
+    if (rank == 0) plan = planOutput(f, *scene, *aovs, "illum-mpi", exitCode, &message);
+    if (plan && plan->animation && plan->frames.empty() && !f.quiet)
+        fmt::print(stderr, "illum-mpi: all {} frames are written already -> {}\n", plan->wanted,
+                   plan->output);
+    const std::string output = outputOf(f, *scene);  // the same on every rank
     const bool pattern = isFramePattern(output);
     const std::optional<VideoFormat> video = videoFormatFor(output);
     const AnimationSettings& animation = scene->animation();
     std::vector<int> frames;
     std::vector<double> times;
     int step = 1;
-    message.clear();
-    exitCode = kExitOk;
-    const auto usage = [&](const std::string& text) {
-        message = "illum-mpi render: error: " + text;
-        exitCode = kExitUsage;
-    };
-    if (pattern && !framePatternError(output).empty()) {
-        usage("-o: " + framePatternError(output));
-    } else if (!pattern && !video) {
-        try {
-            imageFormatFor(output);
-        } catch (const Error& e) {
-            usage("-o: " + e.message());
-        }
+    if (plan && plan->animation) {
+        frames = plan->frames;
+        for (const int k : frames) times.push_back(animation.timeOf(k));
+        step = plan->step;
+    } else if (plan) {
+        frames.push_back(0);
+        times.push_back(plan->time);
     }
-    const std::filesystem::path parent = std::filesystem::path(output).parent_path();
-    if (exitCode == kExitOk && !parent.empty() && !std::filesystem::is_directory(parent)) {
-        message = fmt::format("illum-mpi render: error: -o: the folder '{}' does not exist",
-                              parent.string());
-        exitCode = kExitOutput;
-    }
-    if (exitCode == kExitOk) {
-        if (pattern || video) {
-            if (f.scene.time) {
-                usage("--time renders one instant: -o names one image");
-            } else {
-                FrameRange range{0, animation.frameCount() - 1, 1};
-                std::string error;
-                if (!f.frames.empty()) {
-                    const auto parsed = parseFrameRange(f.frames, animation.frameCount(), error);
-                    if (parsed) range = *parsed;
-                }
-                step = range.step;
-                if (video && f.skipExisting)
-                    error = "--skip-existing: for frames (-o f-####.png); a video is written whole";
-                if (video && !aovs->empty()) error = "--aov: for frames, not a video";
-                if (!error.empty()) {
-                    usage(error.rfind("--", 0) == 0 ? error : "--frames: " + error);
-                } else {
-                    for (const int k : range.frames()) {
-                        if (f.skipExisting && pattern) {
-                            bool all = true;
-                            for (const std::string& file :
-                                 outputFiles(framePath(output, k), *aovs, f))
-                                all = all && std::filesystem::exists(file);
-                            if (all) continue;
-                        }
-                        frames.push_back(k);
-                        times.push_back(animation.timeOf(k));
-                    }
-                }
-            }
-        } else if (scene->animated() && !f.scene.time) {
-            usage(
-                fmt::format("-o '{}' is one image, and the scene is animated ({} frames): name "
-                            "frames with '#', a video, or one instant with --time T",
-                            output, animation.frameCount()));
-        } else {
-            frames.push_back(0);
-            times.push_back(f.scene.time.value_or(0.0));
-        }
-    }
-    if (exitCode == kExitOk && !pattern && !video && (!f.frames.empty() || f.skipExisting))
-        usage("--frames and --skip-existing: for frames (-o f-####.png) or a video");
-    if (exitCode == kExitOk && f.quality && !video) usage("--quality: for a video");
     if (const int code = agree(rank, ranks, rank == 0 ? exitCode : kExitOk, message)) return code;
     // Rank 0's list of frames (the files it found written already) for every rank.
     int count = static_cast<int>(frames.size());
@@ -386,15 +654,18 @@ int runMpi(const RenderFlags& f, int rank, int ranks) {
     MPI_Bcast(frames.data(), count, MPI_INT, 0, MPI_COMM_WORLD);
     MPI_Bcast(times.data(), count, MPI_DOUBLE, 0, MPI_COMM_WORLD);
     MPI_Bcast(&step, 1, MPI_INT, 0, MPI_COMM_WORLD);
-    if (count == 0) {
-        if (rank == 0 && !f.quiet)
-            fmt::print(stderr, "illum-mpi: all frames are written already -> {}\n", output);
-        return kExitOk;
-    }
+    if (count == 0) return kExitOk;  // every frame written already (rank 0 said so)
 
-    const StopSignals signals;
+    const bool frameUnits = units == Units::frames ||
+                            (units == Units::automatic && (pattern || video) && count >= 2 * ranks);
+    if (units == Units::frames && !(pattern || video)) {
+        if (rank == 0)
+            fmt::print(stderr, "illum-mpi render: error: --units frames: for frames or a video\n");
+        return kExitUsage;
+    }
     std::unique_ptr<VideoWriter> videoWriter;
     FrameImages images;
+    NodeWindow window(rank);
     std::optional<Scene> previous;
     Stats stats;
     const auto start = std::chrono::steady_clock::now();
@@ -425,16 +696,51 @@ int runMpi(const RenderFlags& f, int rank, int ranks) {
             }
         }
         if (const int code = agree(rank, ranks, exitCode, message)) return code;
+        if (frameUnits) {
+            // Every frame from here, whole frames a rank (i is 0).
+            try {
+                FrameUnits work{*scene, f,     times, *aovs, std::move(description),
+                                rank,   ranks, stats};
+                if (rank == 0) {
+                    const OutputSettings& out = work.first->output;
+                    const Encoding encoding = out.encoding;
+                    work.root(out.width, out.height, [&](FrameImages& done, std::size_t k) {
+                        if (videoWriter) {
+                            videoWriter->addFrame(done.image);
+                        } else {
+                            writeImageAndAovs(done.image, done.aovs, *aovs,
+                                              framePath(output, frames[k]), encoding, f, pattern);
+                        }
+                    });
+                } else {
+                    work.worker();
+                }
+            } catch (const Error& e) {
+                if (cancelRender.load()) {
+                    videoWriter.reset();
+                    const int code =
+                        rank == 0
+                            ? stoppedExit(video ? "nothing written" : "complete frames kept")
+                            : (stopSignal.load() == SIGTERM ? kExitTerminated : kExitInterrupted);
+                    MPI_Abort(MPI_COMM_WORLD, code);
+                }
+                fmt::print(stderr, "illum-mpi: rank {}: {}\n", rank, e.what());
+                MPI_Abort(MPI_COMM_WORLD,
+                          e.location().file == output ? kExitOutput : kExitBadInput);
+            }
+            break;
+        }
         try {
             Scene current(std::move(*description), previous ? &*previous : nullptr);
             const OutputSettings& out = current.description().output;
             images.allocate(out.width, out.height, aovs->size());
+            window.ensure(out.width, out.height, aovs->size() + 1);
             RenderOptions options;
             options.cancel = &cancelRender;
             options.threads = f.threads;
             options.aovs = *aovs;
             if (rank == 0) {
-                renderFrameRoot(current, images, options, frames[i], ranks, stats);
+                renderFrameRoot(current, images, window, options, frames[i], ranks, stats);
                 if (cancelRender.load()) throw Error("interrupted");
                 {
                     if (videoWriter) {
@@ -446,7 +752,7 @@ int runMpi(const RenderFlags& f, int rank, int ranks) {
                     }
                 }
             } else {
-                renderFrameWorker(current, images, options, rank, stats);
+                renderFrameWorker(current, images, window, options, rank, stats);
                 if (cancelRender.load()) throw Error("interrupted");
             }
             previous = std::move(current);
@@ -488,10 +794,10 @@ int runMpi(const RenderFlags& f, int rank, int ranks) {
         fmt::print(
             stderr,
             "illum-mpi: {} frames on {} ranks in {:.2f} s, rendering {:.1f} ms (the busiest "
-            "rank); tiles per rank {}; busiest rank {:.1f}% over the mean; rank 0's scheduling "
+            "rank); {} per rank {}; busiest rank {:.1f}% over the mean; rank 0's scheduling "
             "{:.1f} us a message ({} requests) -> {}\n",
-            frames.size(), ranks, secondsSince(start), most * 1e3, tiles,
-            sum > 0 ? (most / (sum / ranks) - 1.0) * 100.0 : 0.0,
+            frames.size(), ranks, secondsSince(start), most * 1e3, frameUnits ? "frames" : "tiles",
+            tiles, sum > 0 ? (most / (sum / ranks) - 1.0) * 100.0 : 0.0,
             stats.messages ? stats.schedule / static_cast<double>(stats.messages) * 1e6 : 0.0,
             stats.requests, output);
     }
@@ -501,6 +807,9 @@ int runMpi(const RenderFlags& f, int rank, int ranks) {
 }  // namespace
 
 int run(int argc, char** argv) {
+    // Open MPI: the node's shared window (NodeWindow) in memory, not in a file of the session
+    // folder under /tmp, which the kernel would write back to disk during a long render.
+    ::setenv("OMPI_MCA_shmem_mmap_relocate_backing_file", "-1", 0);
     int provided = 0;
     MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
     int rank = 0, ranks = 1;
@@ -517,6 +826,15 @@ int run(int argc, char** argv) {
     app.require_subcommand(1);
     RenderFlags flags;
     CLI::App* render = addRenderCommand(app, flags);
+    Units units = Units::automatic;
+    render
+        ->add_option("--units", units,
+                     "What a rank takes at a time: tiles of each frame, or whole frames "
+                     "(default auto: frames for an animation of at least 2 frames a rank)")
+        ->transform(CLI::CheckedTransformer(
+            std::map<std::string, Units>{
+                {"auto", Units::automatic}, {"tiles", Units::tiles}, {"frames", Units::frames}},
+            CLI::ignore_case));
     int code = kExitOk;
     try {
         app.parse(argc, argv);
@@ -533,7 +851,7 @@ int run(int argc, char** argv) {
         MPI_Finalize();
         return code;
     }
-    if (render->parsed()) code = runMpi(flags, rank, ranks);
+    if (render->parsed()) code = runMpi(flags, units, rank, ranks);
     MPI_Finalize();
     return code;
 }

@@ -368,12 +368,16 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
             }
         }
     };
-    // Traces and shades the packet's lanes, whose rays are set, into w.out.
-    const auto tracePacket = [&](TileWork& w) {
-        resetPacketHits(w.packet);
+    // Traces and shades the packet's lanes, ready for tracing, into w.out.
+    const auto traceReady = [&](TileWork& w) {
         rtcIntersect16(w.valid, data.geometry->scene, &w.ictx, &w.packet);
         std::memcpy(w.out.value, w.missed.value, sizeof(float) * kLanes * channels);
         context.shadePacket(w.packet, w.valid, w.out, w.shadowRays);
+    };
+    // The same for lanes whose rays are set but not their hits.
+    const auto tracePacket = [&](TileWork& w) {
+        resetPacketHits(w.packet);
+        traceReady(w);
     };
     // The sums of `side`×`side` stratified samples of the block at (bx, by) into w.sum, its
     // lanes inside [0, x1) × [0, y1) valid.
@@ -390,14 +394,10 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                 const float px[kBlock] = {
                     static_cast<float>(bx + ox), static_cast<float>(bx + 1 + ox),
                     static_cast<float>(bx + 2 + ox), static_cast<float>(bx + 3 + ox)};
-                for (int row = 0; row < kBlock; ++row) {
-                    const int l = row * kBlock;
-                    camera.rawRays4(px, by + row + oy, &w.packet.ray.org_x[l],
-                                    &w.packet.ray.org_y[l], &w.packet.ray.org_z[l],
-                                    &w.packet.ray.dir_x[l], &w.packet.ray.dir_y[l],
-                                    &w.packet.ray.dir_z[l]);
-                }
-                tracePacket(w);
+                const double py[kBlock] = {by + oy, by + 1 + oy, by + 2 + oy, by + 3 + oy};
+                primaryRays(camera, px, py, w.packet);
+                traceReady(w);
+
                 for (int c = 0; c < channels; ++c)
                     for (int lane = 0; lane < kLanes; ++lane)
                         w.sum[c][lane] += w.out.value[c][lane];
@@ -418,6 +418,27 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         }
     };
 
+    // Writes a block's lanes (all lane 0's value where `one`), clipped to [0, x1) × [0, y1):
+    // the colour row by row, then the AOVs pixel by pixel.
+    const auto writeBlock = [&](const float(*values)[kLanes], int bx, int by, int x1, int y1,
+                                float scale, bool one) {
+        const int w = std::min(kBlock, x1 - bx);
+        const int h = std::min(kBlock, y1 - by);
+        for (int row = 0; row < h; ++row) {
+            float* p = image.at(bx, by + row);
+            for (int i = 0; i < w; ++i) {
+                const int lane = one ? 0 : row * kBlock + i;
+                for (int c = 0; c < 3; ++c)
+                    p[3 * i + c] = values[PacketOutput::kColor + c][lane] * scale;
+            }
+        }
+        if (!aovs) return;
+        for (int row = 0; row < h; ++row)
+            for (int i = 0; i < w; ++i)
+                writePixel(bx + i, by + row, &values[0][0], kLanes, one ? 0 : row * kBlock + i,
+                           scale, k * k);
+    };
+
     // Uniform sampling: every pixel k×k.
     const auto uniformTile = [&](int tile) {
         if (stopped()) return;
@@ -430,18 +451,11 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
             for (int bx = x0; bx < x1; bx += kBlock) {
                 if (!covered(bx, by)) {
                     // No object's bounds reach this block: background only, nothing to trace.
-                    for (int y = by; y < std::min(by + kBlock, y1); ++y)
-                        for (int x = bx; x < std::min(bx + kBlock, x1); ++x)
-                            writePixel(x, y, &w.missed.value[0][0], kLanes, 0, 1.0f, k * k);
+                    writeBlock(w.missed.value, bx, by, x1, y1, 1.0f, true);
                     continue;
                 }
                 traceBlock(w, bx, by, x1, y1, k);
-                const float invSamples = 1.0f / static_cast<float>(k * k);
-                for (int lane = 0; lane < kLanes; ++lane) {
-                    if (w.valid[lane])
-                        writePixel(bx + lane % kBlock, by + lane / kBlock, &w.sum[0][0], kLanes,
-                                   lane, invSamples, k * k);
-                }
+                writeBlock(w.sum, bx, by, x1, y1, 1.0f / static_cast<float>(k * k), false);
             }
         }
         finishTile(w, tile, true);

@@ -44,6 +44,12 @@ class Camera {
                   float originZ[4], float directionX[4], float directionY[4],
                   float directionZ[4]) const;
 
+    /// rawRays4 for the four rows of a 4×4 packet at once: row r at py[r], across at px[i],
+    /// into lane 4r + i of each 16-float output (the same floats as rawRays4 row by row).
+    void rawRays16(const float px[4], const double py[4], float originX[16], float originY[16],
+                   float originZ[16], float directionX[16], float directionY[16],
+                   float directionZ[16]) const;
+
     const Vec3& eye() const { return eye_; }
     const Vec3& right() const { return right_; }
     const Vec3& up() const { return up_; }
