@@ -19,6 +19,7 @@ struct SceneFlags {
     std::optional<int> width;            ///< absent: the scene's own
     std::optional<int> height;
     std::optional<int> samples;
+    bool adaptive = false;       ///< --adaptive (render): output.adaptive=true
     std::optional<double> time;  ///< --time: the instant of an animated scene (render, explain)
     /// Overrides made by other flags, after --set: ("path=value", the words an error names
     /// it by, e.g. "--rows materials.m.n=abc").

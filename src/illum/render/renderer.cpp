@@ -2,17 +2,21 @@
 #include "illum/render/renderer.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <mutex>
+#include <optional>
 
 #include <fmt/format.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "illum/image/srgb.h"
 #include "illum/render/coverage.h"
 #include "illum/render/integrator.h"
 #include "illum/scene/camera.h"
@@ -26,13 +30,17 @@ namespace {
 constexpr int kTile = 16;  // pixels per tile side
 constexpr int kBlock = 4;  // a packet covers kBlock × kBlock pixels
 constexpr int kLanes = kBlock * kBlock;
+// aovChannel's answer for the samples AOV, which is no channel of the packets.
+constexpr int kSamplesChannel = -2;
+// Adaptive sampling with tiles handed out: the pixels of a tile and one block around it.
+constexpr int kOwn = (kTile + 2 * kBlock) * (kTile + 2 * kBlock);
 
 }  // namespace
 
 namespace {
 
 // The first of PacketOutput's channels holding `aov`, and whether it is a scalar; −1 for the
-// AOVs that are always zero so far.
+// AOVs that are always zero so far, kSamplesChannel for the samples count.
 int aovChannel(Aov aov, bool& scalar) {
     scalar = false;
     switch (aov) {
@@ -57,9 +65,165 @@ int aovChannel(Aov aov, bool& scalar) {
             return PacketOutput::kReflected;
         case Aov::transmitted:
             return PacketOutput::kTransmitted;
+        case Aov::samples:
+            scalar = true;
+            return kSamplesChannel;
     }
     return -1;
 }
+
+// What a pixel's first sample hit, for adaptive refinement: 0 for nothing, else one number
+// per (object, material) pair ((object + 1)·materials + material, exact below 2³² pairs).
+std::uint32_t hitIdentity(const detail::SceneData& data, const RTCRayHit16& packet, int lane) {
+    const unsigned geom = packet.hit.geomID[lane];
+    if (geom == RTC_INVALID_GEOMETRY_ID) return 0;
+    const unsigned prim = packet.hit.primID[lane];
+    const detail::GeometrySlot& slot = data.geometry->slot(packet.hit.instID[0][lane], geom);
+    int object = 0;
+    int material = 0;
+    switch (slot.kind) {
+        case detail::GeometryKind::spheres:
+            object = slot.spheres->object[prim];
+            material = slot.spheres->material[prim];
+            break;
+        case detail::GeometryKind::planes:
+            object = slot.planes->object[prim];
+            material = slot.planes->material[prim];
+            break;
+        case detail::GeometryKind::triangles:
+            object = slot.triangles->object[prim];
+            material = slot.triangles->material[prim];
+            break;
+        case detail::GeometryKind::mesh: {
+            const detail::MeshSet& m = data.geometry->meshes[static_cast<std::size_t>(slot.mesh)];
+            object = m.object;
+            material = m.materialOf(prim);
+            break;
+        }
+    }
+    const auto materials = static_cast<std::uint32_t>(data.description.materials.size());
+    return (static_cast<std::uint32_t>(object) + 1u) * std::max(materials, 1u) +
+           static_cast<std::uint32_t>(material);
+}
+
+// Adaptive sampling's first pass over a region of the image, in byte planes: each pixel's
+// colour in 8-bit sRGB codes (planes 0-2) and the four bytes of what it hit (hitIdentity,
+// planes 3-6). The whole image's is stored tile after tile (`tilesX` of them a row), each
+// tile's kTile × kTile pixels row-major, so that a tile's writes stay in its few cache
+// lines; a tile's own region (tilesX 0) row-major from (x0, y0), `stride` pixels a row.
+// Either way the kTile pixels of a tile's row are contiguous.
+constexpr int kColorPlanes = 3;
+constexpr int kPlanes = kColorPlanes + 4;
+
+struct FirstPassView {
+    std::uint8_t* plane[kPlanes] = {};
+    int tilesX = 0;
+    int x0 = 0, y0 = 0, stride = 0;
+    std::size_t at(int x, int y) const {
+        if (tilesX > 0) {
+            const auto tile =
+                static_cast<std::size_t>(y / kTile) * static_cast<std::size_t>(tilesX) +
+                static_cast<std::size_t>(x / kTile);
+            return tile * static_cast<std::size_t>(kTile) * kTile +
+                   static_cast<std::size_t>((y % kTile) * kTile + x % kTile);
+        }
+        return static_cast<std::size_t>(y - y0) * static_cast<std::size_t>(stride) +
+               static_cast<std::size_t>(x - x0);
+    }
+    void set(int x, int y, const std::uint8_t* color, std::uint32_t hit) const {
+        const std::size_t i = at(x, y);
+        for (int c = 0; c < kColorPlanes; ++c) plane[c][i] = color[c];
+        for (int b = 0; b < 4; ++b)
+            plane[kColorPlanes + b][i] = static_cast<std::uint8_t>(hit >> (8 * b));
+    }
+};
+
+// 8-bit sRGB codes for adaptive sampling's comparison, from a table of 4096 steps of the
+// linear value: within one code of toByte's (the steps are 0.8 codes at the steepest, near
+// black), and no search.
+class SrgbCodes {
+  public:
+    SrgbCodes() {
+        for (int i = 0; i <= kSteps; ++i)
+            table_[static_cast<std::size_t>(i)] =
+                toByte(static_cast<float>((i + 0.5) / kSteps), Encoding::srgb);
+    }
+    std::uint8_t of(float linear) const {
+        // NaN and negatives → 0, as toByte; 1 and above → the last entry (255).
+        const float scaled = linear * static_cast<float>(kSteps);
+        const int i = scaled > 0.0f ? static_cast<int>(std::min(scaled, float{kSteps})) : 0;
+        return table_[static_cast<std::size_t>(i)];
+    }
+
+  private:
+    static constexpr int kSteps = 4096;
+    std::array<std::uint8_t, kSteps + 1> table_{};
+};
+
+// A row of a tile, 16 bytes, in GCC's portable vector extension (SSE2 or NEON).
+static_assert(kTile == 16);
+using TileRow = std::uint8_t __attribute__((vector_size(16)));
+
+TileRow loadRow(const std::uint8_t* p) {
+    TileRow v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+
+// The whole image's first pass, kept from one render to the next (a viewer or a benchmark
+// renders frame after frame): fresh pages for a large image cost as much as the comparisons.
+// One buffer of at most kKeptWords is kept; concurrent renders take their own.
+class FirstPassMemory {
+  public:
+    /// For `pixels`, the image's tiles' pixels (whole tiles).
+    explicit FirstPassMemory(std::size_t pixels) : words_((kPlanes * pixels + 3) / 4) {
+        {
+            Kept& k = kept();
+            const std::lock_guard lock(k.mutex);
+            if (k.words >= words_) {
+                buffer_ = std::move(k.buffer);
+                words_ = k.words;
+                k.words = 0;
+            }
+        }
+        // Not zeroed: the first pass writes every pixel before the second reads it.
+        if (!buffer_) buffer_.reset(new std::uint32_t[words_]);
+    }
+    ~FirstPassMemory() {
+        if (words_ > kKeptWords) return;
+        Kept& k = kept();
+        const std::lock_guard lock(k.mutex);
+        if (words_ > k.words) {
+            k.buffer = std::move(buffer_);
+            k.words = words_;
+        }
+    }
+    FirstPassMemory(const FirstPassMemory&) = delete;
+    FirstPassMemory& operator=(const FirstPassMemory&) = delete;
+
+    /// A view of the whole image, `tilesX` tiles wide.
+    FirstPassView view(int tilesX, std::size_t pixels) const {
+        FirstPassView v;
+        auto* bytes = reinterpret_cast<std::uint8_t*>(buffer_.get());
+        for (int c = 0; c < kPlanes; ++c) v.plane[c] = bytes + static_cast<std::size_t>(c) * pixels;
+        v.tilesX = tilesX;
+        return v;
+    }
+
+  private:
+    static constexpr std::size_t kKeptWords = std::size_t{1} << 24;  // 64 MiB: 8K images
+    struct Kept {
+        std::mutex mutex;
+        std::unique_ptr<std::uint32_t[]> buffer;
+        std::size_t words = 0;
+    };
+    static Kept& kept() {
+        static Kept k;
+        return k;
+    }
+    std::size_t words_;
+    std::unique_ptr<std::uint32_t[]> buffer_;
+};
 
 }  // namespace
 
@@ -91,12 +255,16 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     const int width = options.width.value_or(desc.output.width);
     const int height = options.height.value_or(desc.output.height);
     const int samples = options.samples.value_or(desc.output.samples);
+    const bool adaptive = options.adaptive.value_or(desc.output.adaptive);
+    const int threshold = options.adaptiveThreshold.value_or(desc.output.adaptiveThreshold);
     const int k = static_cast<int>(std::lround(std::sqrt(std::max(samples, 1))));
     if (width < 1 || height < 1 || width > 65536 || height > 65536 || k * k != samples)
         throw Error(
             fmt::format("cannot render {}x{} pixels at {} samples per pixel (sizes 1 to "
                         "65536, samples a square k*k)",
                         width, height, samples));
+    if (threshold < 0 || threshold > 255)
+        throw Error(fmt::format("adaptive_threshold must be in [0, 255] (got {})", threshold));
     const Camera camera(desc.camera, width, height);
     const ShadingContext context(data, camera);
 
@@ -112,116 +280,398 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     const int channels = aovs ? PacketOutput::kCount : 3;
     const bool depthCue = desc.depthCue.has_value();
     const int tileCount = renderTileCount(width, height);
+    // Adaptive sampling takes two passes over the tiles: the first sample, then refinement.
+    const int passes = adaptive ? 2 : 1;
     std::atomic<int> tilesDone{0};
     std::atomic<bool> cancelled{false};
     std::mutex progressMutex;
     std::atomic<std::uint64_t> shadowRaysTraced{0};
-    const float invSamples = 1.0f / static_cast<float>(k * k);
+    std::atomic<std::uint64_t> refinedPixels{0};
+    // Refined pixels take the k×k strata of uniform sampling (samples: 1 takes 3×3); with an
+    // odd k the centre stratum's sample is the first pass's, which is kept.
+    const int refineCount = adaptive ? adaptiveRefinedSamples(samples) : samples;
+    const int refineSide = static_cast<int>(std::lround(std::sqrt(refineCount)));
+    const bool keepCentre = refineSide % 2 == 1;
+    const int centre = refineCount / 2;
 
     const int blocksX = (width + kBlock - 1) / kBlock;
     const std::vector<std::uint8_t> coverage = blockCoverage(data, camera, width, height, kBlock);
     const Rgb miss = context.missColor();
+    const auto covered = [&](int bx, int by) {
+        return coverage[static_cast<std::size_t>(by / kBlock) * blocksX + bx / kBlock] != 0;
+    };
+    static const SrgbCodes codes;
+    // The first pass's codes of the pixels of blocks that see only the background.
+    const std::uint8_t missRgb[3] = {codes.of(static_cast<float>(miss.r)),
+                                     codes.of(static_cast<float>(miss.g)),
+                                     codes.of(static_cast<float>(miss.b))};
 
-    const auto renderTile = [&](int tile) {
-        if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
-            cancelled = true;
-            return;
-        }
-        const auto [x0, y0, x1, y1] = renderTileRect(width, height, tile);
-        std::uint64_t shadowRays = 0;
+    // The first pass of adaptive sampling, for the whole image (tiles from elsewhere keep
+    // their own, of the tile and the blocks around it).
+    std::optional<FirstPassMemory> firstMemory;
+    FirstPassView whole;
+    if (adaptive && !options.nextTile) {
+        const std::size_t pixels = static_cast<std::size_t>(tileCount) * kTile * kTile;
+        firstMemory.emplace(pixels);
+        whole = firstMemory->view((width + kTile - 1) / kTile, pixels);
+    }
+
+    // A thread's state for one tile: the packet, the sums of its lanes and the refined pixels'.
+    struct TileWork {
         RTCIntersectContext ictx;
-        rtcInitIntersectContext(&ictx);
-        ictx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
         alignas(64) RTCRayHit16 packet;
         alignas(64) int valid[kLanes];
-        initPacket(packet);
         float sum[PacketOutput::kCount][kLanes];
         PacketOutput out;
-        out.aovs = aovs;
         PacketOutput missed;
-        missed.aovs = aovs;
-        for (int lane = 0; lane < kLanes; ++lane) missed.setMiss(lane, miss, depthCue);
-        // Writes lane sums (divided by the sample count) to the image and the AOV images.
-        const auto writePixel = [&](int x, int y, const float(*values)[kLanes], int lane,
-                                    float scale) {
-            float* p = image.at(x, y);
-            for (int c = 0; c < 3; ++c) p[c] = values[PacketOutput::kColor + c][lane] * scale;
+        std::uint64_t shadowRays = 0;
+        // Adaptive: each lane's refined pixel (its index in `refined`) and sample, and those
+        // pixels' sums.
+        int lanePixel[kLanes];
+        int laneSample[kLanes];
+        int refined[kTile * kTile];
+        float refinedSum[PacketOutput::kCount][kTile * kTile];
+        // Tiles from elsewhere: the first pass of the tile and one block around it.
+        std::uint8_t own[kPlanes][kOwn];
+        // The second pass's neighbourhoods: the first pass of the tile and one pixel around
+        // it (clamped to the image), and which pixels differ from a neighbour.
+        std::uint8_t pad[kPlanes][kTile + 2][kTile + 2];
+        TileRow differs[kTile];
+    };
+    const auto initWork = [&](TileWork& w) {
+        rtcInitIntersectContext(&w.ictx);
+        w.ictx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+        initPacket(w.packet);
+        w.out.aovs = aovs;
+        w.missed.aovs = aovs;
+        for (int lane = 0; lane < kLanes; ++lane) w.missed.setMiss(lane, miss, depthCue);
+    };
+    // Writes channel sums (values[c·stride + index], scaled) to the image and the AOV images;
+    // `count` is the samples AOV's value.
+    const auto writePixel = [&](int x, int y, const float* values, int stride, int index,
+                                float scale, int count) {
+        float* p = image.at(x, y);
+        for (int c = 0; c < 3; ++c)
+            p[c] = values[(PacketOutput::kColor + c) * stride + index] * scale;
+        if (!aovs) return;
+        for (std::size_t a = 0; a < options.aovs.size(); ++a) {
+            bool scalar = false;
+            const int channel = aovChannel(options.aovs[a], scalar);
+            float* q = (*aovImages)[a].at(x, y);
+            for (int c = 0; c < 3; ++c) {
+                if (channel == kSamplesChannel)
+                    q[c] = static_cast<float>(count);
+                else
+                    q[c] = channel < 0
+                               ? 0.0f
+                               : values[(channel + (scalar ? 0 : c)) * stride + index] * scale;
+            }
+        }
+    };
+    // Traces and shades the packet's lanes, ready for tracing, into w.out.
+    const auto traceReady = [&](TileWork& w) {
+        rtcIntersect16(w.valid, data.geometry->scene, &w.ictx, &w.packet);
+        std::memcpy(w.out.value, w.missed.value, sizeof(float) * kLanes * channels);
+        context.shadePacket(w.packet, w.valid, w.out, w.shadowRays);
+    };
+    // The same for lanes whose rays are set but not their hits.
+    const auto tracePacket = [&](TileWork& w) {
+        resetPacketHits(w.packet);
+        traceReady(w);
+    };
+    // The sums of `side`×`side` stratified samples of the block at (bx, by) into w.sum, its
+    // lanes inside [0, x1) × [0, y1) valid.
+    const auto traceBlock = [&](TileWork& w, int bx, int by, int x1, int y1, int side) {
+        for (int c = 0; c < channels; ++c)
+            for (int lane = 0; lane < kLanes; ++lane) w.sum[c][lane] = 0.0f;
+        for (int lane = 0; lane < kLanes; ++lane)
+            w.valid[lane] = (bx + lane % kBlock < x1 && by + lane / kBlock < y1) ? -1 : 0;
+        for (int sy = 0; sy < side; ++sy) {
+            for (int sx = 0; sx < side; ++sx) {
+                // Stratified k×k: sample (sx, sy) at the centre of its stratum.
+                const double ox = (sx + 0.5) / side;
+                const double oy = (sy + 0.5) / side;
+                const float px[kBlock] = {
+                    static_cast<float>(bx + ox), static_cast<float>(bx + 1 + ox),
+                    static_cast<float>(bx + 2 + ox), static_cast<float>(bx + 3 + ox)};
+                const double py[kBlock] = {by + oy, by + 1 + oy, by + 2 + oy, by + 3 + oy};
+                primaryRays(camera, px, py, w.packet);
+                traceReady(w);
+
+                for (int c = 0; c < channels; ++c)
+                    for (int lane = 0; lane < kLanes; ++lane)
+                        w.sum[c][lane] += w.out.value[c][lane];
+            }
+        }
+    };
+    const auto stopped = [&] {
+        if (options.cancel && options.cancel->load(std::memory_order_relaxed)) cancelled = true;
+        return cancelled.load(std::memory_order_relaxed);
+    };
+    const auto finishTile = [&](TileWork& w, int tile, bool last) {
+        shadowRaysTraced += w.shadowRays;
+        if (last && options.tileDone) options.tileDone(tile);
+        const int done = ++tilesDone;
+        if (options.progress && (done % 64 == 0 || done == passes * tileCount)) {
+            const std::lock_guard lock(progressMutex);
+            options.progress(static_cast<double>(done) / (passes * tileCount));
+        }
+    };
+
+    // Writes a block's lanes (all lane 0's value where `one`), clipped to [0, x1) × [0, y1):
+    // the colour row by row, then the AOVs pixel by pixel.
+    const auto writeBlock = [&](const float(*values)[kLanes], int bx, int by, int x1, int y1,
+                                float scale, bool one) {
+        const int w = std::min(kBlock, x1 - bx);
+        const int h = std::min(kBlock, y1 - by);
+        for (int row = 0; row < h; ++row) {
+            float* p = image.at(bx, by + row);
+            for (int i = 0; i < w; ++i) {
+                const int lane = one ? 0 : row * kBlock + i;
+                for (int c = 0; c < 3; ++c)
+                    p[3 * i + c] = values[PacketOutput::kColor + c][lane] * scale;
+            }
+        }
+        if (!aovs) return;
+        for (int row = 0; row < h; ++row)
+            for (int i = 0; i < w; ++i)
+                writePixel(bx + i, by + row, &values[0][0], kLanes, one ? 0 : row * kBlock + i,
+                           scale, k * k);
+    };
+
+    // Uniform sampling: every pixel k×k.
+    const auto uniformTile = [&](int tile) {
+        if (stopped()) return;
+        const auto [x0, y0, x1, y1] = renderTileRect(width, height, tile);
+        TileWork w;
+        initWork(w);
+        for (int by = y0; by < y1; by += kBlock) {
+            // Within a tile too: at many samples per pixel one tile can take long.
+            if (stopped()) return;
+            for (int bx = x0; bx < x1; bx += kBlock) {
+                if (!covered(bx, by)) {
+                    // No object's bounds reach this block: background only, nothing to trace.
+                    writeBlock(w.missed.value, bx, by, x1, y1, 1.0f, true);
+                    continue;
+                }
+                traceBlock(w, bx, by, x1, y1, k);
+                writeBlock(w.sum, bx, by, x1, y1, 1.0f / static_cast<float>(k * k), false);
+            }
+        }
+        finishTile(w, tile, true);
+    };
+
+    // Adaptive, first pass: one sample per pixel of the blocks in [bx0, bx1) × [by0, by1),
+    // into `view`, and into the image inside `write` (the tile's own pixels). A block's
+    // sample is the same whichever tile traces it: the block and its valid lanes are.
+    const auto firstPass = [&](TileWork& w, const FirstPassView& view, int bx0, int by0, int bx1,
+                               int by1, const RenderTile& write) {
+        const auto inside = [&](int x, int y) {
+            return x >= write.x0 && x < write.x1 && y >= write.y0 && y < write.y1;
+        };
+        for (int by = by0; by < by1; by += kBlock) {
+            for (int bx = bx0; bx < bx1; bx += kBlock) {
+                if (!covered(bx, by)) {
+                    for (int y = by; y < std::min(by + kBlock, height); ++y) {
+                        for (int x = bx; x < std::min(bx + kBlock, width); ++x) {
+                            view.set(x, y, missRgb, 0);
+                            if (inside(x, y))
+                                writePixel(x, y, &w.missed.value[0][0], kLanes, 0, 1.0f, 1);
+                        }
+                    }
+                    continue;
+                }
+                traceBlock(w, bx, by, width, height, 1);
+                // One primitive hit by every lane (inside an object) is one identity.
+                bool one = true;
+                for (int lane = 1; lane < kLanes && one; ++lane)
+                    one = w.packet.hit.geomID[lane] == w.packet.hit.geomID[0] &&
+                          w.packet.hit.primID[lane] == w.packet.hit.primID[0] &&
+                          w.packet.hit.instID[0][lane] == w.packet.hit.instID[0][0];
+                const std::uint32_t first = hitIdentity(data, w.packet, 0);
+                for (int lane = 0; lane < kLanes; ++lane) {
+                    if (!w.valid[lane]) continue;
+                    const int x = bx + lane % kBlock;
+                    const int y = by + lane / kBlock;
+                    const std::uint8_t color[3] = {codes.of(w.sum[PacketOutput::kColor][lane]),
+                                                   codes.of(w.sum[PacketOutput::kColor + 1][lane]),
+                                                   codes.of(w.sum[PacketOutput::kColor + 2][lane])};
+                    view.set(x, y, color, one ? first : hitIdentity(data, w.packet, lane));
+                    if (inside(x, y)) writePixel(x, y, &w.sum[0][0], kLanes, lane, 1.0f, 1);
+                }
+            }
+        }
+    };
+
+    // Adaptive, second pass: the tile's pixels whose first sample differs from a neighbour's
+    // (in `view`, which holds the tile and the pixels around it) get refineSide² samples.
+    const auto refineTile = [&](TileWork& w, const FirstPassView& view, int tile) {
+        const RenderTile r = renderTileRect(width, height, tile);
+        bool any = false;
+        for (int by = r.y0; by < r.y1 && !any; by += kBlock)
+            for (int bx = r.x0; bx < r.x1 && !any; bx += kBlock) any = covered(bx, by);
+        // Where no object's bounds reach, every sample is the background: nothing to refine.
+        if (!any) return;
+        // The neighbourhoods, padded: pixel (x, y) of the tile is pad[y − y0 + 1][x − x0 + 1];
+        // beyond the image a pixel is its own neighbour (no difference).
+        const bool full = r.x0 + kTile <= width;
+        for (int py = 0; py < kTile + 2; ++py) {
+            const int y = std::clamp(r.y0 - 1 + py, 0, height - 1);
+            const auto copy = [&](int px, int x) {
+                const std::size_t i = view.at(std::clamp(x, 0, width - 1), y);
+                for (int c = 0; c < kPlanes; ++c) w.pad[c][py][px] = view.plane[c][i];
+            };
+            copy(0, r.x0 - 1);
+            copy(kTile + 1, r.x0 + kTile);
+            if (full) {  // the row's kTile pixels are contiguous
+                const std::size_t i = view.at(r.x0, y);
+                for (int c = 0; c < kPlanes; ++c)
+                    std::memcpy(&w.pad[c][py][1], view.plane[c] + i, kTile);
+            } else {
+                for (int px = 1; px <= kTile; ++px) copy(px, r.x0 - 1 + px);
+            }
+        }
+        // A pixel differs where one of its 8 neighbours hit another object or material, or
+        // is more than `threshold` codes away in a channel (rows of 16, which vectorise).
+        const TileRow limit = TileRow{} + static_cast<std::uint8_t>(threshold);
+        for (int ty = 0; ty < kTile; ++ty) {
+            TileRow flag{};
+            for (int dy = -1; dy <= 1; ++dy) {
+                for (int dx = -1; dx <= 1; ++dx) {
+                    if (dx == 0 && dy == 0) continue;
+                    for (int c = 0; c < kPlanes; ++c) {
+                        const TileRow a = loadRow(&w.pad[c][ty + 1][1]);
+                        const TileRow b = loadRow(&w.pad[c][ty + 1 + dy][1 + dx]);
+                        // Lanes of a comparison are 0 or all ones.
+                        if (c < kColorPlanes)
+                            flag |= reinterpret_cast<TileRow>((a > b ? a - b : b - a) > limit);
+                        else
+                            flag |= reinterpret_cast<TileRow>(a != b);
+                    }
+                }
+            }
+            w.differs[ty] = flag;
+        }
+        int count = 0;
+        for (int y = r.y0; y < r.y1; ++y) {
+            for (int x = r.x0; x < r.x1; ++x) {
+                if (w.differs[y - r.y0][x - r.x0] != 0 && covered(x - x % kBlock, y - y % kBlock))
+                    w.refined[count++] = (y - r.y0) * kTile + (x - r.x0);
+            }
+        }
+        if (count == 0) return;
+        refinedPixels += static_cast<std::uint64_t>(count);
+        for (int c = 0; c < channels; ++c)
+            for (int i = 0; i < count; ++i) w.refinedSum[c][i] = 0.0f;
+        constexpr int kRefined = kTile * kTile;
+        // The first pass's sample of refined pixel i (the centre stratum's), added to its sums.
+        const auto addCentre = [&](int i, int x, int y) {
+            const float* p = image.at(x, y);
+            for (int c = 0; c < 3; ++c) w.refinedSum[PacketOutput::kColor + c][i] += p[c];
             if (!aovs) return;
             for (std::size_t a = 0; a < options.aovs.size(); ++a) {
                 bool scalar = false;
                 const int channel = aovChannel(options.aovs[a], scalar);
-                float* q = (*aovImages)[a].at(x, y);
-                for (int c = 0; c < 3; ++c)
-                    q[c] = channel < 0 ? 0.0f : values[channel + (scalar ? 0 : c)][lane] * scale;
+                if (channel < 0) continue;
+                const float* q = (*aovImages)[a].at(x, y);
+                for (int c = 0; c < (scalar ? 1 : 3); ++c) w.refinedSum[channel + c][i] += q[c];
             }
         };
-        // Writes a block's lanes (all lane 0's value where `one`), clipped to the tile: the
-        // colour row by row, then the AOVs pixel by pixel.
-        const int xEnd = x1, yEnd = y1;  // a lambda may not capture structured bindings (clang)
-        const auto writeBlock = [&](int bx, int by, const float(*values)[kLanes], float scale,
-                                    bool one) {
-            const int w = std::min(kBlock, xEnd - bx);
-            const int h = std::min(kBlock, yEnd - by);
-            for (int row = 0; row < h; ++row) {
-                float* p = image.at(bx, by + row);
-                for (int i = 0; i < w; ++i) {
-                    const int lane = one ? 0 : row * kBlock + i;
-                    for (int c = 0; c < 3; ++c)
-                        p[3 * i + c] = values[PacketOutput::kColor + c][lane] * scale;
-                }
-            }
-            if (!aovs) return;
-            for (int row = 0; row < h; ++row)
-                for (int i = 0; i < w; ++i)
-                    writePixel(bx + i, by + row, values, one ? 0 : row * kBlock + i, scale);
+        const auto pixelOf = [&](int i, int& x, int& y) {
+            x = r.x0 + w.refined[i] % kTile;
+            y = r.y0 + w.refined[i] / kTile;
         };
-        for (int by = y0; by < y1; by += kBlock) {
-            // Within a tile too: at many samples per pixel one tile can take long.
-            if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
-                cancelled = true;
-                return;
+        int lanes = 0;
+        // Traces the lanes set so far and adds them to their pixels' sums, in sample order
+        // (a pixel's samples are summed in the order uniform sampling sums them).
+        const auto flush = [&] {
+            for (int lane = 0; lane < kLanes; ++lane) w.valid[lane] = lane < lanes ? -1 : 0;
+            tracePacket(w);
+            for (int lane = 0; lane < lanes; ++lane) {
+                const int i = w.lanePixel[lane];
+                if (keepCentre && w.laneSample[lane] == centre + 1) {
+                    int x = 0, y = 0;
+                    pixelOf(i, x, y);
+                    addCentre(i, x, y);
+                }
+                for (int c = 0; c < channels; ++c) w.refinedSum[c][i] += w.out.value[c][lane];
             }
-            for (int bx = x0; bx < x1; bx += kBlock) {
-                if (!coverage[static_cast<std::size_t>(by / kBlock) * blocksX + bx / kBlock]) {
-                    // No object's bounds reach this block: background only, nothing to trace.
-                    writeBlock(bx, by, missed.value, 1.0f, true);
-                    continue;
-                }
-                for (int c = 0; c < channels; ++c)
-                    for (int lane = 0; lane < kLanes; ++lane) sum[c][lane] = 0.0f;
-                for (int lane = 0; lane < kLanes; ++lane)
-                    valid[lane] = (bx + lane % kBlock < x1 && by + lane / kBlock < y1) ? -1 : 0;
-                for (int sy = 0; sy < k; ++sy) {
-                    for (int sx = 0; sx < k; ++sx) {
-                        // Stratified k×k: sample (sx, sy) at the centre of its stratum.
-                        const double ox = (sx + 0.5) / k;
-                        const double oy = (sy + 0.5) / k;
-                        const float px[kBlock] = {
-                            static_cast<float>(bx + ox), static_cast<float>(bx + 1 + ox),
-                            static_cast<float>(bx + 2 + ox), static_cast<float>(bx + 3 + ox)};
-                        const double py[kBlock] = {by + oy, by + 1 + oy, by + 2 + oy, by + 3 + oy};
-                        primaryRays(camera, px, py, packet);
-                        rtcIntersect16(valid, data.geometry->scene, &ictx, &packet);
-                        std::memcpy(out.value, missed.value, sizeof(float) * kLanes * channels);
-                        context.shadePacket(packet, valid, out, shadowRays);
-                        for (int c = 0; c < channels; ++c)
-                            for (int lane = 0; lane < kLanes; ++lane)
-                                sum[c][lane] += out.value[c][lane];
-                    }
-                }
-                writeBlock(bx, by, sum, invSamples, false);
+            lanes = 0;
+        };
+        for (int i = 0; i < count; ++i) {
+            if (stopped()) return;
+            int x = 0, y = 0;
+            pixelOf(i, x, y);
+            for (int s = 0; s < refineCount; ++s) {
+                if (keepCentre && s == centre) continue;
+                // Stratum (sx, sy) = (s mod k, ⌊s / k⌋), at its centre.
+                const int sx = s % refineSide;
+                const int sy = s / refineSide;
+                const double ox = (sx + 0.5) / refineSide;
+                const double oy = (sy + 0.5) / refineSide;
+                // One ray, computed as rawRays4 computes a block's (the same floats).
+                const float px[4] = {static_cast<float>(x + ox), 0.0f, 0.0f, 0.0f};
+                float o[3][4], d[3][4];
+                camera.rawRays4(px, y + oy, o[0], o[1], o[2], d[0], d[1], d[2]);
+                w.packet.ray.org_x[lanes] = o[0][0];
+                w.packet.ray.org_y[lanes] = o[1][0];
+                w.packet.ray.org_z[lanes] = o[2][0];
+                w.packet.ray.dir_x[lanes] = d[0][0];
+                w.packet.ray.dir_y[lanes] = d[1][0];
+                w.packet.ray.dir_z[lanes] = d[2][0];
+                w.lanePixel[lanes] = i;
+                w.laneSample[lanes] = s;
+                if (++lanes == kLanes) flush();
             }
         }
-        shadowRaysTraced += shadowRays;
-        if (options.tileDone) options.tileDone(tile);
-        const int done = ++tilesDone;
-        if (options.progress && (done % 64 == 0 || done == tileCount)) {
-            const std::lock_guard lock(progressMutex);
-            options.progress(static_cast<double>(done) / tileCount);
+        if (lanes > 0) flush();
+        const float invSamples = 1.0f / static_cast<float>(refineCount);
+        for (int i = 0; i < count; ++i) {
+            int x = 0, y = 0;
+            pixelOf(i, x, y);
+            writePixel(x, y, &w.refinedSum[0][0], kRefined, i, invSamples, refineCount);
         }
     };
 
-    const auto run = [&] {
+    // Adaptive, the whole image: the first pass over every tile, then the second.
+    const auto firstPassTile = [&](int tile) {
+        if (stopped()) return;
+        const RenderTile r = renderTileRect(width, height, tile);
+        TileWork w;
+        initWork(w);
+        firstPass(w, whole, r.x0, r.y0, r.x1, r.y1, r);
+        finishTile(w, tile, false);
+    };
+    const auto refineWholeTile = [&](int tile) {
+        if (stopped()) return;
+        TileWork w;
+        initWork(w);
+        refineTile(w, whole, tile);
+        finishTile(w, tile, true);
+    };
+    // Adaptive, tiles from elsewhere: both passes, the first over the tile and the blocks
+    // around it (the neighbours of its edge pixels), as the whole image's would trace them.
+    const auto adaptiveOwnTile = [&](int tile) {
+        if (stopped()) return;
+        const RenderTile r = renderTileRect(width, height, tile);
+        TileWork w;
+        initWork(w);
+        const int bx0 = std::max(r.x0 - kBlock, 0);
+        const int by0 = std::max(r.y0 - kBlock, 0);
+        const int bx1 = std::min(r.x1 + kBlock, width);
+        const int by1 = std::min(r.y1 + kBlock, height);
+        FirstPassView own;
+        for (int c = 0; c < kPlanes; ++c) own.plane[c] = w.own[c];
+        own.x0 = bx0;
+        own.y0 = by0;
+        own.stride = kTile + 2 * kBlock;
+        firstPass(w, own, bx0, by0, bx1, by1, r);
+        tilesDone++;
+        refineTile(w, own, tile);
+        finishTile(w, tile, true);
+    };
+
+    const auto forEachTile = [&](const auto& renderTile) {
         if (options.nextTile) {
             // Tiles handed out from elsewhere: as many takers as the arena has threads.
             const int takers = tbb::this_task_arena::max_concurrency();
@@ -236,6 +686,16 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                               for (int t = r.begin(); t != r.end(); ++t) renderTile(t);
                           });
     };
+    const auto run = [&] {
+        if (!adaptive) {
+            forEachTile(uniformTile);
+        } else if (options.nextTile) {
+            forEachTile(adaptiveOwnTile);
+        } else {
+            forEachTile(firstPassTile);
+            if (!cancelled) forEachTile(refineWholeTile);
+        }
+    };
     if (options.threads > 0) {
         tbb::task_arena arena(options.threads);
         arena.execute(run);
@@ -247,7 +707,12 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     if (stats) {
         stats->seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        stats->primaryRays = static_cast<std::uint64_t>(width) * height * k * k;
+        const auto pixels = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height);
+        stats->refinedPixels = refinedPixels;
+        stats->primaryRays =
+            adaptive ? pixels + refinedPixels *
+                                    static_cast<std::uint64_t>(refineCount - (keepCentre ? 1 : 0))
+                     : pixels * static_cast<std::uint64_t>(k * k);
         stats->shadowRays = shadowRaysTraced;
     }
 }
