@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: Apache-2.0
 # illum-mpi under mpirun (docs/distributed.md): the files it writes equal illum render's byte
 # for byte (S1 with AOVs, through the node's shared window and through messages, an animated
-# scene, an OBJ scene; 2 ranks and 3 oversubscribed), and
+# scene as whole frames and as tiles, a video, an OBJ scene, a labelled grid as PNG and SVG;
+# 2 ranks and 3 oversubscribed), and
 # its faults: a rank that dies, a scene missing on one rank, a usage error; nothing written
 # under the output name, no hang (every run bounded).
 #   tests/mpi_test.sh BUILD_DIR SOURCE_DIR
@@ -59,6 +60,24 @@ obj=$src/examples/obj/illum-models.obj
 run -np 2 "$mpi" render "$obj" -q --threads 1 --width 200 --height 150 -o "$out/o2.pfm" ||
     { echo "FAIL: mpirun on the OBJ"; fail=1; }
 same "$out/o1.pfm" "$out/o2.pfm"
+
+# A labelled grid (illum grid), cells shared over 2 and 3 ranks: PNG and SVG the same bytes.
+grid=(grid "$src/examples/lecture/phong-grid/sphere.yaml" --rows "materials.sphere.ks=0.1,0.5"
+      --cols "materials.sphere.n=3,27,200" --width 96 --height 72 --title "n and Ks")
+"$illum" "${grid[@]}" -q -o "$out/g1.png" && "$illum" "${grid[@]}" -q -o "$out/g1.svg" ||
+    { echo "FAIL: illum grid"; fail=1; }
+run -np 2 "$mpi" "${grid[@]}" -q --threads 1 -o "$out/g2.png" || { echo "FAIL: mpi grid"; fail=1; }
+run -np 3 "$mpi" "${grid[@]}" -q --threads 1 -o "$out/g2.svg" || { echo "FAIL: mpi grid svg"; fail=1; }
+same "$out/g1.png" "$out/g2.png"
+same "$out/g1.svg" "$out/g2.svg"
+# A grid's error is said once, with exit 2.
+run -np 2 "$mpi" grid "$src/examples/lecture/phong-grid/sphere.yaml" --rows "materials.sphere.nope=1,2" \
+    -q -o "$out/g3.png" >"$out/grid-usage.log" 2>&1
+code=$?
+[ "$code" = 2 ] || { echo "FAIL: a grid's usage error gave exit $code"; fail=1; }
+[ "$(grep -c 'error' "$out/grid-usage.log")" = 1 ] ||
+    { echo "FAIL: the grid's error is not said once:"; cat "$out/grid-usage.log"; fail=1; }
+[ -e "$out/g3.png" ] && { echo "FAIL: grid output written"; fail=1; }
 
 # A rank that dies in the middle of the render: the job fails, nothing is written.
 ILLUM_MPI_TEST_EXIT_RANK=1 run -np 2 "$mpi" render -q --threads 1 --width 960 --height 540 \

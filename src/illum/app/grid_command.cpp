@@ -2,6 +2,7 @@
 #include "illum/app/grid_command.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +15,7 @@
 #include <tbb/task_arena.h>
 
 #include "illum/app/exit_codes.h"
+#include "illum/app/flag_values.h"
 #include "illum/app/render_command.h"
 #include "illum/app/render_parts.h"
 #include "illum/app/scene_loading.h"
@@ -276,11 +278,17 @@ CLI::App* addGridCommand(CLI::App& app, GridFlags& f) {
     cmd->add_option("--threads", f.threads, "Worker threads (default: every core)")
         ->check(CLI::Range(1, 1024));
     cmd->add_flag("-q,--quiet", f.quiet, "No closing line");
+    addLangFlag(*cmd, f.lang);
     return cmd;
 }
 
-int runGrid(const GridFlags& f) {
-    if (f.rows.empty() && f.cols.empty()) return gridUsage("give --rows, --cols or both");
+std::optional<GridJob> prepareGrid(const GridFlags& f, int& exitCode) {
+    setFigureLanguage(langOf(f.lang));  // the labels' and the caption's words
+    const auto usage = [&](const std::string& message) -> std::optional<GridJob> {
+        exitCode = gridUsage(message);
+        return std::nullopt;
+    };
+    if (f.rows.empty() && f.cols.empty()) return usage("give --rows, --cols or both");
     GridAxis rows, cols;
     for (const auto& [flag, specs, axis] :
          {std::tuple{"--rows", &f.rows, &rows}, std::tuple{"--cols", &f.cols, &cols}}) {
@@ -288,11 +296,11 @@ int runGrid(const GridFlags& f) {
             try {
                 axis->paths.push_back(parseGridPath(spec));
             } catch (const Error& e) {
-                return gridUsage(fmt::format("{}: {}", flag, e.message()));
+                return usage(fmt::format("{}: {}", flag, e.message()));
             }
             const GridPath& added = axis->paths.back();
             if (added.values.size() != axis->paths.front().values.size())
-                return gridUsage(fmt::format(
+                return usage(fmt::format(
                     "{} {}: {} values, and the first {} has {} (the paths of one axis vary "
                     "together)",
                     flag, added.path, added.values.size(), flag,
@@ -303,36 +311,38 @@ int runGrid(const GridFlags& f) {
     for (const GridAxis* axis : {&rows, &cols})
         for (const GridPath& p : axis->paths) {
             if (std::find(seen.begin(), seen.end(), p.path) != seen.end())
-                return gridUsage(fmt::format("'{}' is varied twice", p.path));
+                return usage(fmt::format("'{}' is varied twice", p.path));
             seen.push_back(p.path);
         }
     const int nRows = rows.size(), nCols = cols.size();
     const int cellCount = nRows * nCols;
     if (cellCount > kMaxGridCells && !f.allowLarge)
-        return gridUsage(
+        return usage(
             fmt::format("{} cells ({} x {}) is more than {}: --allow-large renders "
                         "them",
                         cellCount, nRows, nCols, kMaxGridCells));
     if (!isDrawingPath(f.output))
-        return gridUsage(fmt::format("-o: '{}': a figure is written as .png or .svg", f.output));
+        return usage(fmt::format("-o: '{}': a figure is written as .png or .svg", f.output));
     const std::filesystem::path parent = std::filesystem::path(f.output).parent_path();
     if (!parent.empty() && !std::filesystem::is_directory(parent)) {
         fmt::print(stderr, "illum grid: error: -o: the folder '{}' does not exist\n",
                    parent.string());
-        return kExitOutput;
+        exitCode = kExitOutput;
+        return std::nullopt;
     }
 
-    int exitCode = kExitOk;
+    exitCode = kExitOk;
     const std::optional<AnimatedScene> base = loadAnimatedScene(f.scene, "grid", exitCode);
-    if (!base) return exitCode;
+    if (!base) return std::nullopt;
     const std::string text = base->exportText();
     for (const auto& [flag, axis] : {std::pair{"--rows", &rows}, {"--cols", &cols}})
         for (const GridPath& p : axis->paths)
             if (const std::string problem = overridePathProblem(text, p.path); !problem.empty())
-                return gridUsage(fmt::format("{}: {}", flag, problem));
+                return usage(fmt::format("{}: {}", flag, problem));
 
     // Every cell's scene, loaded and checked before anything renders.
-    std::vector<SceneDescription> descriptions;
+    GridJob job;
+    std::vector<SceneDescription>& descriptions = job.cells;
     for (int r = 0; r < nRows; ++r)
         for (int c = 0; c < nCols; ++c) {
             SceneFlags cellFlags = f.scene;
@@ -344,10 +354,10 @@ int runGrid(const GridFlags& f) {
                 }
             const std::optional<AnimatedScene> cell =
                 loadAnimatedScene(cellFlags, "grid", exitCode);
-            if (!cell) return exitCode;
+            if (!cell) return std::nullopt;
             std::optional<SceneDescription> description = sceneAt(
                 *cell, cellFlags, f.scene.time.value_or(0.0), "grid", exitCode, r == 0 && c == 0);
-            if (!description) return exitCode;
+            if (!description) return std::nullopt;
             descriptions.push_back(std::move(*description));
         }
     // The figure is held whole in memory, as 8-bit cells and then the composed picture.
@@ -356,19 +366,50 @@ int runGrid(const GridFlags& f) {
     const int cellHeight = descriptions.front().output.height;
     for (const SceneDescription& d : descriptions)
         if (d.output.width != cellWidth || d.output.height != cellHeight)
-            return gridUsage(fmt::format(
+            return usage(fmt::format(
                 "the cells differ in size ({}x{} and {}x{}): every cell is one image size",
                 cellWidth, cellHeight, d.output.width, d.output.height));
     if (cellWidth > kMaxCellSide || cellHeight > kMaxCellSide)
-        return gridUsage(
+        return usage(
             fmt::format("a cell of {}x{} pixels: a figure's cells are at most {} "
                         "pixels a side",
                         cellWidth, cellHeight, kMaxCellSide));
     const double figurePixels = static_cast<double>(cellWidth) * cellHeight * cellCount;
     if (figurePixels > 268435456.0)  // 2^28 pixels: 768 MiB at 3 bytes, as cells and figure
-        return gridUsage(fmt::format("{} cells of {}x{} pixels is more than 2^28 pixels in all",
-                                     cellCount, cellWidth, cellHeight));
+        return usage(fmt::format("{} cells of {}x{} pixels is more than 2^28 pixels in all",
+                                 cellCount, cellWidth, cellHeight));
+    job.rows = std::move(rows);
+    job.cols = std::move(cols);
+    job.cellWidth = cellWidth;
+    job.cellHeight = cellHeight;
+    return job;
+}
 
+DrawPicture renderCell(const Scene& scene, const std::atomic<bool>* cancel) {
+    RenderOptions options;
+    options.cancel = cancel;
+    const Image image = render(scene, options);
+    const Encoding encoding = scene.description().output.encoding;
+    return DrawPicture{
+        0, 0, image.width, image.height, toRgb8(image, encoding), encoding == Encoding::srgb};
+}
+
+void writeGrid(const GridFlags& f, const GridJob& job, const std::vector<DrawPicture>& cells,
+               double seconds) {
+    const Drawing figure = composeGrid(job.rows, job.cols, cells, f.title.value_or(""),
+                                       f.caption.value_or(defaultCaption(job.rows, job.cols)));
+    writeDrawing(figure, f.output);
+    if (!f.quiet)
+        fmt::print(stderr, "illum grid: {} x {} cells of {}x{}, rendered in {:.1f} ms -> {}\n",
+                   job.rows.size(), job.cols.size(), job.cellWidth, job.cellHeight, seconds * 1e3,
+                   f.output);
+}
+
+int runGrid(const GridFlags& f) {
+    int exitCode = kExitOk;
+    std::optional<GridJob> job = prepareGrid(f, exitCode);
+    if (!job) return exitCode;
+    std::vector<SceneDescription>& descriptions = job->cells;
     const StopSignals signals;
     try {
         const auto start = std::chrono::steady_clock::now();
@@ -384,16 +425,7 @@ int runGrid(const GridFlags& f) {
             // Cells in parallel, each one's tiles too (TBB nests them); each cell's pixels
             // are the same for any thread count, as a single render's are.
             tbb::parallel_for(std::size_t{0}, scenes.size(), [&](std::size_t i) {
-                RenderOptions options;
-                options.cancel = &cancelRender;
-                const Image image = render(*scenes[i], options);
-                const Encoding encoding = scenes[i]->description().output.encoding;
-                cells[i] = DrawPicture{0,
-                                       0,
-                                       image.width,
-                                       image.height,
-                                       toRgb8(image, encoding),
-                                       encoding == Encoding::srgb};
+                cells[i] = renderCell(*scenes[i], &cancelRender);
             });
         };
         if (f.threads > 0) {
@@ -405,12 +437,7 @@ int runGrid(const GridFlags& f) {
         if (cancelRender.load()) throw Error("interrupted");
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        const Drawing figure = composeGrid(rows, cols, cells, f.title.value_or(""),
-                                           f.caption.value_or(defaultCaption(rows, cols)));
-        writeDrawing(figure, f.output);
-        if (!f.quiet)
-            fmt::print(stderr, "illum grid: {} x {} cells of {}x{}, rendered in {:.1f} ms -> {}\n",
-                       nRows, nCols, cellWidth, cellHeight, seconds * 1e3, f.output);
+        writeGrid(f, *job, cells, seconds);
     } catch (const Error& e) {
         if (cancelRender.load()) return stoppedExit("nothing written");
         fmt::print(stderr, "illum grid: {}\n", e.what());

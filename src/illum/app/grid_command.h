@@ -5,6 +5,7 @@
 // with the values labelled in the lecture's notation ("n = 27", "Ks = 0.5"), a title and a
 // caption, as a PNG or an SVG (docs/cli.md, "illum grid").
 
+#include <atomic>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +14,8 @@
 
 #include "illum/app/render_flags.h"
 #include "illum/output/drawing.h"
+#include "illum/scene/scene.h"
+#include "illum/scene/scene_description.h"
 
 namespace illum::app {
 
@@ -28,6 +31,7 @@ struct GridFlags {
     bool allowLarge = false;             ///< more than kMaxGridCells cells
     int threads = 0;
     bool quiet = false;
+    std::string lang;  ///< --lang: the labels' and caption's words ("" : the environment's)
 };
 
 /// The most cells a grid has without --allow-large.
@@ -56,6 +60,25 @@ GridPath parseGridPath(const std::string& spec);
 Drawing composeGrid(const GridAxis& rows, const GridAxis& cols,
                     const std::vector<DrawPicture>& cells, const std::string& title,
                     const std::string& caption);
+
+/// A grid ready to render: its axes and every cell's scene (row-major), all checked.
+struct GridJob {
+    GridAxis rows, cols;
+    std::vector<SceneDescription> cells;
+    int cellWidth = 0, cellHeight = 0;
+};
+
+/// Everything `illum grid` reads and checks before it renders; nullopt with `exitCode` set
+/// and the message printed.
+std::optional<GridJob> prepareGrid(const GridFlags& flags, int& exitCode);
+
+/// One cell as the figure shows it: the render, in 8 bits.
+DrawPicture renderCell(const Scene& scene, const std::atomic<bool>* cancel);
+
+/// Composes `cells` and writes the figure to the flags' output (throws Error when the write
+/// fails); unless quiet, the closing line.
+void writeGrid(const GridFlags& flags, const GridJob& job, const std::vector<DrawPicture>& cells,
+               double seconds);
 
 /// Adds the `grid` subcommand to `app`, storing into `flags`.
 CLI::App* addGridCommand(CLI::App& app, GridFlags& flags);

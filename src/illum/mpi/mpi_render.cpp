@@ -26,10 +26,12 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <tbb/task_arena.h>
 #include <CLI/CLI.hpp>
 
 #include "illum/app/exit_codes.h"
 #include "illum/app/frame_sequence.h"
+#include "illum/app/grid_command.h"
 #include "illum/app/render_command.h"
 #include "illum/app/render_parts.h"
 #include "illum/app/scene_loading.h"
@@ -52,7 +54,9 @@ enum Tag : int {
     kTiles = 4,
     kInWindow = 5,
     kFrame = 6,
-    kFrameData = 7
+    kFrameData = 7,
+    kCell = 8,
+    kCellData = 9
 };
 
 // How a frame list is shared: tiles of each frame over every rank, or whole frames a rank
@@ -606,6 +610,165 @@ int agree(int rank, int ranks, int exitCode, const std::string& message) {
     return code;
 }
 
+// Standard error captured while it lives (`active`), so that what every rank would print
+// is said once: rank 0 prints, the others' words become agree()'s message.
+class StderrCapture {
+  public:
+    explicit StderrCapture(bool active) {
+        if (!active) return;
+        std::fflush(stderr);
+        file_ = std::tmpfile();
+        if (!file_) return;
+        saved_ = ::dup(2);
+        ::dup2(::fileno(file_), 2);
+    }
+    StderrCapture(const StderrCapture&) = delete;
+    StderrCapture& operator=(const StderrCapture&) = delete;
+    ~StderrCapture() { (void)text(); }
+
+    /// What was printed (its last newline dropped); the capture ends.
+    std::string text() {
+        if (!file_) return {};
+        std::fflush(stderr);
+        ::dup2(saved_, 2);
+        ::close(saved_);
+        std::string out;
+        std::rewind(file_);
+        char buffer[4096];
+        for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, file_)) > 0;)
+            out.append(buffer, n);
+        std::fclose(file_);
+        file_ = nullptr;
+        if (!out.empty() && out.back() == '\n') out.pop_back();
+        return out;
+    }
+
+  private:
+    std::FILE* file_ = nullptr;
+    int saved_ = -1;
+};
+
+// `illum-mpi grid`: the cells are the units of work, handed out by rank 0 one at a time as
+// ranks ask (its main thread taking them from the same counter); each rank renders its cells
+// one after another with its threads, on scenes built from its own first cell's (the geometry
+// shared as `illum grid` shares it), and sends each as its 8-bit pixels; rank 0 composes and
+// writes the figure as `illum grid` does.
+int runMpiGrid(const GridFlags& f, int rank, int ranks) {
+    std::string message;
+    int exitCode = kExitOk;
+    std::optional<GridJob> job;
+    {
+        StderrCapture capture(rank != 0);
+        job = prepareGrid(f, exitCode);
+        message = capture.text();
+    }
+    if (const int code = agree(rank, ranks, exitCode, rank == 0 ? std::string() : message))
+        return code;
+    const StopSignals signals;
+    const int total = static_cast<int>(job->cells.size());
+    std::vector<std::unique_ptr<Scene>> scenes(job->cells.size());
+    std::vector<DrawPicture> cells(job->cells.size());
+    const std::size_t bytes = static_cast<std::size_t>(job->cellWidth) * job->cellHeight * 3;
+    const auto renderOne = [&](int i) {
+        const auto index = static_cast<std::size_t>(i);
+        if (!scenes[0]) scenes[0] = std::make_unique<Scene>(SceneDescription(job->cells[0]));
+        const Scene* scene = scenes[0].get();
+        if (index > 0) {
+            scenes[index] = std::make_unique<Scene>(std::move(job->cells[index]), scenes[0].get());
+            scene = scenes[index].get();
+        }
+        cells[index] = renderCell(*scene, &cancelRender);
+        if (index > 0) scenes[index].reset();
+        if (cancelRender.load()) throw Error("interrupted");
+    };
+    const auto run = [&](const auto& body) {
+        if (f.threads > 0) {
+            tbb::task_arena arena(f.threads);
+            arena.execute(body);
+        } else {
+            body();
+        }
+    };
+    try {
+        const auto start = std::chrono::steady_clock::now();
+        if (rank != 0) {
+            const bool testExit = exitsForTest(rank);
+            for (;;) {
+                int asking = rank;
+                MPI_Send(&asking, 1, MPI_INT, 0, kRequest, MPI_COMM_WORLD);
+                Grant g;
+                MPI_Recv(&g, 3, MPI_INT, 0, kGrant, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+                if (g.frame < 0) break;
+                if (testExit) std::_Exit(3);
+                run([&] { renderOne(g.frame); });
+                MPI_Send(&g, 3, MPI_INT, 0, kCell, MPI_COMM_WORLD);
+                MPI_Send(cells[static_cast<std::size_t>(g.frame)].rgb.data(),
+                         static_cast<int>(bytes), MPI_BYTE, 0, kCellData, MPI_COMM_WORLD);
+                cells[static_cast<std::size_t>(g.frame)] = DrawPicture{};
+            }
+            return kExitOk;
+        }
+        std::atomic<int> next{0};
+        std::atomic<int> completed{0};
+        std::atomic<bool> stop{false};
+        std::thread comm([&] {
+            int toldDone = 0;
+            Poller poll;
+            while ((toldDone < ranks - 1 || completed.load() < total) && !stop.load()) {
+                MPI_Status status;
+                if (!poll.next(status)) continue;
+                if (status.MPI_TAG == kRequest) {
+                    takeRequest(status);
+                    Grant g{next.fetch_add(1), 0, 0};
+                    if (g.frame >= total) {
+                        g.frame = -1;
+                        ++toldDone;
+                    }
+                    MPI_Send(&g, 3, MPI_INT, status.MPI_SOURCE, kGrant, MPI_COMM_WORLD);
+                } else if (status.MPI_TAG == kCell) {
+                    Grant g;
+                    MPI_Recv(&g, 3, MPI_INT, status.MPI_SOURCE, kCell, MPI_COMM_WORLD,
+                             MPI_STATUS_IGNORE);
+                    DrawPicture& cell = cells[static_cast<std::size_t>(g.frame)];
+                    cell.rgb.resize(bytes);
+                    MPI_Recv(cell.rgb.data(), static_cast<int>(bytes), MPI_BYTE, status.MPI_SOURCE,
+                             kCellData, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+                    cell.width = job->cellWidth;
+                    cell.height = job->cellHeight;
+                    cell.srgb = job->cells[0].output.encoding == Encoding::srgb;
+                    ++completed;
+                }
+            }
+        });
+        try {
+            for (int i = next.fetch_add(1); i < total; i = next.fetch_add(1)) {
+                run([&] { renderOne(i); });
+                ++completed;
+            }
+            while (completed.load() < total) {
+                if (cancelRender.load()) throw Error("interrupted");
+                std::this_thread::sleep_for(std::chrono::milliseconds(1));
+            }
+        } catch (...) {
+            stop = true;
+            comm.join();
+            throw;
+        }
+        comm.join();
+        writeGrid(f, *job, cells, secondsSince(start));
+    } catch (const Error& e) {
+        if (cancelRender.load()) {
+            const int code =
+                rank == 0 ? stoppedExit("nothing written")
+                          : (stopSignal.load() == SIGTERM ? kExitTerminated : kExitInterrupted);
+            MPI_Abort(MPI_COMM_WORLD, code);
+        }
+        fmt::print(stderr, "illum-mpi: rank {}: {}\n", rank, e.what());
+        MPI_Abort(MPI_COMM_WORLD, e.location().file == f.output ? kExitOutput : kExitBadInput);
+    }
+    return kExitOk;
+}
+
 int runMpi(const RenderFlags& f, Units units, int rank, int ranks) {
     std::string message;
     int exitCode = kExitOk;
@@ -821,11 +984,15 @@ int run(int argc, char** argv) {
         MPI_Finalize();
         return kExitUsage;
     }
-    CLI::App app{"illum-mpi: `illum render` across the ranks of an MPI job (mpirun -np N)"};
+    CLI::App app{
+        "illum-mpi: `illum render` and `illum grid` across the ranks of an MPI job (mpirun -np "
+        "N)"};
     app.set_version_flag("--version", std::string(kVersion));
     app.require_subcommand(1);
     RenderFlags flags;
     CLI::App* render = addRenderCommand(app, flags);
+    GridFlags gridFlags;
+    CLI::App* grid = addGridCommand(app, gridFlags);
     Units units = Units::automatic;
     render
         ->add_option("--units", units,
@@ -852,6 +1019,7 @@ int run(int argc, char** argv) {
         return code;
     }
     if (render->parsed()) code = runMpi(flags, units, rank, ranks);
+    if (grid->parsed()) code = runMpiGrid(gridFlags, rank, ranks);
     MPI_Finalize();
     return code;
 }
