@@ -52,7 +52,7 @@ _illum() {
     local flags
     case $command in
         render) flags="-o --output --set --width --height --samples --scene --threads -q --quiet --aov --aov-format --aov-layers --only --max-size --max-memory --allow-long --help" ;;
-        grid) flags="--rows --cols -o --output --title --caption --allow-large --set --width --height --samples --scene --time --threads -q --quiet --help" ;;
+        grid) flags="--rows --cols -o --output --title --caption --allow-large --set --width --height --samples --scene --time --threads --lang -q --quiet --help" ;;
         explain) flags="--pixel --json --lang --set --width --height --samples --scene --help" ;;
         serve) flags="--port --host --set --max-size --lang --help" ;;
         eval) flags="--point --normal --viewer --viewer-direction --light --light-direction --ka --kd --ks --n --od --os --ia --ip --specular --attenuation --kc --kl --kq --sweep-light --sweep-viewer --samples --plot --plot-seconds --figure --figure-t --attenuation-plot --distances --json --lang --help" ;;

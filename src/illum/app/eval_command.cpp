@@ -473,6 +473,7 @@ int runEval(const EvalFlags& f) {
     }
 
     const i18n::Lang lang = langOf(f.lang);
+    setFigureLanguage(lang);  // the drawn exercise and the f_att plot
     if (!f.attenuationPlot.empty()) {
         const std::size_t colon = f.distances.find(':');
         double d0 = 0.0, d1 = 0.0;

@@ -140,6 +140,24 @@ TEST(GridCli, SvgHasVectorLabelsAndEmbeddedPanels) {
     EXPECT_NE(svg.find("Left to right, n = 3, 27."), std::string::npos);
 }
 
+// --lang pt: the figure's words in Portuguese through the catalogue, the symbols as they are.
+TEST(GridCli, LabelsAndCaptionInPortuguese) {
+    const std::string out = gridTemp("fig-pt.svg");
+    fs::remove(out);
+    const auto r = runIllum("grid " + sphereScene() +
+                            " -q --lang pt --cols materials.ball.n=3,27 --rows "
+                            "'model.viewer=local,infinite' -o " +
+                            out);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::ifstream in(out);
+    const std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (const char* text :
+         {">n = 3<", ">observador local<", ">observador no infinito<",
+          "Da esquerda para a direita, n = 3, 27.", "cima para baixo, observador local,"})
+        EXPECT_NE(svg.find(text), std::string::npos) << text;
+    EXPECT_EQ(svg.find("Left to right"), std::string::npos);
+}
+
 TEST(GridCli, PathsOfOneAxisVaryTogether) {
     const std::string out = gridTemp("zip.svg");
     const auto r =

@@ -46,6 +46,28 @@ TEST(FigureWords, EveryIdIsOnceInTheTable) {
         EXPECT_NE(figureWord(id), id) << id;
 }
 
+// Every word of the table that is prose, not the lecture's notation, has its Portuguese;
+// figureWord answers in the language set, and the symbols stay as they are.
+TEST(FigureWords, ProseHasItsPortugueseAndSymbolsStay) {
+    for (const auto& [id, english] : figureWordTable()) {
+        const bool prose =
+            id.rfind("value.lights.type.", 0) == 0 || id.rfind("value.model.viewer.", 0) == 0 ||
+            id.rfind("value.model.shading.", 0) == 0 || id.rfind("grid.caption.", 0) == 0 ||
+            id == "exercise.title" || id == "exercise.surface" || id == "exercise.light.path" ||
+            id == "exercise.viewer.path" || id == "exercise.plot.title" ||
+            id == "attenuation.plot.title" || id == "attenuation.plot.polynomial" ||
+            id == "symbol.model.shadows";
+        if (!prose) continue;
+        EXPECT_NE(i18n::text(i18n::Lang::pt, english), english) << id << ": " << english;
+    }
+    setFigureLanguage(i18n::Lang::pt);
+    EXPECT_EQ(figureWord("value.model.viewer.local"), "observador local");
+    EXPECT_EQ(axisLabel("materials.shiny.ks", "0.5"), "Ks = 0.5");
+    EXPECT_EQ(axisLabel("lights.0.attenuation", "quadratic"), "f_att = 1/d²");
+    setFigureLanguage(i18n::Lang::en);
+    EXPECT_EQ(figureWord("value.model.viewer.local"), "local viewer");
+}
+
 TEST(Text, Utf8Decoding) {
     EXPECT_EQ(decodeUtf8("a²·θ"), (std::vector<char32_t>{U'a', U'²', U'·', U'θ'}));
     EXPECT_EQ(decodeUtf8("\xff"), (std::vector<char32_t>{U'\uFFFD'}));

@@ -2,6 +2,7 @@
 #include "illum/output/figure_words.h"
 
 #include <algorithm>
+#include <atomic>
 
 #include <fmt/format.h>
 
@@ -94,10 +95,20 @@ const std::vector<std::pair<std::string_view, std::string_view>>& figureWordTabl
     return kWords;
 }
 
+namespace {
+
+std::atomic<i18n::Lang> figureLanguage{i18n::Lang::en};
+
+}  // namespace
+
+void setFigureLanguage(i18n::Lang lang) { figureLanguage.store(lang); }
+
 std::string figureWord(std::string_view id) {
     const auto it = std::find_if(kWords.begin(), kWords.end(),
                                  [&](const auto& entry) { return entry.first == id; });
-    return std::string(it == kWords.end() ? id : it->second);
+    if (it == kWords.end()) return std::string(id);
+    // The English text is the catalogue's key (po/pt.po); symbols are their own translation.
+    return std::string(i18n::text(figureLanguage.load(), it->second));
 }
 
 std::string symbolIdOf(std::string_view path) {

@@ -11,10 +11,17 @@
 #include <utility>
 #include <vector>
 
+#include "illum/i18n/catalog.h"
+
 namespace illum {
 
-/// The figure word `id` ("symbol.materials.ks" → "Ks", "exercise.surface" → "surface"); an id
-/// not in the table comes back as itself.
+/// The language the figure words are in from now on (English until set; `illum grid` and
+/// `illum eval` set it from --lang).
+void setFigureLanguage(i18n::Lang lang);
+
+/// The figure word `id` ("symbol.materials.ks" → "Ks", "exercise.surface" → "surface"; in
+/// Portuguese "superfície", through the catalogue, po/pt.po); an id not in the table comes
+/// back as itself.
 std::string figureWord(std::string_view id);
 
 /// The table itself, (id, text) in order (tests check that every id used is in it).
