@@ -7,14 +7,24 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <array>
 #include <assimp/Importer.hpp>
 #include <cctype>
+#include <cerrno>
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <new>
@@ -22,10 +32,12 @@
 #include <set>
 #include <sstream>
 #include <string_view>
+#include <thread>
 
 #include <fmt/format.h>
 
 #include "illum/io/file_cache.h"
+#include "illum/io/load_limits.h"
 #include "illum/io/model_reader.h"
 #include "illum/util/file_text.h"
 
@@ -500,6 +512,65 @@ void configure(Assimp::Importer& importer) {
                                                             aiComponent_BONEWEIGHTS);
 }
 
+// assimp 5.2's readers crash on some malformed files (fuzz/findings/: OFF face lines, a
+// Collada file, a .glb), and a crash must not be illum's answer to a bad file. So each import
+// is first run in a child process (fork: the file's bytes and the importer as they are, no
+// copying), which only imports and exits: if it dies of a signal, the file is refused with an
+// error; if it exits, the import runs again here, the same bytes giving the same result. The
+// child's wait also stops on Ctrl-C (the limits' cancel flag), which assimp itself never
+// checks, and after 5 s and 1 s a MiB of the file (a Collada file found by the fuzzer kept
+// assimp's XML reader busy for minutes; S2's 10⁶ triangles import in about a second). Costs
+// one import more (bench/README.md, "S2 as binary PLY and glTF").
+void importInChildFirst(const std::function<void()>& import, const std::string& name,
+                        std::uint64_t bytes) {
+    std::fflush(nullptr);
+    const pid_t pid = ::fork();
+    if (pid < 0) return;  // no child to be had: import here only
+    if (pid == 0) {
+        // Quiet: whatever assimp (or a sanitizer's report) would print here; the import in
+        // the parent says what is to be said.
+        const int quiet = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+        if (quiet >= 0) {
+            ::dup2(quiet, 1);
+            ::dup2(quiet, 2);
+        }
+        int code = 0;
+        try {
+            import();
+        } catch (...) {
+            code = 1;  // the error is found again, and reported, by the import here
+        }
+        ::_exit(code);
+    }
+    const LoadLimits& limits = loadLimits();
+    const double seconds = 5.0 + static_cast<double>(bytes) / (1024.0 * 1024.0);
+    const auto deadline = std::chrono::steady_clock::now() +
+                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                              std::chrono::duration<double>(seconds));
+    int status = 0;
+    for (;;) {
+        const pid_t done = ::waitpid(pid, &status, WNOHANG);
+        if (done == pid) break;
+        if (done < 0 && errno != EINTR) return;
+        const bool cancelled = limits.cancel && limits.cancel->load();
+        if (cancelled || std::chrono::steady_clock::now() > deadline) {
+            ::kill(pid, SIGKILL);
+            ::waitpid(pid, &status, 0);
+            if (cancelled) throw LoadInterrupted(name);
+            throw Error(SourceLocation{name, 0, 0},
+                        fmt::format("cannot import the model: assimp's reader took more than "
+                                    "{:.0f} s on it (stopped)",
+                                    seconds));
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    // (The signal is left out: a sanitizer's build dies of SIGABRT where a release dies of
+    // SIGSEGV, and the message is the same for both.)
+    if (WIFSIGNALED(status))
+        throw Error(SourceLocation{name, 0, 0},
+                    "cannot import the model: assimp's reader crashed on it");
+}
+
 }  // namespace
 
 const char* assimpExtensions() { return ".gltf, .glb, .ply, .stl, .dae, .fbx, .3ds, .off"; }
@@ -525,6 +596,17 @@ ObjModel readAssimpFile(const std::string& path) {
         head.resize(static_cast<std::size_t>(in.gcount()));
         checkDeclaredCounts(head, std::filesystem::file_size(path), ext, path);
     }
+    // Before reading: the memory its size implies (a rough 4 bytes a byte: assimp's scene and
+    // illum's mesh side by side; a .gltf's buffers are files of their own, not counted).
+    const std::uint64_t bytes = std::filesystem::file_size(path);
+    checkLoadMemory(loadLimits(), path, bytes, bytes * 4);
+    importInChildFirst(
+        [&] {
+            Assimp::Importer importer;
+            configure(importer);
+            postProcess(importer, importer.ReadFile(path, 0));
+        },
+        path, bytes);
     Assimp::Importer importer;
     configure(importer);
     try {
@@ -542,6 +624,13 @@ ObjModel readAssimpMemory(const void* data, std::size_t size, const std::string&
         checkDeclaredCounts(
             std::string_view(static_cast<const char*>(data), std::min<std::size_t>(size, 1 << 16)),
             size, extension, name);
+    importInChildFirst(
+        [&] {
+            Assimp::Importer importer;
+            configure(importer);
+            postProcess(importer, importer.ReadFileFromMemory(data, size, 0, extension.c_str()));
+        },
+        name, size);
     Assimp::Importer importer;
     configure(importer);
     try {
