@@ -100,6 +100,14 @@ std::uint32_t hitIdentity(const detail::SceneData& data, const RTCRayHit16& pack
             material = m.materialOf(prim);
             break;
         }
+        case detail::GeometryKind::points:
+            object = slot.points->object[prim];
+            material = slot.points->material[prim];
+            break;
+        case detail::GeometryKind::lines:
+            object = slot.lines->object[prim];
+            material = slot.lines->material[prim];
+            break;
     }
     const auto materials = static_cast<std::uint32_t>(data.description.materials.size());
     return (static_cast<std::uint32_t>(object) + 1u) * std::max(materials, 1u) +
