@@ -69,8 +69,9 @@ void readModel(const YAML::Node& node, SceneDescription& scene, const Source& fi
 }
 
 OutputSettings readOutput(const YAML::Node& node, const Source& file) {
-    const MapReader map(node, file, "output",
-                        {"width", "height", "samples", "encoding", "adaptive", "adaptive_threshold"});
+    const MapReader map(
+        node, file, "output",
+        {"width", "height", "samples", "encoding", "adaptive", "adaptive_threshold"});
     OutputSettings out;
     for (const auto& [key, target] : {std::pair{"width", &out.width}, {"height", &out.height}}) {
         if (!map.has(key)) continue;
