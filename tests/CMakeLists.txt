@@ -79,7 +79,7 @@ endif()
 # The guided tour (docs/make-tour), in English and in Portuguese (docs/pt/tour.md, the same
 # slides), run into a scratch folder.
 add_test(NAME docs.make-tour
-    COMMAND bash -c "out=$(mktemp -d) && ${PROJECT_SOURCE_DIR}/docs/make-tour $<TARGET_FILE:illum_cli> \"$out\" >/dev/null && test $(ls \"$out\"/tour/*.png | wc -l) -eq 18 && test -s \"$out\"/tour/fatt.svg && grep -q '## Atmospheric attenuation' \"$out\"/tour.md && grep -q 'specular_R = f_att' \"$out\"/tour.md && ! grep -q 'error' \"$out\"/tour.md && grep -q '## Atenuação atmosférica' \"$out\"/pt/tour.md && grep -q 'especular_R = f_att' \"$out\"/pt/tour.md && ! grep -q 'diffuse_R\\|ambient_R\\|error' \"$out\"/pt/tour.md && test $(grep -c '^## ' \"$out\"/pt/tour.md) -eq $(grep -c '^## ' \"$out\"/tour.md) && rm -rf \"$out\"")
+    COMMAND bash -c "out=$(mktemp -d) && ${PROJECT_SOURCE_DIR}/docs/make-tour $<TARGET_FILE:illum_cli> \"$out\" >/dev/null && test $(ls \"$out\"/tour/*.png | wc -l) -eq 26 && test -s \"$out\"/tour/fatt.svg && grep -q '## Atmospheric attenuation' \"$out\"/tour.md && grep -q 'specular_R = f_att' \"$out\"/tour.md && ! grep -q 'error' \"$out\"/tour.md && grep -q '## Atenuação atmosférica' \"$out\"/pt/tour.md && grep -q 'especular_R = f_att' \"$out\"/pt/tour.md && ! grep -q 'diffuse_R\\|ambient_R\\|error' \"$out\"/pt/tour.md && test $(grep -c '^## ' \"$out\"/pt/tour.md) -eq $(grep -c '^## ' \"$out\"/tour.md) && test $(ls \"$out\"/tour/*.pt.png | wc -l) -eq 8 && grep -q '(../tour/attenuations.pt.png)' \"$out\"/pt/tour.md && ! grep -q 'The same sphere without and with a specular term\\|needs fewer operations' \"$out\"/pt/tour.md && rm -rf \"$out\"")
 
 # docs/pt/exercise.md quotes `illum eval --lang pt` as it prints now.
 add_test(NAME docs.exercise-pt
