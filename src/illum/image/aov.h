@@ -34,15 +34,15 @@ enum class Aov {
 template <>
 struct EnumNames<Aov> {
     static constexpr std::array<EnumName<Aov>, 10> kTable = {{{Aov::ambient, "ambient"},
-                                                             {Aov::diffuse, "diffuse"},
-                                                             {Aov::specular, "specular"},
-                                                             {Aov::reflected, "reflected"},
-                                                             {Aov::transmitted, "transmitted"},
-                                                             {Aov::normal, "normal"},
-                                                             {Aov::depth, "depth"},
-                                                             {Aov::s0, "s0"},
-                                                             {Aov::nDotL, "n_dot_l"},
-                                                             {Aov::samples, "samples"}}};
+                                                              {Aov::diffuse, "diffuse"},
+                                                              {Aov::specular, "specular"},
+                                                              {Aov::reflected, "reflected"},
+                                                              {Aov::transmitted, "transmitted"},
+                                                              {Aov::normal, "normal"},
+                                                              {Aov::depth, "depth"},
+                                                              {Aov::s0, "s0"},
+                                                              {Aov::nDotL, "n_dot_l"},
+                                                              {Aov::samples, "samples"}}};
 };
 
 /// Every AOV, in the enum's order.
