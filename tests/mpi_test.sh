@@ -28,9 +28,9 @@ same() {  # same FILE_A FILE_B
 run -np 2 "$mpi" render -q --threads 1 --width 320 --height 180 --aov normal,depth \
     --aov-format pfm -o "$out/m1.pfm" || { echo "FAIL: mpirun -np 2 on S1"; fail=1; }
 for x in "" .normal .depth; do same "$out/s1$x.pfm" "$out/m1$x.pfm"; done
-# The same through messages instead of the node's shared window (as ranks on other nodes send).
-ILLUM_MPI_SHARED=0 run -np 2 "$mpi" render -q --threads 1 --width 320 --height 180 \
-    --aov normal,depth --aov-format pfm -o "$out/n1.pfm" || { echo "FAIL: -np 2 by messages"; fail=1; }
+# The same through the node's shared window instead of messages (ILLUM_MPI_SHARED=1).
+ILLUM_MPI_SHARED=1 run -np 2 "$mpi" render -q --threads 1 --width 320 --height 180 \
+    --aov normal,depth --aov-format pfm -o "$out/n1.pfm" || { echo "FAIL: -np 2 by the window"; fail=1; }
 for x in "" .normal .depth; do same "$out/s1$x.pfm" "$out/n1$x.pfm"; done
 "$illum" render -q --width 480 --height 270 --samples 4 -o "$out/s1.png"
 run -np 3 "$mpi" render -q --threads 1 --width 480 --height 270 --samples 4 -o "$out/m1.png" ||

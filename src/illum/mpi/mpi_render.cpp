@@ -131,13 +131,14 @@ MPI_Datatype tileType(FrameImages& images, int first, int last) {
 // allocated by rank 0, the colour then each AOV, each laid out as an Image): such a rank copies
 // each tile it renders into the window and tells rank 0 that a chunk is there, and rank 0 copies
 // it into its own images, so that no tile goes through MPI's messages. The ranks on other nodes
-// send their tiles as messages (tileType). ILLUM_MPI_SHARED=0 turns the window off (the tests
-// compare both paths).
+// send their tiles as messages (tileType). Off unless ILLUM_MPI_SHARED=1: measured on one
+// 2-core node it was slower than messages (a frame's fresh window costs each rank a page
+// fault a 4 KiB page, docs/distributed.md); the tests compare both paths.
 class NodeWindow {
   public:
     NodeWindow(int worldRank) {
         const char* use = std::getenv("ILLUM_MPI_SHARED");
-        const bool wanted = !(use && std::strcmp(use, "0") == 0);
+        const bool wanted = use && std::strcmp(use, "1") == 0;
         // Every rank takes part in the split; world rank 0 comes first in its node's group.
         MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, worldRank, MPI_INFO_NULL, &node_);
         int mine = worldRank == 0 && wanted ? 1 : 0, withRoot = 0;
