@@ -23,7 +23,12 @@ using testing::readPng;
 using testing::Rgb8Image;
 using testing::runIllum;
 
-std::string gridTemp(const std::string& name) { return ::testing::TempDir() + "grid-" + name; }
+// A file of this test's own (ctest runs the tests in parallel: a shared scene file would be
+// rewritten under another test's feet).
+std::string gridTemp(const std::string& name) {
+    return ::testing::TempDir() + "grid-" +
+           ::testing::UnitTest::GetInstance()->current_test_info()->name() + "-" + name;
+}
 
 // One sphere with a named material, lit from the upper left; `size` pixels square.
 std::string sphereScene() {
