@@ -521,6 +521,9 @@ void configure(Assimp::Importer& importer) {
 // checks, and after 5 s and 1 s a MiB of the file (a Collada file found by the fuzzer kept
 // assimp's XML reader busy for minutes; S2's 10⁶ triangles import in about a second). Costs
 // one import more (bench/README.md, "S2 as binary PLY and glTF").
+constexpr int kChildImported = 0;
+constexpr int kChildThrew = 86;
+
 void importInChildFirst(const std::function<void()>& import, const std::string& name,
                         std::uint64_t bytes) {
     std::fflush(nullptr);
@@ -534,11 +537,11 @@ void importInChildFirst(const std::function<void()>& import, const std::string& 
             ::dup2(quiet, 1);
             ::dup2(quiet, 2);
         }
-        int code = 0;
+        int code = kChildImported;
         try {
             import();
         } catch (...) {
-            code = 1;  // the error is found again, and reported, by the import here
+            code = kChildThrew;  // the error is found again, and reported, by the import here
         }
         ::_exit(code);
     }
@@ -566,7 +569,11 @@ void importInChildFirst(const std::function<void()>& import, const std::string& 
     }
     // (The signal is left out: a sanitizer's build dies of SIGABRT where a release dies of
     // SIGSEGV, and the message is the same for both.)
-    if (WIFSIGNALED(status))
+    // Anything but the two ends above is a crash: a signal, or a sanitizer's exit (ASan exits
+    // 1 on a report unless told to abort).
+    const bool ended = WIFEXITED(status) && (WEXITSTATUS(status) == kChildImported ||
+                                             WEXITSTATUS(status) == kChildThrew);
+    if (!ended)
         throw Error(SourceLocation{name, 0, 0},
                     "cannot import the model: assimp's reader crashed on it");
 }
