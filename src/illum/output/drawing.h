@@ -79,4 +79,7 @@ bool isDrawingPath(const std::string& path);
 /// Standard base64 (RFC 4648, with padding) of `bytes`.
 std::string base64(const std::string& bytes);
 
+/// `text` with &, <, > and " escaped for XML (SVG text and attributes).
+std::string xmlEscape(const std::string& text);
+
 }  // namespace illum

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "illum/output/drawing.h"
 #include "illum/util/atomic_file.h"
 
 namespace illum {
@@ -15,29 +16,6 @@ namespace {
 constexpr double kWidth = 640, kHeight = 400;
 constexpr double kLeft = 70, kRight = 150, kTop = 40, kBottom = 60;
 const char* kColours[] = {"#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
-
-std::string escape(const std::string& text) {
-    std::string out;
-    for (char c : text) {
-        switch (c) {
-            case '&':
-                out += "&amp;";
-                break;
-            case '<':
-                out += "&lt;";
-                break;
-            case '>':
-                out += "&gt;";
-                break;
-            case '"':
-                out += "&quot;";
-                break;
-            default:
-                out += c;
-        }
-    }
-    return out;
-}
 
 // A "nice" tick step for a range (1, 2 or 5 times a power of ten).
 double tickStep(double range) {
@@ -95,7 +73,7 @@ std::string plotSvg(const Plot& plot) {
         "font-family=\"sans-serif\" font-size=\"13\">\n"
         "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
         "<text x=\"{}\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">{}</text>\n",
-        kWidth, kHeight, kWidth, kHeight, kLeft + plotW / 2, escape(plot.title));
+        kWidth, kHeight, kWidth, kHeight, kLeft + plotW / 2, xmlEscape(plot.title));
     // Axes and ticks.
     svg += fmt::format("<g stroke=\"black\" fill=\"none\"><path d=\"M{} {} V{} H{}\"/></g>\n",
                        kLeft, kTop, kTop + plotH, kLeft + plotW);
@@ -112,11 +90,11 @@ std::string plotSvg(const Plot& plot) {
             "<text x=\"{3}\" y=\"{4:.1f}\" text-anchor=\"end\">{5:g}</text>\n",
             kLeft, sy(y), kLeft + plotW, kLeft - 6, sy(y) + 4, y);
     svg += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n",
-                       kLeft + plotW / 2, kHeight - 15, escape(plot.xLabel));
+                       kLeft + plotW / 2, kHeight - 15, xmlEscape(plot.xLabel));
     svg += fmt::format(
         "<text x=\"18\" y=\"{0}\" text-anchor=\"middle\" transform=\"rotate(-90 18 "
         "{0})\">{1}</text>\n",
-        kTop + plotH / 2, escape(plot.yLabel));
+        kTop + plotH / 2, xmlEscape(plot.yLabel));
     // Series, maxima and legend.
     for (std::size_t i = 0; i < plot.series.size(); ++i) {
         const PlotSeries& s = plot.series[i];
@@ -134,16 +112,16 @@ std::string plotSvg(const Plot& plot) {
                 "<circle class=\"maximum\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"5\" fill=\"{}\"/>"
                 "<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\" fill=\"{}\">{}</text>\n",
                 mx, my, colour, mx, my - 10 - 15.0 * static_cast<double>(i), colour,
-                escape(i18n::tr(plot.lang, "max {0} at t = {1}",
-                                fmt::format("{:.4g}", s.y[s.marked]),
-                                fmt::format("{:.4g}", s.x[s.marked]))));
+                xmlEscape(i18n::tr(plot.lang, "max {0} at t = {1}",
+                                   fmt::format("{:.4g}", s.y[s.marked]),
+                                   fmt::format("{:.4g}", s.x[s.marked]))));
         }
         const double ly = kTop + 10 + 20.0 * static_cast<double>(i);
         svg += fmt::format(
             "<line x1=\"{0}\" y1=\"{1:.1f}\" x2=\"{2}\" y2=\"{1:.1f}\" stroke=\"{3}\" "
             "stroke-width=\"2\"/><text x=\"{4}\" y=\"{5:.1f}\">{6}</text>\n",
             kLeft + plotW + 15, ly, kLeft + plotW + 35, colour, kLeft + plotW + 40, ly + 4,
-            escape(s.label));
+            xmlEscape(s.label));
     }
     // The animation: the current x as a dashed line (the first series' points), a ringed dot on
     // each series; their static attributes are point 0, what a viewer without SMIL shows.
