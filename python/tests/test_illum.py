@@ -234,3 +234,112 @@ def test_frames_iterate_over_the_animation():
     t, result = next(it)
     assert t == 0.0 and set(result) == {"image", "diffuse"}
     assert result["image"].shape == (4, 8, 3)
+
+
+# Models through assimp (docs/formats.md): each format loads as the CLI loads it.
+_TRIANGLE_PLY = """ply
+format ascii 1.0
+element vertex 3
+property float x
+property float y
+property float z
+property uchar red
+property uchar green
+property uchar blue
+element face 1
+property list uchar int vertex_indices
+end_header
+0 0 0 255 0 0
+1 0 0 0 255 0
+0 1 0 0 0 255
+3 0 1 2
+"""
+
+_TRIANGLE_STL = """solid t
+facet normal 0 0 1
+outer loop
+vertex 0 0 0
+vertex 1 0 0
+vertex 0 1 0
+endloop
+endfacet
+endsolid t
+"""
+
+_SQUARE_OFF = "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n"
+
+
+@pytest.mark.parametrize("name,text", [("t.ply", _TRIANGLE_PLY), ("t.stl", _TRIANGLE_STL),
+                                       ("s.off", _SQUARE_OFF)])
+def test_models_of_other_formats_equal_the_cli(tmp_path, name, text):
+    model = tmp_path / name
+    model.write_text(text)
+    out = tmp_path / "model.pfm"
+    r = cli("render", str(model), "-q", "-o", str(out), "--width", "48", "--height", "32")
+    assert r.returncode == 0, r.stderr
+    image = illum.Scene.load(model).render(width=48, height=32)
+    assert np.array_equal(image, read_pfm(out))
+    assert image.max() > 0.05  # the model is in the picture
+
+
+def test_a_broken_model_is_an_error_naming_it(tmp_path):
+    model = tmp_path / "broken.ply"
+    model.write_text("ply\nformat ascii 1.0\nelement vertex 3\n")
+    with pytest.raises(illum.Error) as e:
+        illum.Scene.load(model)
+    assert str(model) in str(e.value) and "end_header" in str(e.value)
+
+
+def _checker_glb():
+    """A square whose base colour is an 8×8 red-and-white checker PNG held in the .glb."""
+    import struct
+    import zlib
+    rows = b"".join(b"\0" + b"".join(b"\xff\x20\x20" if (x + y) % 2 else b"\xff\xff\xff"
+                                     for x in range(8)) for y in range(8))
+
+    def chunk(kind, data):
+        return (struct.pack(">I", len(data)) + kind + data +
+                struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF))
+    png = (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", 8, 8, 8, 2, 0, 0, 0)) +
+           chunk(b"IDAT", zlib.compress(rows)) + chunk(b"IEND", b""))
+    binary = (struct.pack("12f", -1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0) +
+              struct.pack("8f", 0, 1, 1, 1, 1, 0, 0, 0) + struct.pack("6H", 0, 1, 2, 0, 2, 3))
+    binary += b"\0" * (-len(binary) % 4)
+    image_at = len(binary)
+    binary += png + b"\0" * (-len(png) % 4)
+    gltf = {
+        "asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+        "nodes": [{"mesh": 0}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1},
+                                    "indices": 2, "material": 0}]}],
+        "materials": [{"name": "checker", "pbrMetallicRoughness": {
+            "baseColorTexture": {"index": 0}, "metallicFactor": 0}}],
+        "textures": [{"source": 0}],
+        "images": [{"bufferView": 3, "mimeType": "image/png"}],
+        "buffers": [{"byteLength": len(binary)}],
+        "bufferViews": [{"buffer": 0, "byteLength": 48},
+                        {"buffer": 0, "byteOffset": 48, "byteLength": 32},
+                        {"buffer": 0, "byteOffset": 80, "byteLength": 12},
+                        {"buffer": 0, "byteOffset": image_at, "byteLength": len(png)}],
+        "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
+                       "min": [-1, -1, 0], "max": [1, 1, 0]},
+                      {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC2"},
+                      {"bufferView": 2, "componentType": 5123, "count": 6, "type": "SCALAR"}]}
+    text = json.dumps(gltf).encode()
+    text += b" " * (-len(text) % 4)
+    return (struct.pack("<III", 0x46546C67, 2, 28 + len(text) + len(binary)) +
+            struct.pack("<II", len(text), 0x4E4F534A) + text +
+            struct.pack("<II", len(binary), 0x004E4942) + binary)
+
+
+def test_a_glb_draws_its_own_image(tmp_path):
+    model = tmp_path / "checker.glb"
+    model.write_bytes(_checker_glb())
+    out = tmp_path / "checker.pfm"
+    r = cli("render", str(model), "-q", "-o", str(out), "--width", "64", "--height", "48")
+    assert r.returncode == 0, r.stderr
+    image = illum.Scene.load(model).render(width=64, height=48)
+    assert np.array_equal(image, read_pfm(out))
+    # The checker's red squares: red well above green where the square is drawn.
+    square = image[image.max(axis=2) > 0.2]
+    assert (square[:, 0] > 2 * square[:, 1]).any() and (square[:, 1] > 0.5 * square[:, 0]).any()

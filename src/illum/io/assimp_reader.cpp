@@ -93,10 +93,11 @@ bool getFloat(const aiMaterial& m, const char* key, unsigned type, unsigned inde
     return true;
 }
 
-// A material's texture `type` (its first), as a file beside the model.
+// A material's texture `type` (its first): a file beside the model, or one of the model's
+// own images.
 struct TextureFile {
-    std::string path;  ///< as the file names it; empty: none
-    bool embedded = false;
+    std::string path;   ///< as the file names it; empty: none, or embedded
+    int embedded = -1;  ///< the index of the model's own image; -1: none
 };
 
 TextureFile textureOf(const aiMaterial& m, aiTextureType type, const aiScene& scene) {
@@ -105,12 +106,70 @@ TextureFile textureOf(const aiMaterial& m, aiTextureType type, const aiScene& sc
     if (m.GetTextureCount(type) == 0 || m.GetTexture(type, 0, &file) != AI_SUCCESS) return out;
     const std::string name = file.C_Str();
     if (name.empty()) return out;
-    if (name[0] == '*' || scene.GetEmbeddedTexture(file.C_Str()) != nullptr) {
-        out.embedded = true;
+    // "*3" (glTF, and assimp's convention) or the image's own file name (FBX).
+    if (const aiTexture* image = scene.GetEmbeddedTexture(file.C_Str())) {
+        for (unsigned i = 0; i < scene.mNumTextures; ++i)
+            if (scene.mTextures[i] == image) out.embedded = static_cast<int>(i);
         return out;
     }
-    out.path = name;
+    if (name[0] != '*') out.path = name;  // "*" naming no image: none
     return out;
+}
+
+// The texture a material's colour comes from: glTF's base colour, else the diffuse one.
+TextureFile colourTextureOf(const aiMaterial& m, const aiScene& scene) {
+    TextureFile color = textureOf(m, aiTextureType_BASE_COLOR, scene);
+    if (color.path.empty() && color.embedded < 0)
+        color = textureOf(m, aiTextureType_DIFFUSE, scene);
+    return color;
+}
+
+// The model's image `image` as a texture named "<file>#<index>": compressed bytes (PNG, JPEG;
+// mHeight 0, mWidth bytes) through decodeTexture, else mWidth × mHeight BGRA texels.
+std::shared_ptr<const Texture> embeddedImage(const aiTexture& image, unsigned index,
+                                             const std::string& file) {
+    const std::string name = fmt::format("{}#{}", file, index);
+    if (image.mHeight == 0) return decodeTexture(image.pcData, image.mWidth, name);
+    const std::uint64_t texels = static_cast<std::uint64_t>(image.mWidth) * image.mHeight;
+    checkLoadMemory(loadLimits(), name, 4 * texels, 4 * texels);
+    auto texture = std::make_shared<Texture>();
+    texture->width = static_cast<int>(image.mWidth);
+    texture->height = static_cast<int>(image.mHeight);
+    texture->path = name;
+    texture->texels.resize(4 * texels);
+    for (std::uint64_t i = 0; i < texels; ++i) {
+        const aiTexel& t = image.pcData[i];
+        std::uint8_t* rgba = &texture->texels[4 * i];
+        rgba[0] = t.r;
+        rgba[1] = t.g;
+        rgba[2] = t.b;
+        rgba[3] = t.a;
+        texture->hasAlpha = texture->hasAlpha || t.a != 255;
+    }
+    return texture;
+}
+
+// The model's images that some material's colour comes from, decoded, by the file's index
+// (null for the others: ObjModel::embeddedTextures). An image that cannot be decoded, or
+// would take more memory than the limit, is a warning: its materials go without it.
+std::vector<std::shared_ptr<const Texture>> colourImages(const aiScene& scene,
+                                                         const std::string& file,
+                                                         std::vector<Warning>& warnings) {
+    std::vector<std::shared_ptr<const Texture>> images(scene.mNumTextures);
+    for (unsigned m = 0; m < scene.mNumMaterials; ++m) {
+        const int i = colourTextureOf(*scene.mMaterials[m], scene).embedded;
+        if (i < 0 || images[static_cast<std::size_t>(i)]) continue;
+        try {
+            images[static_cast<std::size_t>(i)] =
+                embeddedImage(*scene.mTextures[i], static_cast<unsigned>(i), file);
+        } catch (const Error& e) {
+            warnings.push_back({SourceLocation{file, 0, 0},
+                                fmt::format("image {} of the file cannot be read ({}); "
+                                            "its materials are drawn without it",
+                                            i, e.message())});
+        }
+    }
+    return images;
 }
 
 std::string nameOfMaterial(const aiMaterial& m, unsigned index) {
@@ -171,7 +230,9 @@ void phongStyle(const aiMaterial& a, Material& m) {
     m.shininess = Rgb(std::clamp(n, 0.0, kMaxShininess));
 }
 
-ObjMaterial assimpMaterial(const aiMaterial& a, unsigned index, const aiScene& scene,
+// `images`: the model's own, decoded (colourImages).
+ObjMaterial assimpMaterial(const aiMaterial& a, const aiScene& scene,
+                           const std::vector<std::shared_ptr<const Texture>>& images,
                            const std::string& name, const std::string& folder,
                            std::vector<Warning>& warnings) {
     ObjMaterial out;
@@ -199,13 +260,10 @@ ObjMaterial assimpMaterial(const aiMaterial& a, unsigned index, const aiScene& s
     }
     // The colour texture: glTF's base colour, else the diffuse one; multiplies kd·Od (and
     // ka·Od, as MTL's map_Kd without map_Ka).
-    TextureFile color = textureOf(a, aiTextureType_BASE_COLOR, scene);
-    if (color.path.empty() && !color.embedded) color = textureOf(a, aiTextureType_DIFFUSE, scene);
-    if (color.embedded) {
-        warnings.push_back({SourceLocation{name, 0, 0},
-                            fmt::format("material '{}': its colour texture is embedded in the "
-                                        "file, which illum does not read; ignored",
-                                        out.name)});
+    const TextureFile color = colourTextureOf(a, scene);
+    if (color.embedded >= 0) {
+        out.maps.diffuse.texture = images[static_cast<std::size_t>(color.embedded)];
+        if (out.maps.diffuse.texture) out.mapPaths[1] = out.maps.diffuse.texture->path;
     } else if (!color.path.empty()) {
         const std::string path = resolveFilePath(folder, color.path);
         try {
@@ -218,7 +276,6 @@ ObjMaterial assimpMaterial(const aiMaterial& a, unsigned index, const aiScene& s
                                             out.name, path, e.message())});
         }
     }
-    (void)index;
     return out;
 }
 
@@ -246,6 +303,7 @@ void appendVertex(const aiVector3D& v, std::vector<float>& out) {
 ObjModel modelOf(const aiScene& scene, const std::string& name, const std::string& folder,
                  bool placeholders) {
     ObjModel model;
+    model.embeddedTextures = colourImages(scene, name, model.warnings);
     TriangleMesh& mesh = model.mesh;
     // The groups: one per material the meshes use (assimp's placeholder material: the
     // scene's default, group ""), in first-use order.
@@ -284,8 +342,8 @@ ObjModel modelOf(const aiScene& scene, const std::string& name, const std::strin
                 group = materialName;
                 for (int k = 2; !names.insert(group).second; ++k)
                     group = fmt::format("{}#{}", materialName, k);
-                model.materials.push_back(
-                    assimpMaterial(*am2, materialIndex, scene, group, folder, model.warnings));
+                model.materials.push_back(assimpMaterial(*am2, scene, model.embeddedTextures, group,
+                                                         folder, model.warnings));
                 model.materials.back().where = {name, 0, 0};
             }
             mesh.groups.push_back(group);
@@ -396,6 +454,13 @@ const aiScene* postProcess(Assimp::Importer& importer, const aiScene* scene) {
     if (!scene) return nullptr;
     pointCloudFaces(*scene);
     return importer.ApplyPostProcessing(kImportFlags | aiProcess_RemoveComponent);
+}
+
+// The child's part after the import (importInChildFirst): the model's images decoded, the
+// other code that runs on the file's bytes.
+void decodeInChild(const aiScene* scene, const std::string& name) {
+    std::vector<Warning> ignored;
+    if (scene) colourImages(*scene, name, ignored);
 }
 
 ObjModel importWith(Assimp::Importer& importer, const aiScene* scene, const std::string& name,
@@ -515,12 +580,12 @@ void configure(Assimp::Importer& importer) {
 // assimp 5.2's readers crash on some malformed files (fuzz/findings/: OFF face lines, a
 // Collada file, a .glb), and a crash must not be illum's answer to a bad file. So each import
 // is first run in a child process (fork: the file's bytes and the importer as they are, no
-// copying), which only imports and exits: if it dies of a signal, the file is refused with an
-// error; if it exits, the import runs again here, the same bytes giving the same result. The
-// child's wait also stops on Ctrl-C (the limits' cancel flag), which assimp itself never
-// checks, and after 5 s and 1 s a MiB of the file (a Collada file found by the fuzzer kept
-// assimp's XML reader busy for minutes; S2's 10⁶ triangles import in about a second). Costs
-// one import more (bench/README.md, "S2 as binary PLY and glTF").
+// copying), which only imports (and decodes the file's own images) and exits: if it dies of a
+// signal, the file is refused with an error; if it exits, the import runs again here, the same
+// bytes giving the same result. The child's wait also stops on Ctrl-C (the limits' cancel flag),
+// which assimp itself never checks, and after 5 s and 1 s a MiB of the file (a Collada file found
+// by the fuzzer kept assimp's XML reader busy for minutes; S2's 10⁶ triangles import in about a
+// second). Costs one import more (bench/README.md, "S2 as binary PLY and glTF").
 constexpr int kChildImported = 0;
 constexpr int kChildThrew = 86;
 
@@ -611,7 +676,7 @@ ObjModel readAssimpFile(const std::string& path) {
         [&] {
             Assimp::Importer importer;
             configure(importer);
-            postProcess(importer, importer.ReadFile(path, 0));
+            decodeInChild(postProcess(importer, importer.ReadFile(path, 0)), path);
         },
         path, bytes);
     Assimp::Importer importer;
@@ -635,7 +700,9 @@ ObjModel readAssimpMemory(const void* data, std::size_t size, const std::string&
         [&] {
             Assimp::Importer importer;
             configure(importer);
-            postProcess(importer, importer.ReadFileFromMemory(data, size, 0, extension.c_str()));
+            decodeInChild(postProcess(importer, importer.ReadFileFromMemory(data, size, 0,
+                                                                            extension.c_str())),
+                          name);
         },
         name, size);
     Assimp::Importer importer;

@@ -8,6 +8,7 @@
 // Malformed files throw Error with file:line:col; what is only approximated or ignored
 // becomes a Warning with its line.
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -35,6 +36,10 @@ struct ObjModel {
     TriangleMesh mesh;                   ///< groups name the materials below, by usemtl
     std::vector<ObjMaterial> materials;  ///< every material of the MTL libraries, in order
     std::vector<Warning> warnings;
+    /// The images a model file holds itself (glTF, .glb, FBX), by the file's own index; null
+    /// for those no material's colour map uses (they are not decoded). A material's map
+    /// names one as "<model file>#<index>" (loadTexture).
+    std::vector<std::shared_ptr<const Texture>> embeddedTextures;
 };
 
 /// Reads an OBJ file and the MTL libraries it names (resolved against its folder). The file
@@ -58,7 +63,14 @@ void readMtlString(const std::string& text, const std::string& name, const std::
                    std::vector<ObjMaterial>& materials, std::vector<Warning>& warnings);
 
 /// Loads an image file (PNG, JPEG, TGA, BMP, ... through stb_image) as a texture; throws
-/// Error when it cannot.
+/// Error when it cannot. "<model>#<index>", where no file has that name and <model> is a
+/// model file (glTF, .glb, FBX), is the model's own image <index> (ObjModel::
+/// embeddedTextures).
 std::shared_ptr<const Texture> loadTexture(const std::string& path);
+/// An image file's bytes (PNG, JPEG, ...) decoded as a texture named `name`. The memory its
+/// pixels take is checked against the thread's LoadLimits (load_limits.h) before decoding;
+/// throws Error when it is too large or cannot be decoded.
+std::shared_ptr<const Texture> decodeTexture(const void* bytes, std::size_t size,
+                                             const std::string& name);
 
 }  // namespace illum
