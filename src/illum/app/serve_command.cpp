@@ -7,6 +7,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <memory>
 #include <thread>
 
 #include <fmt/format.h>
@@ -62,20 +63,24 @@ int runServe(const ServeFlags& f) {
     sigaction(SIGTERM, &action, nullptr);
     pthread_sigmask(SIG_BLOCK, &stopSignals, nullptr);
 
-    std::optional<SceneDocument> doc;
-    try {
-        doc = f.scene.empty() ? SceneDocument::lecture() : SceneDocument::open(f.scene);
-        for (const std::string& o : f.overrides) {
-            const std::size_t eq = o.find('=');
-            if (eq == std::string::npos || eq == 0) {
-                fmt::print(stderr,
-                           "illum serve: error: --set {}: expected key.path=value, e.g. "
-                           "materials.shiny.n=200\n",
-                           o);
-                return kExitUsage;
-            }
-            doc->set(o.substr(0, eq), o.substr(eq + 1));
+    for (const std::string& o : f.overrides) {
+        const std::size_t eq = o.find('=');
+        if (eq == std::string::npos || eq == 0) {
+            fmt::print(stderr,
+                       "illum serve: error: --set {}: expected key.path=value, e.g. "
+                       "materials.shiny.n=200\n",
+                       o);
+            return kExitUsage;
         }
+    }
+    std::optional<SceneDocument> doc;
+    std::shared_ptr<const FileAccess> files;
+    try {
+        // The page's overrides may open only the files under the scene's folder and those the
+        // scene (with the --set overrides) opens itself (docs/serve.md, "Exposed").
+        auto [served, access] = loadServedScene(f.scene, f.overrides);
+        doc = std::move(served);
+        files = std::move(access);
     } catch (const Error& e) {
         fmt::print(stderr, "{}\n", e.what());
         return e.location().file.rfind("--set ", 0) == 0 ? kExitUsage : kExitBadInput;
@@ -92,6 +97,7 @@ int runServe(const ServeFlags& f) {
     options.host = f.host;
     options.port = f.port;
     options.limits.maxSide = f.maxSize;
+    options.limits.files = files;
     options.language = f.lang;
     ViewerServer server(std::move(*doc), options);
     int port = 0;

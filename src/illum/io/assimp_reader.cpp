@@ -717,6 +717,7 @@ ObjModel readAssimpMemory(const void* data, std::size_t size, const std::string&
 }
 
 std::shared_ptr<const ObjModel> loadModelCached(const std::string& path) {
+    checkFileAccess(loadLimits(), path);
     if (!isAssimpPath(path)) return loadObjCached(path);
     return cachedLoad<ObjModel>(
         path, [&] { return std::make_shared<const ObjModel>(readAssimpFile(path)); });

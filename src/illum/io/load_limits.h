@@ -8,16 +8,34 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
+#include <set>
 #include <string>
 
 #include "illum/util/error.h"
 
 namespace illum {
 
+/// The files a load may open (illum serve: the page's overrides may name only files under the
+/// scene's folder, docs/serve.md). Paths are compared canonical, symbolic links resolved.
+struct FileAccess {
+    std::string root;               ///< a canonical folder whose files may be opened; "": none
+    std::set<std::string> allowed;  ///< canonical files that may be opened besides
+    /// When set, nothing is refused and every file opened is added to it (the scene's own
+    /// files, recorded to become `allowed`).
+    std::set<std::string>* record = nullptr;
+
+    /// The files under `folder` (canonical; "": none), and those `load()` opens on this
+    /// thread (a scene's own files, which may lie elsewhere).
+    static FileAccess underAndOpenedBy(const std::string& folder,
+                                       const std::function<void()>& load);
+};
+
 struct LoadLimits {
     std::uint64_t maxBytes = 0;                 ///< 0: no limit
     std::string maxBytesSource;                 ///< how the limit was set, for the message
     const std::atomic<bool>* cancel = nullptr;  ///< raised: the read throws LoadInterrupted
+    const FileAccess* files = nullptr;          ///< the files that may be opened; null: any
 };
 
 /// A read stopped because the limits' cancel flag was raised.
@@ -44,6 +62,10 @@ const LoadLimits& loadLimits();
 
 /// Throws LoadInterrupted naming `file` when `limits`' cancel flag is raised.
 void checkCancelled(const LoadLimits& limits, const std::string& file);
+
+/// Throws Error at `file` when `limits` do not let it be opened (FileAccess), before a model,
+/// a texture or an MTL library is opened or taken from the cache.
+void checkFileAccess(const LoadLimits& limits, const std::string& file);
 
 /// Throws Error at `file` when reading it, `fileBytes` long, needs more than the limit
 /// (`estimatedBytes`, from the format's measured ratio of memory to file size).

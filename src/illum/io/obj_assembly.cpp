@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
 
+#include "illum/io/load_limits.h"
 #include "illum/io/text_encoding.h"
 #include "illum/util/file_text.h"
 
@@ -426,6 +427,16 @@ void readMaterialLibraries(const std::vector<Chunk>& chunks, const Positions& wh
     for (const Chunk& c : chunks) {
         for (const auto& [at, library] : c.mtllib) {
             const std::string path = resolveFilePath(folder, library);
+            try {
+                checkFileAccess(loadLimits(), path);
+            } catch (const Error& e) {
+                model.warnings.push_back(
+                    {where.at(at, false),
+                     fmt::format("the material library '{}' is not read ({}); its materials get "
+                                 "the default material",
+                                 path, e.message())});
+                continue;
+            }
             std::string mtl;
             try {
                 mtl = readFileText(path);

@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "illum/io/load_limits.h"
+#include "illum/io/model_reader.h"
 #include "illum/output/image_io.h"
 
 namespace illum {
@@ -388,6 +389,49 @@ TEST_F(ObjFiles, StopsReadingWhenTheCancelFlagIsRaised) {
     EXPECT_THROW(readObjFile(path), LoadInterrupted);
     cancel = false;
     EXPECT_EQ(readObjFile(path).mesh.triangleCount(), 1u);
+}
+
+// FileAccess (load_limits.h, illum serve's requests): only files under the folder, and those
+// recorded as the scene's own; the MTL libraries and textures an OBJ names too.
+TEST_F(ObjFiles, FileAccessOpensOnlyFilesUnderTheFolderAndTheRecordedOnes) {
+    fs::create_directories(folder / "in");
+    fs::create_directories(folder / "out");
+    const std::string own = write("out/own.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    write("out/far.mtl", "newmtl far\nKd 1 0 0\n");
+    write("out/far.png", "not read");
+    const std::string inside = write("in/m.obj",
+                                     "mtllib ../out/far.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                                     "usemtl far\nf 1 2 3\n");
+    const FileAccess access = FileAccess::underAndOpenedBy((folder / "in").string(), [&] {
+        (void)loadModelCached(own);  // the scene's own file, outside the folder
+    });
+    EXPECT_EQ(access.allowed.count(fs::canonical(own).string()), 1u);
+    LoadLimits limits;
+    limits.files = &access;
+    const ScopedLoadLimits scope(limits);
+    EXPECT_NO_THROW(checkFileAccess(loadLimits(), own));
+    EXPECT_NO_THROW(checkFileAccess(loadLimits(), inside));
+    const std::string refusal = "the viewer opens only files under the scene's folder, " +
+                                fs::canonical(folder / "in").string();
+    for (const std::string& outside : {(folder / "out" / "far.png").string(),
+                                       (folder / "in" / ".." / "out" / "far.mtl").string()}) {
+        try {
+            checkFileAccess(loadLimits(), outside);
+            ADD_FAILURE() << outside << " was allowed";
+        } catch (const Error& e) {
+            EXPECT_EQ(e.message(), refusal);
+        }
+    }
+    EXPECT_THROW((void)loadTexture((folder / "out" / "far.png").string()), Error);
+    // The OBJ under the folder reads, but not its MTL library outside it: a warning.
+    const ObjModel m = readObjFile(inside);
+    ASSERT_EQ(m.warnings.size(), 1u);
+    EXPECT_NE(
+        m.warnings[0].message.find("the material library '" +
+                                   (folder / "in" / "../out/far.mtl").lexically_normal().string() +
+                                   "' is not read (" + refusal + ")"),
+        std::string::npos)
+        << m.warnings[0].message;
 }
 
 }  // namespace

@@ -86,7 +86,7 @@ std::shared_ptr<const Texture> loadTexture(const std::string& path) {
     std::size_t index = 0;
     std::error_code ec;
     if (!std::filesystem::exists(path, ec) && splitEmbedded(path, modelPath, index)) {
-        const std::shared_ptr<const ObjModel> model = loadModelCached(modelPath);
+        const std::shared_ptr<const ObjModel> model = loadModelCached(modelPath);  // checked there
         if (index < model->embeddedTextures.size() && model->embeddedTextures[index])
             return model->embeddedTextures[index];
         throw Error(SourceLocation{path, 0, 0},
@@ -94,6 +94,7 @@ std::shared_ptr<const Texture> loadTexture(const std::string& path) {
                                 "({} images in all)",
                                 index, model->embeddedTextures.size()));
     }
+    checkFileAccess(loadLimits(), path);
     return cachedLoad<Texture>(path, [&] { return readTexture(path); });
 }
 

@@ -6,6 +6,8 @@
 #include <sys/socket.h>
 
 #include <exception>
+#include <filesystem>
+#include <optional>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
@@ -13,6 +15,21 @@
 #include "illum/serve/web_assets.h"
 
 namespace illum {
+
+std::pair<SceneDocument, std::shared_ptr<const FileAccess>> loadServedScene(
+    const std::string& path, const std::vector<std::string>& overrides) {
+    std::optional<SceneDocument> doc;
+    const std::string folder =
+        path.empty() ? std::string() : std::filesystem::absolute(path).parent_path().string();
+    auto files = std::make_shared<const FileAccess>(FileAccess::underAndOpenedBy(folder, [&] {
+        doc = path.empty() ? SceneDocument::lecture() : SceneDocument::open(path);
+        for (const std::string& o : overrides) {
+            const std::size_t eq = o.find('=');
+            doc->set(o.substr(0, eq), eq == std::string::npos ? std::string() : o.substr(eq + 1));
+        }
+    }));
+    return {std::move(*doc), std::move(files)};
+}
 
 bool isLoopback(const std::string& host) {
     return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;

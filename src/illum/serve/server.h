@@ -7,6 +7,8 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "illum/serve/viewer_api.h"
 
@@ -20,6 +22,13 @@ struct ServeOptions {
     ViewerLimits limits;
     std::string language;  ///< the page's language where its address names none; "": the browser's
 };
+
+/// The scene `illum serve` serves: the file at `path` (the lecture's grid where it is empty)
+/// with `overrides` ("key.path=value", each split at its first '='), and the files the page's
+/// requests may make it open (ViewerLimits::files): those under the scene's folder and those
+/// loading it opened (none for the grid). Throws Error.
+std::pair<SceneDocument, std::shared_ptr<const FileAccess>> loadServedScene(
+    const std::string& path, const std::vector<std::string>& overrides);
 
 /// True for 127.0.0.0/8, ::1 and "localhost".
 bool isLoopback(const std::string& host);

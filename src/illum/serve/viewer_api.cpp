@@ -211,7 +211,7 @@ struct ViewerApi::Request {
 };
 
 ViewerApi::ViewerApi(SceneDocument scene, ViewerLimits limits, std::string language)
-    : base_(std::move(scene)), limits_(limits), language_(std::move(language)), last_(base_) {
+    : base_(std::move(scene)), limits_(std::move(limits)), language_(std::move(language)), last_(base_) {
     if (!language_.empty() && !enumFromName<i18n::Lang>(language_))
         throw Error(fmt::format("unknown language '{}' (expected {})", language_,
                                 yaml::nameList(namesOf<i18n::Lang>(), " or ")));
@@ -318,7 +318,14 @@ ViewerApi::Request ViewerApi::parse(const std::string& body, bool image, bool pi
     return r;
 }
 
+LoadLimits ViewerApi::requestLimits() const {
+    LoadLimits l = loadLimits();
+    l.files = limits_.files.get();
+    return l;
+}
+
 SceneDocument ViewerApi::documentFor(const Request& request) {
+    const ScopedLoadLimits scope(requestLimits());
     SceneDocument previous = [&] {
         const std::lock_guard<std::mutex> lock(cacheMutex_);
         return last_;
@@ -337,7 +344,8 @@ SceneDocument ViewerApi::documentFor(const Request& request) {
 }
 
 std::shared_ptr<const Scene> ViewerApi::frameOf(const SceneDocument& doc,
-                                                const std::optional<double>& time) {
+                                                const std::optional<double>& time) const {
+    const ScopedLoadLimits scope(requestLimits());
     try {
         return detail::sceneAt(doc, time.value_or(0.0));
     } catch (const Error& e) {

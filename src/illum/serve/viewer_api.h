@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "illum/illum.h"
+#include "illum/io/load_limits.h"
 
 namespace illum {
 
@@ -29,6 +30,9 @@ struct ViewerLimits {
     int maxOverrides = 1024;  ///< entries in one request
     int maxWaiting = 32;      ///< renders queued behind the running one; more get 503
     int maxChannels = 64;     ///< distinct `channel` names remembered
+    /// The files a request's overrides may make the scene open (illum serve: those under the
+    /// scene's folder and the scene's own, docs/serve.md); null: any.
+    std::shared_ptr<const FileAccess> files;
 };
 
 struct ApiReply {
@@ -74,8 +78,10 @@ class ViewerApi {
     Request parse(const std::string& body, bool image, bool pixel, bool timed) const;
     SceneDocument documentFor(const Request& request);
     /// `doc`'s scene at the request's time (the built one when none is given).
-    static std::shared_ptr<const Scene> frameOf(const SceneDocument& doc,
-                                                const std::optional<double>& time);
+    std::shared_ptr<const Scene> frameOf(const SceneDocument& doc,
+                                         const std::optional<double>& time) const;
+    /// The load limits of a request's scene: the files it may open (ViewerLimits::files).
+    LoadLimits requestLimits() const;
     ApiReply renderRequest(const Request& request);
 
     SceneDocument base_;

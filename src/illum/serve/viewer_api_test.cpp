@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <thread>
@@ -16,6 +17,7 @@
 
 #include <gtest/gtest.h>
 
+#include "illum/io/load_limits.h"
 #include "illum/io/scene_yaml.h"
 #include "illum/output/image_io.h"
 #include "illum/render/explain.h"
@@ -364,6 +366,118 @@ TEST(ViewerServer, ServesThePageRefusesBadRequestsAndSurvivesAHundredRenders) {
     EXPECT_EQ(after->status, 200);
     server.stop();
     serving.join();
+}
+
+// The viewer exposed (docs/serve.md, "Exposed"): a server on every address (0.0.0.0), reached
+// here over loopback, opens only the files under its scene's folder and the scene's own, and
+// keeps its bounds on bodies and waiting renders.
+TEST(ViewerServer, ExposedOpensOnlyTheScenesFilesAndKeepsItsBounds) {
+    namespace fs = std::filesystem;
+    const fs::path root = fs::path(::testing::TempDir()) / "illum-viewer-exposed";
+    fs::remove_all(root);
+    fs::create_directories(root / "served" / "models");
+    fs::create_directories(root / "outside");
+    const auto write = [](const fs::path& p, const std::string& text) {
+        std::ofstream(p, std::ios::binary) << text;
+    };
+    const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    write(root / "served" / "models" / "tri.obj", triangle);
+    write(root / "served" / "other.obj", triangle);
+    write(root / "outside" / "secret.obj", triangle);
+    write(root / "outside" / "own.png", png8Bytes({255, 0, 0}, 1, 1, true));
+    write(root / "outside" / "secret.png", png8Bytes({0, 255, 0}, 1, 1, true));
+    fs::create_symlink(root / "outside" / "secret.obj", root / "served" / "link.obj");
+    // The scene names a texture outside its folder itself: that one stays allowed.
+    write(root / "served" / "scene.yaml",
+          "camera: {eye: [0.3, 0.3, 3], look_at: [0.3, 0.3, 0], fov_y: 40}\n"
+          "lights: [{type: point, position: [0, 0, 3], intensity: 1}]\n"
+          "materials: {m: {kd: 0.8, map_kd: ../outside/own.png}}\n"
+          "objects: [{type: mesh, file: models/tri.obj, material: m}]\n"
+          "output: {width: 32, height: 24}\n");
+
+    auto [doc, files] = loadServedScene((root / "served" / "scene.yaml").string(), {});
+    ServeOptions options;
+    options.host = "0.0.0.0";
+    options.port = 0;
+    options.maxBody = 64 * 1024;
+    options.limits.maxWaiting = 1;
+    options.limits.files = files;
+    ViewerServer server(std::move(doc), options);
+    const int port = server.bind();
+    std::thread serving([&] { server.run(); });
+    httplib::Client client("127.0.0.1", port);
+    client.set_read_timeout(60, 0);
+    const auto post = [&](const json& overrides) {
+        return client.Post("/api/render", json{{"overrides", overrides}}.dump(),
+                           "application/json");
+    };
+    const auto refusedFile = [&](const char* path, const std::string& value) {
+        const auto r = post(json::array({json::array({path, value})}));
+        ASSERT_TRUE(r);
+        EXPECT_EQ(r->status, 400) << value << ": " << r->body;
+        const json error = json::parse(r->body);
+        EXPECT_EQ(error.value("path", ""), path) << r->body;
+        EXPECT_NE(error.value("message", "")
+                      .find("the viewer opens only files under the "
+                            "scene's folder, " +
+                            fs::canonical(root / "served").string()),
+                  std::string::npos)
+            << r->body;
+    };
+    refusedFile("objects.0.file", (root / "outside" / "secret.obj").string());
+    refusedFile("objects.0.file", (root / "served" / ".." / "outside" / "secret.obj").string());
+    refusedFile("objects.0.file", (root / "served" / "link.obj").string());
+    refusedFile("materials.m.map_kd", (root / "outside" / "secret.png").string());
+    // A whole object replaced names its file too.
+    {
+        const auto r = post(json::array({json::array(
+            {"objects.0",
+             json{{"type", "mesh"}, {"file", (root / "outside" / "secret.obj").string()}}})}));
+        ASSERT_TRUE(r);
+        EXPECT_EQ(r->status, 400) << r->body;
+    }
+    // Files under the folder, and the scene's own texture, render.
+    for (const auto& [path, value] :
+         {std::pair<std::string, std::string>{"objects.0.file",
+                                              (root / "served" / "other.obj").string()},
+          {"materials.m.map_kd", (root / "outside" / "own.png").string()},
+          {"materials.m.kd", "0.5"}}) {
+        const json v = path == "materials.m.kd" ? json(0.5) : json(value);
+        const auto r = post(json::array({json::array({path, v})}));
+        ASSERT_TRUE(r);
+        EXPECT_EQ(r->status, 200) << path << ": " << r->body;
+    }
+    // Bodies bounded.
+    EXPECT_EQ(client.Post("/api/render", std::string(100 * 1024, ' '), "application/json")->status,
+              413);
+    // Renders bounded: one running, one waiting, the others 503.
+    std::atomic<int> ok{0}, busy{0}, other{0};
+    std::vector<std::thread> clients;
+    for (int i = 0; i < 8; ++i)
+        clients.emplace_back([&, i] {
+            httplib::Client c("127.0.0.1", port);
+            c.set_read_timeout(120, 0);
+            const json body = {
+                {"overrides", json::array({json::array({"materials.m.kd", 0.1 * i})})},
+                {"width", 1024},
+                {"height", 1024},
+                {"samples", 16},
+                {"channel", "c" + std::to_string(i)}};
+            const auto r = c.Post("/api/render", body.dump(), "application/json");
+            if (r && r->status == 200)
+                ++ok;
+            else if (r && r->status == 503)
+                ++busy;
+            else
+                ++other;
+        });
+    for (std::thread& t : clients) t.join();
+    EXPECT_EQ(other.load(), 0);
+    EXPECT_GE(ok.load(), 1);
+    EXPECT_GE(busy.load(), 1);
+    server.stop();
+    serving.join();
+    fs::remove_all(root);
 }
 
 TEST(ViewerApi, ExplainsInTheLanguageAskedAndTellsTheServersLanguage) {
