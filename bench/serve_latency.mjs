@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
-// The viewer's round trip for a slider move (issue #7): `illum serve` on the sphere grid at
-// 960×540, 1 sample; the page's own clock from the request sent to the image decoded, over
-// MOVES slider moves of one material's n, each waiting for its image. Prints the median, the
-// 90th percentile and, measured in the same run, the server's time for those requests (scene,
-// render and encoding, from its response headers): the round trip as a ratio of it.
+// The viewer's round trip for a slider move (issues #7, #17): `illum serve` on the sphere grid
+// at 960×540, 1 sample; the page's own clock from the request sent to the image decoded, over
+// MOVES slider moves of one material's n, each waiting for its image: the previews a drag
+// shows (a quarter of the pixels, 480×270). Prints the median, the 90th percentile and,
+// measured in the same run, the server's time for those requests (scene, render and
+// encoding, from its response headers): the round trip as a ratio of it. Then the full image
+// (960×540) when the slider is let go, over 20 moves.
 //   node bench/serve_latency.mjs build/release/illum [MOVES] [--fill]
 // playwright-core comes from tests/web (npm ci --prefix tests/web); the browser is Debian's.
 import { spawn } from 'node:child_process';
@@ -52,9 +54,30 @@ for (let i = 0; i < moves; ++i) {
   }
   await frame;
 }
-const frames = await page.evaluate(() => window.illum.roundTrips.slice(1));
+// Let go: the full image the `change` event asks for.
+const fulls = 20;
+for (let i = 0; i < fulls; ++i) {
+  const frame = page.evaluate(() => new Promise((resolve) => {
+    const seen = (e) => {
+      if (e.detail !== 'full') return;
+      document.removeEventListener('illum:frame', seen);
+      resolve();
+    };
+    document.addEventListener('illum:frame', seen);
+  }));
+  await page.evaluate((v) => {
+    const r = document.querySelector('[data-path="materials.n27-ks050.n"] input[type=range]');
+    r.value = v;
+    r.dispatchEvent(new Event('change', { bubbles: true }));
+  }, String(400 + (i % 2 ? 1 : -1) * (20 + i)));
+  await frame;
+}
+const all = await page.evaluate(() => window.illum.roundTrips.slice(1));
+const frames = all.filter((t) => t.kind === 'preview');
+const full = all.slice(-fulls).filter((t) => t.kind === 'full').map((t) => t.ms);
 const trips = frames.map((t) => t.ms);
 const serverMs = frames.map((t) => t.server);
+const headersMs = frames.map((t) => t.response);
 await browser.close();
 server.kill('SIGTERM');
 
@@ -62,7 +85,11 @@ const sorted = (a) => [...a].sort((x, y) => x - y);
 const quantile = (a, q) => sorted(a)[Math.min(a.length - 1, Math.floor(q * a.length))];
 const median = quantile(trips, 0.5);
 const serverMedian = quantile(serverMs, 0.5);
-console.log(`slider round trip at 960x540, 1 spp, ${trips.length} moves${fill ? ' (fill)' : ''}: median ${median.toFixed(1)} ms, ` +
+const size = `${frames[0].width}x${frames[0].height}`;
+console.log(`slider round trip at 960x540 (previews ${size}), 1 spp, ${trips.length} moves${fill ? ' (fill)' : ''}: median ${median.toFixed(1)} ms, ` +
             `p90 ${quantile(trips, 0.9).toFixed(1)} ms (${(1000 / median).toFixed(0)} updates/s); ` +
             `server (scene + render + pixels) median ${serverMedian.toFixed(1)} ms: the round trip is ` +
-            `${(median / serverMedian).toFixed(2)}x the server's time`);
+            `${(median / serverMedian).toFixed(2)}x the server's time; the response's headers ` +
+            `arrive after ${quantile(headersMs, 0.5).toFixed(1)} ms (median)`);
+console.log(`let go -> full image 960x540, ${full.length} moves: median ${quantile(full, 0.5).toFixed(1)} ms, ` +
+            `p90 ${quantile(full, 0.9).toFixed(1)} ms`);

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // The viewer's page: controls generated from /api/scene, every edit kept as an override
 // ("path", value) and sent whole with each request (docs/serve.md). During a drag the page
-// asks for a preview (at most 960×540, 1 sample); when the control is let go, the full image.
+// asks for a preview (a quarter of the pixels, half each side, at most 960×540, 1 sample);
+// when the control is let go, the full image.
 // The newest request wins: a preview in flight is let finish and the latest state sent after
 // it (never a queue), anything else in flight is aborted (the server cancels it too). An
 // animated scene is shown at the timeline's time (timeline.js): every request carries it.
@@ -62,11 +63,12 @@ export function fullSize() {
   };
 }
 
-// `frame`: a frame of the animation playing, as small as a preview.
+// A preview: a quarter of the full image's pixels (half its width and height), and no more
+// than PREVIEW_PIXELS; `frame`: a frame of the animation playing, as small as a preview.
 function requestSize(kind) {
   const full = fullSize();
   if (kind !== 'preview' && kind !== 'frame') return full;
-  const k = Math.min(1, Math.sqrt(PREVIEW_PIXELS / (full.width * full.height)));
+  const k = Math.min(0.5, Math.sqrt(PREVIEW_PIXELS / (full.width * full.height)));
   return { width: Math.max(1, Math.round(full.width * k)),
            height: Math.max(1, Math.round(full.height * k)), samples: 1 };
 }

@@ -129,6 +129,38 @@ test('the n slider of one material changes that sphere and nothing else', async 
   assert.match(text, /material 'n27-ks050'/);
 });
 
+test('a drag shows quarter-resolution previews, overtaken ones dropped, then the full image', async () => {
+  const path = 'materials.n27-ks050.n';
+  await reveal(path);
+  const before = await count();
+  // Twenty moves of a drag at once, then the slider let go.
+  await page.evaluate((p) => {
+    const r = document.querySelector(`[data-path="${p}"] input[type=range]`);
+    for (let i = 0; i < 20; ++i) {
+      r.value = String(500 + 10 * i);
+      r.dispatchEvent(new Event('input', { bubbles: true }));
+    }
+  }, path);
+  await page.waitForFunction((n) => window.illum.roundTrips.length > n, before);
+  await page.evaluate((p) => {
+    document.querySelector(`[data-path="${p}"] input[type=range]`)
+      .dispatchEvent(new Event('change', { bubbles: true }));
+  }, path);
+  await rendered(before + 1);
+  const trips = (await page.evaluate(() => window.illum.roundTrips)).slice(before);
+  const previews = trips.filter((t) => t.kind === 'preview');
+  // The 480×270 image's previews are 240×135; the moves in between were never sent (at most
+  // the one in flight and the latest).
+  assert.ok(previews.length >= 1 && previews.length <= 2, `${previews.length} previews`);
+  for (const t of previews) assert.deepEqual([t.width, t.height], [240, 135]);
+  assert.deepEqual([trips.at(-1).width, trips.at(-1).height], [480, 270]);
+  const { w, h } = await pixels();
+  assert.deepEqual([w, h], [480, 270]);
+  // The full image is that of the last value.
+  const value = await page.evaluate(() => window.illum.edits.get('materials.n27-ks050.n'));
+  assert.ok(value > 100, `n = ${value}`);
+});
+
 test('a clicked pixel shows the numbers illum explain prints', async () => {
   const edits = await page.evaluate(() => [...window.illum.good.entries()]);
   const text = await clickPixel(301, 230);
