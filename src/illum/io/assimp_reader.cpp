@@ -130,6 +130,10 @@ std::shared_ptr<const Texture> embeddedImage(const aiTexture& image, unsigned in
                                              const std::string& file) {
     const std::string name = fmt::format("{}#{}", file, index);
     if (image.mHeight == 0) return decodeTexture(image.pcData, image.mWidth, name);
+    if (image.mWidth > 65536 || image.mHeight > 65536)
+        throw Error(SourceLocation{name, 0, 0},
+                    fmt::format("the image is {}x{} texels, more than 65536 a side", image.mWidth,
+                                image.mHeight));
     const std::uint64_t texels = static_cast<std::uint64_t>(image.mWidth) * image.mHeight;
     checkLoadMemory(loadLimits(), name, 4 * texels, 4 * texels);
     auto texture = std::make_shared<Texture>();
