@@ -58,11 +58,25 @@ std::string modelExtension(const std::string& path) {
 
 // The import's steps: validation first (a malformed scene is an error, never a crash
 // later), triangles from polygons (points and lines stay), the node hierarchy applied to
-// the vertices (one world-space mesh per material), shared vertices joined (STL writes
-// every corner apart, which would make every edge a crease).
+// the vertices (one world-space mesh per material). Then, only for meshes whose every face
+// corner is a vertex of its own (STL, and assimp's Collada, FBX and 3DS readers, write them
+// so, which would make every edge a crease), identical vertices joined: the step takes
+// seconds on a million triangles, for nothing where the file shares its vertices (glTF, PLY,
+// OFF; bench/README.md, "S2 as binary PLY and glTF").
 constexpr unsigned kImportFlags = aiProcess_ValidateDataStructure | aiProcess_Triangulate |
-                                  aiProcess_PreTransformVertices | aiProcess_JoinIdenticalVertices |
-                                  aiProcess_FindInvalidData;
+                                  aiProcess_PreTransformVertices | aiProcess_FindInvalidData;
+
+// Whether a (validated) mesh of the scene has a vertex for each corner of its faces.
+bool cornersApart(const aiScene& scene) {
+    for (unsigned i = 0; i < scene.mNumMeshes; ++i) {
+        const aiMesh& mesh = *scene.mMeshes[i];
+        if (mesh.mNumFaces < 2) continue;
+        std::uint64_t corners = 0;
+        for (unsigned f = 0; f < mesh.mNumFaces; ++f) corners += mesh.mFaces[f].mNumIndices;
+        if (corners == mesh.mNumVertices) return true;
+    }
+    return false;
+}
 
 // Where assimp's message names a line ("... line 12 ..."), that line.
 int lineIn(const std::string& message) {
@@ -303,9 +317,13 @@ void appendVertex(const aiVector3D& v, std::vector<float>& out) {
 }
 
 // `placeholders`: the format has no materials (PLY, STL, OFF), so that assimp's are its
-// placeholders (unnamed, or named AI_DEFAULT_MATERIAL_NAME), whatever their names.
+// placeholders (unnamed, or named AI_DEFAULT_MATERIAL_NAME), whatever their names;
+// `placeholder`: the index of the one material that is assimp's own (-1: none). glTF's reader
+// adds, last and unnamed, the glTF default material (white metal, roughness 1: every lit
+// point the same white under the table) for primitives without a material: they get the
+// scene's default material, as a PLY's faces do.
 ObjModel modelOf(const aiScene& scene, const std::string& name, const std::string& folder,
-                 bool placeholders) {
+                 bool placeholders, int placeholder) {
     ObjModel model;
     model.embeddedTextures = colourImages(scene, name, model.warnings);
     TriangleMesh& mesh = model.mesh;
@@ -338,7 +356,8 @@ ObjModel modelOf(const aiScene& scene, const std::string& name, const std::strin
                 materialIndex < scene.mNumMaterials ? scene.mMaterials[materialIndex] : nullptr;
             const std::string materialName =
                 am2 ? nameOfMaterial(*am2, materialIndex) : std::string(AI_DEFAULT_MATERIAL_NAME);
-            if (placeholders || materialName == AI_DEFAULT_MATERIAL_NAME || !am2) {
+            if (placeholders || materialName == AI_DEFAULT_MATERIAL_NAME || !am2 ||
+                static_cast<int>(materialIndex) == placeholder) {
                 group = am.HasVertexColors(0) ? "vertex-colors" : "";
                 if (!group.empty() && names.insert(group).second)
                     model.materials.push_back(vertexColorMaterial(name));
@@ -457,7 +476,10 @@ void pointCloudFaces(const aiScene& scene) {
 const aiScene* postProcess(Assimp::Importer& importer, const aiScene* scene) {
     if (!scene) return nullptr;
     pointCloudFaces(*scene);
-    return importer.ApplyPostProcessing(kImportFlags | aiProcess_RemoveComponent);
+    scene = importer.ApplyPostProcessing(kImportFlags | aiProcess_RemoveComponent);
+    if (scene && cornersApart(*scene))
+        scene = importer.ApplyPostProcessing(aiProcess_JoinIdenticalVertices);
+    return scene;
 }
 
 // The child's part after the import (importInChildFirst): the model's images decoded, the
@@ -477,7 +499,14 @@ ObjModel importWith(Assimp::Importer& importer, const aiScene* scene, const std:
     }
     if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)
         throw Error(SourceLocation{name, 0, 0}, "cannot import the model: it is incomplete");
-    return modelOf(*scene, name, folder, ext == "ply" || ext == "stl" || ext == "off");
+    int placeholder = -1;
+    if ((ext == "gltf" || ext == "glb") && scene->mNumMaterials > 0) {
+        aiString last;
+        const aiMaterial& m = *scene->mMaterials[scene->mNumMaterials - 1];
+        if (m.Get(AI_MATKEY_NAME, last) != AI_SUCCESS || last.length == 0)
+            placeholder = static_cast<int>(scene->mNumMaterials) - 1;
+    }
+    return modelOf(*scene, name, folder, ext == "ply" || ext == "stl" || ext == "off", placeholder);
 }
 
 // PLY and OFF headers declare their element counts, which assimp's readers loop over (and

@@ -107,6 +107,20 @@ TEST(AssimpReader, BinaryStl) {
     EXPECT_EQ(m.mesh.vertexCount(), 3u);
 }
 
+TEST(AssimpReader, StlCornersAreJoinedIntoSharedVertices) {
+    // Two facets sharing an edge: STL writes their 6 corners apart; joined, 4 vertices (so
+    // that the shared edge is no crease).
+    const ObjModel m = read(
+        "solid q\n"
+        "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\nendloop\n"
+        "endfacet\n"
+        "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 1 0\nvertex 0 1 0\nendloop\n"
+        "endfacet\nendsolid q\n",
+        "stl");
+    EXPECT_EQ(m.mesh.triangleCount(), 2u);
+    EXPECT_EQ(m.mesh.vertexCount(), 4u);
+}
+
 TEST(AssimpReader, PlyVertexColoursAreOdWithTheVertexColourMaterial) {
     const ObjModel m = read(
         "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
@@ -253,6 +267,21 @@ TEST(AssimpReader, GlbMetallicRoughnessFollowsTheTable) {
     put(glb, std::uint32_t{0x004E4942});  // "BIN"
     glb += bin;
     expectMetal(read(glb, "glb"));
+}
+
+TEST(AssimpReader, GltfPrimitiveWithoutAMaterialTakesTheScenesDefault) {
+    // assimp adds glTF's default material (white metal, roughness 1) for it: not a material
+    // of the file, so the group is "" (the generated scene's default), as for a PLY.
+    const ObjModel m = read(
+        gltfJson("data:application/octet-stream;base64," + base64(triangleBuffer()), ""), "gltf");
+    ASSERT_EQ(m.mesh.groups.size(), 1u);
+    EXPECT_EQ(m.mesh.groups[0], "");
+    EXPECT_TRUE(m.materials.empty());
+    // A named material of the file is kept, and the default after it is unused.
+    const ObjModel named =
+        read(gltfJson("data:application/octet-stream;base64," + base64(triangleBuffer()), kMetal),
+             "gltf");
+    EXPECT_EQ(named.mesh.groups[0], "metal");
 }
 
 TEST(AssimpReader, GltfRoughnessZeroIsCapped) {
