@@ -57,14 +57,31 @@ std::string modelExtension(const std::string& path) {
 }
 
 // The import's steps: validation first (a malformed scene is an error, never a crash
-// later), triangles from polygons (points and lines stay), the node hierarchy applied to
-// the vertices (one world-space mesh per material). Then, only for meshes whose every face
-// corner is a vertex of its own (STL, and assimp's Collada, FBX and 3DS readers, write them
-// so, which would make every edge a crease), identical vertices joined: the step takes
-// seconds on a million triangles, for nothing where the file shares its vertices (glTF, PLY,
-// OFF; bench/README.md, "S2 as binary PLY and glTF").
-constexpr unsigned kImportFlags = aiProcess_ValidateDataStructure | aiProcess_Triangulate |
-                                  aiProcess_PreTransformVertices | aiProcess_FindInvalidData;
+// later), triangles from polygons (points and lines stay); then the node hierarchy applied
+// to the vertices (world-space meshes), unless it places each mesh once as it is. Then, only for
+// meshes whose every face corner is a vertex of its own (STL, and assimp's Collada, FBX and 3DS
+// readers, write them so, which would make every edge a crease), identical vertices joined: the
+// step takes seconds on a million triangles, for nothing where the file shares its vertices (glTF,
+// PLY, OFF; bench/README.md, "S2 as binary PLY and glTF").
+constexpr unsigned kImportFlags =
+    aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_FindInvalidData;
+
+// Whether the (validated) scene's nodes place every mesh once, untransformed: then
+// aiProcess_PreTransformVertices, run after the others, would only copy the vertices (a
+// tenth of a second on a million triangles).
+bool placedAsTheyAre(const aiScene& scene) {
+    std::vector<int> uses(scene.mNumMeshes, 0);
+    bool identity = true;
+    const std::function<void(const aiNode&)> walk = [&](const aiNode& node) {
+        identity = identity && node.mTransformation.IsIdentity();
+        for (unsigned i = 0; i < node.mNumMeshes; ++i)
+            if (node.mMeshes[i] < scene.mNumMeshes) ++uses[node.mMeshes[i]];
+        for (unsigned i = 0; i < node.mNumChildren; ++i) walk(*node.mChildren[i]);
+    };
+    if (!scene.mRootNode) return false;
+    walk(*scene.mRootNode);
+    return identity && std::all_of(uses.begin(), uses.end(), [](int n) { return n == 1; });
+}
 
 // Whether a (validated) mesh of the scene has a vertex for each corner of its faces.
 bool cornersApart(const aiScene& scene) {
@@ -477,6 +494,8 @@ const aiScene* postProcess(Assimp::Importer& importer, const aiScene* scene) {
     if (!scene) return nullptr;
     pointCloudFaces(*scene);
     scene = importer.ApplyPostProcessing(kImportFlags | aiProcess_RemoveComponent);
+    if (scene && !placedAsTheyAre(*scene))
+        scene = importer.ApplyPostProcessing(aiProcess_PreTransformVertices);
     if (scene && cornersApart(*scene))
         scene = importer.ApplyPostProcessing(aiProcess_JoinIdenticalVertices);
     return scene;

@@ -8,6 +8,7 @@
 #include <assimp/material.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
 #include <array>
 #include <assimp/Exporter.hpp>
 #include <cmath>
@@ -282,6 +283,24 @@ TEST(AssimpReader, GltfPrimitiveWithoutAMaterialTakesTheScenesDefault) {
         read(gltfJson("data:application/octet-stream;base64," + base64(triangleBuffer()), kMetal),
              "gltf");
     EXPECT_EQ(named.mesh.groups[0], "metal");
+}
+
+TEST(AssimpReader, NodeTransformsAndInstancesAreApplied) {
+    // The triangle placed twice: once moved by (10, 0, 0), once as it is.
+    std::string json =
+        gltfJson("data:application/octet-stream;base64," + base64(triangleBuffer()), "");
+    const std::string nodes = R"("nodes": [{"mesh": 0}],)";
+    const std::size_t at = json.find(nodes);
+    ASSERT_NE(at, std::string::npos);
+    json.replace(at, nodes.size(),
+                 R"("nodes": [{"children": [1, 2]}, {"mesh": 0, "translation": [10, 0, 0]},
+                              {"mesh": 0}],)");
+    const ObjModel m = read(json, "gltf");
+    ASSERT_EQ(m.mesh.triangleCount(), 2u);
+    float maxX = 0.0f;
+    for (std::size_t i = 0; i < m.mesh.positions.size(); i += 3)
+        maxX = std::max(maxX, m.mesh.positions[i]);
+    EXPECT_FLOAT_EQ(maxX, 11.0f);
 }
 
 TEST(AssimpReader, GltfRoughnessZeroIsCapped) {
