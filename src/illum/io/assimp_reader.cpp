@@ -8,6 +8,7 @@
 #include <assimp/scene.h>
 
 #include <fcntl.h>
+#include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -39,6 +40,7 @@
 #include "illum/io/file_cache.h"
 #include "illum/io/load_limits.h"
 #include "illum/io/model_reader.h"
+#include "illum/io/model_transfer.h"
 #include "illum/util/file_text.h"
 
 namespace illum {
@@ -501,13 +503,6 @@ const aiScene* postProcess(Assimp::Importer& importer, const aiScene* scene) {
     return scene;
 }
 
-// The child's part after the import (importInChildFirst): the model's images decoded, the
-// other code that runs on the file's bytes.
-void decodeInChild(const aiScene* scene, const std::string& name) {
-    std::vector<Warning> ignored;
-    if (scene) colourImages(*scene, name, ignored);
-}
-
 ObjModel importWith(Assimp::Importer& importer, const aiScene* scene, const std::string& name,
                     const std::string& folder, const std::string& ext) {
     if (!scene) {
@@ -630,69 +625,134 @@ void configure(Assimp::Importer& importer) {
 }
 
 // assimp 5.2's readers crash on some malformed files (fuzz/findings/: OFF face lines, a
-// Collada file, a .glb), and a crash must not be illum's answer to a bad file. So each import
-// is first run in a child process (fork: the file's bytes and the importer as they are, no
-// copying), which only imports (and decodes the file's own images) and exits: if it dies of a
-// signal, the file is refused with an error; if it exits, the import runs again here, the same
-// bytes giving the same result. The child's wait also stops on Ctrl-C (the limits' cancel flag),
-// which assimp itself never checks, and after 5 s and 1 s a MiB of the file (a Collada file found
-// by the fuzzer kept assimp's XML reader busy for minutes; S2's 10⁶ triangles import in about a
-// second). Costs one import more (bench/README.md, "S2 as binary PLY and glTF").
-constexpr int kChildImported = 0;
-constexpr int kChildThrew = 86;
+// Collada file, a .glb), and one corrupted the heap of the process it ran in without
+// crashing (a PLY file: an ASan check failed later, in memory assimp had written over). Such
+// a file must get an error, never a crash or a corrupted illum. So assimp runs only in a child
+// process (fork: the file's bytes as they are, nothing copied), which imports, makes the
+// ObjModel (materials, the file's own images decoded) and sends it back through a pipe
+// (model_transfer.h), or its error, and exits. illum checks what comes back as untrusted
+// input; a child that dies, or sends something else, is "assimp's reader crashed on it". The
+// wait also stops on Ctrl-C (the limits' cancel flag), which assimp itself never checks, and
+// after 5 s and 1 s a MiB of the file (a Collada file found by the fuzzer kept assimp's XML
+// reader busy for minutes; S2's 10⁶ triangles import in about a second). Where no child can
+// be had (fork or pipe failing), the model is read here.
+constexpr int kChildSent = 0;
+constexpr int kChildFailed = 86;
 
-void importInChildFirst(const std::function<void()>& import, const std::string& name,
-                        std::uint64_t bytes) {
+// In the child: a sanitizer's report or a crash ends it (the parent says so), not as a
+// finding of the fuzzer the parent may be (its handlers, inherited, would write the input).
+extern "C" __attribute__((weak)) void
+__sanitizer_set_death_callback(  // NOLINT(bugprone-reserved-identifier)
+    void (*callback)());
+
+void quietChild() {
+    if (&__sanitizer_set_death_callback != nullptr) __sanitizer_set_death_callback(nullptr);
+    for (const int s : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL}) std::signal(s, SIG_DFL);
+    // Quiet, unless ILLUM_IMPORT_CHILD_STDERR is set: what assimp (or a sanitizer's report)
+    // would print here.
+    if (std::getenv("ILLUM_IMPORT_CHILD_STDERR")) return;
+    const int quiet = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+    if (quiet >= 0) {
+        ::dup2(quiet, 1);
+        ::dup2(quiet, 2);
+    }
+}
+
+bool writeAll(int fd, const std::string& bytes) {
+    std::size_t at = 0;
+    while (at < bytes.size()) {
+        const ssize_t n = ::write(fd, bytes.data() + at, bytes.size() - at);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return false;
+        at += static_cast<std::size_t>(n);
+    }
+    return true;
+}
+
+ObjModel importInChild(const std::function<ObjModel()>& read, const std::string& name,
+                       std::uint64_t bytes) {
+    int fds[2];
+    if (::pipe2(fds, O_CLOEXEC) != 0) return read();
     std::fflush(nullptr);
     const pid_t pid = ::fork();
-    if (pid < 0) return;  // no child to be had: import here only
-    if (pid == 0) {
-        // Quiet: whatever assimp (or a sanitizer's report) would print here; the import in
-        // the parent says what is to be said.
-        const int quiet = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
-        if (quiet >= 0) {
-            ::dup2(quiet, 1);
-            ::dup2(quiet, 2);
-        }
-        int code = kChildImported;
-        try {
-            import();
-        } catch (...) {
-            code = kChildThrew;  // the error is found again, and reported, by the import here
-        }
-        ::_exit(code);
+    if (pid < 0) {
+        ::close(fds[0]);
+        ::close(fds[1]);
+        return read();
     }
+    if (pid == 0) {
+        ::close(fds[0]);
+        quietChild();
+        std::string out;
+        try {
+            out = packModel(read());
+        } catch (const Error& e) {
+            out = packError(e);
+        } catch (const std::bad_alloc&) {
+            out = packError(
+                Error(SourceLocation{name, 0, 0}, "cannot import the model: out of memory"));
+        } catch (...) {
+            ::_exit(kChildFailed);
+        }
+        ::_exit(writeAll(fds[1], out) ? kChildSent : kChildFailed);
+    }
+    ::close(fds[1]);
     const LoadLimits& limits = loadLimits();
     const double seconds = 5.0 + static_cast<double>(bytes) / (1024.0 * 1024.0);
     const auto deadline = std::chrono::steady_clock::now() +
                           std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                               std::chrono::duration<double>(seconds));
-    int status = 0;
+    std::string received;
+    std::vector<char> chunk(1 << 16);
+    bool ended = false;
     for (;;) {
-        const pid_t done = ::waitpid(pid, &status, WNOHANG);
-        if (done == pid) break;
-        if (done < 0 && errno != EINTR) return;
+        pollfd in{fds[0], POLLIN, 0};
+        const int ready = ended ? 0 : ::poll(&in, 1, 2);
+        if (ready > 0) {
+            const ssize_t n = ::read(fds[0], chunk.data(), chunk.size());
+            if (n > 0) {
+                received.append(chunk.data(), static_cast<std::size_t>(n));
+                continue;
+            }
+            if (n == 0) ended = true;  // the child closed its end: it is exiting
+        }
+        if (ended) break;
         const bool cancelled = limits.cancel && limits.cancel->load();
         if (cancelled || std::chrono::steady_clock::now() > deadline) {
             ::kill(pid, SIGKILL);
-            ::waitpid(pid, &status, 0);
+            ::waitpid(pid, nullptr, 0);
+            ::close(fds[0]);
             if (cancelled) throw LoadInterrupted(name);
             throw Error(SourceLocation{name, 0, 0},
                         fmt::format("cannot import the model: assimp's reader took more than "
                                     "{:.0f} s on it (stopped)",
                                     seconds));
         }
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
-    // (The signal is left out: a sanitizer's build dies of SIGABRT where a release dies of
-    // SIGSEGV, and the message is the same for both.)
-    // Anything but the two ends above is a crash: a signal, or a sanitizer's exit (ASan exits
-    // 1 on a report unless told to abort).
-    const bool ended = WIFEXITED(status) && (WEXITSTATUS(status) == kChildImported ||
-                                             WEXITSTATUS(status) == kChildThrew);
-    if (!ended)
+    ::close(fds[0]);
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    // Anything but the child's own end with the whole message is a crash: a signal, or a
+    // sanitizer's exit (ASan exits 1 on a report unless told to abort). The signal is left out
+    // of the message: a sanitizer's build dies of SIGABRT where a release dies of SIGSEGV.
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != kChildSent)
         throw Error(SourceLocation{name, 0, 0},
                     "cannot import the model: assimp's reader crashed on it");
+    return unpackModel(received, name);
+}
+
+// One import, all of it (in the child): the reader, the post-processing and the model.
+ObjModel importAll(const std::function<const aiScene*(Assimp::Importer&)>& readScene,
+                   const std::string& name, const std::string& folder, const std::string& ext) {
+    Assimp::Importer importer;
+    configure(importer);
+    try {
+        const aiScene* scene = postProcess(importer, readScene(importer));
+        return importWith(importer, scene, name, folder, ext);
+    } catch (const std::bad_alloc&) {
+        throw Error(SourceLocation{name, 0, 0}, "cannot import the model: out of memory");
+    }
 }
 
 }  // namespace
@@ -724,22 +784,13 @@ ObjModel readAssimpFile(const std::string& path) {
     // illum's mesh side by side; a .gltf's buffers are files of their own, not counted).
     const std::uint64_t bytes = std::filesystem::file_size(path);
     checkLoadMemory(loadLimits(), path, bytes, bytes * 4);
-    importInChildFirst(
+    const std::string folder = std::filesystem::path(path).parent_path().string();
+    return importInChild(
         [&] {
-            Assimp::Importer importer;
-            configure(importer);
-            decodeInChild(postProcess(importer, importer.ReadFile(path, 0)), path);
+            return importAll([&](Assimp::Importer& i) { return i.ReadFile(path, 0); }, path, folder,
+                             ext);
         },
         path, bytes);
-    Assimp::Importer importer;
-    configure(importer);
-    try {
-        const aiScene* scene = postProcess(importer, importer.ReadFile(path, 0));
-        return importWith(importer, scene, path, std::filesystem::path(path).parent_path().string(),
-                          ext);
-    } catch (const std::bad_alloc&) {
-        throw Error(SourceLocation{path, 0, 0}, "cannot import the model: out of memory");
-    }
 }
 
 ObjModel readAssimpMemory(const void* data, std::size_t size, const std::string& extension,
@@ -748,24 +799,15 @@ ObjModel readAssimpMemory(const void* data, std::size_t size, const std::string&
         checkDeclaredCounts(
             std::string_view(static_cast<const char*>(data), std::min<std::size_t>(size, 1 << 16)),
             size, extension, name);
-    importInChildFirst(
+    return importInChild(
         [&] {
-            Assimp::Importer importer;
-            configure(importer);
-            decodeInChild(postProcess(importer, importer.ReadFileFromMemory(data, size, 0,
-                                                                            extension.c_str())),
-                          name);
+            return importAll(
+                [&](Assimp::Importer& i) {
+                    return i.ReadFileFromMemory(data, size, 0, extension.c_str());
+                },
+                name, folder, extension);
         },
         name, size);
-    Assimp::Importer importer;
-    configure(importer);
-    try {
-        const aiScene* scene =
-            postProcess(importer, importer.ReadFileFromMemory(data, size, 0, extension.c_str()));
-        return importWith(importer, scene, name, folder, extension);
-    } catch (const std::bad_alloc&) {
-        throw Error(SourceLocation{name, 0, 0}, "cannot import the model: out of memory");
-    }
 }
 
 std::shared_ptr<const ObjModel> loadModelCached(const std::string& path) {

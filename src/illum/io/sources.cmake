@@ -20,4 +20,5 @@ set(ILLUM_IO_SOURCES
     illum/io/texture_cache.cpp
     illum/io/obj_scene.cpp
     illum/io/assimp_reader.cpp
+    illum/io/model_transfer.cpp
     illum/io/pfm_reader.cpp)
