@@ -641,9 +641,8 @@ constexpr int kChildFailed = 86;
 
 // In the child: a sanitizer's report or a crash ends it (the parent says so), not as a
 // finding of the fuzzer the parent may be (its handlers, inherited, would write the input).
-extern "C" __attribute__((weak)) void
-__sanitizer_set_death_callback(  // NOLINT(bugprone-reserved-identifier)
-    void (*callback)());
+// NOLINTNEXTLINE(bugprone-reserved-identifier,readability-identifier-naming): the runtime's
+extern "C" __attribute__((weak)) void __sanitizer_set_death_callback(void (*callback)());
 
 void quietChild() {
     if (&__sanitizer_set_death_callback != nullptr) __sanitizer_set_death_callback(nullptr);

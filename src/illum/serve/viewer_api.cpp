@@ -211,7 +211,10 @@ struct ViewerApi::Request {
 };
 
 ViewerApi::ViewerApi(SceneDocument scene, ViewerLimits limits, std::string language)
-    : base_(std::move(scene)), limits_(std::move(limits)), language_(std::move(language)), last_(base_) {
+    : base_(std::move(scene)),
+      limits_(std::move(limits)),
+      language_(std::move(language)),
+      last_(base_) {
     if (!language_.empty() && !enumFromName<i18n::Lang>(language_))
         throw Error(fmt::format("unknown language '{}' (expected {})", language_,
                                 yaml::nameList(namesOf<i18n::Lang>(), " or ")));
