@@ -4,7 +4,7 @@
 # `illum render --threads 2`, in interleaved rounds; prints the medians of the render phase
 # (each program's own closing line: the busiest rank's for illum-mpi) and of the whole
 # process, and their ratios, with illum-mpi's load balance and scheduling cost.
-#   bench/run-mpi.sh BUILD_DIR [ROUNDS]
+#   bench/run-mpi.sh BUILD_DIR [ROUNDS]    (ILLUM_MPIRUN_ARGS: more arguments for mpirun)
 set -euo pipefail
 build=${1:-build/release}
 rounds=${2:-5}
@@ -22,7 +22,8 @@ for r in $(seq "$rounds"); do
     s[oneP]+="$(( ($(now) - t) / 1000000 ))"$'\n'
     s[oneR]+="$(sed -n 's/.*rendered in \([0-9.]*\) ms.*/\1/p' <<<"$line")"$'\n'
     t=$(now)
-    line=$(mpirun -np 2 "$build/illum-mpi" render "${size[@]}" --threads 1 -o "$out/mpi.pfm" 2>&1)
+    # shellcheck disable=SC2086
+    line=$(mpirun -np 2 ${ILLUM_MPIRUN_ARGS:-} "$build/illum-mpi" render "${size[@]}" --threads 1 -o "$out/mpi.pfm" 2>&1)
     s[mpiP]+="$(( ($(now) - t) / 1000000 ))"$'\n'
     s[mpiR]+="$(sed -n 's/.*rendering \([0-9.]*\) ms.*/\1/p' <<<"$line")"$'\n'
     last=$line

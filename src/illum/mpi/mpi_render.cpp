@@ -223,16 +223,22 @@ class NodeWindow {
 
 // Rank 0's receiving thread's wait for the next message: MPI_Iprobe, and while nothing comes
 // a sleep backing off from 50 µs to 1 ms, so that waking to poll takes no time from the
-// rendering threads (a request waits at most a millisecond).
+// rendering threads (a request waits at most a millisecond); while results are arriving
+// (`busy`), 20 µs, so that their transfer goes on.
 class Poller {
   public:
     /// Whether a message is there (its envelope in `status`); false after a sleep.
-    bool next(MPI_Status& status) {
+    bool next(MPI_Status& status, bool busy = false) {
         int flag = 0;
         MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
         if (flag) {
             idle_ = 50;
             return true;
+        }
+        if (busy) {
+            idle_ = 50;
+            std::this_thread::sleep_for(std::chrono::microseconds(20));
+            return false;
         }
         std::this_thread::sleep_for(std::chrono::microseconds(idle_));
         idle_ = std::min(idle_ * 2, 1000);
@@ -278,9 +284,29 @@ void renderFrameRoot(const Scene& scene, FrameImages& images, const NodeWindow& 
     std::thread comm([&] {
         int toldDone = 0;
         Poller poll;
-        while ((completed.load() < total || toldDone < ranks - 1) && !failed.load()) {
+        // Results on their way into the images (MPI_Irecv), tested between the polls: a
+        // blocking receive would spin on rank 0's rendering core while the sender, which moves
+        // a result's pieces only from inside MPI, renders (docs/distributed.md, "Measured").
+        struct Incoming {
+            MPI_Request request;
+            int tiles;
+        };
+        std::vector<Incoming> incoming;
+        while ((completed.load() < total || toldDone < ranks - 1 || !incoming.empty()) &&
+               !failed.load()) {
+            for (std::size_t i = 0; i < incoming.size();) {
+                int done = 0;
+                MPI_Test(&incoming[i].request, &done, MPI_STATUS_IGNORE);
+                if (!done) {
+                    ++i;
+                    continue;
+                }
+                completed += incoming[i].tiles;
+                incoming[i] = incoming.back();
+                incoming.pop_back();
+            }
             MPI_Status status;
-            if (!poll.next(status)) {
+            if (!poll.next(status, !incoming.empty())) {
                 if (cancelRender.load()) return;
                 continue;
             }
@@ -313,10 +339,12 @@ void renderFrameRoot(const Scene& scene, FrameImages& images, const NodeWindow& 
                 MPI_Recv(&g, 3, MPI_INT, status.MPI_SOURCE, kResult, MPI_COMM_WORLD,
                          MPI_STATUS_IGNORE);
                 MPI_Datatype type = tileType(images, g.first, g.last);
-                MPI_Recv(MPI_BOTTOM, 1, type, status.MPI_SOURCE, kTiles, MPI_COMM_WORLD,
-                         MPI_STATUS_IGNORE);
+                // Freed at once: MPI keeps the type until the receive ends.
+                Incoming in{MPI_REQUEST_NULL, g.last - g.first};
+                MPI_Irecv(MPI_BOTTOM, 1, type, status.MPI_SOURCE, kTiles, MPI_COMM_WORLD,
+                          &in.request);
                 MPI_Type_free(&type);
-                completed += g.last - g.first;
+                incoming.push_back(in);
             }
             stats.schedule += secondsSince(start);
             ++stats.messages;
