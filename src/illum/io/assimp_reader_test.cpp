@@ -223,6 +223,23 @@ std::string gltfJson(const std::string& uri, const std::string& material) {
         material.empty() ? "" : R"(, "material": 0)", material, buffer);
 }
 
+// A binary glTF: the 12-byte header, the JSON chunk (padded with spaces to 4 bytes) and the
+// BIN chunk (`bin`, its length a multiple of 4).
+std::string glbOf(std::string json, const std::string& bin) {
+    while (json.size() % 4 != 0) json += ' ';
+    std::string glb;
+    put(glb, std::uint32_t{0x46546C67});  // "glTF"
+    put(glb, std::uint32_t{2});
+    put(glb, static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
+    put(glb, static_cast<std::uint32_t>(json.size()));
+    put(glb, std::uint32_t{0x4E4F534A});  // "JSON"
+    glb += json;
+    put(glb, static_cast<std::uint32_t>(bin.size()));
+    put(glb, std::uint32_t{0x004E4942});  // "BIN"
+    glb += bin;
+    return glb;
+}
+
 // base colour b = (0.8, 0.4, 0.2), metallic m = 0.25, roughness r = 0.5.
 const char* kMetal =
     R"({"name": "metal", "pbrMetallicRoughness": {"baseColorFactor": [0.8, 0.4, 0.2, 1],
@@ -254,20 +271,7 @@ TEST(AssimpReader, GltfMetallicRoughnessFollowsTheTable) {
 }
 
 TEST(AssimpReader, GlbMetallicRoughnessFollowsTheTable) {
-    std::string json = gltfJson("", kMetal);
-    while (json.size() % 4 != 0) json += ' ';
-    const std::string bin = triangleBuffer();  // 36 bytes: a multiple of 4
-    std::string glb;
-    put(glb, std::uint32_t{0x46546C67});  // "glTF"
-    put(glb, std::uint32_t{2});
-    put(glb, static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
-    put(glb, static_cast<std::uint32_t>(json.size()));
-    put(glb, std::uint32_t{0x4E4F534A});  // "JSON"
-    glb += json;
-    put(glb, static_cast<std::uint32_t>(bin.size()));
-    put(glb, std::uint32_t{0x004E4942});  // "BIN"
-    glb += bin;
-    expectMetal(read(glb, "glb"));
+    expectMetal(read(glbOf(gltfJson("", kMetal), triangleBuffer()), "glb"));
 }
 
 TEST(AssimpReader, GltfPrimitiveWithoutAMaterialTakesTheScenesDefault) {
@@ -559,20 +563,8 @@ TEST(AssimpReader, GltfDataImageIsTheBaseColourTexture) {
 std::string texturedGlb() {
     std::string bin = texturedBuffer() + redBluePng();
     while (bin.size() % 4 != 0) bin += '\0';
-    std::string json =
-        texturedGltfJson(R"({"bufferView": 2, "mimeType": "image/png"})", bin.size(), "");
-    while (json.size() % 4 != 0) json += ' ';
-    std::string glb;
-    put(glb, std::uint32_t{0x46546C67});  // "glTF"
-    put(glb, std::uint32_t{2});
-    put(glb, static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
-    put(glb, static_cast<std::uint32_t>(json.size()));
-    put(glb, std::uint32_t{0x4E4F534A});  // "JSON"
-    glb += json;
-    put(glb, static_cast<std::uint32_t>(bin.size()));
-    put(glb, std::uint32_t{0x004E4942});  // "BIN"
-    glb += bin;
-    return glb;
+    return glbOf(texturedGltfJson(R"({"bufferView": 2, "mimeType": "image/png"})", bin.size(), ""),
+                 bin);
 }
 
 TEST(AssimpReader, GlbImageIsTheBaseColourTexture) {

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -311,6 +312,31 @@ double peakMiB() {
     return 0.0;
 }
 
+// `clients` renders posted at once, request i's body `bodyOf(i)`: how many got their PNG, how
+// many a 503 (too many waiting), and how many anything else.
+struct Burst {
+    int ok = 0, busy = 0, other = 0;
+};
+
+Burst renderAtOnce(int port, int clients, const std::function<json(int)>& bodyOf) {
+    std::atomic<int> ok{0}, busy{0}, other{0};
+    std::vector<std::thread> threads;
+    for (int i = 0; i < clients; ++i)
+        threads.emplace_back([&, i] {
+            httplib::Client c("127.0.0.1", port);
+            c.set_read_timeout(120, 0);
+            const auto r = c.Post("/api/render", bodyOf(i).dump(), "application/json");
+            if (r && r->status == 200 && r->body.rfind("\x89PNG", 0) == 0)
+                ++ok;
+            else if (r && r->status == 503)
+                ++busy;
+            else
+                ++other;
+        });
+    for (std::thread& t : threads) t.join();
+    return {ok.load(), busy.load(), other.load()};
+}
+
 TEST(ViewerServer, ServesThePageRefusesBadRequestsAndSurvivesAHundredRenders) {
     ServeOptions options;
     options.port = 0;
@@ -337,28 +363,14 @@ TEST(ViewerServer, ServesThePageRefusesBadRequestsAndSurvivesAHundredRenders) {
 
     // 100 clients at once: each gets its image (or 503 when too many wait), none crashes it.
     const double before = peakMiB();
-    std::atomic<int> ok{0}, busy{0}, other{0};
-    std::vector<std::thread> clients;
-    for (int i = 0; i < 100; ++i)
-        clients.emplace_back([&, i] {
-            httplib::Client c("127.0.0.1", port);
-            c.set_read_timeout(120, 0);
-            const json body = {
-                {"overrides", json::array({json::array({"materials.n27-ks050.n", 1 + i})})},
-                {"width", 320},
-                {"height", 180}};
-            const auto r = c.Post("/api/render", body.dump(), "application/json");
-            if (r && r->status == 200 && r->body.rfind("\x89PNG", 0) == 0)
-                ++ok;
-            else if (r && r->status == 503)
-                ++busy;
-            else
-                ++other;
-        });
-    for (std::thread& t : clients) t.join();
-    EXPECT_EQ(other.load(), 0);
-    EXPECT_EQ(ok.load() + busy.load(), 100);
-    EXPECT_GT(ok.load(), 8);
+    const Burst burst = renderAtOnce(port, 100, [](int i) {
+        return json{{"overrides", json::array({json::array({"materials.n27-ks050.n", 1 + i})})},
+                    {"width", 320},
+                    {"height", 180}};
+    });
+    EXPECT_EQ(burst.other, 0);
+    EXPECT_EQ(burst.ok + burst.busy, 100);
+    EXPECT_GT(burst.ok, 8);
     // Renders run one at a time; the queue is bounded: memory stays small.
     EXPECT_LT(peakMiB() - before, 512.0);
     const auto after = client.Get("/api/scene");
@@ -451,30 +463,16 @@ TEST(ViewerServer, ExposedOpensOnlyTheScenesFilesAndKeepsItsBounds) {
     EXPECT_EQ(client.Post("/api/render", std::string(100 * 1024, ' '), "application/json")->status,
               413);
     // Renders bounded: one running, one waiting, the others 503.
-    std::atomic<int> ok{0}, busy{0}, other{0};
-    std::vector<std::thread> clients;
-    for (int i = 0; i < 8; ++i)
-        clients.emplace_back([&, i] {
-            httplib::Client c("127.0.0.1", port);
-            c.set_read_timeout(120, 0);
-            const json body = {
-                {"overrides", json::array({json::array({"materials.m.kd", 0.1 * i})})},
-                {"width", 1024},
-                {"height", 1024},
-                {"samples", 16},
-                {"channel", "c" + std::to_string(i)}};
-            const auto r = c.Post("/api/render", body.dump(), "application/json");
-            if (r && r->status == 200)
-                ++ok;
-            else if (r && r->status == 503)
-                ++busy;
-            else
-                ++other;
-        });
-    for (std::thread& t : clients) t.join();
-    EXPECT_EQ(other.load(), 0);
-    EXPECT_GE(ok.load(), 1);
-    EXPECT_GE(busy.load(), 1);
+    const Burst burst = renderAtOnce(port, 8, [](int i) {
+        return json{{"overrides", json::array({json::array({"materials.m.kd", 0.1 * i})})},
+                    {"width", 1024},
+                    {"height", 1024},
+                    {"samples", 16},
+                    {"channel", "c" + std::to_string(i)}};
+    });
+    EXPECT_EQ(burst.other, 0);
+    EXPECT_GE(burst.ok, 1);
+    EXPECT_GE(burst.busy, 1);
     server.stop();
     serving.join();
     fs::remove_all(root);
