@@ -33,7 +33,6 @@
 #include <set>
 #include <sstream>
 #include <string_view>
-#include <thread>
 
 #include <fmt/format.h>
 
