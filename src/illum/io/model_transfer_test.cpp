@@ -10,6 +10,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "illum/io/model_transfer.h"
 
@@ -43,7 +44,10 @@ ObjModel transferModel() {
     paint.mapPaths[1] = "m.glb#0";
     paint.where = {"m.glb", 0, 0};
     m.materials.push_back(paint);
-    m.warnings.push_back({{"m.glb", 3, 4}, "something approximated"});
+    Warning approximated;
+    approximated.where = SourceLocation{"m.glb", 3, 4};
+    approximated.message = "something approximated";
+    m.warnings.push_back(std::move(approximated));
     return m;
 }
 
