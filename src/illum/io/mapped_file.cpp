@@ -43,15 +43,31 @@ MappedFile::~MappedFile() {
     if (fd_ >= 0) ::close(fd_);
 }
 
-void releasePages(const char* begin, const char* end) {
+namespace {
+
+// madvise(advice) over the whole pages inside [begin, end).
+void advisePages(const char* begin, const char* end, int advice) {
     static const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
     const auto first = reinterpret_cast<std::uintptr_t>(begin);
     const auto last = reinterpret_cast<std::uintptr_t>(end);
     const std::uintptr_t skip = (page - first % page) % page;
     if (last > first + skip) {
         const std::uintptr_t length = (last - first - skip) / page * page;
-        if (length > 0) ::madvise(const_cast<char*>(begin) + skip, length, MADV_DONTNEED);
+        if (length > 0) (void)::madvise(const_cast<char*>(begin) + skip, length, advice);
     }
 }
+
+}  // namespace
+
+void mapPagesNow(const char* begin, const char* end) {
+#if defined(MADV_POPULATE_READ)
+    advisePages(begin, end, MADV_POPULATE_READ);  // refused before Linux 5.14: faults instead
+#else
+    (void)begin;
+    (void)end;
+#endif
+}
+
+void releasePages(const char* begin, const char* end) { advisePages(begin, end, MADV_DONTNEED); }
 
 }  // namespace illum

@@ -30,6 +30,10 @@ class MappedFile {
     std::size_t size_ = 0;
 };
 
+/// Maps the whole pages inside [begin, end) of a mapping at once, before they are read: one
+/// request instead of a page fault every few pages (Linux; elsewhere nothing).
+void mapPagesNow(const char* begin, const char* end);
+
 /// Gives the whole pages inside [begin, end) of a mapping back to the page cache: text
 /// already parsed need not stay resident; reading it again reads the file.
 void releasePages(const char* begin, const char* end);

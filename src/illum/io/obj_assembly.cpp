@@ -16,6 +16,7 @@
 #include "illum/io/load_limits.h"
 #include "illum/io/text_encoding.h"
 #include "illum/util/file_text.h"
+#include "illum/util/huge_pages.h"
 
 namespace illum::obj {
 
@@ -32,7 +33,9 @@ bool anySet(const std::vector<std::uint8_t>& flags) {
 // The attributes of one kind (`member`: v, vt or vn) of every chunk as one flat array.
 std::vector<float> gather(const std::vector<Chunk>& chunks, std::vector<float> Chunk::*member,
                           const std::vector<std::size_t>& before, std::size_t width) {
-    std::vector<float> out(before.back() * width);
+    std::vector<float> out;
+    reserveForWriting(out, before.back() * width);
+    out.resize(before.back() * width);
     tbb::parallel_for(std::size_t{0}, chunks.size(), [&](std::size_t i) {
         const std::vector<float>& src = chunks[i].*member;
         std::copy(src.begin(), src.end(),
@@ -52,6 +55,7 @@ void triangulateDirect(const std::vector<Chunk>& chunks, const Counts& counts, c
         for (std::uint32_t s : chunks[i].faceSize) t += s - 2;
         triBefore[i + 1] = triBefore[i] + t;
     }
+    reserveForWriting(mesh.indices, 3 * triBefore[n]);
     mesh.indices.resize(3 * triBefore[n]);
     const bool grouped = !faceGroups.empty();
     tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
@@ -91,6 +95,7 @@ void triangulateDistinct(const std::vector<Chunk>& chunks, const Counts& counts,
     std::size_t triangles = 0;
     for (const Chunk& c : chunks)
         for (std::uint32_t s : c.faceSize) triangles += s - 2;
+    reserveForWriting(mesh.indices, 3 * triangles);
     mesh.indices.resize(3 * triangles);
     const bool grouped = !faceGroups.empty();
     struct KeyHash {
@@ -369,6 +374,7 @@ void triangulate(const std::vector<Chunk>& chunks, const Counts& counts, const C
         std::size_t triangles = 0;
         for (const Chunk& c : chunks)
             for (std::uint32_t s : c.faceSize) triangles += s - 2;
+        reserveForWriting(mesh.faceGroup, triangles);
         mesh.faceGroup.resize(triangles);
     }
     if (use.direct)

@@ -8,6 +8,7 @@
 #include <tbb/parallel_for.h>
 
 #include "illum/io/mapped_file.h"
+#include "illum/util/huge_pages.h"
 
 namespace illum::obj {
 
@@ -150,12 +151,12 @@ void reserveFor(Chunk& chunk) {
         if (!next) break;
         p = static_cast<const char*>(next) + 1;
     }
-    chunk.v.reserve(3 * v);
-    chunk.vt.reserve(2 * vt);
-    chunk.vn.reserve(3 * vn);
-    chunk.corners.reserve(9 * f);
-    chunk.faceSize.reserve(f);
-    chunk.faceAt.reserve(f);
+    reserveForWriting(chunk.v, 3 * v);
+    reserveForWriting(chunk.vt, 2 * vt);
+    reserveForWriting(chunk.vn, 3 * vn);
+    reserveForWriting(chunk.corners, 9 * f);
+    reserveForWriting(chunk.faceSize, f);
+    reserveForWriting(chunk.faceAt, f);
 }
 
 void parseChunk(Chunk& chunk) {
@@ -215,6 +216,7 @@ std::vector<Chunk> readStatements(const char* data, std::size_t size, const std:
     }
     tbb::parallel_for(std::size_t{0}, chunks.size(), [&](std::size_t i) {
         checkCancelled(limits, name);  // a chunk of about 1 MiB takes milliseconds
+        if (release) mapPagesNow(chunks[i].begin, chunks[i].end);
         parseChunk(chunks[i]);
         // Parsed text need not stay resident (the file is 3× the mesh it holds).
         if (release) releasePages(chunks[i].begin, chunks[i].end);
