@@ -385,9 +385,11 @@ struct AnimatedScene::Impl {
     AnimationSettings settings;         // `animation`, or a still scene's
     mutable std::vector<Track> tracks;  // their `between` values change under the mutex
     mutable std::mutex mutex;           // at() swaps values into the shared tree
-    // The meshes and textures of the first read, so that the file caches keep them between
-    // reads (an OBJ is read once for every frame).
+    // The meshes and textures of the first read, and those read before the scene (a model
+    // whose scene is generated), so that the file caches keep them between reads (an OBJ is
+    // read once for every frame).
     mutable std::vector<std::shared_ptr<const void>> held;
+    mutable bool firstRead = true;
 
     explicit Impl(Source s) : source(std::move(s)) {}
 
@@ -472,8 +474,8 @@ struct AnimatedScene::Impl {
         const KeysPutBack restore{tracks};
         SceneDescription scene = readSceneTree(root, source);
         scene.name = name;
-        if (held.empty()) {
-            held.emplace_back(nullptr);
+        if (firstRead) {
+            firstRead = false;
             for (const ObjectDescription& o : scene.objects)
                 if (o.mesh) held.push_back(o.mesh);
             for (const MaterialMaps& m : scene.materialMaps)
@@ -527,9 +529,12 @@ AnimatedScene AnimatedScene::fromFile(const std::string& path,
 AnimatedScene AnimatedScene::withDefaults(const std::string& defaults,
                                           const std::string& defaultsName,
                                           const std::string& overlayPath,
-                                          const std::vector<std::string>& overrides) {
+                                          const std::vector<std::string>& overrides,
+                                          std::shared_ptr<const void> readBefore) {
     auto [root, source] = scene_yaml::withDefaults(defaults, defaultsName, overlayPath, overrides);
-    return AnimatedScene(prepared(root, std::move(source), stem(defaultsName)));
+    std::shared_ptr<Impl> impl = prepared(root, std::move(source), stem(defaultsName));
+    if (readBefore) impl->held.push_back(std::move(readBefore));
+    return AnimatedScene(std::move(impl));
 }
 
 bool AnimatedScene::animated() const { return impl_->animation.has_value(); }

@@ -65,9 +65,13 @@ class AnimatedScene {
     static AnimatedScene fromString(const std::string& text, const std::string& name,
                                     const std::vector<std::string>& overrides = {});
     /// Generated `defaults` under an overlay file, as loadSceneWithDefaults merges them.
+    /// `readBefore`: a file already read that the scene uses (the model the defaults were
+    /// generated from), kept for the scene's lifetime so that its reads take it from the file
+    /// cache instead of reading the file again.
     static AnimatedScene withDefaults(const std::string& defaults, const std::string& defaultsName,
                                       const std::string& overlayPath,
-                                      const std::vector<std::string>& overrides = {});
+                                      const std::vector<std::string>& overrides = {},
+                                      std::shared_ptr<const void> readBefore = nullptr);
 
     /// True when the file has an `animation` mapping.
     bool animated() const;

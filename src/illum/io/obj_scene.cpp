@@ -124,9 +124,10 @@ SceneDescription loadObjScene(const std::string& objPath, const std::string& ove
 
 AnimatedScene loadAnimatedObjScene(const std::string& objPath, const std::string& overlayPath,
                                    const std::vector<std::string>& overrides) {
-    const std::shared_ptr<const ObjModel> model = loadModelCached(objPath);
-    return AnimatedScene::withDefaults(objSceneText(objPath, *model), objPath, overlayPath,
-                                       overrides);
+    // Held as long as the scene, whose reads (each frame's) take the mesh from the cache.
+    std::shared_ptr<const ObjModel> model = loadModelCached(objPath);
+    const std::string text = objSceneText(objPath, *model);
+    return AnimatedScene::withDefaults(text, objPath, overlayPath, overrides, std::move(model));
 }
 
 std::string exportObjScene(const std::string& objPath, const std::string& overlayPath,

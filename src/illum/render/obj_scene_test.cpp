@@ -11,6 +11,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "illum/io/animated_scene.h"
+#include "illum/io/model_reader.h"
 #include "illum/io/obj_scene.h"
 #include "illum/io/scene_yaml.h"
 #include "illum/output/image_io.h"
@@ -196,6 +198,22 @@ TEST_F(ObjScenes, GeneratedSceneFramesTheModelAndOverlaysChangeIt) {
                   bad +
                       ":2:12: error: unknown value 'smooth' (expected one of: flat, gouraud, "
                       "phong)");
+    }
+}
+
+// `illum render model.obj` reads the model once: the scene generated from it holds that
+// reading, so that the file cache gives it to every frame's read (S2's whole process was
+// twice its OBJ read when the frames read the file again).
+TEST_F(ObjScenes, GeneratedSceneReadsTheModelOnce) {
+    renderQuad("colour");  // writes colour.obj
+    const std::string obj = (folder / "colour.obj").string();
+    const AnimatedScene scene = loadAnimatedObjScene(obj, "", {});
+    const std::shared_ptr<const ObjModel> cached = loadModelCached(obj);
+    EXPECT_GT(cached.use_count(), 1) << "the scene let go of the model it was made from";
+    for (int frame = 0; frame < 2; ++frame) {
+        const SceneDescription d = scene.at(0.0);
+        ASSERT_EQ(d.objects.size(), 1u);
+        EXPECT_EQ(d.objects[0].mesh.get(), &cached->mesh);
     }
 }
 
