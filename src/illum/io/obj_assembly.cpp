@@ -31,13 +31,13 @@ bool anySet(const std::vector<std::uint8_t>& flags) {
 }
 
 // The attributes of one kind (`member`: v, vt or vn) of every chunk as one flat array.
-std::vector<float> gather(const std::vector<Chunk>& chunks, std::vector<float> Chunk::*member,
+std::vector<float> gather(const std::vector<Chunk>& chunks, ArenaVector<float> Chunk::*member,
                           const std::vector<std::size_t>& before, std::size_t width) {
     std::vector<float> out;
     reserveForWriting(out, before.back() * width);
     out.resize(before.back() * width);
     tbb::parallel_for(std::size_t{0}, chunks.size(), [&](std::size_t i) {
-        const std::vector<float>& src = chunks[i].*member;
+        const ArenaVector<float>& src = chunks[i].*member;
         std::copy(src.begin(), src.end(),
                   out.begin() + static_cast<std::ptrdiff_t>(before[i] * width));
     });

@@ -205,10 +205,12 @@ std::vector<Chunk> readStatements(const char* data, std::size_t size, const std:
     // Chunks of whole lines, about 1 MiB each.
     constexpr std::size_t kChunk = std::size_t{1} << 20;
     std::vector<Chunk> chunks;
+    // The chunks' big arrays, freed with the last of them.
+    const auto arena = std::make_shared<WriteOnceArena>();
     for (std::size_t at = 0; at < size;) {
         std::size_t stop = std::min(size, at + kChunk);
         while (stop < size && data[stop - 1] != '\n') ++stop;
-        Chunk c;
+        Chunk c(arena);
         c.begin = data + at;
         c.end = data + stop;
         chunks.push_back(std::move(c));

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -17,6 +18,7 @@
 
 #include "illum/io/load_limits.h"
 #include "illum/io/obj_tokenizer.h"
+#include "illum/util/huge_pages.h"
 
 namespace illum::obj {
 
@@ -28,15 +30,25 @@ constexpr std::int64_t kMaxIndex = std::numeric_limits<Index>::max();
 
 /// The statements of one chunk of whole lines, in the order written.
 struct Chunk {
+    Chunk() = default;
+    /// The big arrays (v, vt, vn, corners, faceSize, faceAt) drawn from `arena`.
+    explicit Chunk(const std::shared_ptr<WriteOnceArena>& arena)
+        : v(ArenaAllocator<float>(arena)),
+          vt(ArenaAllocator<float>(arena)),
+          vn(ArenaAllocator<float>(arena)),
+          corners(ArenaAllocator<Index>(arena)),
+          faceSize(ArenaAllocator<std::uint32_t>(arena)),
+          faceAt(ArenaAllocator<std::uint32_t>(arena)) {}
+
     const char* begin = nullptr;
     const char* end = nullptr;
-    std::vector<float> v, vt, vn;
-    std::vector<Index> corners;  ///< v, vt, vn per corner
+    ArenaVector<float> v, vt, vn;
+    ArenaVector<Index> corners;  ///< v, vt, vn per corner
     /// Negative (relative) indices: (position in `corners`, position among the chunk's own
     /// elements), made absolute once the counts of the chunks before are known.
     std::vector<std::pair<std::size_t, std::int64_t>> relative;
-    std::vector<std::uint32_t> faceSize;
-    std::vector<std::uint32_t> faceAt;  ///< offset of the face's line from `begin`
+    ArenaVector<std::uint32_t> faceSize;
+    ArenaVector<std::uint32_t> faceAt;  ///< offset of the face's line from `begin`
     /// p statements' vertices (0-based, as written; relative ones noted in `relativeElements`)
     /// and the offset of each from `begin`, for errors.
     std::vector<Index> pointV;

@@ -82,8 +82,9 @@ inline bool readFloat(const char*& p, const char* end, float& out,
 
 /// `count` numbers appended to `out`, then up to `optional` more read and dropped (vt's w,
 /// v's colour), then the line's end.
-inline bool readFloats(const char*& p, const char* end, int count, int optional,
-                       std::vector<float>& out, std::optional<ParseError>& error) {
+template <class Floats>
+bool readFloats(const char*& p, const char* end, int count, int optional, Floats& out,
+                std::optional<ParseError>& error) {
     for (int i = 0; i < count; ++i) {
         float f = 0.0f;
         if (!readFloat(p, end, f, error)) return false;

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "illum/util/huge_pages.h"
 
+#include <algorithm>
 #include <cstdint>
+#include <new>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -12,32 +14,74 @@ namespace illum {
 
 namespace {
 
+constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
+
 // [p, p + bytes) shrunk to whole units of `unit` bytes: (first, length), length 0 if none.
-std::pair<std::uintptr_t, std::uintptr_t> inside(const void* p, std::size_t bytes,
-                                                 std::uintptr_t unit) {
+std::pair<std::uintptr_t, std::uintptr_t> wholeUnitsInside(const void* p, std::size_t bytes,
+                                                           std::uintptr_t unit) {
     const auto begin = reinterpret_cast<std::uintptr_t>(p);
     const std::uintptr_t first = (begin + unit - 1) / unit * unit;
     const std::uintptr_t last = (begin + bytes) / unit * unit;
     return {first, last > first ? last - first : 0};
 }
 
-}  // namespace
-
-void prepareForWriting(void* p, std::size_t bytes) {
+// Requests only: a kernel without one refuses it, and the pages fault in as usual.
+void adviseHugePages(void* p, std::size_t bytes) {
 #if defined(__linux__)
-    // Requests only: a kernel without one refuses it, and the pages fault in as usual.
-    constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
-    if (const auto [first, length] = inside(p, bytes, kHuge); length > 0)
+    if (const auto [first, length] = wholeUnitsInside(p, bytes, kHugePage); length > 0)
         (void)::madvise(reinterpret_cast<void*>(first), length, MADV_HUGEPAGE);
-#if defined(MADV_POPULATE_WRITE)
-    static const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
-    if (const auto [first, length] = inside(p, bytes, page); length > 0)
-        (void)::madvise(reinterpret_cast<void*>(first), length, MADV_POPULATE_WRITE);
-#endif
 #else
     (void)p;
     (void)bytes;
 #endif
+}
+
+}  // namespace
+
+void prepareForWriting(void* p, std::size_t bytes) {
+    adviseHugePages(p, bytes);
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
+    static const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+    if (const auto [first, length] = wholeUnitsInside(p, bytes, page); length > 0)
+        (void)::madvise(reinterpret_cast<void*>(first), length, MADV_POPULATE_WRITE);
+#endif
+}
+
+WriteOnceArena::~WriteOnceArena() {
+    for (const auto& [start, length] : blocks_) {
+#if defined(__linux__)
+        ::munmap(start, length);
+#else
+        ::operator delete(start);
+#endif
+    }
+}
+
+void* WriteOnceArena::allocate(std::size_t bytes) {
+    constexpr std::size_t kAlign = 64;
+    constexpr std::size_t kBlock = std::size_t{32} << 20;
+    bytes = (bytes + kAlign - 1) / kAlign * kAlign;
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (bytes > left_) {
+        // A new block, aligned to a huge page: mapped one page longer, the start moved up.
+        const std::size_t length = std::max(kBlock, bytes) + kHugePage;
+#if defined(__linux__)
+        void* start =
+            ::mmap(nullptr, length, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+        if (start == MAP_FAILED) throw std::bad_alloc();
+#else
+        void* start = ::operator new(length);
+#endif
+        blocks_.emplace_back(start, length);
+        const auto begin = reinterpret_cast<std::uintptr_t>(start);
+        next_ = reinterpret_cast<char*>((begin + kHugePage - 1) / kHugePage * kHugePage);
+        left_ = length - static_cast<std::size_t>(reinterpret_cast<std::uintptr_t>(next_) - begin);
+        adviseHugePages(next_, left_);
+    }
+    void* out = next_;
+    next_ += bytes;
+    left_ -= bytes;
+    return out;
 }
 
 }  // namespace illum

@@ -3,11 +3,14 @@
 
 // Big arrays about to be written once (a model's statements and mesh as it is read), their
 // memory made ready in one request instead of a page fault a 4 KiB page: on a virtual
-// machine a fault costs microseconds, more than writing the page (bench/README.md, "S2:
-// reading the OBJ"). Linux only; elsewhere, and on kernels without the requests, nothing
+// machine a fault costs microseconds, more than writing the page (bench/README.md, "S2: the
+// whole process"). Linux only; elsewhere, and on kernels without the requests, nothing
 // changes but the speed.
 
 #include <cstddef>
+#include <memory>
+#include <mutex>
+#include <utility>
 #include <vector>
 
 namespace illum {
@@ -19,10 +22,63 @@ void prepareForWriting(void* p, std::size_t bytes);
 
 /// `out.reserve(n)`, the memory reserved prepared as prepareForWriting does. Only for exact
 /// sizes: every page reserved becomes resident.
-template <class T>
-void reserveForWriting(std::vector<T>& out, std::size_t n) {
+template <class T, class A>
+void reserveForWriting(std::vector<T, A>& out, std::size_t n) {
     out.reserve(n);
     prepareForWriting(out.data(), out.capacity() * sizeof(T));
 }
+
+/// Memory for many arrays written once and freed together (an OBJ's statements, chunk by
+/// chunk, while it is read): carved from blocks of at least 32 MiB asked for as huge pages,
+/// so that a 2 MiB page is one fault whichever arrays share it; nothing is freed before the
+/// arena. Thread-safe.
+class WriteOnceArena {
+  public:
+    WriteOnceArena() = default;
+    WriteOnceArena(const WriteOnceArena&) = delete;
+    WriteOnceArena& operator=(const WriteOnceArena&) = delete;
+    ~WriteOnceArena();
+
+    /// `bytes` aligned to 64; throws std::bad_alloc.
+    void* allocate(std::size_t bytes);
+
+  private:
+    std::mutex mutex_;
+    std::vector<std::pair<void*, std::size_t>> blocks_;  // mapped (start, length)
+    char* next_ = nullptr;
+    std::size_t left_ = 0;
+};
+
+/// A std::vector allocator drawing from a WriteOnceArena (deallocation waits for the arena);
+/// without one, the ordinary heap.
+template <class T>
+class ArenaAllocator {
+  public:
+    using value_type = T;
+    ArenaAllocator() = default;
+    explicit ArenaAllocator(std::shared_ptr<WriteOnceArena> arena) : arena_(std::move(arena)) {}
+    template <class U>
+    ArenaAllocator(const ArenaAllocator<U>& other) : arena_(other.arena()) {}  // NOLINT
+
+    T* allocate(std::size_t n) {
+        if (!arena_) return std::allocator<T>().allocate(n);
+        return static_cast<T*>(arena_->allocate(n * sizeof(T)));
+    }
+    void deallocate(T* p, std::size_t n) noexcept {
+        if (!arena_) std::allocator<T>().deallocate(p, n);
+    }
+    const std::shared_ptr<WriteOnceArena>& arena() const { return arena_; }
+    template <class U>
+    bool operator==(const ArenaAllocator<U>& other) const {
+        return arena_ == other.arena();
+    }
+
+  private:
+    std::shared_ptr<WriteOnceArena> arena_;
+};
+
+/// An array of a WriteOnceArena.
+template <class T>
+using ArenaVector = std::vector<T, ArenaAllocator<T>>;
 
 }  // namespace illum
