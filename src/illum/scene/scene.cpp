@@ -397,7 +397,10 @@ void addMeshBounds(const detail::MeshSet& m, std::vector<std::pair<Vec3, double>
 }
 
 RTCDevice newDevice() {
-    RTCDevice device = rtcNewDevice("verbose=0");
+    // Huge pages for Embree's BVH and vertex copies where the system grants them: S2's build
+    // 110 -> 80 ms and its render 71 -> 60 ms in a fresh process (fewer page faults and TLB
+    // misses; bench/README.md, "S2: the whole process").
+    RTCDevice device = rtcNewDevice("verbose=0,hugepages=1");
     if (!device) throw Error("cannot create the Embree device");
     rtcSetDeviceErrorFunction(device, errorCallback, nullptr);
     return device;
