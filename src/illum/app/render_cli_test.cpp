@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <string>
 
 #include <fmt/format.h>
@@ -31,7 +32,11 @@ TEST(RenderCli, EmbeddedGridWithOverridesMatchesTheLibrary) {
     fs::remove(out);
     const auto r = runIllum("render -o " + out + " --width 96 --height 54 --samples 4 --threads 2");
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_NE(r.err.find("96x54, 4 spp, rendered in"), std::string::npos) << r.err;
+    // The closing line: each stage's time, in the order they run.
+    const std::regex closing(
+        "illum: 96x54, 4 spp, read in [0-9.]+ ms, built in [0-9.]+ ms, rendered in [0-9.]+ ms "
+        "\\([0-9.]+ Mrays/s\\), written in [0-9.]+ ms -> .*grid-cli\\.pfm\n");
+    EXPECT_TRUE(std::regex_search(r.err, closing)) << r.err;
     const Image cli = readPfm(out);
     const Image lib =
         render(Scene(loadSceneString(defaultSceneText(), "phong-grid.yaml",

@@ -115,9 +115,15 @@ void addTimeFlag(CLI::App& cmd, SceneFlags& f) {
 
 namespace {
 
-// A still image: the scene at `--time` (0 without it) into `output`.
+double millisecondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+        .count();
+}
+
+// A still image: the scene at `--time` (0 without it) into `output`. `readStart`: when the
+// scene's reading began, for the closing line.
 int renderStill(const RenderFlags& f, const AnimatedScene& animated, const std::vector<Aov>& aovs,
-                const std::string& output) {
+                const std::string& output, std::chrono::steady_clock::time_point readStart) {
     int exitCode = kExitOk;
     std::optional<SceneDescription> description =
         sceneAt(animated, f.scene, f.scene.time.value_or(0.0), "render", exitCode, true);
@@ -127,7 +133,10 @@ int renderStill(const RenderFlags& f, const AnimatedScene& animated, const std::
     const Encoding encoding = description->output.encoding;
     const StopSignals signals;
     try {
+        const double readMs = millisecondsSince(readStart);
+        const auto buildStart = std::chrono::steady_clock::now();
         const Scene scene(std::move(*description));
+        const double buildMs = millisecondsSince(buildStart);
         ProgressBar bar(!f.quiet);
         RenderOptions options;
         options.cancel = &cancelRender;
@@ -141,8 +150,7 @@ int renderStill(const RenderFlags& f, const AnimatedScene& animated, const std::
         if (cancelRender.load()) throw Error("interrupted");
         const auto writeStart = std::chrono::steady_clock::now();
         writeImageAndAovs(image, aovImages, aovs, output, encoding, f);
-        const double writeSeconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - writeStart).count();
+        const double writeMs = millisecondsSince(writeStart);
         if (!f.quiet) {
             const SceneDescription& d = scene.description();
             const double pixels = static_cast<double>(d.output.width) * d.output.height;
@@ -154,11 +162,11 @@ int renderStill(const RenderFlags& f, const AnimatedScene& animated, const std::
                     : fmt::format("{} spp", d.output.samples);
             fmt::print(
                 stderr,
-                "illum: {}x{}, {}, rendered in {:.1f} ms ({:.1f} Mrays/s), written in "
-                "{:.1f} ms -> {}\n",
-                d.output.width, d.output.height, spp, stats.seconds * 1e3,
+                "illum: {}x{}, {}, read in {:.1f} ms, built in {:.1f} ms, rendered in {:.1f} ms "
+                "({:.1f} Mrays/s), written in {:.1f} ms -> {}\n",
+                d.output.width, d.output.height, spp, readMs, buildMs, stats.seconds * 1e3,
                 static_cast<double>(stats.primaryRays + stats.shadowRays) / stats.seconds * 1e-6,
-                writeSeconds * 1e3, output);
+                writeMs, output);
         }
     } catch (const Error& e) {
         if (cancelRender.load()) return stoppedExit("nothing written");
@@ -181,6 +189,7 @@ int runRender(const RenderFlags& f) {
     if (!f.only.empty()) sceneFlags.overrides.push_back("model.terms=[" + f.only + "]");
     int exitCode = kExitOk;
     std::optional<AnimatedScene> scene;
+    const auto readStart = std::chrono::steady_clock::now();
     {
         // A model's read checks the memory its file's size implies first, and stops on Ctrl-C.
         const StopSignals signals;
@@ -191,7 +200,7 @@ int runRender(const RenderFlags& f) {
     const std::optional<OutputPlan> plan = planOutput(f, *scene, *aovs, "illum", exitCode);
     if (!plan) return exitCode;
     if (plan->animation) return runFrames(f, *scene, *aovs, *plan);
-    return renderStill(f, *scene, *aovs, plan->output);
+    return renderStill(f, *scene, *aovs, plan->output, readStart);
 }
 
 }  // namespace illum::app
