@@ -7,7 +7,6 @@
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
 
-#include "illum/io/mapped_file.h"
 #include "illum/util/huge_pages.h"
 
 namespace illum::obj {
@@ -201,7 +200,7 @@ void parseChunk(Chunk& chunk) {
 }  // namespace
 
 std::vector<Chunk> readStatements(const char* data, std::size_t size, const std::string& name,
-                                  bool release, const LoadLimits& limits) {
+                                  const LoadLimits& limits) {
     // Chunks of whole lines, about 1 MiB each.
     constexpr std::size_t kChunk = std::size_t{1} << 20;
     std::vector<Chunk> chunks;
@@ -218,10 +217,7 @@ std::vector<Chunk> readStatements(const char* data, std::size_t size, const std:
     }
     tbb::parallel_for(std::size_t{0}, chunks.size(), [&](std::size_t i) {
         checkCancelled(limits, name);  // a chunk of about 1 MiB takes milliseconds
-        if (release) mapPagesNow(chunks[i].begin, chunks[i].end);
         parseChunk(chunks[i]);
-        // Parsed text need not stay resident (the file is 3× the mesh it holds).
-        if (release) releasePages(chunks[i].begin, chunks[i].end);
     });
     for (const Chunk& c : chunks) {
         if (c.error) throw Error(positionsOf(name, chunks).at(c.error->at), c.error->message);

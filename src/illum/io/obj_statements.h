@@ -78,11 +78,10 @@ struct Chunk {
 };
 
 /// Reads the `size` bytes at `data` in chunks of about 1 MiB, in parallel; throws the first
-/// malformed statement's Error, at its position in `name`. `release`: the text is a file
-/// mapping whose parsed pages may be dropped (read back from the file if an error needs them).
-/// Each chunk first checks `limits`' cancel flag (LoadInterrupted).
+/// malformed statement's Error, at its position in `name`. The text must outlive the chunks
+/// (they point into it). Each chunk first checks `limits`' cancel flag (LoadInterrupted).
 std::vector<Chunk> readStatements(const char* data, std::size_t size, const std::string& name,
-                                  bool release, const LoadLimits& limits);
+                                  const LoadLimits& limits);
 
 /// Positions in `name` from pointers into the chunks' text.
 Positions positionsOf(const std::string& name, const std::vector<Chunk>& chunks);

@@ -13,7 +13,7 @@ set(ILLUM_IO_SOURCES
     illum/io/obj_tokenizer.cpp
     illum/io/obj_statements.cpp
     illum/io/obj_assembly.cpp
-    illum/io/mapped_file.cpp
+    illum/io/file_bytes.cpp
     illum/io/load_limits.cpp
     illum/io/text_encoding.cpp
     illum/io/mtl_reader.cpp
