@@ -101,11 +101,27 @@ bool readFloats(const char*& p, const char* end, int count, int optional, Floats
     return true;
 }
 
-/// A whole number at `p` (no spaces skipped); false, with `p` unmoved, when there is none.
+/// A whole number at `p` (no spaces skipped), as std::from_chars reads it (an optional '-',
+/// digits); false, with `p` unmoved, when there is none. Up to 18 digits (every index that
+/// fits) in a loop of its own; longer ones through from_chars, whose range error stays theirs.
 inline bool readInteger(const char*& p, const char* end, std::int64_t& out) {
-    const auto [next, ec] = std::from_chars(p, end, out);
-    if (ec != std::errc()) return false;
-    p = next;
+    const auto digit = [](char c) { return static_cast<unsigned>(c - '0') < 10u; };
+    const char* q = p;
+    const bool negative = q < end && *q == '-';
+    if (negative) ++q;
+    const char* digits = q;
+    std::uint64_t value = 0;
+    while (q < end && digit(*q) && q - digits < 18)
+        value = value * 10 + static_cast<unsigned>(*q++ - '0');
+    if (q == digits) return false;
+    if (q < end && digit(*q)) {
+        const auto [next, ec] = std::from_chars(p, end, out);
+        if (ec != std::errc()) return false;
+        p = next;
+        return true;
+    }
+    out = negative ? -static_cast<std::int64_t>(value) : static_cast<std::int64_t>(value);
+    p = q;
     return true;
 }
 
