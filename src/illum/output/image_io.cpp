@@ -122,15 +122,20 @@ void writeExr(const Image& image, const std::string& path, const std::string& ta
 }
 
 void writePfm(const Image& image, const std::string& path, const std::string& target) {
-    // PFM: "PF", the size, a negative scale for little-endian floats, rows bottom to top.
-    std::string data = fmt::format("PF\n{} {}\n-1.0\n", image.width, image.height);
-    const std::size_t header = data.size();
-    const std::size_t row = static_cast<std::size_t>(image.width) * 3 * sizeof(float);
-    data.resize(header + row * image.height);
-    for (int y = 0; y < image.height; ++y)
-        std::memcpy(&data[header + row * (image.height - 1 - y)], image.at(0, y), row);
+    // PFM: "PF", the size, a negative scale for little-endian floats, rows bottom to top,
+    // each written from the image itself (a copy of a 4K image would be 100 MB more to fill).
     static_assert(std::endian::native == std::endian::little, "PFM writer assumes little endian");
-    writeBytes(path, data.data(), data.size(), target);
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    if (!f)
+        throw Error(SourceLocation{target, 0, 0}, "cannot write: " + std::string(strerror(errno)));
+    const std::string header = fmt::format("PF\n{} {}\n-1.0\n", image.width, image.height);
+    const std::size_t row = static_cast<std::size_t>(image.width) * 3 * sizeof(float);
+    bool ok = std::fwrite(header.data(), 1, header.size(), f) == header.size();
+    for (int y = image.height - 1; y >= 0 && ok; --y)
+        ok = row == 0 || std::fwrite(image.at(0, y), 1, row, f) == row;
+    ok = ok && std::fflush(f) == 0;
+    if (std::fclose(f) != 0 || !ok)
+        throw Error(SourceLocation{target, 0, 0}, "cannot write: disk full?");
 }
 
 }  // namespace
