@@ -427,9 +427,9 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     };
 
     // Writes a block's lanes (all lane 0's value where `one`), clipped to [0, x1) × [0, y1):
-    // the colour row by row, then the AOVs pixel by pixel.
+    // the colour row by row, then the AOVs pixel by pixel (`count`: the samples AOV's value).
     const auto writeBlock = [&](const float(*values)[kLanes], int bx, int by, int x1, int y1,
-                                float scale, bool one) {
+                                float scale, bool one, int count) {
         const int w = std::min(kBlock, x1 - bx);
         const int h = std::min(kBlock, y1 - by);
         for (int row = 0; row < h; ++row) {
@@ -444,7 +444,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         for (int row = 0; row < h; ++row)
             for (int i = 0; i < w; ++i)
                 writePixel(bx + i, by + row, &values[0][0], kLanes, one ? 0 : row * kBlock + i,
-                           scale, k * k);
+                           scale, count);
     };
 
     // Uniform sampling: every pixel k×k.
@@ -459,11 +459,11 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
             for (int bx = x0; bx < x1; bx += kBlock) {
                 if (!covered(bx, by)) {
                     // No object's bounds reach this block: background only, nothing to trace.
-                    writeBlock(w.missed.value, bx, by, x1, y1, 1.0f, true);
+                    writeBlock(w.missed.value, bx, by, x1, y1, 1.0f, true, k * k);
                     continue;
                 }
                 traceBlock(w, bx, by, x1, y1, k);
-                writeBlock(w.sum, bx, by, x1, y1, 1.0f / static_cast<float>(k * k), false);
+                writeBlock(w.sum, bx, by, x1, y1, 1.0f / static_cast<float>(k * k), false, k * k);
             }
         }
         finishTile(w, tile, true);
@@ -474,19 +474,26 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     // sample is the same whichever tile traces it: the block and its valid lanes are.
     const auto firstPass = [&](TileWork& w, const FirstPassView& view, int bx0, int by0, int bx1,
                                int by1, const RenderTile& write) {
-        const auto inside = [&](int x, int y) {
-            return x >= write.x0 && x < write.x1 && y >= write.y0 && y < write.y1;
-        };
         for (int by = by0; by < by1; by += kBlock) {
             for (int bx = bx0; bx < bx1; bx += kBlock) {
+                // Blocks are inside the tile written or wholly outside it (tiles are whole
+                // blocks), and clipped to the image.
+                const bool inside =
+                    bx >= write.x0 && bx < write.x1 && by >= write.y0 && by < write.y1;
+                const int xEnd = std::min(bx + kBlock, width);
+                const int yEnd = std::min(by + kBlock, height);
                 if (!covered(bx, by)) {
-                    for (int y = by; y < std::min(by + kBlock, height); ++y) {
-                        for (int x = bx; x < std::min(bx + kBlock, width); ++x) {
-                            view.set(x, y, missRgb, 0);
-                            if (inside(x, y))
-                                writePixel(x, y, &w.missed.value[0][0], kLanes, 0, 1.0f, 1);
-                        }
+                    // The background's codes and no hit, a block row at a time (a tile's row
+                    // is contiguous in every plane).
+                    for (int y = by; y < yEnd; ++y) {
+                        const std::size_t i = view.at(bx, y);
+                        const auto n = static_cast<std::size_t>(xEnd - bx);
+                        for (int c = 0; c < kColorPlanes; ++c)
+                            std::memset(view.plane[c] + i, missRgb[c], n);
+                        for (int c = kColorPlanes; c < kPlanes; ++c)
+                            std::memset(view.plane[c] + i, 0, n);
                     }
+                    if (inside) writeBlock(w.missed.value, bx, by, width, height, 1.0f, true, 1);
                     continue;
                 }
                 traceBlock(w, bx, by, width, height, 1);
@@ -505,8 +512,8 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                                                    codes.of(w.sum[PacketOutput::kColor + 1][lane]),
                                                    codes.of(w.sum[PacketOutput::kColor + 2][lane])};
                     view.set(x, y, color, one ? first : hitIdentity(data, w.packet, lane));
-                    if (inside(x, y)) writePixel(x, y, &w.sum[0][0], kLanes, lane, 1.0f, 1);
                 }
+                if (inside) writeBlock(w.sum, bx, by, width, height, 1.0f, false, 1);
             }
         }
     };
