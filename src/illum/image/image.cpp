@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "illum/image/image.h"
 
-#include <sys/mman.h>
-
 #include <new>
+
+#include "illum/util/huge_pages.h"
 
 namespace illum {
 
@@ -17,9 +17,7 @@ void* allocateImageMemory(std::size_t bytes) {
     const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
     void* p = std::aligned_alloc(kHugePage, rounded);
     if (!p) throw std::bad_alloc();
-#ifdef MADV_HUGEPAGE
-    ::madvise(p, rounded, MADV_HUGEPAGE);  // a hint: ignoring a refusal is fine
-#endif
+    adviseHugePages(p, rounded);
     return p;
 }
 

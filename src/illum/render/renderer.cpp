@@ -194,8 +194,11 @@ class FirstPassMemory {
                 k.words = 0;
             }
         }
-        // Not zeroed: the first pass writes every pixel before the second reads it.
-        if (!buffer_) buffer_.reset(new std::uint32_t[words_]);
+        // Not zeroed: the first pass writes every pixel before the second reads it. On huge
+        // pages as images are: in a fresh process a 1080p image's 15 MB of planes faulted in
+        // 4 KiB at a time cost the first pass more than its rays (bench/README.md,
+        // "Adaptive anti-aliasing").
+        if (!buffer_) buffer_.reset(static_cast<std::uint32_t*>(allocateImageMemory(words_ * 4)));
     }
     ~FirstPassMemory() {
         if (words_ > kKeptWords) return;
@@ -220,9 +223,13 @@ class FirstPassMemory {
 
   private:
     static constexpr std::size_t kKeptWords = std::size_t{1} << 24;  // 64 MiB: 8K images
+    struct Free {
+        void operator()(std::uint32_t* p) const { std::free(p); }
+    };
+    using Buffer = std::unique_ptr<std::uint32_t[], Free>;
     struct Kept {
         std::mutex mutex;
-        std::unique_ptr<std::uint32_t[]> buffer;
+        Buffer buffer;
         std::size_t words = 0;
     };
     static Kept& kept() {
@@ -230,7 +237,7 @@ class FirstPassMemory {
         return k;
     }
     std::size_t words_;
-    std::unique_ptr<std::uint32_t[]> buffer_;
+    Buffer buffer_;
 };
 
 }  // namespace

@@ -25,9 +25,11 @@ std::pair<std::uintptr_t, std::uintptr_t> wholeUnitsInside(const void* p, std::s
     return {first, last > first ? last - first : 0};
 }
 
-// Requests only: a kernel without one refuses it, and the pages fault in as usual.
+}  // namespace
+
 void adviseHugePages(void* p, std::size_t bytes) {
-#if defined(__linux__)
+    // Requests only: a kernel without one refuses it, and the pages fault in as usual.
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
     if (const auto [first, length] = wholeUnitsInside(p, bytes, kHugePage); length > 0)
         (void)::madvise(reinterpret_cast<void*>(first), length, MADV_HUGEPAGE);
 #else
@@ -35,8 +37,6 @@ void adviseHugePages(void* p, std::size_t bytes) {
     (void)bytes;
 #endif
 }
-
-}  // namespace
 
 void prepareForWriting(void* p, std::size_t bytes) {
     adviseHugePages(p, bytes);

@@ -15,9 +15,11 @@
 
 namespace illum {
 
-/// Huge pages (transparent, where the system grants them on request: Linux's "madvise" mode,
-/// Debian's default) over the whole 2 MiB pages inside [p, p + bytes), then every whole page
-/// of it mapped writable at once.
+/// Asks for huge pages (transparent, where the system grants them on request: Linux's
+/// "madvise" mode, Debian's default) over the whole 2 MiB pages inside [p, p + bytes).
+void adviseHugePages(void* p, std::size_t bytes);
+
+/// adviseHugePages, then every whole page of [p, p + bytes) mapped writable at once.
 void prepareForWriting(void* p, std::size_t bytes);
 
 /// `out.reserve(n)`, the memory reserved prepared as prepareForWriting does. Only for exact
