@@ -16,14 +16,17 @@ namespace {
 
 constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
 
-// [p, p + bytes) shrunk to whole units of `unit` bytes: (first, length), length 0 if none.
-std::pair<std::uintptr_t, std::uintptr_t> wholeUnitsInside(const void* p, std::size_t bytes,
-                                                           std::uintptr_t unit) {
+#if defined(__linux__)
+
+// [p, p + bytes) shrunk to whole units of `unit` bytes (aligned to it): (first, length),
+// length 0 if none.
+std::pair<char*, std::size_t> wholeUnitsInside(void* p, std::size_t bytes, std::uintptr_t unit) {
     const auto begin = reinterpret_cast<std::uintptr_t>(p);
-    const std::uintptr_t first = (begin + unit - 1) / unit * unit;
-    const std::uintptr_t last = (begin + bytes) / unit * unit;
-    return {first, last > first ? last - first : 0};
+    const std::size_t skip = (unit - begin % unit) % unit;
+    if (bytes <= skip) return {static_cast<char*>(p), 0};
+    return {static_cast<char*>(p) + skip, (bytes - skip) / unit * unit};
 }
+#endif
 
 }  // namespace
 
@@ -31,7 +34,7 @@ void adviseHugePages(void* p, std::size_t bytes) {
     // Requests only: a kernel without one refuses it, and the pages fault in as usual.
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
     if (const auto [first, length] = wholeUnitsInside(p, bytes, kHugePage); length > 0)
-        (void)::madvise(reinterpret_cast<void*>(first), length, MADV_HUGEPAGE);
+        (void)::madvise(first, length, MADV_HUGEPAGE);
 #else
     (void)p;
     (void)bytes;
@@ -43,7 +46,7 @@ void prepareForWriting(void* p, std::size_t bytes) {
 #if defined(__linux__) && defined(MADV_POPULATE_WRITE)
     static const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
     if (const auto [first, length] = wholeUnitsInside(p, bytes, page); length > 0)
-        (void)::madvise(reinterpret_cast<void*>(first), length, MADV_POPULATE_WRITE);
+        (void)::madvise(first, length, MADV_POPULATE_WRITE);
 #endif
 }
 
@@ -74,8 +77,9 @@ void* WriteOnceArena::allocate(std::size_t bytes) {
 #endif
         blocks_.emplace_back(start, length);
         const auto begin = reinterpret_cast<std::uintptr_t>(start);
-        next_ = reinterpret_cast<char*>((begin + kHugePage - 1) / kHugePage * kHugePage);
-        left_ = length - static_cast<std::size_t>(reinterpret_cast<std::uintptr_t>(next_) - begin);
+        const std::size_t skip = (kHugePage - begin % kHugePage) % kHugePage;
+        next_ = static_cast<char*>(start) + skip;
+        left_ = length - skip;
         adviseHugePages(next_, left_);
     }
     void* out = next_;

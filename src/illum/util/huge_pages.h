@@ -56,7 +56,7 @@ class WriteOnceArena {
 template <class T>
 class ArenaAllocator {
   public:
-    using value_type = T;
+    using value_type = T;  // NOLINT(readability-identifier-naming): the allocator interface
     ArenaAllocator() = default;
     explicit ArenaAllocator(std::shared_ptr<WriteOnceArena> arena) : arena_(std::move(arena)) {}
     template <class U>

@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: Apache-2.0
+// The memory of arrays written once (util/huge_pages.h): the arena's alignment, its blocks
+// and their reuse by vectors, from several threads; the requests on memory of any alignment.
+
+#include "illum/util/huge_pages.h"
+
+#include <cstdint>
+#include <cstring>
+#include <set>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace illum {
+namespace {
+
+TEST(WriteOnceArena, GivesAlignedDisjointMemoryAcrossBlocksAndThreads) {
+    WriteOnceArena arena;
+    // Sizes around a block's 32 MiB, so that new blocks are taken, one of them bigger than a
+    // block; each allocation filled with its own byte, then checked.
+    const std::vector<std::size_t> sizes = {
+        1, 63, 64, 100, std::size_t{20} << 20, std::size_t{20} << 20, std::size_t{40} << 20, 7};
+    std::vector<std::pair<unsigned char*, std::size_t>> got;
+    for (std::size_t i = 0; i < sizes.size(); ++i) {
+        auto* p = static_cast<unsigned char*>(arena.allocate(sizes[i]));
+        ASSERT_NE(p, nullptr);
+        EXPECT_EQ(reinterpret_cast<std::uintptr_t>(p) % 64, 0u) << i;
+        std::memset(p, static_cast<int>(i + 1), sizes[i]);
+        got.emplace_back(p, sizes[i]);
+    }
+    for (std::size_t i = 0; i < got.size(); ++i) {
+        const auto [p, n] = got[i];
+        EXPECT_EQ(static_cast<std::size_t>(p[0]), i + 1) << i;
+        EXPECT_EQ(static_cast<std::size_t>(p[n - 1]), i + 1) << i;  // not written over
+    }
+    // From 4 threads at once: every allocation its own.
+    std::vector<std::vector<std::uintptr_t>> mine(4);
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 4; ++t)
+        threads.emplace_back([&, t] {
+            for (int k = 0; k < 1000; ++k)
+                mine[static_cast<std::size_t>(t)].push_back(
+                    reinterpret_cast<std::uintptr_t>(arena.allocate(4096)));
+        });
+    for (std::thread& t : threads) t.join();
+    std::set<std::uintptr_t> all;
+    for (const auto& m : mine) all.insert(m.begin(), m.end());
+    EXPECT_EQ(all.size(), 4000u);
+    std::uintptr_t previous = 0;
+    for (const std::uintptr_t p : all) {
+        EXPECT_GE(p, previous + (previous ? 4096 : 0));  // 4096 bytes apart at least
+        previous = p;
+    }
+}
+
+TEST(WriteOnceArena, BacksVectorsThatGrowPastTheirReservation) {
+    auto arena = std::make_shared<WriteOnceArena>();
+    ArenaVector<float> v{ArenaAllocator<float>(arena)};
+    reserveForWriting(v, 1000);
+    EXPECT_GE(v.capacity(), 1000u);
+    for (int i = 0; i < 100000; ++i) v.push_back(static_cast<float>(i));  // grows anew
+    for (int i = 0; i < 100000; i += 997)
+        EXPECT_EQ(v[static_cast<std::size_t>(i)], static_cast<float>(i));
+    ArenaVector<float> copy = v;  // the same arena
+    EXPECT_TRUE(copy.get_allocator() == v.get_allocator());
+    EXPECT_EQ(copy, v);
+    // Without an arena: the ordinary heap.
+    ArenaVector<int> plain;
+    plain.assign(10, 3);
+    EXPECT_EQ(plain[9], 3);
+}
+
+TEST(HugePages, RequestsLeaveMemoryOfAnyAlignmentAsItWas) {
+    std::vector<unsigned char> bytes((std::size_t{5} << 20) + 123, 7);
+    for (const std::size_t offset : {std::size_t{0}, std::size_t{1}, std::size_t{4095}}) {
+        adviseHugePages(bytes.data() + offset, bytes.size() - offset);
+        prepareForWriting(bytes.data() + offset, bytes.size() - offset);
+    }
+    prepareForWriting(nullptr, 0);
+    prepareForWriting(bytes.data(), 10);  // no whole page inside
+    for (std::size_t i = 0; i < bytes.size(); i += 4093) ASSERT_EQ(bytes[i], 7) << i;
+    std::vector<double> reserved;
+    reserveForWriting(reserved, 1 << 20);
+    EXPECT_GE(reserved.capacity(), std::size_t{1} << 20);
+    EXPECT_TRUE(reserved.empty());
+}
+
+}  // namespace
+}  // namespace illum
