@@ -53,8 +53,9 @@ std::shared_ptr<const ObjModel> loadObjCached(const std::string& path) {
 }
 
 std::uint64_t objMemoryEstimate(std::uint64_t fileBytes) {
-    // Measured on the benchmark meshes (bench/README.md, "OBJ memory"): the parsed statements,
-    // the assembled mesh and its normals peak below 2.5 bytes per byte of text.
+    // The text, its parsed statements, the assembled mesh and its normals peak below 2.5 bytes
+    // per byte of text: 2.1 for S2's OBJ (bench/README.md, "Scenes"), whose read peaks at
+    // 162 MB resident for its 77 MB, the process's 7 MB included.
     return fileBytes * 5 / 2;
 }
 
