@@ -30,11 +30,14 @@ bool anySet(const std::vector<std::uint8_t>& flags) {
     return std::any_of(flags.begin(), flags.end(), [](std::uint8_t x) { return x != 0; });
 }
 
-// The attributes of one kind (`member`: v, vt or vn) of every chunk as one flat array.
+// The attributes of one kind (`member`: v, vt or vn) of every chunk as one flat array, with
+// room for `spare` floats more (the positions' one, which lets Embree read them in place:
+// scene.cpp, sharesPositions).
 std::vector<float> gather(const std::vector<Chunk>& chunks, ArenaVector<float> Chunk::*member,
-                          const std::vector<std::size_t>& before, std::size_t width) {
+                          const std::vector<std::size_t>& before, std::size_t width,
+                          std::size_t spare = 0) {
     std::vector<float> out;
-    reserveForWriting(out, before.back() * width);
+    reserveForWriting(out, before.back() * width + spare);
     out.resize(before.back() * width);
     tbb::parallel_for(std::size_t{0}, chunks.size(), [&](std::size_t i) {
         const ArenaVector<float>& src = chunks[i].*member;
@@ -72,7 +75,7 @@ void triangulateDirect(const std::vector<Chunk>& chunks, const Counts& counts, c
         }
     });
     const std::size_t vertices = counts.v.back();
-    mesh.positions = gather(chunks, &Chunk::v, counts.v, 3);
+    mesh.positions = gather(chunks, &Chunk::v, counts.v, 3, 1);
     if (use.normals) {
         mesh.normals = gather(chunks, &Chunk::vn, counts.vn, 3);
         mesh.normals.resize(3 * vertices);
@@ -382,6 +385,10 @@ void triangulate(const std::vector<Chunk>& chunks, const Counts& counts, const C
     else
         triangulateDistinct(chunks, counts, use, faceGroups, mesh);
     appendPointsAndLines(chunks, counts, use, mesh);
+    // Room for one float past the positions, so that Embree reads them in place
+    // (scene.cpp, sharesPositions); the direct path's gather left it already.
+    if (mesh.positions.capacity() == mesh.positions.size())
+        mesh.positions.reserve(mesh.positions.size() + 1);
 }
 
 void finishMesh(TriangleMesh& mesh, const std::string& name, std::vector<Warning>& warnings) {

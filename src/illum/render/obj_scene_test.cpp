@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "illum/io/animated_scene.h"
 #include "illum/io/model_reader.h"
@@ -18,6 +19,7 @@
 #include "illum/output/image_io.h"
 #include "illum/render/explain.h"
 #include "illum/render/renderer.h"
+#include "illum/scene/scene_data.h"
 
 namespace illum {
 namespace {
@@ -215,6 +217,34 @@ TEST_F(ObjScenes, GeneratedSceneReadsTheModelOnce) {
         ASSERT_EQ(d.objects.size(), 1u);
         EXPECT_EQ(d.objects[0].mesh.get(), &cached->mesh);
     }
+}
+
+// A mesh the scene needs as it is (no transform) is traced from its own positions, with no
+// copy: the OBJ reader leaves room for the float past them that Embree's 16-byte loads read.
+// A copy of the mesh without that room, or a transformed mesh, is traced from Embree's copy;
+// the images agree.
+TEST_F(ObjScenes, UntransformedMeshIsTracedFromItsOwnPositions) {
+    renderQuad("colour");  // writes colour.obj
+    const std::string obj = (folder / "colour.obj").string();
+    SceneDescription d = loadObjScene(obj, "", {"output.width=24", "output.height=24"});
+    ASSERT_EQ(d.objects.size(), 1u);
+    const std::shared_ptr<const TriangleMesh> mesh = d.objects[0].mesh;
+    ASSERT_GT(mesh->positions.capacity(), mesh->positions.size());
+    const Scene inPlace(d);
+    ASSERT_EQ(inPlace.data().geometry->meshes.size(), 1u);
+    EXPECT_EQ(inPlace.data().geometry->meshes[0].positions, mesh->positions.data());
+
+    auto tight = std::make_shared<TriangleMesh>(*mesh);
+    tight->positions.shrink_to_fit();
+    d.objects[0].mesh = tight;
+    const Scene copied(d);
+    EXPECT_NE(copied.data().geometry->meshes[0].positions, tight->positions.data());
+    EXPECT_TRUE(render(inPlace).pixels == render(copied).pixels);
+
+    d.objects[0].mesh = mesh;
+    d.objects[0].transform = glm::translate(glm::dmat4(1.0), glm::dvec3(0.0, 0.0, -0.5));
+    const Scene moved(d);
+    EXPECT_NE(moved.data().geometry->meshes[0].positions, mesh->positions.data());
 }
 
 TEST_F(ObjScenes, ExplainOnAMeshEqualsTheRenderedPixel) {

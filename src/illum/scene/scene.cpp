@@ -472,12 +472,30 @@ void attachShapes(RTCDevice device, RTCScene scene, detail::SphereSet& spheres,
     }
 }
 
-// A triangle geometry of `mesh`'s triangles with a vertex buffer of Embree's own (it pads
-// it), to be filled through `vertices`.
-RTCGeometry newMeshGeometry(RTCDevice device, const TriangleMesh& mesh, float*& vertices) {
+// Whether Embree may read `mesh`'s positions where they are: its 16-byte loads of a vertex
+// read one float past the last, which the positions' vector must hold (the OBJ reader
+// reserves it).
+bool sharesPositions(const TriangleMesh& mesh) {
+    return mesh.positions.capacity() > mesh.positions.size();
+}
+
+// A triangle geometry of `mesh`'s triangles. Its vertices: `mesh`'s own positions where
+// `share` (sharesPositions, and the geometry needs them as they are; `vertices` is then null),
+// else a buffer of Embree's own (it pads it), to be filled through `vertices`. Sharing leaves
+// out a copy of the positions and its fresh memory: 12 MB for S2, about 15 ms of its whole
+// process (bench/README.md, "S2: the whole process").
+RTCGeometry newMeshGeometry(RTCDevice device, const TriangleMesh& mesh, bool share,
+                            float*& vertices) {
     RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-        g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.vertexCount()));
+    if (share) {
+        vertices = nullptr;
+        rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                   mesh.positions.data(), 0, 3 * sizeof(float), mesh.vertexCount());
+    } else {
+        vertices = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                               RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                               mesh.vertexCount()));
+    }
     checkEmbree(device, "allocate a mesh");
     rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, mesh.indices.data(),
                                0, 3 * sizeof(std::uint32_t), mesh.triangleCount());
@@ -500,7 +518,8 @@ void attachWorldMeshes(RTCDevice device, RTCScene scene, const SceneDescription&
         detail::MeshSet& m = meshes[i];
         const ObjectDescription& o = description.objects[static_cast<std::size_t>(m.object)];
         float* vertices = nullptr;
-        RTCGeometry g = newMeshGeometry(device, *o.mesh, vertices);
+        const bool share = o.transform == glm::dmat4(1.0) && sharesPositions(*o.mesh);
+        RTCGeometry g = newMeshGeometry(device, *o.mesh, share, vertices);
         if (big) rtcSetGeometryBuildQuality(g, bigMeshQuality);
         auto arrays = std::make_shared<detail::MeshArrays>();
         worldSpace(o, vertices, *arrays, m);
@@ -587,7 +606,8 @@ std::shared_ptr<const GeometryPart> buildStaticPart(RTCDevice device,
     return built;
 }
 
-// A dynamic mesh's child: its triangles in object space (Embree's copy of the positions).
+// A dynamic mesh's child: its triangles in object space (its own positions, or Embree's copy
+// of them).
 std::shared_ptr<const GeometryPart> buildMeshPart(RTCDevice device,
                                                   const std::shared_ptr<const TriangleMesh>& mesh) {
     auto built = std::make_shared<GeometryPart>();
@@ -599,9 +619,8 @@ std::shared_ptr<const GeometryPart> buildMeshPart(RTCDevice device,
     rtcSetSceneBuildQuality(p.scene, mesh->triangleCount() > kBigMesh ? RTC_BUILD_QUALITY_MEDIUM
                                                                       : RTC_BUILD_QUALITY_HIGH);
     float* vertices = nullptr;
-    RTCGeometry g = newMeshGeometry(device, *mesh, vertices);
-    const std::vector<float>& src = mesh->positions;
-    std::copy(src.begin(), src.end(), vertices);
+    RTCGeometry g = newMeshGeometry(device, *mesh, sharesPositions(*mesh), vertices);
+    if (vertices) std::copy(mesh->positions.begin(), mesh->positions.end(), vertices);
     rtcCommitGeometry(g);
     rtcAttachGeometry(p.scene, g);
     rtcReleaseGeometry(g);
