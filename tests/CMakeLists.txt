@@ -126,6 +126,14 @@ add_test(NAME bad-inputs
     COMMAND ${PROJECT_SOURCE_DIR}/tests/bad_inputs.sh $<TARGET_FILE:illum_cli>
             ${PROJECT_SOURCE_DIR}/tests/bad-inputs)
 
+# Under address-space limits from start-up to a render's needs: a clean refusal (a message,
+# an exit code below 128, nothing written) or the image. Not under the sanitizers, whose
+# shadow memory needs more address space than any such limit leaves.
+if(NOT ILLUM_SANITIZE)
+    add_test(NAME resource-limits
+        COMMAND ${PROJECT_SOURCE_DIR}/tests/resource_limits.sh $<TARGET_FILE:illum_cli>)
+endif()
+
 # The browser viewer end to end: playwright-core (npm ci --prefix tests/web, which
 # scripts/setup.sh test runs) driving Debian's /usr/bin/chromium against `illum serve`.
 # Not under the sanitizers: it tests the page, and the server's own tests run there.

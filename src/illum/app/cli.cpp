@@ -2,6 +2,8 @@
 #include "illum/app/cli.h"
 
 #include <cstdio>
+#include <exception>
+#include <new>
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
@@ -16,7 +18,9 @@
 
 namespace illum::app {
 
-int run(int argc, char** argv) {
+namespace {
+
+int runCommand(int argc, char** argv) {
     CLI::App app{
         "illum: classic local illumination (ambient, Lambert, Phong, Blinn-Phong, "
         "attenuation, depth cueing, refraction)"};
@@ -47,6 +51,22 @@ int run(int argc, char** argv) {
     if (gridCmd->parsed()) return runGrid(gridFlags);
     if (serveCmd->parsed()) return runServe(serveFlags);
     return kExitUsage;
+}
+
+}  // namespace
+
+int run(int argc, char** argv) {
+    // What no command expects, memory or a thread the system refuses (an address-space limit,
+    // no overcommit): a message and an exit code, not an abort. A file being written is
+    // removed as the stack unwinds (util/atomic_file.h).
+    try {
+        return runCommand(argc, argv);
+    } catch (const std::bad_alloc&) {
+        std::fputs("illum: error: out of memory (the system refused an allocation)\n", stderr);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "illum: error: %s\n", e.what());
+    }
+    return kExitNoResources;
 }
 
 }  // namespace illum::app

@@ -9,6 +9,7 @@
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <new>
 
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
@@ -33,7 +34,13 @@ FileBytes::FileBytes(const std::string& path) : path_(path) {
 FileBytes::~FileBytes() { ::close(fd_); }
 
 const char* FileBytes::read(WriteOnceArena& arena) const {
-    char* out = static_cast<char*>(arena.allocate(size_ + 1));
+    char* out = nullptr;
+    try {
+        out = static_cast<char*>(arena.allocate(size_ + 1));
+    } catch (const std::bad_alloc&) {
+        throw Error(SourceLocation{path_, 0, 0},
+                    fmt::format("cannot read the OBJ file: no memory for its {} bytes", size_));
+    }
     out[size_] = '\0';
     // Pieces of 8 MiB, each read to its end (a read may return less than asked).
     constexpr std::size_t kPiece = std::size_t{8} << 20;

@@ -26,7 +26,8 @@ class FileBytes {
 
     std::size_t size() const { return size_; }
     /// All size() bytes, read into memory from `arena` in pieces read in parallel, followed by
-    /// a NUL; throws Error("path: cannot read the OBJ file: ...").
+    /// a NUL; throws Error("path: cannot read the OBJ file: ...", also when the memory cannot
+    /// be had).
     const char* read(WriteOnceArena& arena) const;
 
   private:
