@@ -186,6 +186,78 @@ TEST(AdaptiveSampling, ThresholdDecidesColourEdges) {
     EXPECT_GT(loose, 0);
 }
 
+// Flat colours (ambient only) in three spheres, one cut by the image's right and bottom edges,
+// at a size of part tiles both ways: each object one colour, so a pixel's neighbours differ
+// exactly where their colours do.
+std::string flatSpheres(const std::string& camera) {
+    return "camera: " + camera + R"(
+ambient: [1, 1, 1]
+lights: []
+materials:
+  a: {ka: 1, kd: 0, ks: 0, color: [0.8, 0.4, 0.2]}
+  b: {ka: 1, kd: 0, ks: 0, color: [0.2, 0.6, 0.9]}
+  c: {ka: 1, kd: 0, ks: 0, color: [0.9, 0.9, 0.3]}
+objects:
+  - {type: sphere, center: [0, 0, 0], radius: 1, material: a}
+  - {type: sphere, center: [1.8, 0.6, -1], radius: 1.2, material: b}
+  - {type: sphere, center: [6.0, -3.4, 0], radius: 1, material: c}
+output: {width: 203, height: 117, samples: 1, adaptive: true}
+)";
+}
+
+TEST(AdaptiveSampling, RefinedPixelsAreThoseADifferentNeighbourMakesChange) {
+    // Worked out from the 1-spp and uniform 9-spp images alone: a refined pixel has a
+    // neighbour (8 around, beyond the image none) of another colour, and is the 9-spp
+    // image's pixel; every pixel with such a neighbour whose 9 samples differ from its first
+    // is refined. Perspective and orthographic (their rays are computed for refined pixels
+    // one by one).
+    for (const char* camera : {"{eye: [0, 0, 10], look_at: [0, 0, 0], up: [0, 1, 0], fov_y: 40}",
+                               "{type: orthographic, eye: [0, 0, 10], look_at: [0, 0, 0], up: [0, "
+                               "1, 0], height: 7.3}"}) {
+        const std::string text = flatSpheres(camera);
+        const Scene scene(loadSceneString(text, "flat.yaml", {}));
+        const AdaptiveRender adaptive = renderWithSamples(scene, {});
+        const Image first =
+            render(Scene(loadSceneString(text, "flat.yaml", {"output.adaptive=false"})));
+        const Image nine = render(Scene(
+            loadSceneString(text, "flat.yaml", {"output.adaptive=false", "output.samples=9"})));
+        const int w = 203, h = 117;
+        const auto same = [](const Image& a, int x0, int y0, const Image& b, int x1, int y1) {
+            for (int c = 0; c < 3; ++c)
+                if (a.at(x0, y0)[c] != b.at(x1, y1)[c]) return false;
+            return true;
+        };
+        int refined = 0, cut = 0;
+        for (int y = 0; y < h; ++y) {
+            for (int x = 0; x < w; ++x) {
+                bool differs = false;
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        const int nx = x + dx, ny = y + dy;
+                        if (nx >= 0 && ny >= 0 && nx < w && ny < h)
+                            differs = differs || !same(first, x, y, first, nx, ny);
+                    }
+                const float count = adaptive.samples.at(x, y)[0];
+                ASSERT_TRUE(count == 1.0f || count == 9.0f) << x << "," << y;
+                if (count == 9.0f) {
+                    ++refined;
+                    cut += x >= 192 || y >= 112;
+                    EXPECT_TRUE(differs) << x << "," << y << " " << camera;
+                    for (int c = 0; c < 3; ++c)
+                        ASSERT_NEAR(adaptive.image.at(x, y)[c], nine.at(x, y)[c], 1e-6)
+                            << x << "," << y << " " << camera;
+                } else {
+                    EXPECT_FALSE(differs && !same(nine, x, y, first, x, y))
+                        << x << "," << y << " " << camera;
+                    EXPECT_TRUE(same(adaptive.image, x, y, first, x, y));
+                }
+            }
+        }
+        EXPECT_GT(refined, 200) << camera;  // three silhouettes and an overlap
+        EXPECT_GT(cut, 5) << camera;        // in the tiles the image's edges cut
+    }
+}
+
 TEST(AdaptiveSampling, UniformSamplesAovIsTheSampleCount) {
     const AdaptiveRender r =
         renderWithSamples(adaptiveGrid({"output.adaptive=false", "output.samples=9"}), {});

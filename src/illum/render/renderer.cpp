@@ -10,6 +10,9 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <vector>
+
+#include <emmintrin.h>
 
 #include <fmt/format.h>
 #include <tbb/blocked_range.h>
@@ -116,12 +119,16 @@ std::uint32_t hitIdentity(const detail::SceneData& data, const RTCRayHit16& pack
 
 // Adaptive sampling's first pass over a region of the image, in byte planes: each pixel's
 // colour in 8-bit sRGB codes (planes 0-2) and the four bytes of what it hit (hitIdentity,
-// planes 3-6). The whole image's is stored tile after tile (`tilesX` of them a row), each
-// tile's kTile × kTile pixels row-major, so that a tile's writes stay in its few cache
-// lines; a tile's own region (tilesX 0) row-major from (x0, y0), `stride` pixels a row.
-// Either way the kTile pixels of a tile's row are contiguous.
+// planes 3-6); plane c's byte of the pixel at index at(x, y) is plane[c][at(x, y)]. The whole
+// image's is stored tile after tile (`tilesX` of them a row), a tile's planes one after the
+// other, each its kTile × kTile pixels row-major: a tile's 1.75 KiB are contiguous, so the
+// second pass reads memory in order (planes of the whole image, a row of tiles 126 rows of
+// bytes apart, missed the cache at nearly every row). A tile's own region (tilesX 0) is
+// row-major from (x0, y0), `stride` pixels a row. Either way the kTile pixels of a tile's
+// row are contiguous.
 constexpr int kColorPlanes = 3;
 constexpr int kPlanes = kColorPlanes + 4;
+constexpr int kTileBytes = kPlanes * kTile * kTile;
 
 struct FirstPassView {
     std::uint8_t* plane[kPlanes] = {};
@@ -132,17 +139,10 @@ struct FirstPassView {
             const auto tile =
                 static_cast<std::size_t>(y / kTile) * static_cast<std::size_t>(tilesX) +
                 static_cast<std::size_t>(x / kTile);
-            return tile * static_cast<std::size_t>(kTile) * kTile +
-                   static_cast<std::size_t>((y % kTile) * kTile + x % kTile);
+            return tile * kTileBytes + static_cast<std::size_t>((y % kTile) * kTile + x % kTile);
         }
         return static_cast<std::size_t>(y - y0) * static_cast<std::size_t>(stride) +
                static_cast<std::size_t>(x - x0);
-    }
-    void set(int x, int y, const std::uint8_t* color, std::uint32_t hit) const {
-        const std::size_t i = at(x, y);
-        for (int c = 0; c < kColorPlanes; ++c) plane[c][i] = color[c];
-        for (int b = 0; b < 4; ++b)
-            plane[kColorPlanes + b][i] = static_cast<std::uint8_t>(hit >> (8 * b));
     }
 };
 
@@ -168,14 +168,12 @@ class SrgbCodes {
     std::array<std::uint8_t, kSteps + 1> table_{};
 };
 
-// A row of a tile, 16 bytes, in GCC's portable vector extension (SSE2 or NEON).
+// A row of a tile, 16 bytes: one SSE2 register.
 static_assert(kTile == 16);
 using TileRow = std::uint8_t __attribute__((vector_size(16)));
 
-TileRow loadRow(const std::uint8_t* p) {
-    TileRow v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
+__m128i loadRow(const std::uint8_t* p) {
+    return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
 }
 
 // The whole image's first pass, kept from one render to the next (a viewer or a benchmark
@@ -213,10 +211,10 @@ class FirstPassMemory {
     FirstPassMemory& operator=(const FirstPassMemory&) = delete;
 
     /// A view of the whole image, `tilesX` tiles wide.
-    FirstPassView view(int tilesX, std::size_t pixels) const {
+    FirstPassView view(int tilesX) const {
         FirstPassView v;
         auto* bytes = reinterpret_cast<std::uint8_t*>(buffer_.get());
-        for (int c = 0; c < kPlanes; ++c) v.plane[c] = bytes + static_cast<std::size_t>(c) * pixels;
+        for (int c = 0; c < kPlanes; ++c) v.plane[c] = bytes + c * kTile * kTile;
         v.tilesX = tilesX;
         return v;
     }
@@ -297,17 +295,22 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     const int tileCount = renderTileCount(width, height);
     // Adaptive sampling takes two passes over the tiles: the first sample, then refinement.
     const int passes = adaptive ? 2 : 1;
-    std::atomic<int> tilesDone{0};
-    std::atomic<bool> cancelled{false};
+    // A cache line each: tiles write the counters while every block reads `cancelled`.
+    alignas(64) std::atomic<int> tilesDone{0};
+    alignas(64) std::atomic<bool> cancelled{false};
+    alignas(64) std::atomic<std::uint64_t> shadowRaysTraced{0};
+    alignas(64) std::atomic<std::uint64_t> refinedPixels{0};
     std::mutex progressMutex;
-    std::atomic<std::uint64_t> shadowRaysTraced{0};
-    std::atomic<std::uint64_t> refinedPixels{0};
     // Refined pixels take the k×k strata of uniform sampling (samples: 1 takes 3×3); with an
     // odd k the centre stratum's sample is the first pass's, which is kept.
     const int refineCount = adaptive ? adaptiveRefinedSamples(samples) : samples;
     const int refineSide = static_cast<int>(std::lround(std::sqrt(refineCount)));
     const bool keepCentre = refineSide % 2 == 1;
     const int centre = refineCount / 2;
+    // The centre of stratum i of a refined pixel's side, from its corner.
+    std::vector<double> strata(static_cast<std::size_t>(refineSide));
+    for (int i = 0; i < refineSide; ++i)
+        strata[static_cast<std::size_t>(i)] = (i + 0.5) / refineSide;
 
     const int blocksX = (width + kBlock - 1) / kBlock;
     const std::vector<std::uint8_t> coverage = blockCoverage(data, camera, width, height, kBlock);
@@ -316,19 +319,21 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         return coverage[static_cast<std::size_t>(by / kBlock) * blocksX + bx / kBlock] != 0;
     };
     static const SrgbCodes codes;
-    // The first pass's codes of the pixels of blocks that see only the background.
-    const std::uint8_t missRgb[3] = {codes.of(static_cast<float>(miss.r)),
-                                     codes.of(static_cast<float>(miss.g)),
-                                     codes.of(static_cast<float>(miss.b))};
+    // The first pass's planes of a block that sees only the background: its codes, no hit.
+    std::uint8_t missPlanes[kPlanes][kLanes] = {};
+    for (int lane = 0; lane < kLanes; ++lane) {
+        missPlanes[0][lane] = codes.of(static_cast<float>(miss.r));
+        missPlanes[1][lane] = codes.of(static_cast<float>(miss.g));
+        missPlanes[2][lane] = codes.of(static_cast<float>(miss.b));
+    }
 
     // The first pass of adaptive sampling, for the whole image (tiles from elsewhere keep
     // their own, of the tile and the blocks around it).
     std::optional<FirstPassMemory> firstMemory;
     FirstPassView whole;
     if (adaptive && !options.nextTile) {
-        const std::size_t pixels = static_cast<std::size_t>(tileCount) * kTile * kTile;
-        firstMemory.emplace(pixels);
-        whole = firstMemory->view((width + kTile - 1) / kTile, pixels);
+        firstMemory.emplace(static_cast<std::size_t>(tileCount) * kTile * kTile);
+        whole = firstMemory->view((width + kTile - 1) / kTile);
     }
 
     // A thread's state for one tile: the packet, the sums of its lanes and the refined pixels'.
@@ -340,10 +345,12 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         PacketOutput out;
         PacketOutput missed;
         std::uint64_t shadowRays = 0;
-        // Adaptive: each lane's refined pixel (its index in `refined`) and sample, and those
-        // pixels' sums.
+        // Adaptive: each lane's refined pixel (its index in `refined`), sample and image
+        // position, and those pixels' sums.
         int lanePixel[kLanes];
         int laneSample[kLanes];
+        float laneX[kLanes];
+        double laneY[kLanes];
         int refined[kTile * kTile];
         float refinedSum[PacketOutput::kCount][kTile * kTile];
         // Tiles from elsewhere: the first pass of the tile and one block around it.
@@ -425,6 +432,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     };
     const auto finishTile = [&](TileWork& w, int tile, bool last) {
         shadowRaysTraced += w.shadowRays;
+        w.shadowRays = 0;
         if (last && options.tileDone) options.tileDone(tile);
         const int done = ++tilesDone;
         if (options.progress && (done % 64 == 0 || done == passes * tileCount)) {
@@ -455,11 +463,9 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     };
 
     // Uniform sampling: every pixel k×k.
-    const auto uniformTile = [&](int tile) {
+    const auto uniformTile = [&](TileWork& w, int tile) {
         if (stopped()) return;
         const auto [x0, y0, x1, y1] = renderTileRect(width, height, tile);
-        TileWork w;
-        initWork(w);
         for (int by = y0; by < y1; by += kBlock) {
             // Within a tile too: at many samples per pixel one tile can take long.
             if (stopped()) return;
@@ -476,6 +482,22 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         finishTile(w, tile, true);
     };
 
+    // Stores a block's planes (lane by lane) into `view`, clipped to [bx, xEnd) × [by, yEnd).
+    const auto storeBlock = [](const FirstPassView& view, int bx, int by, int xEnd, int yEnd,
+                               const std::uint8_t(*planes)[kLanes]) {
+        const auto n = static_cast<std::size_t>(xEnd - bx);
+        for (int y = by; y < yEnd; ++y) {
+            const std::size_t i = view.at(bx, y);
+            for (int c = 0; c < kPlanes; ++c) {
+                std::uint8_t* to = view.plane[c] + i;
+                const std::uint8_t* from = &planes[c][(y - by) * kBlock];
+                if (n == kBlock)
+                    std::memcpy(to, from, kBlock);  // inlined: one store
+                else
+                    std::memcpy(to, from, n);
+            }
+        }
+    };
     // Adaptive, first pass: one sample per pixel of the blocks in [bx0, bx1) × [by0, by1),
     // into `view`, and into the image inside `write` (the tile's own pixels). A block's
     // sample is the same whichever tile traces it: the block and its valid lanes are.
@@ -490,20 +512,17 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                 const int xEnd = std::min(bx + kBlock, width);
                 const int yEnd = std::min(by + kBlock, height);
                 if (!covered(bx, by)) {
-                    // The background's codes and no hit, a block row at a time (a tile's row
-                    // is contiguous in every plane).
-                    for (int y = by; y < yEnd; ++y) {
-                        const std::size_t i = view.at(bx, y);
-                        const auto n = static_cast<std::size_t>(xEnd - bx);
-                        for (int c = 0; c < kColorPlanes; ++c)
-                            std::memset(view.plane[c] + i, missRgb[c], n);
-                        for (int c = kColorPlanes; c < kPlanes; ++c)
-                            std::memset(view.plane[c] + i, 0, n);
-                    }
+                    // The background's codes and no hit.
+                    storeBlock(view, bx, by, xEnd, yEnd, missPlanes);
                     if (inside) writeBlock(w.missed.value, bx, by, width, height, 1.0f, true, 1);
                     continue;
                 }
                 traceBlock(w, bx, by, width, height, 1);
+                // The block's planes, lane by lane, then copied a block row at a time.
+                std::uint8_t planes[kPlanes][kLanes];
+                for (int c = 0; c < kColorPlanes; ++c)
+                    for (int lane = 0; lane < kLanes; ++lane)
+                        planes[c][lane] = codes.of(w.sum[PacketOutput::kColor + c][lane]);
                 // One primitive hit by every lane (inside an object) is one identity.
                 bool one = true;
                 for (int lane = 1; lane < kLanes && one; ++lane)
@@ -512,14 +531,12 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                           w.packet.hit.instID[0][lane] == w.packet.hit.instID[0][0];
                 const std::uint32_t first = hitIdentity(data, w.packet, 0);
                 for (int lane = 0; lane < kLanes; ++lane) {
-                    if (!w.valid[lane]) continue;
-                    const int x = bx + lane % kBlock;
-                    const int y = by + lane / kBlock;
-                    const std::uint8_t color[3] = {codes.of(w.sum[PacketOutput::kColor][lane]),
-                                                   codes.of(w.sum[PacketOutput::kColor + 1][lane]),
-                                                   codes.of(w.sum[PacketOutput::kColor + 2][lane])};
-                    view.set(x, y, color, one ? first : hitIdentity(data, w.packet, lane));
+                    const std::uint32_t hit =
+                        one ? first : (w.valid[lane] ? hitIdentity(data, w.packet, lane) : 0u);
+                    for (int b = 0; b < 4; ++b)
+                        planes[kColorPlanes + b][lane] = static_cast<std::uint8_t>(hit >> (8 * b));
                 }
+                storeBlock(view, bx, by, xEnd, yEnd, planes);
                 if (inside) writeBlock(w.sum, bx, by, width, height, 1.0f, false, 1);
             }
         }
@@ -534,52 +551,97 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
             for (int bx = r.x0; bx < r.x1 && !any; bx += kBlock) any = covered(bx, by);
         // Where no object's bounds reach, every sample is the background: nothing to refine.
         if (!any) return;
-        // The neighbourhoods, padded: pixel (x, y) of the tile is pad[y − y0 + 1][x − x0 + 1];
-        // beyond the image a pixel is its own neighbour (no difference).
-        const bool full = r.x0 + kTile <= width;
-        for (int py = 0; py < kTile + 2; ++py) {
-            const int y = std::clamp(r.y0 - 1 + py, 0, height - 1);
-            const auto copy = [&](int px, int x) {
-                const std::size_t i = view.at(std::clamp(x, 0, width - 1), y);
-                for (int c = 0; c < kPlanes; ++c) w.pad[c][py][px] = view.plane[c][i];
-            };
-            copy(0, r.x0 - 1);
-            copy(kTile + 1, r.x0 + kTile);
-            if (full) {  // the row's kTile pixels are contiguous
-                const std::size_t i = view.at(r.x0, y);
-                for (int c = 0; c < kPlanes; ++c)
-                    std::memcpy(&w.pad[c][py][1], view.plane[c] + i, kTile);
-            } else {
-                for (int px = 1; px <= kTile; ++px) copy(px, r.x0 - 1 + px);
+        // The neighbourhoods: for rows py = 0 to kTile + 1 (the image's y0 − 1 to y0 + kTile,
+        // clamped), plane c's kTile pixels of the tile's columns from source[c] + middle[py],
+        // the pixel left of them at left[py] and the one right at right[py]; beyond the image
+        // a pixel is its own neighbour (no difference). A whole tile's are read where the first
+        // pass wrote them; one cut by the image's right edge is padded first.
+        const std::uint8_t* source[kPlanes];
+        std::size_t middle[kTile + 2], left[kTile + 2], right[kTile + 2];
+        if (r.x0 + kTile <= width) {
+            for (int c = 0; c < kPlanes; ++c) source[c] = view.plane[c];
+            for (int py = 0; py < kTile + 2; ++py) {
+                const int y = std::clamp(r.y0 - 1 + py, 0, height - 1);
+                middle[py] = view.at(r.x0, y);
+                left[py] = view.at(std::max(r.x0 - 1, 0), y);
+                right[py] = view.at(std::min(r.x0 + kTile, width - 1), y);
             }
+        } else {
+            for (int py = 0; py < kTile + 2; ++py) {
+                const int y = std::clamp(r.y0 - 1 + py, 0, height - 1);
+                for (int px = 0; px < kTile + 2; ++px) {
+                    const std::size_t i = view.at(std::clamp(r.x0 - 1 + px, 0, width - 1), y);
+                    for (int c = 0; c < kPlanes; ++c) w.pad[c][py][px] = view.plane[c][i];
+                }
+                left[py] = static_cast<std::size_t>(py) * (kTile + 2);
+                middle[py] = left[py] + 1;
+                right[py] = left[py] + kTile + 1;
+            }
+            for (int c = 0; c < kPlanes; ++c) source[c] = &w.pad[c][0][0];
         }
         // A pixel differs where one of its 8 neighbours hit another object or material, or
-        // is more than `threshold` codes away in a channel (rows of 16, which vectorise).
-        const TileRow limit = TileRow{} + static_cast<std::uint8_t>(threshold);
-        for (int ty = 0; ty < kTile; ++ty) {
-            TileRow flag{};
-            for (int dy = -1; dy <= 1; ++dy) {
-                for (int dx = -1; dx <= 1; ++dx) {
-                    if (dx == 0 && dy == 0) continue;
-                    for (int c = 0; c < kPlanes; ++c) {
-                        const TileRow a = loadRow(&w.pad[c][ty + 1][1]);
-                        const TileRow b = loadRow(&w.pad[c][ty + 1 + dy][1 + dx]);
-                        // Lanes of a comparison are 0 or all ones.
-                        if (c < kColorPlanes)
-                            flag |= reinterpret_cast<TileRow>((a > b ? a - b : b - a) > limit);
-                        else
-                            flag |= reinterpret_cast<TileRow>(a != b);
-                    }
+        // is more than `threshold` codes away in a channel. By rows of 16 pixels in SSE2
+        // registers, a plane at a time: each row and the row shifted a pixel either way (the
+        // pixel beside the tile shifted in), the largest difference in a colour channel
+        // (|a − b| as two saturated subtractions) and the bits in which an identity byte
+        // differs, each compared with the limit once at the end.
+        struct Shifted {
+            __m128i left, centre, right;  // lane x: the pixel at x − 1, x, x + 1
+        };
+        const auto rowOf = [&](const std::uint8_t* plane, int py) {
+            const __m128i c = loadRow(plane + middle[py]);
+            return Shifted{_mm_or_si128(_mm_slli_si128(c, 1), _mm_cvtsi32_si128(plane[left[py]])),
+                           c,
+                           _mm_or_si128(_mm_srli_si128(c, 1),
+                                        _mm_slli_si128(_mm_cvtsi32_si128(plane[right[py]]), 15))};
+        };
+        __m128i largest[kTile], bits[kTile];
+        for (int ty = 0; ty < kTile; ++ty) largest[ty] = bits[ty] = _mm_setzero_si128();
+        for (int c = 0; c < kPlanes; ++c) {
+            Shifted above = rowOf(source[c], 0);
+            Shifted here = rowOf(source[c], 1);
+            for (int ty = 0; ty < kTile; ++ty) {
+                const Shifted below = rowOf(source[c], ty + 2);
+                const __m128i a = here.centre;
+                const __m128i others[8] = {above.left, above.centre, above.right,  here.left,
+                                           here.right, below.left,   below.centre, below.right};
+                if (c < kColorPlanes) {
+                    __m128i m = largest[ty];
+                    for (const __m128i& b : others)
+                        m = _mm_max_epu8(m, _mm_or_si128(_mm_subs_epu8(a, b), _mm_subs_epu8(b, a)));
+                    largest[ty] = m;
+                } else {
+                    __m128i m = bits[ty];
+                    for (const __m128i& b : others) m = _mm_or_si128(m, _mm_xor_si128(a, b));
+                    bits[ty] = m;
                 }
+                above = here;
+                here = below;
             }
-            w.differs[ty] = flag;
         }
+        const __m128i limit = _mm_set1_epi8(static_cast<char>(threshold));
+        const __m128i zero = _mm_setzero_si128();
+        for (int ty = 0; ty < kTile; ++ty) {
+            // Over the limit: largest − limit (saturated) is not 0; then either is not 0.
+            const __m128i same =
+                _mm_and_si128(_mm_cmpeq_epi8(_mm_subs_epu8(largest[ty], limit), zero),
+                              _mm_cmpeq_epi8(bits[ty], zero));
+            w.differs[ty] = reinterpret_cast<TileRow>(_mm_xor_si128(same, _mm_set1_epi8(-1)));
+        }
+        // The tile's pixels inside the image, of blocks some object's bounds reach: a mask
+        // for each row of blocks.
+        TileRow inside[kTile / kBlock] = {};
+        for (int br = 0; br < kTile / kBlock && r.y0 + br * kBlock < r.y1; ++br)
+            for (int x = r.x0; x < r.x1; ++x)
+                if (covered(x - x % kBlock, r.y0 + br * kBlock)) inside[br][x - r.x0] = 0xff;
         int count = 0;
-        for (int y = r.y0; y < r.y1; ++y) {
-            for (int x = r.x0; x < r.x1; ++x) {
-                if (w.differs[y - r.y0][x - r.x0] != 0 && covered(x - x % kBlock, y - y % kBlock))
-                    w.refined[count++] = (y - r.y0) * kTile + (x - r.x0);
-            }
+        for (int ty = 0; ty < r.y1 - r.y0; ++ty) {
+            const TileRow m = w.differs[ty] & inside[ty / kBlock];
+            std::uint64_t half[2];
+            std::memcpy(half, &m, sizeof half);
+            if ((half[0] | half[1]) == 0) continue;
+            for (int tx = 0; tx < kTile; ++tx)
+                if (m[tx] != 0) w.refined[count++] = ty * kTile + tx;
         }
         if (count == 0) return;
         refinedPixels += static_cast<std::uint64_t>(count);
@@ -608,6 +670,10 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         // (a pixel's samples are summed in the order uniform sampling sums them).
         const auto flush = [&] {
             for (int lane = 0; lane < kLanes; ++lane) w.valid[lane] = lane < lanes ? -1 : 0;
+            // The rays as rawRays4 computes a block's (the same floats).
+            camera.rawRaysAt(lanes, w.laneX, w.laneY, w.packet.ray.org_x, w.packet.ray.org_y,
+                             w.packet.ray.org_z, w.packet.ray.dir_x, w.packet.ray.dir_y,
+                             w.packet.ray.dir_z);
             tracePacket(w);
             for (int lane = 0; lane < lanes; ++lane) {
                 const int i = w.lanePixel[lane];
@@ -624,26 +690,17 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
             if (stopped()) return;
             int x = 0, y = 0;
             pixelOf(i, x, y);
-            for (int s = 0; s < refineCount; ++s) {
-                if (keepCentre && s == centre) continue;
-                // Stratum (sx, sy) = (s mod k, ⌊s / k⌋), at its centre.
-                const int sx = s % refineSide;
-                const int sy = s / refineSide;
-                const double ox = (sx + 0.5) / refineSide;
-                const double oy = (sy + 0.5) / refineSide;
-                // One ray, computed as rawRays4 computes a block's (the same floats).
-                const float px[4] = {static_cast<float>(x + ox), 0.0f, 0.0f, 0.0f};
-                float o[3][4], d[3][4];
-                camera.rawRays4(px, y + oy, o[0], o[1], o[2], d[0], d[1], d[2]);
-                w.packet.ray.org_x[lanes] = o[0][0];
-                w.packet.ray.org_y[lanes] = o[1][0];
-                w.packet.ray.org_z[lanes] = o[2][0];
-                w.packet.ray.dir_x[lanes] = d[0][0];
-                w.packet.ray.dir_y[lanes] = d[1][0];
-                w.packet.ray.dir_z[lanes] = d[2][0];
-                w.lanePixel[lanes] = i;
-                w.laneSample[lanes] = s;
-                if (++lanes == kLanes) flush();
+            // Stratum (sx, sy) is sample sy·k + sx, at its centre.
+            for (int sy = 0, s = 0; sy < refineSide; ++sy) {
+                const double py = y + strata[static_cast<std::size_t>(sy)];
+                for (int sx = 0; sx < refineSide; ++sx, ++s) {
+                    if (keepCentre && s == centre) continue;
+                    w.laneX[lanes] = static_cast<float>(x + strata[static_cast<std::size_t>(sx)]);
+                    w.laneY[lanes] = py;
+                    w.lanePixel[lanes] = i;
+                    w.laneSample[lanes] = s;
+                    if (++lanes == kLanes) flush();
+                }
             }
         }
         if (lanes > 0) flush();
@@ -656,28 +713,22 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     };
 
     // Adaptive, the whole image: the first pass over every tile, then the second.
-    const auto firstPassTile = [&](int tile) {
+    const auto firstPassTile = [&](TileWork& w, int tile) {
         if (stopped()) return;
         const RenderTile r = renderTileRect(width, height, tile);
-        TileWork w;
-        initWork(w);
         firstPass(w, whole, r.x0, r.y0, r.x1, r.y1, r);
         finishTile(w, tile, false);
     };
-    const auto refineWholeTile = [&](int tile) {
+    const auto refineWholeTile = [&](TileWork& w, int tile) {
         if (stopped()) return;
-        TileWork w;
-        initWork(w);
         refineTile(w, whole, tile);
         finishTile(w, tile, true);
     };
     // Adaptive, tiles from elsewhere: both passes, the first over the tile and the blocks
     // around it (the neighbours of its edge pixels), as the whole image's would trace them.
-    const auto adaptiveOwnTile = [&](int tile) {
+    const auto adaptiveOwnTile = [&](TileWork& w, int tile) {
         if (stopped()) return;
         const RenderTile r = renderTileRect(width, height, tile);
-        TileWork w;
-        initWork(w);
         const int bx0 = std::max(r.x0 - kBlock, 0);
         const int by0 = std::max(r.y0 - kBlock, 0);
         const int bx1 = std::min(r.x1 + kBlock, width);
@@ -693,19 +744,24 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         finishTile(w, tile, true);
     };
 
+    // Renders tiles with renderTile(work, tile), one TileWork for a run of tiles.
     const auto forEachTile = [&](const auto& renderTile) {
         if (options.nextTile) {
             // Tiles handed out from elsewhere: as many takers as the arena has threads.
             const int takers = tbb::this_task_arena::max_concurrency();
             tbb::parallel_for(0, takers, [&](int) {
+                TileWork w;
+                initWork(w);
                 for (int t = options.nextTile(); t >= 0 && !cancelled; t = options.nextTile())
-                    renderTile(t);
+                    renderTile(w, t);
             });
             return;
         }
         tbb::parallel_for(tbb::blocked_range<int>(0, tileCount),
                           [&](const tbb::blocked_range<int>& r) {
-                              for (int t = r.begin(); t != r.end(); ++t) renderTile(t);
+                              TileWork w;
+                              initWork(w);
+                              for (int t = r.begin(); t != r.end(); ++t) renderTile(w, t);
                           });
     };
     const auto run = [&] {

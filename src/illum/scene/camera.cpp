@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "illum/scene/camera.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -94,6 +95,41 @@ void Camera::rawRays16(const float px[4], const double py[4], float originX[16],
         std::memcpy(constant[0] + 4 * row, &fixedX, sizeof fixedX);
         std::memcpy(constant[1] + 4 * row, &fixedY, sizeof fixedY);
         std::memcpy(constant[2] + 4 * row, &fixedZ, sizeof fixedZ);
+    }
+}
+
+void Camera::rawRaysAt(int count, const float* px, const double* py, float* originX, float* originY,
+                       float* originZ, float* directionX, float* directionY,
+                       float* directionZ) const {
+    // rawRays4's operations lane by lane (float operations round alike in a lane or alone).
+    const auto scale = static_cast<float>(2.0 * invWidth_);
+    const auto half = static_cast<float>(halfWidth_);
+    const V3<float>& base = orthographic_ ? eyeF_ : forwardF_;
+    const V3<float>& fixed = orthographic_ ? forwardF_ : eyeF_;
+    float* varying[3] = {directionX, directionY, directionZ};
+    float* constant[3] = {originX, originY, originZ};
+    if (orthographic_) std::swap(varying, constant);
+    // Sixteen at a time into local arrays, which the compiler vectorises (the outputs may alias).
+    for (int at = 0; at < count; at += 16) {
+        const int n = std::min(count - at, 16);
+        float x[16], y[16], z[16];
+        for (int i = 0; i < 16; ++i) {
+            const int k = at + std::min(i, n - 1);
+            const auto sy = static_cast<float>((1.0 - 2.0 * py[k] * invHeight_) * halfHeight_);
+            const float sx = (px[k] * scale - 1.0f) * half;
+            x[i] = (base.x + sy * upF_.x) + sx * rightF_.x;
+            y[i] = (base.y + sy * upF_.y) + sx * rightF_.y;
+            z[i] = (base.z + sy * upF_.z) + sx * rightF_.z;
+        }
+        const auto bytes = sizeof(float) * static_cast<std::size_t>(n);
+        std::memcpy(varying[0] + at, x, bytes);
+        std::memcpy(varying[1] + at, y, bytes);
+        std::memcpy(varying[2] + at, z, bytes);
+        for (int i = at; i < at + n; ++i) {
+            constant[0][i] = fixed.x;
+            constant[1][i] = fixed.y;
+            constant[2][i] = fixed.z;
+        }
     }
 }
 

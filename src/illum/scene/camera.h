@@ -50,6 +50,11 @@ class Camera {
                    float originZ[16], float directionX[16], float directionY[16],
                    float directionZ[16]) const;
 
+    /// rawRays4 for `count` image positions each of its own, (px[i], py[i]) into lane i (the
+    /// same floats as rawRays4 computes for that position): the rays of scattered samples.
+    void rawRaysAt(int count, const float* px, const double* py, float* originX, float* originY,
+                   float* originZ, float* directionX, float* directionY, float* directionZ) const;
+
     const Vec3& eye() const { return eye_; }
     const Vec3& right() const { return right_; }
     const Vec3& up() const { return up_; }
