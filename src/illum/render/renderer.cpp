@@ -121,30 +121,41 @@ std::uint32_t hitIdentity(const detail::SceneData& data, const RTCRayHit16& pack
 // colour in 8-bit sRGB codes (planes 0-2) and the four bytes of what it hit (hitIdentity,
 // planes 3-6); plane c's byte of the pixel at index at(x, y) is plane[c][at(x, y)]. The whole
 // image's is stored tile after tile (`tilesX` of them a row), a tile's planes one after the
-// other, each its kTile × kTile pixels row-major: a tile's 1.75 KiB are contiguous, so the
-// second pass reads memory in order (planes of the whole image, a row of tiles 126 rows of
-// bytes apart, missed the cache at nearly every row). A tile's own region (tilesX 0) is
+// other, each its kTile × kTile pixels row-major: a tile's planes (1.75 KiB at most) are
+// contiguous, so the second pass reads memory in order (planes of the whole image, a row of tiles
+// 126 rows of bytes apart, missed the cache at nearly every row). A tile's own region (tilesX 0) is
 // row-major from (x0, y0), `stride` pixels a row. Either way the kTile pixels of a tile's
 // row are contiguous.
 constexpr int kColorPlanes = 3;
-constexpr int kPlanes = kColorPlanes + 4;
-constexpr int kTileBytes = kPlanes * kTile * kTile;
+constexpr int kPlanes = kColorPlanes + 4;  // at most: a scene uses as many identity bytes as
+                                           // its largest identity needs (identityPlanes)
 
 struct FirstPassView {
     std::uint8_t* plane[kPlanes] = {};
     int tilesX = 0;
+    std::size_t tileBytes = 0;  // the whole image's: a tile's planes
     int x0 = 0, y0 = 0, stride = 0;
     std::size_t at(int x, int y) const {
         if (tilesX > 0) {
             const auto tile =
                 static_cast<std::size_t>(y / kTile) * static_cast<std::size_t>(tilesX) +
                 static_cast<std::size_t>(x / kTile);
-            return tile * kTileBytes + static_cast<std::size_t>((y % kTile) * kTile + x % kTile);
+            return tile * tileBytes + static_cast<std::size_t>((y % kTile) * kTile + x % kTile);
         }
         return static_cast<std::size_t>(y - y0) * static_cast<std::size_t>(stride) +
                static_cast<std::size_t>(x - x0);
     }
 };
+
+// The planes a scene's first pass uses: the colour's and the low bytes of hitIdentity that its
+// largest identity needs ((objects + 1)·materials − 1): one byte for up to 255 pairs.
+int planesFor(const detail::SceneData& data) {
+    const std::uint64_t materials = std::max<std::uint64_t>(data.description.materials.size(), 1);
+    const std::uint64_t largest = (data.description.objects.size() + 1) * materials;
+    int bytes = 1;
+    while (bytes < 4 && (largest >> (8 * bytes)) != 0) ++bytes;
+    return kColorPlanes + bytes;
+}
 
 // 8-bit sRGB codes for adaptive sampling's comparison, from a table of 4096 steps of the
 // linear value: within one code of toByte's (the steps are 0.8 codes at the steepest, near
@@ -210,12 +221,13 @@ class FirstPassMemory {
     FirstPassMemory(const FirstPassMemory&) = delete;
     FirstPassMemory& operator=(const FirstPassMemory&) = delete;
 
-    /// A view of the whole image, `tilesX` tiles wide.
-    FirstPassView view(int tilesX) const {
+    /// A view of the whole image, `tilesX` tiles wide, `planes` planes a tile.
+    FirstPassView view(int tilesX, int planes) const {
         FirstPassView v;
         auto* bytes = reinterpret_cast<std::uint8_t*>(buffer_.get());
-        for (int c = 0; c < kPlanes; ++c) v.plane[c] = bytes + c * kTile * kTile;
+        for (int c = 0; c < planes; ++c) v.plane[c] = bytes + c * kTile * kTile;
         v.tilesX = tilesX;
+        v.tileBytes = static_cast<std::size_t>(planes) * kTile * kTile;
         return v;
     }
 
@@ -319,6 +331,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         return coverage[static_cast<std::size_t>(by / kBlock) * blocksX + bx / kBlock] != 0;
     };
     static const SrgbCodes codes;
+    const int planeCount = planesFor(data);
     // The first pass's planes of a block that sees only the background: its codes, no hit.
     std::uint8_t missPlanes[kPlanes][kLanes] = {};
     for (int lane = 0; lane < kLanes; ++lane) {
@@ -333,7 +346,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     FirstPassView whole;
     if (adaptive && !options.nextTile) {
         firstMemory.emplace(static_cast<std::size_t>(tileCount) * kTile * kTile);
-        whole = firstMemory->view((width + kTile - 1) / kTile);
+        whole = firstMemory->view((width + kTile - 1) / kTile, planeCount);
     }
 
     // A thread's state for one tile: the packet, the sums of its lanes and the refined pixels'.
@@ -345,6 +358,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         PacketOutput out;
         PacketOutput missed;
         std::uint64_t shadowRays = 0;
+        int tiles = 0;  // tiles (of a pass) finished, not yet counted in tilesDone
         // Adaptive: each lane's refined pixel (its index in `refined`), sample and image
         // position, and those pixels' sums.
         int lanePixel[kLanes];
@@ -430,15 +444,24 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         if (options.cancel && options.cancel->load(std::memory_order_relaxed)) cancelled = true;
         return cancelled.load(std::memory_order_relaxed);
     };
-    const auto finishTile = [&](TileWork& w, int tile, bool last) {
+    // Adds a thread's finished tiles and shadow rays to the totals, 16 tiles at a time (and
+    // all at the end of a run), reporting progress at each 64 tiles and at the end.
+    const auto countTiles = [&](TileWork& w, bool all) {
+        if (w.tiles == 0 || (!all && w.tiles < 16)) return;
         shadowRaysTraced += w.shadowRays;
         w.shadowRays = 0;
-        if (last && options.tileDone) options.tileDone(tile);
-        const int done = ++tilesDone;
-        if (options.progress && (done % 64 == 0 || done == passes * tileCount)) {
+        const int n = w.tiles;
+        w.tiles = 0;
+        const int done = tilesDone.fetch_add(n) + n;
+        if (options.progress && ((done - n) / 64 != done / 64 || done == passes * tileCount)) {
             const std::lock_guard lock(progressMutex);
             options.progress(static_cast<double>(done) / (passes * tileCount));
         }
+    };
+    const auto finishTile = [&](TileWork& w, int tile, bool last) {
+        if (last && options.tileDone) options.tileDone(tile);
+        ++w.tiles;
+        countTiles(w, false);
     };
 
     // Writes a block's lanes (all lane 0's value where `one`), clipped to [0, x1) × [0, y1):
@@ -483,12 +506,12 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     };
 
     // Stores a block's planes (lane by lane) into `view`, clipped to [bx, xEnd) × [by, yEnd).
-    const auto storeBlock = [](const FirstPassView& view, int bx, int by, int xEnd, int yEnd,
-                               const std::uint8_t(*planes)[kLanes]) {
+    const auto storeBlock = [&](const FirstPassView& view, int bx, int by, int xEnd, int yEnd,
+                                const std::uint8_t(*planes)[kLanes]) {
         const auto n = static_cast<std::size_t>(xEnd - bx);
         for (int y = by; y < yEnd; ++y) {
             const std::size_t i = view.at(bx, y);
-            for (int c = 0; c < kPlanes; ++c) {
+            for (int c = 0; c < planeCount; ++c) {
                 std::uint8_t* to = view.plane[c] + i;
                 const std::uint8_t* from = &planes[c][(y - by) * kBlock];
                 if (n == kBlock)
@@ -533,7 +556,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                 for (int lane = 0; lane < kLanes; ++lane) {
                     const std::uint32_t hit =
                         one ? first : (w.valid[lane] ? hitIdentity(data, w.packet, lane) : 0u);
-                    for (int b = 0; b < 4; ++b)
+                    for (int b = 0; b < planeCount - kColorPlanes; ++b)
                         planes[kColorPlanes + b][lane] = static_cast<std::uint8_t>(hit >> (8 * b));
                 }
                 storeBlock(view, bx, by, xEnd, yEnd, planes);
@@ -559,7 +582,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         const std::uint8_t* source[kPlanes];
         std::size_t middle[kTile + 2], left[kTile + 2], right[kTile + 2];
         if (r.x0 + kTile <= width) {
-            for (int c = 0; c < kPlanes; ++c) source[c] = view.plane[c];
+            for (int c = 0; c < planeCount; ++c) source[c] = view.plane[c];
             for (int py = 0; py < kTile + 2; ++py) {
                 const int y = std::clamp(r.y0 - 1 + py, 0, height - 1);
                 middle[py] = view.at(r.x0, y);
@@ -571,13 +594,13 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                 const int y = std::clamp(r.y0 - 1 + py, 0, height - 1);
                 for (int px = 0; px < kTile + 2; ++px) {
                     const std::size_t i = view.at(std::clamp(r.x0 - 1 + px, 0, width - 1), y);
-                    for (int c = 0; c < kPlanes; ++c) w.pad[c][py][px] = view.plane[c][i];
+                    for (int c = 0; c < planeCount; ++c) w.pad[c][py][px] = view.plane[c][i];
                 }
                 left[py] = static_cast<std::size_t>(py) * (kTile + 2);
                 middle[py] = left[py] + 1;
                 right[py] = left[py] + kTile + 1;
             }
-            for (int c = 0; c < kPlanes; ++c) source[c] = &w.pad[c][0][0];
+            for (int c = 0; c < planeCount; ++c) source[c] = &w.pad[c][0][0];
         }
         // A pixel differs where one of its 8 neighbours hit another object or material, or
         // is more than `threshold` codes away in a channel. By rows of 16 pixels in SSE2
@@ -597,7 +620,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         };
         __m128i largest[kTile], bits[kTile];
         for (int ty = 0; ty < kTile; ++ty) largest[ty] = bits[ty] = _mm_setzero_si128();
-        for (int c = 0; c < kPlanes; ++c) {
+        for (int c = 0; c < planeCount; ++c) {
             Shifted above = rowOf(source[c], 0);
             Shifted here = rowOf(source[c], 1);
             for (int ty = 0; ty < kTile; ++ty) {
@@ -739,7 +762,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         own.y0 = by0;
         own.stride = kTile + 2 * kBlock;
         firstPass(w, own, bx0, by0, bx1, by1, r);
-        tilesDone++;
+        ++w.tiles;
         refineTile(w, own, tile);
         finishTile(w, tile, true);
     };
@@ -754,6 +777,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                 initWork(w);
                 for (int t = options.nextTile(); t >= 0 && !cancelled; t = options.nextTile())
                     renderTile(w, t);
+                countTiles(w, true);
             });
             return;
         }
@@ -762,6 +786,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                               TileWork w;
                               initWork(w);
                               for (int t = r.begin(); t != r.end(); ++t) renderTile(w, t);
+                              countTiles(w, true);
                           });
     };
     const auto run = [&] {
