@@ -2,9 +2,12 @@
 # SPDX-License-Identifier: Apache-2.0
 # Under any address-space limit (ulimit -v), `illum render` of a model either succeeds or
 # fails cleanly: a message, an exit code below 128 (no abort, no signal) and no output file.
-# The limits sweep from below the program's start-up to above what the render needs, so that
-# each stage in turn meets the refusal (the file's read, its statements, the mesh, Embree's
-# build, the threads, the image).
+# The limits sweep from the program's start-up to above what the render needs, so that each
+# stage in turn meets the refusal (the file's read, its statements, the mesh, Embree's build,
+# the threads, the image). The start is the lowest limit (in 1 MB steps) at which `illum
+# --help` runs: below it the dynamic loader cannot map the libraries (exit 127), and within a
+# megabyte of it a library's own static constructor, before main, may be refused its memory
+# (assimp's aborts at one such limit): code that runs before the program's, out of its reach.
 #   tests/resource_limits.sh ILLUM_CLI
 set -euo pipefail
 illum=${1:?usage: tests/resource_limits.sh ILLUM_CLI}
@@ -19,8 +22,14 @@ awk 'BEGIN {
         printf "f %d %d %d %d\n", a, a + 1, a + n + 2, a + n + 1
     }
 }' >"$work/grid.obj"
+start=40
+while [ "$start" -lt 600 ] &&
+    ! bash -c 'ulimit -v "$1"; "$0" --help; exit $?' "$illum" $((start * 1024)) >/dev/null 2>&1; do
+    start=$((start + 1))
+done
+echo "resource_limits: illum starts from $start MB; sweeping $start to 600 MB"
 failed=0 succeeded=0
-for limit in $(seq 60 15 600); do
+for limit in $(seq "$start" 15 600); do
     out=$work/out-$limit.png
     set +e
     msg=$( (ulimit -v $((limit * 1024)); "$illum" render "$work/grid.obj" -o "$out" -q --width 64 \
