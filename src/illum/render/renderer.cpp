@@ -225,7 +225,8 @@ class FirstPassMemory {
     FirstPassView view(int tilesX, int planes) const {
         FirstPassView v;
         auto* bytes = reinterpret_cast<std::uint8_t*>(buffer_.get());
-        for (int c = 0; c < planes; ++c) v.plane[c] = bytes + c * kTile * kTile;
+        for (int c = 0; c < planes; ++c)
+            v.plane[c] = bytes + static_cast<std::size_t>(c) * kTile * kTile;
         v.tilesX = tilesX;
         v.tileBytes = static_cast<std::size_t>(planes) * kTile * kTile;
         return v;
@@ -513,7 +514,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
             const std::size_t i = view.at(bx, y);
             for (int c = 0; c < planeCount; ++c) {
                 std::uint8_t* to = view.plane[c] + i;
-                const std::uint8_t* from = &planes[c][(y - by) * kBlock];
+                const std::uint8_t* from = planes[c] + static_cast<std::ptrdiff_t>(y - by) * kBlock;
                 if (n == kBlock)
                     std::memcpy(to, from, kBlock);  // inlined: one store
                 else
