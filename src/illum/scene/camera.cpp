@@ -113,10 +113,11 @@ void Camera::rawRaysAt(int count, const float* px, const double* py, float* orig
     for (int at = 0; at < count; at += 16) {
         const int n = std::min(count - at, 16);
         float x[16], y[16], z[16];
-        for (int i = 0; i < 16; ++i) {
-            const int k = at + std::min(i, n - 1);
-            const auto sy = static_cast<float>((1.0 - 2.0 * py[k] * invHeight_) * halfHeight_);
-            const float sx = (px[k] * scale - 1.0f) * half;
+        const float* const pxs = px + at;
+        const double* const pys = py + at;
+        for (int i = 0; i < n; ++i) {
+            const auto sy = static_cast<float>((1.0 - 2.0 * pys[i] * invHeight_) * halfHeight_);
+            const float sx = (pxs[i] * scale - 1.0f) * half;
             x[i] = (base.x + sy * upF_.x) + sx * rightF_.x;
             y[i] = (base.y + sy * upF_.y) + sx * rightF_.y;
             z[i] = (base.z + sy * upF_.z) + sx * rightF_.z;
