@@ -7,6 +7,8 @@
 //   adaptive_bench SOURCE_DIR [ROUNDS] [S1|refraction|obj ...]
 //   adaptive_bench SOURCE_DIR --profile ROUNDS SCENE CONFIG   (renders one of the samplings
 //       ROUNDS times and nothing else, for a profiler; CONFIG 0-3 in the table's order)
+//   adaptive_bench SOURCE_DIR --frames N SCENE CONFIG   (prints "render_ms=<median over N
+//       frames after one warm-up>", as bench/llvmpipe_s1 does for its frames)
 
 #include <algorithm>
 #include <chrono>
@@ -75,12 +77,26 @@ int main(int argc, char** argv) {
         return 2;
     }
     const std::string root = argv[1];
-    if (argc == 6 && std::string(argv[2]) == "--profile") {
+    if (argc == 6 && (std::string(argv[2]) == "--profile" || std::string(argv[2]) == "--frames")) {
         const illum::Scene scene(load(root, argv[4], configs().at(std::stoul(argv[5])).overrides));
         illum::RenderOptions options;
         options.threads = 2;
         illum::Image image;
-        for (int i = 0; i < std::atoi(argv[3]); ++i) illum::renderInto(scene, image, options);
+        const int frames = std::max(1, std::atoi(argv[3]));
+        if (std::string(argv[2]) == "--profile") {
+            for (int i = 0; i < frames; ++i) illum::renderInto(scene, image, options);
+            return 0;
+        }
+        illum::renderInto(scene, image, options);  // warm-up
+        std::vector<double> ms;
+        for (int i = 0; i < frames; ++i) {
+            const auto start = std::chrono::steady_clock::now();
+            illum::renderInto(scene, image, options);
+            ms.push_back(
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                    .count());
+        }
+        fmt::print("render_ms={:.1f}\n", median(ms));
         return 0;
     }
     const int rounds = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;

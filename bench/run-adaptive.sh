@@ -19,19 +19,26 @@ median() { sort -g | awk '{v[NR] = $1} END {m = (NR % 2) ? v[(NR + 1) / 2] : (v[
 now() { date +%s%N; }
 
 "$bench" "$root" "$rounds"
-# S1: adaptive (10 frames in one process, after one to warm up) against llvmpipe at 4x MSAA.
-illum=() llvm=()
+# S1: adaptive against llvmpipe at 4x MSAA, in interleaved rounds, two ways: frame against frame
+# (each program's median over 3 frames after a warm-up, in one process: llvmpipe's OSMesa
+# context and shaders, illum's scene build and start left out alike) and, for illum, a process
+# rendering 10 frames (its start and scene build in it, spread over the frames).
+illum=() frame=() llvm=()
 for round in $(seq "$rounds"); do
     echo "round $round/$rounds" >&2
     "$bench" "$root" --profile 1 S1 3
     t=$(now); "$bench" "$root" --profile 10 S1 3; t1=$(now)
     illum+=("$(awk -v a="$t" -v b="$t1" 'BEGIN {printf "%.1f", (b - a) / 1e7}')")
+    frame+=("$("$bench" "$root" --frames 3 S1 3 | sed 's/render_ms=//')")
     llvm+=("$("$llvmpipe" --samples 4 --frames 3 | sed 's/render_ms=//')")
 done
 i=$(printf '%s\n' "${illum[@]}" | median)
+f=$(printf '%s\n' "${frame[@]}" | median)
 l=$(printf '%s\n' "${llvm[@]}" | median)
 echo
 echo "S1 1920x1080, 2 threads, median of $rounds rounds ($(nproc) CPUs):"
-echo "  illum adaptive: $i ms a frame (10 frames in one process, scene build included once)"
-echo "  llvmpipe 4x MSAA: $l ms a frame"
-awk -v a="$l" -v b="$i" 'BEGIN {printf "  ratio (llvmpipe / illum): %.2fx\n", a / b}'
+echo "  llvmpipe 4x MSAA: $l ms a frame (its median frame in one process)"
+echo "  illum adaptive:   $f ms a frame (its median frame in one process)"
+awk -v a="$l" -v b="$f" 'BEGIN {printf "  ratio, frame against frame (llvmpipe / illum): %.2fx\n", a / b}'
+echo "  illum adaptive:   $i ms a frame (a process rendering 10 frames, scene build and start included)"
+awk -v a="$l" -v b="$i" 'BEGIN {printf "  ratio, llvmpipe frame / illum process frame: %.2fx\n", a / b}'
