@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <climits>
 #include <condition_variable>
 #include <csignal>
 #include <cstdio>
@@ -92,33 +93,39 @@ struct FrameImages {
     }
 };
 
-// Tiles [first, last) of every image as one MPI datatype over the images' own memory (rows
-// at their addresses, neighbours merged), so that a result goes from a rank's image into
-// rank 0's image with one copy by MPI, nothing packed or unpacked. Free with MPI_Type_free.
+// Tiles [first, last) of every image as one MPI datatype over the images' own memory, so that
+// a result goes from a rank's image into rank 0's image with one copy by MPI, nothing packed
+// or unpacked. The tiles of a chunk are consecutive: in each row of tiles they cover one span
+// of x, so the type is a run of floats for each image row (neighbours merged: a chunk of
+// whole tile rows is one block), in the images' order, then the rows' (the same sequence on
+// every rank, whatever the addresses). Free with MPI_Type_free.
 MPI_Datatype tileType(FrameImages& images, int first, int last) {
     const int width = images.image.width, height = images.image.height;
-    std::vector<std::pair<MPI_Aint, int>> rows;
-    for (Image* img : images.all())
-        for (int t = first; t < last; ++t) {
-            const RenderTile r = renderTileRect(width, height, t);
-            for (int y = r.y0; y < r.y1; ++y) {
-                MPI_Aint address = 0;
-                MPI_Get_address(img->at(r.x0, y), &address);
-                rows.emplace_back(address, (r.x1 - r.x0) * 3);
-            }
-        }
-    std::sort(rows.begin(), rows.end());
+    const int tilesX = renderTileCount(width, 1);
     std::vector<MPI_Aint> displacements;
     std::vector<int> lengths;
-    for (const auto& [address, floats] : rows) {
-        if (!lengths.empty() &&
-            displacements.back() + static_cast<MPI_Aint>(lengths.back() * sizeof(float)) ==
-                address) {
-            lengths.back() += floats;
-            continue;
+    for (Image* img : images.all()) {
+        for (int t = first; t < last;) {
+            // Tiles t to u − 1: the chunk's part of this row of tiles.
+            const int u = std::min(last, (t / tilesX + 1) * tilesX);
+            const RenderTile a = renderTileRect(width, height, t);
+            const RenderTile b = renderTileRect(width, height, u - 1);
+            for (int y = a.y0; y < a.y1; ++y) {
+                MPI_Aint address = 0;
+                MPI_Get_address(img->at(a.x0, y), &address);
+                const int floats = (b.x1 - a.x0) * 3;
+                if (!lengths.empty() && lengths.back() <= INT_MAX - floats &&
+                    displacements.back() + static_cast<MPI_Aint>(lengths.back()) *
+                                               static_cast<MPI_Aint>(sizeof(float)) ==
+                        address) {
+                    lengths.back() += floats;
+                    continue;
+                }
+                displacements.push_back(address);
+                lengths.push_back(floats);
+            }
+            t = u;
         }
-        displacements.push_back(address);
-        lengths.push_back(floats);
     }
     MPI_Datatype type = MPI_DATATYPE_NULL;
     MPI_Type_create_hindexed(static_cast<int>(lengths.size()), lengths.data(), displacements.data(),
