@@ -118,17 +118,15 @@ std::uint32_t hitIdentity(const detail::SceneData& data, const RTCRayHit16& pack
 }
 
 // Adaptive sampling's first pass over a region of the image, in byte planes: each pixel's
-// colour in 8-bit sRGB codes (planes 0-2) and the four bytes of what it hit (hitIdentity,
-// planes 3-6); plane c's byte of the pixel at index at(x, y) is plane[c][at(x, y)]. The whole
-// image's is stored tile after tile (`tilesX` of them a row), a tile's planes one after the
-// other, each its kTile × kTile pixels row-major: a tile's planes (1.75 KiB at most) are
-// contiguous, so the second pass reads memory in order (planes of the whole image, a row of tiles
-// 126 rows of bytes apart, missed the cache at nearly every row). A tile's own region (tilesX 0) is
-// row-major from (x0, y0), `stride` pixels a row. Either way the kTile pixels of a tile's
-// row are contiguous.
+// colour in 8-bit sRGB codes (planes 0-2), then the low bytes of what it hit (hitIdentity,
+// as many as the scene needs: planesFor); plane c's byte of the pixel at index at(x, y) is
+// plane[c][at(x, y)]. The whole image's is stored tile after tile (`tilesX` of them a row),
+// a tile's planes one after the other, each its kTile × kTile pixels row-major: a tile's
+// bytes (1.75 KiB at most) are contiguous, and the second pass reads them together. A tile's
+// own region (tilesX 0) is row-major from (x0, y0), `stride` pixels a row. Either way the
+// kTile pixels of a tile's row are contiguous.
 constexpr int kColorPlanes = 3;
-constexpr int kPlanes = kColorPlanes + 4;  // at most: a scene uses as many identity bytes as
-                                           // its largest identity needs (identityPlanes)
+constexpr int kPlanes = kColorPlanes + 4;  // at most (planesFor)
 
 struct FirstPassView {
     std::uint8_t* plane[kPlanes] = {};
