@@ -8,11 +8,12 @@ it (renderFrameRoot, renderFrameWorker, Poller):
 - rank 0's T threads take single tiles from the frame's counter. Its communication thread
   loops: MPI_Test on every result in flight, then MPI_Iprobe; a request is answered with a
   chunk of max(1, remaining // (4 R)) tiles from the same counter; a result's 12-byte header
-  is received, a datatype is built over the chunk's rows and an MPI_Irecv is posted straight
-  into the image. MPI copies a result's bytes into place inside those MPI_Test and MPI_Iprobe
-  calls, on that one thread, as they arrive. When the probe finds nothing, the thread sleeps
-  20 us if any receive is in flight, else 50 us doubling to 1 ms. It ends once every tile is
-  in, no receive is in flight and every rank was told the frame is done;
+  is received, a datatype is built over the chunk's rows (span by span: a run of floats an
+  image row, merged) and an MPI_Irecv is posted straight into the image. MPI copies a
+  result's bytes into place inside those MPI_Test and MPI_Iprobe calls, on that one thread,
+  as they arrive. When the probe finds nothing, the thread sleeps 20 us if any receive is in
+  flight, else 50 us doubling to 1 ms. It ends once every tile is in, no receive is in flight
+  and every rank was told the frame is done;
 - another rank's threads share one lock. Finishing a tile takes the lock (MPI_Testall on the
   rank's sends in flight, the chunk's count); the thread that finishes a chunk's last tile
   sends the 12-byte header, builds the datatype over the chunk's rows and posts an MPI_Isend,
@@ -35,9 +36,16 @@ docs/distributed.md):
 - MPI's copy of a tile into place on rank 0: 2.8-3.8 us, measured with the blocking receives
   while that thread shared its core with rendering; taken as 3 us;
 - rank 0's datatype over a result's rows and its MPI_Irecv: illum-mpi prints rank 0's time a
-  message, 1.6-2.5 ms at -np 2, but that averages requests (microseconds) and results alike,
-  about 21-25 messages a frame for 14,000-16,000 tiles received: 2-4 us a tile; taken as 3 us,
-  and the same for the sending rank, which builds the same datatype;
+  message (requests and results together: the header received, the datatype built, the
+  MPI_Irecv posted), 14-32 us at -np 2 since the datatype is built span by span (commit
+  9aedab2, 2026-12-16), for chunks of about 1,000-4,050 tiles. The datatype is now a cost a
+  message (a run of floats an image row of the chunk, merged), small enough to count within
+  the 2 us a message assumed below; the model keeps --datatype-us a tile and takes 0.01 us,
+  negligible beside the copy, and the same for the sending rank, which builds the same
+  datatype. Before, built from every tile's rows sorted by address, it was most of rank 0's
+  time a message, 1.6-2.5 ms, averaged over requests (microseconds) and results alike, about
+  21-25 messages a frame for 14,000-16,000 tiles received: 2-4 us a tile, taken as 3 us
+  (--datatype-us 3 reproduces that code);
 - a 1080p PNG frame: about 25 ms of one core to compress and write.
 
 Assumed, not measured: 2 us to handle any message besides the datatype, 1 us a tile for MPI's
@@ -50,7 +58,7 @@ buffered without limit (TCP's flow control left out); a sleep lasts what it asks
 timer slack can add 50 us: --busy-poll-us 70 changes little).
 
 Efficiency is the speedup over one process with T threads (the same tiles, list-scheduled, no
-MPI) divided by R. Standard library only; runs in under 2 s:
+MPI) divided by R. Standard library only; runs in a few seconds:
 
     python3 bench/mpi_projection.py            # the tables of bench/README.md
     python3 bench/mpi_projection.py --help     # the assumptions as options
@@ -248,10 +256,11 @@ def simulate_frame(ranks, threads, costs, pixels, a, blocking=False, shared_core
 
     def progress(t):
         """Rank 0 inside MPI at t: acknowledges, copies what has arrived, completes."""
-        i = 0
-        while i < len(flight):
-            rec = flight[i]
-            if not rec.acked and rec.first_at <= t:
+        ended = False
+        for rec in flight:
+            if t < rec.first_at:  # none of it here yet (queued behind the link)
+                continue
+            if not rec.acked:
                 rec.acked = True
                 push(t + lat, ACK, rec.r, rec.rid)
             got = rec.arrived(t) - rec.copied
@@ -263,9 +272,9 @@ def simulate_frame(ranks, threads, costs, pixels, a, blocking=False, shared_core
                 rec.copied += got
             if rec.copied >= rec.nbytes * (1 - 1e-12):
                 s["completed"] += rec.tiles
-                flight.pop(i)
-                continue
-            i += 1
+                ended = True
+        if ended:
+            flight[:] = [rec for rec in flight if rec.copied < rec.nbytes * (1 - 1e-12)]
         return t
 
     for r in range(1, ranks):
@@ -475,13 +484,17 @@ def project(name, width, height, mean_us, frames, ranks_list, threads, a, out):
 def sensitivity(a, ranks_list, pixels, costs, base, out):
     """Case (i)'s efficiency with single assumptions changed."""
     variants = [
-        ("--datatype-us 1", {"datatype_us": 1.0}),
-        ("--unpack-us 1 --datatype-us 1", {"unpack_us": 1.0, "datatype_us": 1.0}),
-        ("--unpack-us 1 --datatype-us 1 --bandwidth-gbs 12.5 --latency-us 2",
-         {"unpack_us": 1.0, "datatype_us": 1.0, "bandwidth_gbs": 12.5, "latency_us": 2.0}),
-        ("--unpack-us 0.1 --datatype-us 0.1 --bandwidth-gbs 12.5 --latency-us 2",
-         {"unpack_us": 0.1, "datatype_us": 0.1, "bandwidth_gbs": 12.5, "latency_us": 2.0}),
-        ("--blocking-receives (the code before a4f3497)", {"blocking_receives": True}),
+        ("--datatype-us 3 (the datatype as built before 2026-12-16's span-by-span change)",
+         {"datatype_us": 3.0}),
+        ("--datatype-us 0.1 (ten times the estimate)", {"datatype_us": 0.1}),
+        ("--unpack-us 1", {"unpack_us": 1.0}),
+        ("--unpack-us 1 --bandwidth-gbs 12.5 --latency-us 2",
+         {"unpack_us": 1.0, "bandwidth_gbs": 12.5, "latency_us": 2.0}),
+        ("--unpack-us 0.1 --bandwidth-gbs 12.5 --latency-us 2",
+         {"unpack_us": 0.1, "bandwidth_gbs": 12.5, "latency_us": 2.0}),
+        ("--blocking-receives", {"blocking_receives": True}),
+        ("--blocking-receives --datatype-us 3 (the code before a4f3497)",
+         {"blocking_receives": True, "datatype_us": 3.0}),
     ]
     out.append(f"\nSensitivity: case (i)'s efficiency (and what binds) with the options named, "
                f"the rest as above:\n")
@@ -512,10 +525,12 @@ def main():
     p.add_argument("--unpack-us", type=float, default=3.0,
                    help="rank 0: MPI's copy of a tile and an image into place, inside MPI_Test "
                         "and MPI_Iprobe (3: 2.8-3.8 measured with the blocking receives)")
-    p.add_argument("--datatype-us", type=float, default=3.0,
+    p.add_argument("--datatype-us", type=float, default=0.01,
                    help="a tile and an image of the datatype over a chunk's rows, built by "
-                        "rank 0 with its MPI_Irecv and by the sending rank (3: derived from rank "
-                        "0's time a message)")
+                        "rank 0 with its MPI_Irecv and by the sending rank (0.01: built span "
+                        "by span, a cost a message now, rank 0's time a message 14-32 us at "
+                        "-np 2; 3 reproduces the datatype as built before 2026-12-16's "
+                        "span-by-span change, derived from its 1.6-2.5 ms a message)")
     p.add_argument("--pack-us", type=float, default=1.0,
                    help="a sending rank: MPI's copy out of a tile and an image, under its "
                         "lock (1, assumed)")
@@ -528,8 +543,9 @@ def main():
                    help="rank 0's sleep between polls while a receive is in flight (20, the "
                         "code's)")
     p.add_argument("--blocking-receives", action="store_true",
-                   help="the code before commit a4f3497 (2026-12-16): rank 0 takes no other "
-                        "message while a result is on its way")
+                   help="the receives before commit a4f3497 (2026-12-16): rank 0 takes no "
+                        "other message while a result is on its way (with --datatype-us 3, the "
+                        "code before a4f3497)")
     p.add_argument("--aovs", type=int, default=0, help="AOV images besides the colour (0)")
     p.add_argument("--png-ms", type=float, default=25.0,
                    help="a 1080p PNG frame's compression and write, one core (25, measured)")
@@ -551,7 +567,7 @@ def main():
            f"message, {a.bandwidth_gbs:g} GB/s into rank 0, eager limit {a.eager_limit} B, "
            f"copy {a.unpack_us:g} us and datatype {a.datatype_us:g} us a tile on rank 0, "
            f"{a.aovs} AOVs, "
-           + ("blocking receives (the code before a4f3497)" if a.blocking_receives
+           + ("blocking receives (as before a4f3497)" if a.blocking_receives
               else "non-blocking receives")
            + f"; efficiency = speedup over one process of {a.threads} threads / R."]
     still = 64 * a.us_per_sample
@@ -609,15 +625,17 @@ def main():
                    f"a tile, 2 ranks x 1 thread on 2 cores, shared memory: 1 us, 5 GB/s, eager "
                    f"4 KiB, rank 0's thread on its renderer's core): the busiest rank renders "
                    f"in {busiest / 1e3:.0f} ms against {one2 / 1e3:.0f} ms for one process of "
-                   f"2 threads, {one2 / busiest:.3f} of its speed (measured 2026-12-16: 0.90 "
-                   f"and 0.92 in two 5-round runs, 0.81-0.83 in earlier runs); busiest rank "
-                   f"{100 * (busiest / mean - 1):.1f} % over the mean (measured 0.2-0.4 %); "
-                   f"{s['requests']} requests a frame (measured 11-13); rank 0's time on "
-                   f"messages, what illum-mpi times (header, datatype, receive posted), "
-                   f"{(s['handle'] + s['datatype']) / 1e3:.0f} ms a frame over "
-                   f"{s['requests'] + s['results']} messages (measured 1.6-2.5 ms a message "
-                   f"over about 21-25: 34-62 ms); its copying {s['copy'] / 1e3:.0f} ms more; "
-                   f"rank 1's lock held {s['w_lock'] / 1e3:.0f} ms.")
+                   f"2 threads, {one2 / busiest:.3f} of its speed (measured 2026-12-16 since "
+                   f"the span-by-span datatype: 0.87-0.96 over nine runs, median 0.93; "
+                   f"0.80-0.92 before); busiest rank {100 * (busiest / mean - 1):.1f} % over "
+                   f"the mean (measured 0.0-0.4 %); {s['requests']} requests a frame (measured "
+                   f"10-17); rank 0's time on messages, what illum-mpi times (header, datatype, "
+                   f"receive posted), {(s['handle'] + s['datatype']) / 1e3:.2f} ms a frame over "
+                   f"{s['requests'] + s['results']} messages, "
+                   f"{(s['handle'] + s['datatype']) / (s['requests'] + s['results']):.1f} us a "
+                   f"message (measured 14-32 us; 1.6-2.5 ms before the span-by-span datatype); "
+                   f"its copying {s['copy'] / 1e3:.0f} ms more; rank 1's lock held "
+                   f"{s['w_lock'] / 1e3:.0f} ms.")
     print("\n".join(out))
     print(f"\n(simulated in {time.monotonic() - started:.1f} s)")
 
