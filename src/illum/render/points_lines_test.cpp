@@ -98,6 +98,41 @@ TEST(PointsAndLines, PlyPointCloudVertexColoursAreOd) {
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(e.factors.diffuse[c], Rgb(1.0, 0.2, 0.0)[c], 1e-6) << c;
 }
 
+TEST(PointsAndLines, VertexColourHoldsAcrossALargePoint) {
+    // A point seen 24 pixels across: blocks of pixels wholly inside it (shaded as one
+    // primitive) and blocks at its edge (some pixels missing it) alike take its colour,
+    // (255, 51, 0): every pixel that hits has green = 0.2 red, blue 0. (Blocks inside once
+    // lost it: shaded white.)
+    const std::string model = writeModelFile(
+        "big.ply",
+        "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+        "property float z\nproperty uchar red\nproperty uchar green\n"
+        "property uchar blue\nend_header\n0 0 0 255 51 0\n");
+    const std::string text = fmt::format(
+        "camera: {{eye: [0, 0, 10], look_at: [0, 0, 0], up: [0, 1, 0], type: "
+        "orthographic, height: 4}}\n"
+        "ambient: 1\n"
+        "lights: [{{type: directional, direction: [0, 0, -1], intensity: 1}}]\n"
+        "materials: {{m: {{ka: {}, kd: {}, ks: 0, color: [1, 1, 1]}}}}\n"
+        "objects: [{{type: mesh, file: \"{}\", material: m, point_radius: 1.5}}]\n"
+        "output: {{width: 32, height: 32, encoding: linear}}\n",
+        kPointKa, kPointKd, model);
+    const Image image = render(Scene(loadSceneString(text, "big.yaml")));
+    int hits = 0;
+    for (int y = 0; y < 32; ++y) {
+        for (int x = 0; x < 32; ++x) {
+            const Rgb c = image.rgb(x, y);
+            if (c.r == 0.0) continue;
+            ++hits;
+            EXPECT_NEAR(c.g, 0.2 * c.r, 1e-5) << x << "," << y;
+            EXPECT_EQ(c.b, 0.0) << x << "," << y;
+        }
+    }
+    // π·12² ≈ 452 pixels of the circle; most of them in blocks wholly inside it.
+    EXPECT_GT(hits, 400);
+    EXPECT_LT(hits, 500);
+}
+
 TEST(PointsAndLines, DefaultRadiusIsAFractionOfTheModel) {
     // Two points 8 apart: the bounding box's diagonal is 8, the radius 8/200 = 0.04. A view of
     // height 0.1 on the second one, 9×9 pixels: pixel 7's centre is (2·7.5/9 − 1)·0.05 =

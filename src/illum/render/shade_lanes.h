@@ -63,29 +63,38 @@ template <typename Real>
     constexpr int kW = kLaneCount<Real>;
     constexpr int kPacket = detail::kPacketLanes;
     using Mask = MaskOf<Real>;
-    // The common case inside an object: every lane hit the same sphere, plane or box face
-    // (the same primitive of the same geometry of the same instance). Then each packet row of
-    // kW lanes is one group, loaded straight from Embree's arrays.
-    const unsigned inst0 = packet.hit.instID[0][0];
-    const unsigned geom0 = packet.hit.geomID[0];
-    const unsigned prim0 = packet.hit.primID[0];
+    // The common cases, inside an object and at its silhouette: every lane that hit, hit the
+    // same sphere, plane, box face or point (the same primitive of the same geometry of the
+    // same instance). Then that primitive's geometry serves every lane, and each packet row of
+    // kW lanes is one group: loaded straight from Embree's arrays where all of its lanes hit,
+    // its hits gathered to the front where some missed (the rest repeat the last hit).
+    const auto ids = [](const void* first) {
+        Mask m;
+        std::memcpy(&m, first, sizeof m);
+        return m;
+    };
+    const auto hitsOf = [&](int first) {
+        return (ids(&valid[first]) != 0) &
+               (ids(&packet.hit.geomID[first]) != static_cast<int>(RTC_INVALID_GEOMETRY_ID));
+    };
+    int firstHit = -1;
+    for (int lane = 0; lane < kPacket && firstHit < 0; ++lane)
+        if (valid[lane] && packet.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID) firstHit = lane;
+    if (firstHit < 0) return;  // nothing hit
+    const unsigned inst0 = packet.hit.instID[0][firstHit];
+    const unsigned geom0 = packet.hit.geomID[firstHit];
+    const unsigned prim0 = packet.hit.primID[firstHit];
     // (Not a mesh's triangle, whose normal is interpolated, nor a line's tube, whose normal
     // varies across the segment.)
-    bool uniform = geom0 != RTC_INVALID_GEOMETRY_ID &&
-                   data_.geometry->slot(inst0, geom0).kind != detail::GeometryKind::mesh &&
+    bool uniform = data_.geometry->slot(inst0, geom0).kind != detail::GeometryKind::mesh &&
                    data_.geometry->slot(inst0, geom0).kind != detail::GeometryKind::lines;
     if (uniform) {
         Mask same = Mask{} - 1;
-        const auto ids = [](const void* first) {
-            Mask m;
-            std::memcpy(&m, first, sizeof m);
-            return m;
-        };
         for (int first = 0; first < kPacket; first += kW)
-            same &= (ids(&valid[first]) != 0) &
-                    (ids(&packet.hit.geomID[first]) == static_cast<int>(geom0)) &
-                    (ids(&packet.hit.primID[first]) == static_cast<int>(prim0)) &
-                    (ids(&packet.hit.instID[0][first]) == static_cast<int>(inst0));
+            same &=
+                ~hitsOf(first) | ((ids(&packet.hit.geomID[first]) == static_cast<int>(geom0)) &
+                                  (ids(&packet.hit.primID[first]) == static_cast<int>(prim0)) &
+                                  (ids(&packet.hit.instID[0][first]) == static_cast<int>(inst0)));
         uniform = allOf(same);
     }
     if (uniform) {
@@ -96,23 +105,52 @@ template <typename Real>
         g.radius = broadcast<Real>(one.radius);
         g.normal = {broadcast<Real>(one.nx), broadcast<Real>(one.ny), broadcast<Real>(one.nz)};
         g.geometric = {broadcast<Real>(one.gx), broadcast<Real>(one.gy), broadcast<Real>(one.gz)};
+        // Every lane's geometry is `one`, as the general path below gives each its own (a
+        // point's vertex colour, for one, is a factor of its terms).
+        for (int k = 0; k < kW; ++k) g.lanes[k] = &one;
+        g.flat = one.flat;
+        g.textured = one.textured;
         for (int row = 0; row < kPacket; row += kW) {
-            const V3<Real> o{loadLanes<Real>(&packet.ray.org_x[row]),
-                             loadLanes<Real>(&packet.ray.org_y[row]),
-                             loadLanes<Real>(&packet.ray.org_z[row])};
-            const V3<Real> dir{loadLanes<Real>(&packet.ray.dir_x[row]),
-                               loadLanes<Real>(&packet.ray.dir_y[row]),
-                               loadLanes<Real>(&packet.ray.dir_z[row])};
-            const LanesResult<Real> r =
-                shadeLanes<Real>(o, dir, loadLanes<Real>(&packet.ray.tfar[row]), g, one.material,
-                                 kW, out.aovs, shadowRays);
-            if (out.aovs) {
-                for (int k = 0; k < kW; ++k) detail::storeLane(r, k, row + k, out);
+            const Mask hits = hitsOf(row);
+            if (!anyOf(hits)) continue;
+            if (allOf(hits)) {
+                const V3<Real> o{loadLanes<Real>(&packet.ray.org_x[row]),
+                                 loadLanes<Real>(&packet.ray.org_y[row]),
+                                 loadLanes<Real>(&packet.ray.org_z[row])};
+                const V3<Real> dir{loadLanes<Real>(&packet.ray.dir_x[row]),
+                                   loadLanes<Real>(&packet.ray.dir_y[row]),
+                                   loadLanes<Real>(&packet.ray.dir_z[row])};
+                const LanesResult<Real> r =
+                    shadeLanes<Real>(o, dir, loadLanes<Real>(&packet.ray.tfar[row]), g,
+                                     one.material, kW, out.aovs, shadowRays);
+                if (out.aovs) {
+                    for (int k = 0; k < kW; ++k) detail::storeLane(r, k, row + k, out);
+                    continue;
+                }
+                storeLanes(&out.value[PacketOutput::kColor][row], r.color.x);
+                storeLanes(&out.value[PacketOutput::kColor + 1][row], r.color.y);
+                storeLanes(&out.value[PacketOutput::kColor + 2][row], r.color.z);
                 continue;
             }
-            storeLanes(&out.value[PacketOutput::kColor][row], r.color.x);
-            storeLanes(&out.value[PacketOutput::kColor + 1][row], r.color.y);
-            storeLanes(&out.value[PacketOutput::kColor + 2][row], r.color.z);
+            int lanes[kW];
+            int n = 0;
+            for (int k = 0; k < kW; ++k)
+                if (hits[k]) lanes[n++] = row + k;
+            V3<Real> o, dir;
+            Real t;
+            for (int k = 0; k < kW; ++k) {
+                const int lane = lanes[std::min(k, n - 1)];
+                o.x[k] = packet.ray.org_x[lane];
+                o.y[k] = packet.ray.org_y[lane];
+                o.z[k] = packet.ray.org_z[lane];
+                dir.x[k] = packet.ray.dir_x[lane];
+                dir.y[k] = packet.ray.dir_y[lane];
+                dir.z[k] = packet.ray.dir_z[lane];
+                t[k] = packet.ray.tfar[lane];
+            }
+            const LanesResult<Real> r =
+                shadeLanes<Real>(o, dir, t, g, one.material, n, out.aovs, shadowRays);
+            for (int k = 0; k < n; ++k) detail::storeLane(r, k, lanes[k], out);
         }
         return;
     }
