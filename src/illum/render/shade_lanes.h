@@ -54,6 +54,19 @@ inline void storeLane(const ShadingContext::LanesResult<Real>& r, int k, int lan
     out.value[C::kNDotL][lane] = r.nDotL[k];
 }
 
+/// Lane `lane` of the packet's rays into lane k of o, dir and t (gathering hits for shading).
+template <typename Real>
+inline void gatherRay(const RTCRayHit16& packet, int lane, int k, V3<Real>& o, V3<Real>& dir,
+                      Real& t) {
+    o.x[k] = packet.ray.org_x[lane];
+    o.y[k] = packet.ray.org_y[lane];
+    o.z[k] = packet.ray.org_z[lane];
+    dir.x[k] = packet.ray.dir_x[lane];
+    dir.y[k] = packet.ray.dir_y[lane];
+    dir.z[k] = packet.ray.dir_z[lane];
+    t[k] = packet.ray.tfar[lane];
+}
+
 }  // namespace detail
 
 template <typename Real>
@@ -138,16 +151,8 @@ template <typename Real>
                 if (hits[k]) lanes[n++] = row + k;
             V3<Real> o, dir;
             Real t;
-            for (int k = 0; k < kW; ++k) {
-                const int lane = lanes[std::min(k, n - 1)];
-                o.x[k] = packet.ray.org_x[lane];
-                o.y[k] = packet.ray.org_y[lane];
-                o.z[k] = packet.ray.org_z[lane];
-                dir.x[k] = packet.ray.dir_x[lane];
-                dir.y[k] = packet.ray.dir_y[lane];
-                dir.z[k] = packet.ray.dir_z[lane];
-                t[k] = packet.ray.tfar[lane];
-            }
+            for (int k = 0; k < kW; ++k)
+                detail::gatherRay(packet, lanes[std::min(k, n - 1)], k, o, dir, t);
             const LanesResult<Real> r =
                 shadeLanes<Real>(o, dir, t, g, one.material, n, out.aovs, shadowRays);
             for (int k = 0; k < n; ++k) detail::storeLane(r, k, lanes[k], out);
@@ -194,13 +199,7 @@ template <typename Real>
             const int lane = order[start + std::min(k, end - start - 1)];
             lanes[k] = lane;
             const LaneGeometry& lg = geometry[lane];
-            o.x[k] = packet.ray.org_x[lane];
-            o.y[k] = packet.ray.org_y[lane];
-            o.z[k] = packet.ray.org_z[lane];
-            dir.x[k] = packet.ray.dir_x[lane];
-            dir.y[k] = packet.ray.dir_y[lane];
-            dir.z[k] = packet.ray.dir_z[lane];
-            t[k] = packet.ray.tfar[lane];
+            detail::gatherRay(packet, lane, k, o, dir, t);
             g.sphere[k] = lg.sphere ? -1 : 0;
             g.center.x[k] = lg.cx;
             g.center.y[k] = lg.cy;
