@@ -150,6 +150,13 @@ class ShadingContext {
     void shadePacketLanes(const RTCRayHit16& packet, const int* valid, PacketOutput& out,
                           std::uint64_t& shadowRays) const;
 
+    /// shadePacketLanes where every lane that hit, hit one smooth (Phong) mesh of one material
+    /// with neither vertex colours nor maps, the hit lanes' first being of instance `inst0`,
+    /// geometry `geom0`: shades them and says true, or says false and writes nothing.
+    template <typename Real>
+    bool shadeSmoothMeshPacket(const RTCRayHit16& packet, const int* valid, PacketOutput& out,
+                               std::uint64_t& shadowRays, unsigned inst0, unsigned geom0) const;
+
     /// The channels of kLaneCount<Real> hits of one material at distances `t` along rays
     /// o + t·dir; lanes from `active` on are padding (no shadow rays).
     template <typename Real>

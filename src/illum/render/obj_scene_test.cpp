@@ -277,6 +277,61 @@ TEST_F(ObjScenes, ExplainOnAMeshEqualsTheRenderedPixel) {
     }
 }
 
+TEST_F(ObjScenes, SmoothMeshOfTwoMaterialsMirroredAndShadowedEqualsExplain) {
+    // A UV sphere with radial normals, its faces in bands of two materials, mirrored by its
+    // transform, casting a shadow on a plane: packets of a smooth mesh take the renderer's
+    // lane path for such meshes, which must give every pixel the double-precision terms
+    // `explain` computes (the right material at a band's edge, the mirrored face normal that
+    // tells the sides apart, shadow rays from the curved surface).
+    std::string obj = "mtllib ball.mtl\n";
+    constexpr int kRings = 16, kSegments = 24;
+    for (int i = 0; i <= kRings; ++i)
+        for (int j = 0; j <= kSegments; ++j) {
+            const double theta = M_PI * i / kRings, phi = 2.0 * M_PI * j / kSegments;
+            const double x = std::sin(theta) * std::cos(phi), y = std::cos(theta),
+                         z = std::sin(theta) * std::sin(phi);
+            obj += fmt::format("v {} {} {}\nvn {} {} {}\n", x, y, z, x, y, z);
+        }
+    const auto vertex = [](int i, int j) { return i * (kSegments + 1) + j + 1; };
+    for (int j = 0; j < kSegments; ++j) {
+        obj += (j / 3) % 2 ? "usemtl red\n" : "usemtl blue\n";
+        for (int i = 0; i < kRings; ++i) {
+            const int a = vertex(i, j), b = vertex(i + 1, j), c = vertex(i + 1, j + 1),
+                      d = vertex(i, j + 1);
+            if (i > 0) obj += fmt::format("f {0}//{0} {1}//{1} {2}//{2}\n", a, d, c);
+            if (i < kRings - 1) obj += fmt::format("f {0}//{0} {1}//{1} {2}//{2}\n", a, c, b);
+        }
+    }
+    write("ball.obj", obj);
+    write("ball.mtl",
+          "newmtl red\nKa 0.1 0 0\nKd 0.8 0.2 0.2\nKs 0.5 0.5 0.5\nNs 40\nillum 2\n"
+          "newmtl blue\nKa 0 0 0.1\nKd 0.2 0.3 0.9\nKs 0.3 0.3 0.3\nNs 10\nillum 2\n");
+    const Scene scene(
+        loadSceneFile(write("ball.yaml",
+                            "camera: {eye: [0.4, 0.9, 3.2], look_at: [0, -0.2, 0], fov_y: 50}\n"
+                            "lights: [{position: [3, 4, 5]}]\n"
+                            "objects:\n"
+                            "  - {type: mesh, file: ball.obj, transform: [{scale: [-1, 1, 1]}, "
+                            "{rotate: [0, 1, 0, 20]}]}\n"
+                            "  - {type: plane, point: [0, -1.2, 0], normal: [0, 1, 0]}\n"
+                            "model: {shading: phong, shadows: true}\n"
+                            "output: {width: 64, height: 48, encoding: linear}\n")));
+    ASSERT_TRUE(scene.data().geometry->meshes[0].mirrored);
+    const Image image = render(scene);
+    int meshHits = 0, shadowed = 0;
+    for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 64; ++x) {
+            const PixelExplanation e = explainPixel(scene, x, y);
+            for (int c = 0; c < 3; ++c)
+                ASSERT_NEAR(e.afterDepthCue[c], image.at(x, y)[c], 2e-5) << x << "," << y;
+            meshHits += e.hit && e.isMesh;
+            shadowed += e.hit && !e.isMesh && e.visibility[0] == Rgb(0.0);
+        }
+
+    EXPECT_GT(meshHits, 600);
+    EXPECT_GT(shadowed, 50);
+}
+
 TEST(Examples, NoNaNOrInfinityReachesAnOutputPixel) {
     // Every example scene, with its per-term images, at a small size.
     int scenes = 0;

@@ -160,6 +160,8 @@ template <typename Real>
         return;
     }
 
+    if (shadeSmoothMeshPacket<Real>(packet, valid, out, shadowRays, inst0, geom0)) return;
+
     // The hit lanes' geometry, constructed lane by lane as they are read: default-constructing
     // all sixteen (their member initialisers) would clear 1.6 KB per packet for nothing.
     union Lanes {
@@ -221,6 +223,134 @@ template <typename Real>
         for (int k = 0; k < end - start; ++k) detail::storeLane(r, k, lanes[k], out);
         start = end;
     }
+}
+
+template <typename Real>
+bool ShadingContext::shadeSmoothMeshPacket(const RTCRayHit16& packet, const int* valid,
+                                           PacketOutput& out, std::uint64_t& shadowRays,
+                                           unsigned inst0, unsigned geom0) const {
+    constexpr int kW = kLaneCount<Real>;
+    constexpr int kPacket = detail::kPacketLanes;
+    using Mask = MaskOf<Real>;
+    // Every lane that hit, hit one Phong-shaded mesh (not instanced, so Embree's Ng is in
+    // world space) of one material, without vertex colours or maps: the mesh's interpolated
+    // normals computed in lanes, by the operations geometryOf does lane by lane, so with the
+    // same bits, and no LaneGeometry per lane (except what shadow rays' origins need).
+    const detail::GeometrySlot& slot = data_.geometry->slot(inst0, geom0);
+    if (slot.kind != detail::GeometryKind::mesh) return false;
+    const detail::MeshSet& mesh = data_.geometry->meshes[static_cast<std::size_t>(slot.mesh)];
+    if (mesh.mode != ShadingMode::phong || mesh.instanced || mesh.textured ||
+        !mesh.source->colors.empty())
+        return false;
+    const auto ids = [](const void* first) {
+        Mask m;
+        std::memcpy(&m, first, sizeof m);
+        return m;
+    };
+    const auto hitsOf = [&](int first) {
+        return (ids(&valid[first]) != 0) &
+               (ids(&packet.hit.geomID[first]) != static_cast<int>(RTC_INVALID_GEOMETRY_ID));
+    };
+    Mask same = Mask{} - 1;
+    for (int first = 0; first < kPacket; first += kW)
+        same &= ~hitsOf(first) | ((ids(&packet.hit.geomID[first]) == static_cast<int>(geom0)) &
+                                  (ids(&packet.hit.instID[0][first]) == static_cast<int>(inst0)));
+    if (!allOf(same)) return false;
+    int material = mesh.groupMaterials.front();
+    if (mesh.groupMaterials.size() > 1) {
+        bool first = true;
+        for (int lane = 0; lane < kPacket; ++lane) {
+            if (!valid[lane] || packet.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
+            const int laneMaterial = mesh.materialOf(packet.hit.primID[lane]);
+            if (first) material = laneMaterial;
+            if (laneMaterial != material) return false;
+            first = false;
+        }
+    }
+    const SceneDescription& d = data_.description;
+    const Real sign = broadcast<Real>(mesh.mirrored ? -1.0 : 1.0);
+    const Real zero{};
+    LanesGeometry<Real> g;
+    g.sphere = Mask{};
+    g.center = {zero, zero, zero};
+    g.radius = zero;
+    // Shadow rays start from the mesh's curved surface (shadowOrigin): it needs each lane's
+    // triangle and barycentrics. Constructed only then (LaneGeometry's initialisers clear
+    // 1.6 KB for sixteen).
+    union Lanes {
+        Lanes() {}  // NOLINT(modernize-use-equals-default): leaves the lanes unconstructed
+        LaneGeometry lane[kW];
+    } slots;
+    for (int row = 0; row < kPacket; row += kW) {
+        const Mask hits = hitsOf(row);
+        if (!anyOf(hits)) continue;
+        int lanes[kW];
+        int n = 0;
+        for (int k = 0; k < kW; ++k)
+            if (hits[k]) lanes[n++] = row + k;
+        V3<Real> o, dir, ng, n0, n1, n2;
+        Real t, u, v;
+        for (int k = 0; k < kW; ++k) {
+            const int lane = lanes[std::min(k, n - 1)];
+            detail::gatherRay(packet, lane, k, o, dir, t);
+            u[k] = packet.hit.u[lane];
+            v[k] = packet.hit.v[lane];
+            ng.x[k] = packet.hit.Ng_x[lane];
+            ng.y[k] = packet.hit.Ng_y[lane];
+            ng.z[k] = packet.hit.Ng_z[lane];
+            const std::uint32_t* tri = mesh.indices + 3 * std::size_t{packet.hit.primID[lane]};
+            const float* a = mesh.normals + 3 * std::size_t{tri[0]};
+            const float* b = mesh.normals + 3 * std::size_t{tri[1]};
+            const float* c = mesh.normals + 3 * std::size_t{tri[2]};
+            n0.x[k] = a[0];
+            n0.y[k] = a[1];
+            n0.z[k] = a[2];
+            n1.x[k] = b[0];
+            n1.y[k] = b[1];
+            n1.z[k] = b[2];
+            n2.x[k] = c[0];
+            n2.y[k] = c[1];
+            n2.z[k] = c[2];
+        }
+        // geometryOf's face normal (Embree's Ng, unit, negated for a mirrored mesh) and its
+        // interpolated normal (the face normal where the corners' normals cancel).
+        const Real fl = sqrtOf(dot(ng, ng));
+        const V3<Real> face = ng * select(fl > zero, sign / fl, zero);
+        const Real w0 = broadcast<Real>(1.0) - u - v;
+        const V3<Real> s = w0 * n0 + u * n1 + v * n2;
+        const Real nl = sqrtOf(dot(s, s));
+        g.normal = select3(nl > zero, s / nl, face);
+        g.geometric = face;
+        if (d.shadows) {
+            for (int k = 0; k < n; ++k) {
+                const int lane = lanes[k];
+                LaneGeometry& lg = *new (&slots.lane[k]) LaneGeometry;
+                lg.material = material;
+                lg.object = mesh.object;
+                lg.mesh = slot.mesh;
+                lg.primitive = packet.hit.primID[lane];
+                lg.b1 = u[k];
+                lg.b2 = v[k];
+                lg.nx = g.normal.x[k];
+                lg.ny = g.normal.y[k];
+                lg.nz = g.normal.z[k];
+                lg.gx = face.x[k];
+                lg.gy = face.y[k];
+                lg.gz = face.z[k];
+                g.lanes[k] = &lg;
+            }
+        }
+        const LanesResult<Real> r =
+            shadeLanes<Real>(o, dir, t, g, material, n, out.aovs, shadowRays);
+        if (n == kW && !out.aovs) {
+            storeLanes(&out.value[PacketOutput::kColor][row], r.color.x);
+            storeLanes(&out.value[PacketOutput::kColor + 1][row], r.color.y);
+            storeLanes(&out.value[PacketOutput::kColor + 2][row], r.color.z);
+        } else {
+            for (int k = 0; k < n; ++k) detail::storeLane(r, k, lanes[k], out);
+        }
+    }
+    return true;
 }
 
 template <typename Real>
@@ -356,9 +486,8 @@ template <typename Real>
             const Vec3 outward = g.sphere[k]
                                      ? sphereNormal
                                      : Vec3(g.geometric.x[k], g.geometric.y[k], g.geometric.z[k]);
-            const Vec3 shadingOutward = g.sphere[k]  ? sphereNormal
-                                        : g.lanes[k] ? outwardShadingNormal(*g.lanes[k], position)
-                                                     : outward;
+            const Vec3 shadingOutward =
+                g.sphere[k] ? sphereNormal : Vec3(g.normal.x[k], g.normal.y[k], g.normal.z[k]);
             if (secondary) {
                 const SecondaryTerms st =
                     secondaryTerms(position, outward, direction, m, 1, shadowRays, shadingOutward);
