@@ -48,7 +48,7 @@ inline void writePng(const std::vector<unsigned char>& rgba, int width, int heig
     if (!f) std::exit(1);
     spng_set_png_file(ctx, f);
     spng_set_option(ctx, SPNG_IMG_COMPRESSION_LEVEL, 2);
-    spng_set_option(ctx, SPNG_FILTER_CHOICE, SPNG_FILTER_CHOICE_SUB | SPNG_FILTER_CHOICE_UP);
+    spng_set_option(ctx, SPNG_FILTER_CHOICE, SPNG_FILTER_CHOICE_UP);
     spng_ihdr ihdr{};
     ihdr.width = static_cast<uint32_t>(width);
     ihdr.height = static_cast<uint32_t>(height);

@@ -100,4 +100,10 @@ std::vector<std::uint8_t> toRgb8(const Image& image, Encoding encoding) {
     return out;
 }
 
+void toBytes(const float* in, std::size_t count, Encoding encoding, std::uint8_t* out) {
+    const auto& t = srgbThresholds();
+    const auto& buckets = srgbBuckets();
+    for (std::size_t i = 0; i < count; ++i) out[i] = encodeChannelFast(in[i], encoding, t, buckets);
+}
+
 }  // namespace illum

@@ -36,4 +36,8 @@ std::uint8_t toByte(float value, Encoding encoding);
 /// 8-bit RGB of the whole image, toByte per channel (in parallel).
 std::vector<std::uint8_t> toRgb8(const Image& image, Encoding encoding);
 
+/// toByte of `count` floats at `in` into `out` (a row of an image, for an encoder that takes
+/// rows: no copy of the whole image).
+void toBytes(const float* in, std::size_t count, Encoding encoding, std::uint8_t* out);
+
 }  // namespace illum

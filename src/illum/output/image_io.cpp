@@ -43,20 +43,23 @@ void writeBytes(const std::string& path, const void* data, std::size_t size,
         throw Error(SourceLocation{target, 0, 0}, "cannot write: disk full?");
 }
 
-// The PNG file's bytes, from malloc (spng's buffer).
-std::unique_ptr<void, decltype(&std::free)> encodePngBuffer(const std::vector<std::uint8_t>& rgb,
-                                                            int width, int height, bool srgb,
-                                                            std::size_t& length,
-                                                            bool fast = false) {
+// The PNG file's bytes, from malloc (spng's buffer), its rows written into `row` by
+// `rowAt(y, row)` one at a time (3 bytes a pixel).
+template <typename RowAt>
+std::unique_ptr<void, decltype(&std::free)> encodePngRows(int width, int height, bool srgb,
+                                                          std::size_t& length, bool fast,
+                                                          RowAt&& rowAt) {
     std::unique_ptr<spng_ctx, decltype(&spng_ctx_free)> ctx(spng_ctx_new(SPNG_CTX_ENCODER),
                                                             spng_ctx_free);
     if (!ctx) throw Error("cannot create a PNG encoder");
     spng_set_option(ctx.get(), SPNG_ENCODE_TO_BUFFER, 1);
-    // Rendered images are smooth and mostly flat: fast zlib levels lose little size.
-    // `fast` (a viewer's live frames): zlib's fastest level, no filtering.
+    // Rendered images are smooth and mostly flat: fast zlib levels lose little size. One
+    // filter (up) rather than spng's choice of sub or up row by row: the choice tries both,
+    // a third of the encoding's time, for files 0.5-5 % smaller (bench/README.md, "S2: the
+    // whole process"). `fast` (a viewer's live frames): zlib's fastest level, no filtering.
     spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, fast ? 1 : 2);
     spng_set_option(ctx.get(), SPNG_FILTER_CHOICE,
-                    fast ? SPNG_DISABLE_FILTERING : SPNG_FILTER_CHOICE_SUB | SPNG_FILTER_CHOICE_UP);
+                    fast ? SPNG_DISABLE_FILTERING : SPNG_FILTER_CHOICE_UP);
     spng_ihdr ihdr{};
     ihdr.width = static_cast<std::uint32_t>(width);
     ihdr.height = static_cast<std::uint32_t>(height);
@@ -64,12 +67,39 @@ std::unique_ptr<void, decltype(&std::free)> encodePngBuffer(const std::vector<st
     ihdr.color_type = SPNG_COLOR_TYPE_TRUECOLOR;
     spng_set_ihdr(ctx.get(), &ihdr);
     if (srgb) spng_set_srgb(ctx.get(), 0);  // perceptual intent
-    int err =
-        spng_encode_image(ctx.get(), rgb.data(), rgb.size(), SPNG_FMT_PNG, SPNG_ENCODE_FINALIZE);
+    int err = spng_encode_image(ctx.get(), nullptr, 0, SPNG_FMT_PNG,
+                                SPNG_ENCODE_PROGRESSIVE | SPNG_ENCODE_FINALIZE);
+    const std::size_t rowBytes = 3 * static_cast<std::size_t>(width);
+    std::vector<std::uint8_t> row(rowBytes);
+    for (int y = 0; y < height && !err; ++y) {
+        rowAt(y, row.data());
+        err = spng_encode_row(ctx.get(), row.data(), rowBytes);
+        if (err == SPNG_EOI && y == height - 1) err = 0;  // the last row: the PNG is finished
+    }
     if (err) throw Error(fmt::format("PNG encoding failed: {}", spng_strerror(err)));
     void* png = spng_get_png_buffer(ctx.get(), &length, &err);
     if (!png || err) throw Error(fmt::format("PNG encoding failed: {}", spng_strerror(err)));
     return {png, std::free};
+}
+
+std::unique_ptr<void, decltype(&std::free)> encodePngBuffer(const std::vector<std::uint8_t>& rgb,
+                                                            int width, int height, bool srgb,
+                                                            std::size_t& length,
+                                                            bool fast = false) {
+    const std::size_t rowBytes = 3 * static_cast<std::size_t>(width);
+    return encodePngRows(width, height, srgb, length, fast, [&](int y, std::uint8_t* row) {
+        std::memcpy(row, rgb.data() + static_cast<std::size_t>(y) * rowBytes, rowBytes);
+    });
+}
+
+// An image's PNG, each row converted to 8 bits as the encoder takes it (no 8-bit copy of the
+// whole image: at 1920×1080 that copy's 6 MB of fresh pages cost more than the conversion).
+std::unique_ptr<void, decltype(&std::free)> encodeImagePng(const Image& image, Encoding encoding,
+                                                           std::size_t& length, bool fast) {
+    const std::size_t channels = 3 * static_cast<std::size_t>(image.width);
+    return encodePngRows(
+        image.width, image.height, encoding == Encoding::srgb, length, fast,
+        [&](int y, std::uint8_t* row) { toBytes(image.at(0, y), channels, encoding, row); });
 }
 
 void encodePng(const std::vector<std::uint8_t>& rgb, int width, int height, bool srgb,
@@ -81,8 +111,9 @@ void encodePng(const std::vector<std::uint8_t>& rgb, int width, int height, bool
 
 void writePng(const Image& image, const std::string& path, Encoding encoding,
               const std::string& target, bool fast) {
-    encodePng(toRgb8(image, encoding), image.width, image.height, encoding == Encoding::srgb, path,
-              target, fast);
+    std::size_t length = 0;
+    const auto png = encodeImagePng(image, encoding, length, fast);
+    writeBytes(path, png.get(), length, target);
 }
 
 // One EXR file with a layer per entry ("" for the plain R, G, B channels).
@@ -190,8 +221,7 @@ std::string png8Bytes(const std::vector<std::uint8_t>& rgb, int width, int heigh
 
 std::string pngBytes(const Image& image, Encoding encoding, bool fast) {
     std::size_t length = 0;
-    const auto png = encodePngBuffer(toRgb8(image, encoding), image.width, image.height,
-                                     encoding == Encoding::srgb, length, fast);
+    const auto png = encodeImagePng(image, encoding, length, fast);
     return std::string(static_cast<const char*>(png.get()), length);
 }
 
