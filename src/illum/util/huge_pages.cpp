@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <new>
 
+#include <tbb/parallel_for.h>
+
 #if defined(__linux__)
 #include <sys/mman.h>
 #include <unistd.h>
@@ -45,8 +47,27 @@ void prepareForWriting(void* p, std::size_t bytes) {
     adviseHugePages(p, bytes);
 #if defined(__linux__) && defined(MADV_POPULATE_WRITE)
     static const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
-    if (const auto [first, length] = wholeUnitsInside(p, bytes, page); length > 0)
-        (void)::madvise(first, length, MADV_POPULATE_WRITE);
+    const auto [first, length] = wholeUnitsInside(p, bytes, page);
+    // In pieces of 4 MiB (split at huge-page boundaries) shared by the threads: the first
+    // write to a page of fresh memory costs a virtual machine's host microseconds, and two
+    // threads had 128 MiB ready in 0.53x one thread's time (bench/README.md, "S2: the whole
+    // process").
+    constexpr std::size_t kPiece = std::size_t{4} << 20;
+    if (length < 2 * kPiece) {
+        if (length > 0) (void)::madvise(first, length, MADV_POPULATE_WRITE);
+        return;
+    }
+    const auto begin = reinterpret_cast<std::uintptr_t>(first);
+    const std::uintptr_t end = begin + length;
+    const std::uintptr_t aligned = (begin + kHugePage - 1) / kHugePage * kHugePage;
+    const std::size_t pieces = (end - aligned + kPiece - 1) / kPiece;
+    tbb::parallel_for(std::size_t{0}, pieces + 1, [&](std::size_t i) {
+        // Piece 0: what precedes the first huge-page boundary.
+        const std::uintptr_t from = i == 0 ? begin : aligned + (i - 1) * kPiece;
+        const std::uintptr_t to = i == 0 ? aligned : std::min(end, aligned + i * kPiece);
+        if (to > from)
+            (void)::madvise(reinterpret_cast<void*>(from), to - from, MADV_POPULATE_WRITE);
+    });
 #endif
 }
 

@@ -12,6 +12,11 @@
 
 #include <gtest/gtest.h>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
+
 namespace illum {
 namespace {
 
@@ -72,7 +77,8 @@ TEST(WriteOnceArena, BacksVectorsThatGrowPastTheirReservation) {
 }
 
 TEST(HugePages, RequestsLeaveMemoryOfAnyAlignmentAsItWas) {
-    std::vector<unsigned char> bytes((std::size_t{5} << 20) + 123, 7);
+    // 21 MiB: past 8 MiB, prepareForWriting shares its pieces among threads.
+    std::vector<unsigned char> bytes((std::size_t{21} << 20) + 123, 7);
     for (const std::size_t offset : {std::size_t{0}, std::size_t{1}, std::size_t{4095}}) {
         adviseHugePages(bytes.data() + offset, bytes.size() - offset);
         prepareForWriting(bytes.data() + offset, bytes.size() - offset);
@@ -85,6 +91,28 @@ TEST(HugePages, RequestsLeaveMemoryOfAnyAlignmentAsItWas) {
     EXPECT_GE(reserved.capacity(), std::size_t{1} << 20);
     EXPECT_TRUE(reserved.empty());
 }
+
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
+TEST(HugePages, PreparedMemoryIsResidentToItsLastWholePage) {
+    // Fresh memory, prepared from an address inside a huge page to one inside another: in
+    // pieces shared by threads, every whole page of the range is made resident.
+    const auto page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+    const std::size_t length = std::size_t{24} << 20;
+    void* map = ::mmap(nullptr, length, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    ASSERT_NE(map, MAP_FAILED);
+    auto* base = static_cast<unsigned char*>(map);
+    const std::size_t first = 3 * page + 17, bytes = (std::size_t{19} << 20) + 5 * page;
+    prepareForWriting(base + first, bytes);
+    std::vector<unsigned char> resident(length / page);
+    ASSERT_EQ(::mincore(map, length, resident.data()), 0);
+    const std::size_t firstWhole = (first + page - 1) / page, endWhole = (first + bytes) / page;
+    std::size_t inside = 0;
+    for (std::size_t i = firstWhole; i < endWhole; ++i) inside += resident[i] & 1;
+    EXPECT_EQ(inside, endWhole - firstWhole);
+    for (std::size_t i = firstWhole; i < endWhole; i += 1021) EXPECT_EQ(base[i * page], 0) << i;
+    ::munmap(map, length);
+}
+#endif
 
 }  // namespace
 }  // namespace illum
