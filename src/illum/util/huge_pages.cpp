@@ -47,7 +47,9 @@ void prepareForWriting(void* p, std::size_t bytes) {
     adviseHugePages(p, bytes);
 #if defined(__linux__) && defined(MADV_POPULATE_WRITE)
     static const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
-    const auto [first, length] = wholeUnitsInside(p, bytes, page);
+    const auto whole = wholeUnitsInside(p, bytes, page);
+    char* const first = whole.first;
+    const std::size_t length = whole.second;
     // In pieces of 4 MiB (split at huge-page boundaries) shared by the threads: the first
     // write to a page of fresh memory costs a virtual machine's host microseconds, and two
     // threads had 128 MiB ready in 0.53x one thread's time (bench/README.md, "S2: the whole
@@ -57,16 +59,14 @@ void prepareForWriting(void* p, std::size_t bytes) {
         if (length > 0) (void)::madvise(first, length, MADV_POPULATE_WRITE);
         return;
     }
-    const auto begin = reinterpret_cast<std::uintptr_t>(first);
-    const std::uintptr_t end = begin + length;
-    const std::uintptr_t aligned = (begin + kHugePage - 1) / kHugePage * kHugePage;
-    const std::size_t pieces = (end - aligned + kPiece - 1) / kPiece;
+    // Offsets from `first`: up to the first huge-page boundary, then 4 MiB at a time.
+    const std::size_t head =
+        (kHugePage - reinterpret_cast<std::uintptr_t>(first) % kHugePage) % kHugePage;
+    const std::size_t pieces = (length - head + kPiece - 1) / kPiece;
     tbb::parallel_for(std::size_t{0}, pieces + 1, [&](std::size_t i) {
-        // Piece 0: what precedes the first huge-page boundary.
-        const std::uintptr_t from = i == 0 ? begin : aligned + (i - 1) * kPiece;
-        const std::uintptr_t to = i == 0 ? aligned : std::min(end, aligned + i * kPiece);
-        if (to > from)
-            (void)::madvise(reinterpret_cast<void*>(from), to - from, MADV_POPULATE_WRITE);
+        const std::size_t from = i == 0 ? 0 : head + (i - 1) * kPiece;
+        const std::size_t to = i == 0 ? head : std::min(length, head + i * kPiece);
+        if (to > from) (void)::madvise(first + from, to - from, MADV_POPULATE_WRITE);
     });
 #endif
 }
