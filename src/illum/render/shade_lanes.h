@@ -67,6 +67,21 @@ inline void gatherRay(const RTCRayHit16& packet, int lane, int k, V3<Real>& o, V
     t[k] = packet.ray.tfar[lane];
 }
 
+/// The 32-bit ids (or valid flags) at `first`, one per lane of `Mask`.
+template <typename Mask>
+inline Mask idLanes(const void* first) {
+    Mask m;
+    std::memcpy(&m, first, sizeof m);
+    return m;
+}
+
+/// Which lanes of the packet's row from lane `first` are valid and hit something.
+template <typename Mask>
+inline Mask hitLanes(const RTCRayHit16& packet, const int* valid, int first) {
+    return (idLanes<Mask>(&valid[first]) != 0) &
+           (idLanes<Mask>(&packet.hit.geomID[first]) != static_cast<int>(RTC_INVALID_GEOMETRY_ID));
+}
+
 }  // namespace detail
 
 template <typename Real>
@@ -81,15 +96,8 @@ template <typename Real>
     // same instance). Then that primitive's geometry serves every lane, and each packet row of
     // kW lanes is one group: loaded straight from Embree's arrays where all of its lanes hit,
     // its hits gathered to the front where some missed (the rest repeat the last hit).
-    const auto ids = [](const void* first) {
-        Mask m;
-        std::memcpy(&m, first, sizeof m);
-        return m;
-    };
-    const auto hitsOf = [&](int first) {
-        return (ids(&valid[first]) != 0) &
-               (ids(&packet.hit.geomID[first]) != static_cast<int>(RTC_INVALID_GEOMETRY_ID));
-    };
+    const auto ids = [](const void* first) { return detail::idLanes<Mask>(first); };
+    const auto hitsOf = [&](int first) { return detail::hitLanes<Mask>(packet, valid, first); };
     int firstHit = -1;
     for (int lane = 0; lane < kPacket && firstHit < 0; ++lane)
         if (valid[lane] && packet.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID) firstHit = lane;
@@ -242,15 +250,8 @@ bool ShadingContext::shadeSmoothMeshPacket(const RTCRayHit16& packet, const int*
     if (mesh.mode != ShadingMode::phong || mesh.instanced || mesh.textured ||
         !mesh.source->colors.empty())
         return false;
-    const auto ids = [](const void* first) {
-        Mask m;
-        std::memcpy(&m, first, sizeof m);
-        return m;
-    };
-    const auto hitsOf = [&](int first) {
-        return (ids(&valid[first]) != 0) &
-               (ids(&packet.hit.geomID[first]) != static_cast<int>(RTC_INVALID_GEOMETRY_ID));
-    };
+    const auto ids = [](const void* first) { return detail::idLanes<Mask>(first); };
+    const auto hitsOf = [&](int first) { return detail::hitLanes<Mask>(packet, valid, first); };
     Mask same = Mask{} - 1;
     for (int first = 0; first < kPacket; first += kW)
         same &= ~hitsOf(first) | ((ids(&packet.hit.geomID[first]) == static_cast<int>(geom0)) &
