@@ -31,7 +31,8 @@ const browser = await chromium.launch({ executablePath: '/usr/bin/chromium',
                                         args: ['--headless', '--no-sandbox', '--disable-gpu'] });
 const page = await browser.newPage({ viewport: { width: 1600, height: 900 } });
 await page.goto(url);
-await page.waitForFunction(() => window.illum.roundTrips.length >= 1);
+// (window.illum comes once i18n.js's top-level await has resolved, maybe after `load`.)
+await page.waitForFunction(() => window.illum?.roundTrips.length >= 1);
 await page.evaluate(() => { for (const d of document.querySelectorAll('details')) d.open = true; });
 const range = page.locator('[data-path="materials.n27-ks050.n"] input[type=range]');
 // Each move waits for its frame through the page's own event: no polling that would take CPU

@@ -57,11 +57,13 @@ after(async () => {
 
 const count = (p = page) => p.evaluate(() => window.illum.roundTrips.length);
 
-// Waits for the page to have shown `n` images, the last one full (not a preview).
+// Waits for the page to have shown `n` images, the last one full (not a preview). Right after
+// `goto`, window.illum may not be there yet: app.js runs once i18n.js's top-level await of its
+// catalogue has resolved, which can come after the page's load event on a busy machine.
 async function rendered(n, p = page) {
   await p.waitForFunction((k) => {
-    const t = window.illum.roundTrips;
-    return t.length >= k && t[t.length - 1].kind === 'full';
+    const t = window.illum?.roundTrips;
+    return !!t && t.length >= k && t[t.length - 1].kind === 'full';
   }, n, { timeout: 30000 });
 }
 
