@@ -87,6 +87,9 @@ std::unique_ptr<void, decltype(&std::free)> encodePngBuffer(const std::vector<st
                                                             std::size_t& length,
                                                             bool fast = false) {
     const std::size_t rowBytes = 3 * static_cast<std::size_t>(width);
+    if (width < 1 || height < 1 || rgb.size() != rowBytes * static_cast<std::size_t>(height))
+        throw Error(fmt::format("PNG encoding failed: {} bytes for a {}x{} RGB image", rgb.size(),
+                                width, height));
     return encodePngRows(width, height, srgb, length, fast, [&](int y, std::uint8_t* row) {
         std::memcpy(row, rgb.data() + static_cast<std::size_t>(y) * rowBytes, rowBytes);
     });

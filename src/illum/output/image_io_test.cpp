@@ -93,6 +93,16 @@ TEST(ImageIo, LinearEncodingClampsAndScales) {
     EXPECT_EQ(rgb[14], 255);  // 3 → 255
 }
 
+TEST(ImageIo, Png8BytesRefusesAnRgbBufferOfTheWrongSize) {
+    // The encoder copies row by row from the buffer: one short of 2×2 is refused, not read
+    // past; the right size encodes.
+    EXPECT_THROW(png8Bytes(std::vector<std::uint8_t>(11, 0), 2, 2, true), Error);
+    EXPECT_THROW(png8Bytes(std::vector<std::uint8_t>(13, 0), 2, 2, true), Error);
+    EXPECT_THROW(png8Bytes({}, 0, 0, true), Error);
+    const std::string png = png8Bytes(std::vector<std::uint8_t>(12, 200), 2, 2, true);
+    EXPECT_EQ(png.substr(1, 3), "PNG");
+}
+
 TEST(ImageIo, PfmHoldsTheFloatsAsComputed) {
     const Image image = gradient();
     writeImage(image, temp("g.pfm"), Encoding::srgb);
