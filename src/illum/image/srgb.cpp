@@ -88,22 +88,20 @@ std::uint8_t toByte(float value, Encoding encoding) {
     return encodeChannelFast(value, encoding, srgbThresholds(), srgbBuckets());
 }
 
-std::vector<std::uint8_t> toRgb8(const Image& image, Encoding encoding) {
-    std::vector<std::uint8_t> out(image.pixels.size());
-    const auto& t = srgbThresholds();
-    const auto& buckets = srgbBuckets();
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, image.pixels.size(), 1 << 16),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                          for (std::size_t i = r.begin(); i != r.end(); ++i)
-                              out[i] = encodeChannelFast(image.pixels[i], encoding, t, buckets);
-                      });
-    return out;
-}
-
 void toBytes(const float* in, std::size_t count, Encoding encoding, std::uint8_t* out) {
     const auto& t = srgbThresholds();
     const auto& buckets = srgbBuckets();
     for (std::size_t i = 0; i < count; ++i) out[i] = encodeChannelFast(in[i], encoding, t, buckets);
+}
+
+std::vector<std::uint8_t> toRgb8(const Image& image, Encoding encoding) {
+    std::vector<std::uint8_t> out(image.pixels.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, image.pixels.size(), 1 << 16),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                          toBytes(image.pixels.data() + r.begin(), r.size(), encoding,
+                                  out.data() + r.begin());
+                      });
+    return out;
 }
 
 }  // namespace illum
