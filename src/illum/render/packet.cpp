@@ -46,7 +46,7 @@ void ShadingContext::shadePacket(const RTCRayHit16& packet, const int* valid, Pa
     shadePacketLanes<Float4>(packet, valid, out, shadowRays);
 }
 
-void primaryRays(const Camera& camera, const float px[4], const double py[4], RTCRayHit16& packet) {
+void primaryRays(const Camera& camera, const Float4& px, const double py[4], RTCRayHit16& packet) {
     camera.rawRays16(px, py, packet.ray.org_x, packet.ray.org_y, packet.ray.org_z, packet.ray.dir_x,
                      packet.ray.dir_y, packet.ray.dir_z);
     resetPacketHits(packet);

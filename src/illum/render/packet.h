@@ -18,7 +18,7 @@ void resetPacketHits(RTCRayHit16& packet);
 
 /// Sets `packet`'s 16 rays through the image positions (px[i], py[r]) of a 4×4 block, lane
 /// 4r + i (Camera::rawRays4 row by row, the same floats), ready for tracing.
-void primaryRays(const Camera& camera, const float px[4], const double py[4], RTCRayHit16& packet);
+void primaryRays(const Camera& camera, const Float4& px, const double py[4], RTCRayHit16& packet);
 
 /// What shading a packet produces, per lane, as planes: the colour and, when `aovs` is set,
 /// the terms and quantities the per-term images show.

@@ -426,9 +426,9 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                 // Stratified k×k: sample (sx, sy) at the centre of its stratum.
                 const double ox = (sx + 0.5) / side;
                 const double oy = (sy + 0.5) / side;
-                const float px[kBlock] = {
-                    static_cast<float>(bx + ox), static_cast<float>(bx + 1 + ox),
-                    static_cast<float>(bx + 2 + ox), static_cast<float>(bx + 3 + ox)};
+                const Float4 px = {static_cast<float>(bx + ox), static_cast<float>(bx + 1 + ox),
+                                   static_cast<float>(bx + 2 + ox),
+                                   static_cast<float>(bx + 3 + ox)};
                 const double py[kBlock] = {by + oy, by + 1 + oy, by + 2 + oy, by + 3 + oy};
                 primaryRays(camera, px, py, w.packet);
                 traceReady(w);

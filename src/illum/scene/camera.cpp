@@ -63,13 +63,12 @@ void Camera::rawRays4(const float px[4], double py, float originX[4], float orig
     }
 }
 
-void Camera::rawRays16(const float px[4], const double py[4], float originX[16], float originY[16],
+void Camera::rawRays16(const Float4& px, const double py[4], float originX[16], float originY[16],
                        float originZ[16], float directionX[16], float directionY[16],
                        float directionZ[16]) const {
     // rawRays4's operations, sx·r shared by the rows: each lane is rounded as there.
-    Float4 sx;
-    std::memcpy(&sx, px, sizeof sx);
-    sx = (sx * static_cast<float>(2.0 * invWidth_) - 1.0f) * static_cast<float>(halfWidth_);
+    const Float4 sx =
+        (px * static_cast<float>(2.0 * invWidth_) - 1.0f) * static_cast<float>(halfWidth_);
     const Float4 acrossX = sx * rightF_.x;
     const Float4 acrossY = sx * rightF_.y;
     const Float4 acrossZ = sx * rightF_.z;

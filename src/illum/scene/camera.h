@@ -46,7 +46,10 @@ class Camera {
 
     /// rawRays4 for the four rows of a 4×4 packet at once: row r at py[r], across at px[i],
     /// into lane 4r + i of each 16-float output (the same floats as rawRays4 row by row).
-    void rawRays16(const float px[4], const double py[4], float originX[16], float originY[16],
+    /// `px` comes as one vector: from an array of four floats, each stored alone just before,
+    /// the 16-byte load waited for the stores (no store forwarding from narrower stores), 60 %
+    /// of this function's samples in S2's render profile.
+    void rawRays16(const Float4& px, const double py[4], float originX[16], float originY[16],
                    float originZ[16], float directionX[16], float directionY[16],
                    float directionZ[16]) const;
 
