@@ -177,14 +177,17 @@ add_library(illum_app STATIC
     illum/app/frame_sequence.cpp
 )
 target_link_libraries(illum_app PUBLIC illum_internal illum_serve CLI11::CLI11 PRIVATE illum_warnings)
-add_executable(illum_cli illum/app/main.cpp)
+# The programs' big allocations on huge pages (illum/app/big_allocations.cpp): in the programs,
+# not in the libraries.
+set(ILLUM_PROGRAM_SOURCES ${PROJECT_SOURCE_DIR}/src/illum/app/big_allocations.cpp)
+add_executable(illum_cli illum/app/main.cpp ${ILLUM_PROGRAM_SOURCES})
 set_target_properties(illum_cli PROPERTIES OUTPUT_NAME illum RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(illum_cli PRIVATE illum_app illum_warnings)
 
 # `illum-mpi render`: the same rendering across the ranks of an MPI job (docs/distributed.md),
 # built where MPI is installed; `illum` itself never links MPI.
 if(MPI_CXX_FOUND)
-    add_executable(illum_mpi illum/mpi/mpi_render.cpp)
+    add_executable(illum_mpi illum/mpi/mpi_render.cpp ${ILLUM_PROGRAM_SOURCES})
     set_target_properties(illum_mpi PROPERTIES OUTPUT_NAME illum-mpi
         RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
     target_link_libraries(illum_mpi PRIVATE illum_app MPI::MPI_CXX illum_warnings)

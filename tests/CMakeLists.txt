@@ -44,6 +44,7 @@ add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/serve/viewer_api_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/testing/run_command.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/testing/png.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/testing/memory_maps.cpp
 )
 target_link_libraries(illum_tests PRIVATE illum_internal illum_serve GTest::gtest_main PkgConfig::SPNG PkgConfig::WEBP OpenEXR::OpenEXR
     illum_warnings)
@@ -63,6 +64,31 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT ILLUM_SANITIZE AND CMAKE_NM)
         COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
             "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:illum_layer_scene>,|>|$<JOIN:$<TARGET_OBJECTS:illum_layer_render>,|>"
             -P ${PROJECT_SOURCE_DIR}/cmake/check_isa_symbols.cmake)
+endif()
+
+# The programs' big allocations on huge pages (src/illum/app/big_allocations.cpp), linked into a
+# test program as into `illum`, in every build but the sanitizers' (which replace the
+# allocation functions themselves, so the file builds nothing there); and `illum` and
+# `illum-mpi` define them.
+if(NOT ILLUM_SANITIZE AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
+    add_executable(illum_big_allocations_test
+        ${PROJECT_SOURCE_DIR}/src/illum/app/big_allocations_test.cpp
+        ${PROJECT_SOURCE_DIR}/src/illum/app/big_allocations.cpp
+        ${PROJECT_SOURCE_DIR}/src/illum/testing/memory_maps.cpp)
+    target_include_directories(illum_big_allocations_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(illum_big_allocations_test PRIVATE GTest::gtest_main illum_options
+        illum_warnings)
+    add_test(NAME alloc.big-blocks COMMAND illum_big_allocations_test)
+    if(CMAKE_NM)
+        set(ILLUM_PROGRAMS $<TARGET_FILE:illum_cli>)
+        if(TARGET illum_mpi)
+            list(APPEND ILLUM_PROGRAMS $<TARGET_FILE:illum_mpi>)
+        endif()
+        add_test(NAME alloc.programs-define
+            COMMAND sh -c "for p in \"$@\"; do for s in posix_memalign _Znwm _Znam; do \
+                ${CMAKE_NM} -D --defined-only \"$p\" | grep -q \" T $s\$\" || \
+                { echo \"$p does not define $s\"; exit 1; }; done; done" sh ${ILLUM_PROGRAMS})
+    endif()
 endif()
 
 # Lint: the sources are clang-format clean and clang-tidy clean (naming, bugprone, performance).

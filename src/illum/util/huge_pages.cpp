@@ -87,8 +87,11 @@ void* WriteOnceArena::allocate(std::size_t bytes) {
     bytes = (bytes + kAlign - 1) / kAlign * kAlign;
     const std::lock_guard<std::mutex> lock(mutex_);
     if (bytes > left_) {
-        // A new block, aligned to a huge page: mapped one page longer, the start moved up.
-        const std::size_t length = std::max(kBlock, bytes) + kHugePage;
+        // A new block of whole huge pages, aligned to one: mapped a huge page longer, the
+        // start moved up (so that its last part, too, is advised: S2's text ended in 4 KiB
+        // pages, 256 faults).
+        const std::size_t length =
+            (std::max(kBlock, bytes) + kHugePage - 1) / kHugePage * kHugePage + kHugePage;
 #if defined(__linux__)
         void* start =
             ::mmap(nullptr, length, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);

@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include "illum/testing/memory_maps.h"
+
 #if defined(__linux__)
 #include <sys/mman.h>
 #include <unistd.h>
@@ -58,6 +60,20 @@ TEST(WriteOnceArena, GivesAlignedDisjointMemoryAcrossBlocksAndThreads) {
         previous = p;
     }
 }
+
+#if defined(__linux__)
+TEST(WriteOnceArena, BlocksAreAdvisedForHugePagesToTheirEnd) {
+    // A block bigger than the 32 MiB ones, of no whole number of huge pages: its last byte,
+    // too, lies in memory advised for huge pages (S2's text ended in 4 KiB pages before).
+    WriteOnceArena arena;
+    const std::size_t size = (std::size_t{40} << 20) + 12345;
+    auto* p = static_cast<unsigned char*>(arena.allocate(size));
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(p) % (std::uintptr_t{2} << 20), 0u);
+    EXPECT_TRUE(testing::advisedHugeAt(p)) << testing::vmFlagsAt(p);
+    EXPECT_TRUE(testing::advisedHugeAt(p + size - 1)) << testing::vmFlagsAt(p + size - 1);
+    p[size - 1] = 1;
+}
+#endif
 
 TEST(WriteOnceArena, BacksVectorsThatGrowPastTheirReservation) {
     auto arena = std::make_shared<WriteOnceArena>();
