@@ -67,17 +67,19 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT ILLUM_SANITIZE AND CMAKE_NM)
 endif()
 
 # The programs' big allocations on huge pages (src/illum/app/big_allocations.cpp), linked into a
-# test program as into `illum`, in every build but the sanitizers' (which replace the
-# allocation functions themselves, so the file builds nothing there); and `illum` and
+# test program as into `illum`, with the assimp child's heap on huge pages
+# (util/huge_pages.h, growHeapOnHugePages), in every build but the sanitizers' (which replace
+# the allocation functions themselves, so neither does anything there); and `illum` and
 # `illum-mpi` define them.
 if(NOT ILLUM_SANITIZE AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
     add_executable(illum_big_allocations_test
         ${PROJECT_SOURCE_DIR}/src/illum/app/big_allocations_test.cpp
         ${PROJECT_SOURCE_DIR}/src/illum/app/big_allocations.cpp
-        ${PROJECT_SOURCE_DIR}/src/illum/testing/memory_maps.cpp)
+        ${PROJECT_SOURCE_DIR}/src/illum/testing/memory_maps.cpp
+        ${PROJECT_SOURCE_DIR}/src/illum/util/huge_pages.cpp)
     target_include_directories(illum_big_allocations_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
-    target_link_libraries(illum_big_allocations_test PRIVATE GTest::gtest_main illum_options
-        illum_warnings)
+    target_link_libraries(illum_big_allocations_test PRIVATE GTest::gtest_main TBB::tbb
+        illum_options illum_warnings)
     add_test(NAME alloc.big-blocks COMMAND illum_big_allocations_test)
     if(CMAKE_NM)
         set(ILLUM_PROGRAMS $<TARGET_FILE:illum_cli>)

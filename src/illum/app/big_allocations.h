@@ -6,15 +6,7 @@
 
 #include <cstddef>
 
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
-    __has_feature(memory_sanitizer)
-#define ILLUM_UNDER_SANITIZER 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define ILLUM_UNDER_SANITIZER 1
-#endif
+#include "illum/util/sanitizers.h"
 
 #if defined(__linux__) && defined(__GLIBC__) && !defined(ILLUM_UNDER_SANITIZER)
 #define ILLUM_BIG_ALLOCATIONS 1

@@ -13,6 +13,10 @@
 #include <memory>
 
 #include "illum/testing/memory_maps.h"
+#include "illum/util/huge_pages.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace {
 
@@ -80,6 +84,39 @@ TEST(BigAllocations, NewWithoutMemoryThrows) {
     // A size the compiler does not see (it warns of a constant one).
     const volatile std::size_t tooMuch = ~std::size_t{0} - 100;
     EXPECT_THROW((void)::operator new(tooMuch), std::bad_alloc);
+}
+
+TEST(BigAllocations, AGrownHeapIsAdvisedForHugePagesAndServesTheBlocksAfter) {
+    // In a child (the assimp import's, which exits after): it changes the heap for good.
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        const std::size_t grown = std::size_t{256} << 20;
+        const auto [first, length] = illum::growHeapOnHugePages(grown);
+        // Each bit of the exit status a check that failed.
+        int failed = 0;
+        if (first == nullptr || length + (std::size_t{4} << 20) < grown) failed |= 1;
+        const auto* begin = static_cast<const char*>(first);
+        if (!advisedHugeAt(begin) || !advisedHugeAt(begin + length - 1)) failed |= 2;
+        // A block bigger than any freed before comes from there (from the top of the heap,
+        // which began a little below), not mapped on its own (which would not be advised).
+        const std::size_t big = std::size_t{64} << 20;
+        auto* block = static_cast<char*>(std::malloc(big));
+        if (block == nullptr || block + big > begin + length || !advisedHugeAt(block + big / 2) ||
+            !advisedHugeAt(block + big - 1))
+            failed |= 4;
+        if (block != nullptr) {
+            std::memset(block, 3, big);
+            if (block[big - 1] != 3) failed |= 8;
+        }
+        std::free(block);
+        ::_exit(failed);
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0) << "1: not grown, 2: not advised, 4: the block elsewhere, "
+                                         "8: not writable";
 }
 
 }  // namespace

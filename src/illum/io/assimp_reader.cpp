@@ -41,6 +41,7 @@
 #include "illum/io/model_reader.h"
 #include "illum/io/model_transfer.h"
 #include "illum/util/file_text.h"
+#include "illum/util/huge_pages.h"
 
 namespace illum {
 
@@ -637,6 +638,8 @@ void configure(Assimp::Importer& importer) {
 // be had (fork or pipe failing), the model is read here.
 constexpr int kChildSent = 0;
 constexpr int kChildFailed = 86;
+// The child's heap, grown at once (address space: only what assimp touches is memory).
+constexpr std::size_t kChildHeap = std::size_t{1} << 30;
 
 // In the child: a sanitizer's report or a crash ends it (the parent says so), not as a
 // finding of the fuzzer the parent may be (its handlers, inherited, would write the input).
@@ -681,6 +684,8 @@ ObjModel importInChild(const std::function<ObjModel()>& read, const std::string&
     if (pid == 0) {
         ::close(fds[0]);
         quietChild();
+        // assimp's many small blocks from a heap on huge pages (util/huge_pages.h).
+        growHeapOnHugePages(kChildHeap);
         std::string out;
         try {
             out = packModel(read());

@@ -7,9 +7,17 @@
 
 #include <tbb/parallel_for.h>
 
+#include "illum/util/sanitizers.h"
+
 #if defined(__linux__)
 #include <sys/mman.h>
 #include <unistd.h>
+#endif
+#if defined(__GLIBC__) && !defined(ILLUM_UNDER_SANITIZER)
+#include <malloc.h>
+
+#include <cstdlib>
+#include <limits>
 #endif
 
 namespace illum {
@@ -68,6 +76,30 @@ void prepareForWriting(void* p, std::size_t bytes) {
         const std::size_t to = i == 0 ? head : std::min(length, head + i * kPiece);
         if (to > from) (void)::madvise(first + from, to - from, MADV_POPULATE_WRITE);
     });
+#endif
+}
+
+std::pair<void*, std::size_t> growHeapOnHugePages(std::size_t bytes) {
+#if defined(__linux__) && defined(__GLIBC__) && !defined(ILLUM_UNDER_SANITIZER) && \
+    defined(MADV_HUGEPAGE)
+    // Every block from the heap, which keeps what is freed: the process exits soon.
+    (void)::mallopt(M_MMAP_MAX, 0);
+    (void)::mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+    void* const top = ::sbrk(0);
+    if (reinterpret_cast<std::intptr_t>(top) == -1) return {nullptr, 0};  // no heap to grow
+    char* const before = static_cast<char*>(top);
+    void* block = std::malloc(bytes);  // the heap grown by `bytes` (no block is mapped now)
+    if (block == nullptr) return {nullptr, 0};  // refused (a limit on memory): as it was
+    std::free(block);                           // back to the top of the heap, which stays
+    char* const after = static_cast<char*>(::sbrk(0));
+    if (after <= before) return {nullptr, 0};  // not grown in place (glibc mapped the block)
+    const auto [first, length] =
+        wholeUnitsInside(before, static_cast<std::size_t>(after - before), kHugePage);
+    if (length > 0) (void)::madvise(first, length, MADV_HUGEPAGE);
+    return {first, length};
+#else
+    (void)bytes;
+    return {nullptr, 0};
 #endif
 }
 

@@ -30,6 +30,15 @@ void reserveForWriting(std::vector<T, A>& out, std::size_t n) {
     prepareForWriting(out.data(), out.capacity() * sizeof(T));
 }
 
+/// For a process that allocates much and then exits, never to live on (the child that imports
+/// a model through assimp): glibc's heap grown by `bytes` at once and advised for huge pages,
+/// every later block taken from the heap (none mapped on its own) and none given back. assimp
+/// allocates millions of small blocks, which grew the heap a 4 KiB page at a time: a fault
+/// each, 14 µs on a virtual machine (S2's PLY: 10,000 in the child). Nothing where the heap
+/// cannot grow so, without glibc, or under a sanitizer (its own allocator). Returns the part
+/// of the heap advised ({nullptr, 0} where none). Blocks freed before are still used first.
+std::pair<void*, std::size_t> growHeapOnHugePages(std::size_t bytes);
+
 /// Memory for many arrays written once and freed together (an OBJ's statements, chunk by
 /// chunk, while it is read): carved from blocks of at least 32 MiB asked for as huge pages,
 /// so that a 2 MiB page is one fault whichever arrays share it; nothing is freed before the
