@@ -8,7 +8,9 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -24,6 +26,7 @@
 #include "illum/output/video_writer.h"
 #include "illum/render/limits.h"
 #include "illum/render/renderer.h"
+#include "illum/render/tile_rows.h"
 #include "illum/scene/scene.h"
 
 namespace illum::app {
@@ -120,6 +123,50 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
         .count();
 }
 
+// A still PNG without AOVs is encoded on a thread of its own beside the render, each row as
+// soon as its tiles are done (the tiles handed out top to bottom): PNG's encoder takes one
+// core for a row at a time, which it used to take alone after the render (S2: 40 ms of its
+// 0.45 s with the other core idle; bench/README.md, "S2: the whole process"). The same bytes.
+struct PngBesideRender {
+    PngBesideRender(int width, int height) : rows(width, height) {}
+    PngBesideRender(const PngBesideRender&) = delete;
+    PngBesideRender& operator=(const PngBesideRender&) = delete;
+    // Stopped and joined on every way out (a render that throws leaves rows unfinished).
+    ~PngBesideRender() {
+        rows.stop();
+        if (writer.joinable()) writer.join();
+    }
+    void start(const Image& image, const std::string& output, Encoding encoding) {
+        writer = std::thread([this, &image, output, encoding] {
+            try {
+                writePngAsRendered(image, output, encoding,
+                                   [this](int y) { return rows.waitForRow(y); });
+            } catch (...) {
+                error = std::current_exception();
+            }
+        });
+    }
+    // After the render: waits for the file; rethrows the writer's error.
+    void finish() {
+        writer.join();
+        if (error) std::rethrow_exception(error);
+    }
+
+    TileRowsInOrder rows;
+    std::thread writer;
+    std::exception_ptr error;
+};
+
+bool pngBesideRender(const std::string& output, const std::vector<Aov>& aovs,
+                     const SceneDescription& d) {
+    if (!aovs.empty() || d.output.adaptive) return false;  // adaptive: two passes over the tiles
+    try {
+        return imageFormatFor(output) == ImageFormat::png;
+    } catch (const Error&) {
+        return false;  // writeImage says why
+    }
+}
+
 // A still image: the scene at `--time` (0 without it) into `output`. `readStart`: when the
 // scene's reading began, for the closing line.
 int renderStill(const RenderFlags& f, const AnimatedScene& animated, const std::vector<Aov>& aovs,
@@ -146,10 +193,22 @@ int renderStill(const RenderFlags& f, const AnimatedScene& animated, const std::
         RenderStats stats;
         Image image;
         std::vector<Image> aovImages;
+        std::optional<PngBesideRender> png;
+        if (const SceneDescription& d = scene.description(); pngBesideRender(output, aovs, d)) {
+            image = Image(d.output.width, d.output.height);
+            png.emplace(d.output.width, d.output.height);
+            options.nextTile = [&png] { return png->rows.nextTile(); };
+            options.tileDone = [&png](int tile) { png->rows.tileDone(tile); };
+            png->start(image, output, encoding);
+        }
         renderInto(scene, image, options, &stats, &aovImages);
         if (cancelRender.load()) throw Error("interrupted");
+        // With the PNG encoded beside the render: what is left of it once the render is done.
         const auto writeStart = std::chrono::steady_clock::now();
-        writeImageAndAovs(image, aovImages, aovs, output, encoding, f);
+        if (png)
+            png->finish();
+        else
+            writeImageAndAovs(image, aovImages, aovs, output, encoding, f);
         const double writeMs = millisecondsSince(writeStart);
         if (!f.quiet) {
             const SceneDescription& d = scene.description();

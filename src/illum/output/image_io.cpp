@@ -96,13 +96,23 @@ std::unique_ptr<void, decltype(&std::free)> encodePngBuffer(const std::vector<st
 }
 
 // An image's PNG, each row converted to 8 bits as the encoder takes it (no 8-bit copy of the
-// whole image: at 1920×1080 that copy's 6 MB of fresh pages cost more than the conversion).
+// whole image: at 1920×1080 that copy's 6 MB of fresh pages cost more than the conversion),
+// after `ready(y)` (true) says it may be read.
+template <typename Ready>
+std::unique_ptr<void, decltype(&std::free)> encodeImagePng(const Image& image, Encoding encoding,
+                                                           std::size_t& length, bool fast,
+                                                           Ready&& ready) {
+    const std::size_t channels = 3 * static_cast<std::size_t>(image.width);
+    return encodePngRows(image.width, image.height, encoding == Encoding::srgb, length, fast,
+                         [&](int y, std::uint8_t* row) {
+                             if (!ready(y)) throw Error("interrupted");
+                             toBytes(image.at(0, y), channels, encoding, row);
+                         });
+}
+
 std::unique_ptr<void, decltype(&std::free)> encodeImagePng(const Image& image, Encoding encoding,
                                                            std::size_t& length, bool fast) {
-    const std::size_t channels = 3 * static_cast<std::size_t>(image.width);
-    return encodePngRows(
-        image.width, image.height, encoding == Encoding::srgb, length, fast,
-        [&](int y, std::uint8_t* row) { toBytes(image.at(0, y), channels, encoding, row); });
+    return encodeImagePng(image, encoding, length, fast, [](int) { return true; });
 }
 
 void encodePng(const std::vector<std::uint8_t>& rgb, int width, int height, bool srgb,
@@ -198,6 +208,15 @@ void writeImage(const Image& image, const std::string& path, Encoding encoding, 
             writePfm(image, file.temp(), path);
             break;
     }
+    file.commit();
+}
+
+void writePngAsRendered(const Image& image, const std::string& path, Encoding encoding,
+                        const std::function<bool(int)>& waitForRow) {
+    AtomicFile file(path);
+    std::size_t length = 0;
+    const auto png = encodeImagePng(image, encoding, length, false, waitForRow);
+    writeBytes(file.temp(), png.get(), length, path);
     file.commit();
 }
 

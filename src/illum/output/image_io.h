@@ -6,6 +6,7 @@
 // which is renamed into place only when complete.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,6 +29,14 @@ ImageFormat imageFormatFor(const std::string& path);
 /// pixels in about half the time, in a larger file).
 void writeImage(const Image& image, const std::string& path, Encoding encoding,
                 bool fastPng = false);
+
+/// writeImage for a PNG whose image is still being rendered (into `image`, at its final size),
+/// run on a thread beside the render's: each row is converted and encoded once
+/// `waitForRow(y)` returns, which it does when row y is final (TileRowsInOrder::waitForRow).
+/// When it returns false (the render stopped or failed), throws Error("interrupted") and
+/// writes nothing. The file's bytes are writeImage's.
+void writePngAsRendered(const Image& image, const std::string& path, Encoding encoding,
+                        const std::function<bool(int)>& waitForRow);
 
 /// Writes `layers` (name → image, all the same size) as one multi-layer OpenEXR file: the
 /// channels of layer L are L.R, L.G, L.B; atomic like writeImage.

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "illum/output/image_io.h"
 #include "illum/io/pfm_reader.h"
+#include "illum/io/scene_yaml.h"
+#include "illum/render/renderer.h"
+#include "illum/render/tile_rows.h"
 #include "illum/util/error.h"
 
 #include <ImfChannelList.h>
@@ -12,8 +15,11 @@
 #include <filesystem>
 #include <fstream>
 
+#include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <exception>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -101,6 +107,59 @@ TEST(ImageIo, Png8BytesRefusesAnRgbBufferOfTheWrongSize) {
     EXPECT_THROW(png8Bytes({}, 0, 0, true), Error);
     const std::string png = png8Bytes(std::vector<std::uint8_t>(12, 200), 2, 2, true);
     EXPECT_EQ(png.substr(1, 3), "PNG");
+}
+
+std::string fileBytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(ImageIo, PngWrittenBesideTheRenderIsThePngWrittenAfterIt) {
+    // `illum render`'s way: tiles top to bottom, the rows encoded on a thread as they are
+    // final. 331 × 205 at 4 spp: tiles cut by both edges, a render long enough that rows read
+    // too early would be read (one render thread, so that the writer has a core of its own).
+    // The bytes are writeImage's.
+    const Scene scene(
+        loadSceneString(defaultSceneText(), "phong-grid.yaml",
+                        {"output.width=331", "output.height=205", "output.samples=4"}));
+    const Image after = render(scene);
+    const std::string expected = temp("beside-expected.png"), got = temp("beside-got.png");
+    writeImage(after, expected, Encoding::srgb);
+    // What a row read too early would hold instead of the render's.
+    Image image(331, 205);
+    std::fill(image.pixels.begin(), image.pixels.end(), 0.5f);
+    TileRowsInOrder rows(331, 205);
+    RenderOptions options;
+    options.threads = 1;
+    options.nextTile = [&] { return rows.nextTile(); };
+    options.tileDone = [&](int tile) { rows.tileDone(tile); };
+    std::exception_ptr error;
+    std::thread writer([&] {
+        try {
+            writePngAsRendered(image, got, Encoding::srgb,
+                               [&](int y) { return rows.waitForRow(y); });
+        } catch (...) {
+            error = std::current_exception();
+        }
+    });
+    renderInto(scene, image, options);
+    writer.join();
+    ASSERT_FALSE(error);
+    EXPECT_EQ(fileBytes(got), fileBytes(expected));
+}
+
+TEST(ImageIo, PngWrittenBesideAStoppedRenderWritesNothing) {
+    const std::string path = temp("beside-stopped.png");
+    std::filesystem::remove(path);
+    const Image image = gradient();
+    // Rows 0 and 1 final, then the render stops.
+    EXPECT_THROW(writePngAsRendered(image, path, Encoding::srgb, [](int y) { return y < 2; }),
+                 Error);
+    EXPECT_FALSE(std::filesystem::exists(path));
+    for (const auto& entry : std::filesystem::directory_iterator(::testing::TempDir()))
+        EXPECT_EQ(entry.path().filename().string().find("beside-stopped.png.tmp"),
+                  std::string::npos)
+            << entry.path();
 }
 
 TEST(ImageIo, PfmHoldsTheFloatsAsComputed) {

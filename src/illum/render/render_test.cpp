@@ -4,10 +4,14 @@
 // module.
 
 #include "illum/render/renderer.h"
+#include "illum/render/tile_rows.h"
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <optional>
 #include <string>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -267,6 +271,51 @@ TEST(RenderPixels, FourSamplesAverageTheStrata) {
         }
         expectPixel(image, x, y, 0.25 * sum);
     }
+}
+
+TEST(TileRowsInOrder, HandsTilesOutTopToBottomAndRowsOutWhenTheirTilesAreDone) {
+    // 40 × 20 pixels: tiles of 16, so 3 × 2 tiles, the last column 8 wide, the last row 4 high.
+    TileRowsInOrder rows(40, 20);
+    ASSERT_EQ(renderTileCount(40, 20), 6);
+    for (int t = 0; t < 6; ++t) EXPECT_EQ(rows.nextTile(), t);
+    EXPECT_EQ(rows.nextTile(), -1);
+    EXPECT_EQ(rows.nextTile(), -1);
+    // Row 0 of the image waits for tiles 0, 1 and 2, done out of order; the second row of
+    // tiles (image rows 16 to 19) for 3, 4, 5, whichever row of tiles is done first.
+    std::atomic<int> rowsSeen{0};
+    std::thread reader([&] {
+        for (int y = 0; y < 20; ++y) {
+            if (!rows.waitForRow(y)) return;
+            rowsSeen = y + 1;
+        }
+    });
+    const auto settle = [] { std::this_thread::sleep_for(std::chrono::milliseconds(30)); };
+    rows.tileDone(4);
+    rows.tileDone(3);
+    rows.tileDone(5);  // the second row of tiles complete, the first not
+    rows.tileDone(2);
+    rows.tileDone(0);
+    settle();
+    EXPECT_EQ(rowsSeen.load(), 0);
+    rows.tileDone(1);  // both rows of tiles done: every image row
+    reader.join();
+    EXPECT_EQ(rowsSeen.load(), 20);
+    EXPECT_TRUE(rows.waitForRow(19));  // no wait now
+}
+
+TEST(TileRowsInOrder, StopReleasesAWaitingReaderWithFalse) {
+    TileRowsInOrder rows(32, 32);
+    rows.tileDone(0);
+    rows.tileDone(1);  // the first row of tiles: image rows 0 to 15
+    EXPECT_TRUE(rows.waitForRow(15));
+    std::atomic<int> result{-1};
+    std::thread reader([&] { result = rows.waitForRow(16) ? 1 : 0; });
+    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    EXPECT_EQ(result.load(), -1);  // still waiting
+    rows.stop();
+    reader.join();
+    EXPECT_EQ(result.load(), 0);
+    EXPECT_FALSE(rows.waitForRow(0));
 }
 
 TEST(RenderDeterminism, SameBitsForAnyThreadCount) {

@@ -13,5 +13,6 @@ set(ILLUM_RENDER_SOURCES
     illum/render/coverage.cpp
     illum/render/explain.cpp
     illum/render/renderer.cpp
+    illum/render/tile_rows.cpp
     illum/render/limits.cpp)
 
