@@ -58,16 +58,17 @@ void prepareForWriting(void* p, std::size_t bytes) {
     const auto whole = wholeUnitsInside(p, bytes, page);
     char* const first = whole.first;
     const std::size_t length = whole.second;
-    // In pieces of 4 MiB (split at huge-page boundaries) shared by the threads: the first
+    // In pieces of a huge page (split at their boundaries) shared by the threads: the first
     // write to a page of fresh memory costs a virtual machine's host microseconds, and two
     // threads had 128 MiB ready in 0.53x one thread's time (bench/README.md, "S2: the whole
-    // process").
-    constexpr std::size_t kPiece = std::size_t{4} << 20;
+    // process"). From 4 MiB on: S2's positions and normals, 6 MB each, were made ready by one
+    // thread while the other waited.
+    constexpr std::size_t kPiece = kHugePage;
     if (length < 2 * kPiece) {
         if (length > 0) (void)::madvise(first, length, MADV_POPULATE_WRITE);
         return;
     }
-    // Offsets from `first`: up to the first huge-page boundary, then 4 MiB at a time.
+    // Offsets from `first`: up to the first huge-page boundary, then a huge page at a time.
     const std::size_t head =
         (kHugePage - reinterpret_cast<std::uintptr_t>(first) % kHugePage) % kHugePage;
     const std::size_t pieces = (length - head + kPiece - 1) / kPiece;
