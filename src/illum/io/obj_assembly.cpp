@@ -412,7 +412,7 @@ void finishMesh(TriangleMesh& mesh, const std::string& name, std::vector<Warning
             mesh.normals.clear();
         }
     }
-    removeDegenerate(mesh);
+    if (anyDegenerate(mesh)) removeDegenerate(mesh);
     if (mesh.skippedDegenerate > 0)
         warnings.push_back(
             {SourceLocation{name, 0, 0},

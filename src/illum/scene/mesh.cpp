@@ -8,6 +8,8 @@
 #include <numbers>
 #include <utility>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
@@ -36,13 +38,20 @@ void pushVec(std::vector<float>& out, const glm::dvec3& v) {
 
 }  // namespace
 
+namespace {
+
+bool isDegenerate(const TriangleMesh& mesh, std::size_t triangle) {
+    const double area = glm::length(areaNormal(mesh, triangle));
+    return !(area > 0.0) || !std::isfinite(area);
+}
+
+}  // namespace
+
 void removeDegenerate(TriangleMesh& mesh) {
     std::size_t kept = 0;
     const std::size_t count = mesh.triangleCount();
     for (std::size_t t = 0; t < count; ++t) {
-        const glm::dvec3 n = areaNormal(mesh, t);
-        const double area = glm::length(n);
-        if (!(area > 0.0) || !std::isfinite(area)) {
+        if (isDegenerate(mesh, t)) {
             ++mesh.skippedDegenerate;
             continue;
         }
@@ -52,6 +61,17 @@ void removeDegenerate(TriangleMesh& mesh) {
     }
     mesh.indices.resize(3 * kept);
     if (!mesh.faceGroup.empty()) mesh.faceGroup.resize(kept);
+}
+
+bool anyDegenerate(const TriangleMesh& mesh) {
+    return tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, mesh.triangleCount(), std::size_t{1} << 14), false,
+        [&](const tbb::blocked_range<std::size_t>& r, bool found) {
+            for (std::size_t t = r.begin(); t != r.end() && !found; ++t)
+                found = isDegenerate(mesh, t);
+            return found;
+        },
+        [](bool a, bool b) { return a || b; });
 }
 
 void computeNormals(TriangleMesh& mesh, double creaseDegrees) {

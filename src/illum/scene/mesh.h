@@ -62,6 +62,11 @@ void computeNormals(TriangleMesh& mesh, double creaseDegrees = 60.0);
 /// Removes triangles with zero area or non-finite corners (counted in skippedDegenerate).
 void removeDegenerate(TriangleMesh& mesh);
 
+/// Whether removeDegenerate would remove any triangle, found by the threads together (oneTBB):
+/// most meshes have none (S2's 10⁶ triangles took one thread 5 ms while the other waited). Not
+/// for a forked child (the assimp import's), where oneTBB's threads are not to be used.
+bool anyDegenerate(const TriangleMesh& mesh);
+
 /// A unit sphere at the origin from an icosahedron subdivided `subdivisions` times (20·4^s
 /// triangles), its normals the exact radial ones.
 TriangleMesh makeIcosphere(int subdivisions);
