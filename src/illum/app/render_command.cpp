@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <optional>
 #include <sstream>
+#include <system_error>
 #include <thread>
 
 #include <fmt/format.h>
@@ -197,9 +198,13 @@ int renderStill(const RenderFlags& f, const AnimatedScene& animated, const std::
         if (const SceneDescription& d = scene.description(); pngBesideRender(output, aovs, d)) {
             image = Image(d.output.width, d.output.height);
             png.emplace(d.output.width, d.output.height);
-            options.nextTile = [&png] { return png->rows.nextTile(); };
-            options.tileDone = [&png](int tile) { png->rows.tileDone(tile); };
-            png->start(image, output, encoding);
+            try {
+                png->start(image, output, encoding);
+                options.nextTile = [&png] { return png->rows.nextTile(); };
+                options.tileDone = [&png](int tile) { png->rows.tileDone(tile); };
+            } catch (const std::system_error&) {
+                png.reset();  // no thread to be had: written after the render, as before
+            }
         }
         renderInto(scene, image, options, &stats, &aovImages);
         if (cancelRender.load()) throw Error("interrupted");
