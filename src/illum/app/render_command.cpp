@@ -127,7 +127,8 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
 // A still PNG without AOVs is encoded on a thread of its own beside the render, each row as
 // soon as its tiles are done (the tiles handed out top to bottom): PNG's encoder takes one
 // core for a row at a time, which it used to take alone after the render (S2: 40 ms of its
-// 0.45 s with the other core idle; bench/README.md, "S2: the whole process"). The same bytes.
+// 0.45 s with the other core idle; bench/README.md, "S2: the whole process"). The same bytes,
+// written by the render's thread once the render is complete and not stopped.
 struct PngBesideRender {
     PngBesideRender(int width, int height) : rows(width, height) {}
     PngBesideRender(const PngBesideRender&) = delete;
@@ -135,26 +136,28 @@ struct PngBesideRender {
     // Stopped and joined on every way out (a render that throws leaves rows unfinished).
     ~PngBesideRender() {
         rows.stop();
-        if (writer.joinable()) writer.join();
+        if (encoder.joinable()) encoder.join();
     }
-    void start(const Image& image, const std::string& output, Encoding encoding) {
-        writer = std::thread([this, &image, output, encoding] {
+    void start(const Image& image, Encoding encoding) {
+        encoder = std::thread([this, &image, encoding] {
             try {
-                writePngAsRendered(image, output, encoding,
-                                   [this](int y) { return rows.waitForRow(y); });
+                bytes = pngBytesAsRendered(image, encoding,
+                                           [this](int y) { return rows.waitForRow(y); });
             } catch (...) {
                 error = std::current_exception();
             }
         });
     }
-    // After the render: waits for the file; rethrows the writer's error.
-    void finish() {
-        writer.join();
+    // After the render: waits for the encoder, then writes the file; rethrows its error.
+    void finish(const std::string& output) {
+        encoder.join();
         if (error) std::rethrow_exception(error);
+        writeFileBytes(output, bytes);
     }
 
     TileRowsInOrder rows;
-    std::thread writer;
+    std::thread encoder;
+    std::string bytes;
     std::exception_ptr error;
 };
 
@@ -199,7 +202,7 @@ int renderStill(const RenderFlags& f, const AnimatedScene& animated, const std::
             image = Image(d.output.width, d.output.height);
             png.emplace(d.output.width, d.output.height);
             try {
-                png->start(image, output, encoding);
+                png->start(image, encoding);
                 options.nextTile = [&png] { return png->rows.nextTile(); };
                 options.tileDone = [&png](int tile) { png->rows.tileDone(tile); };
             } catch (const std::system_error&) {
@@ -211,7 +214,7 @@ int renderStill(const RenderFlags& f, const AnimatedScene& animated, const std::
         // With the PNG encoded beside the render: what is left of it once the render is done.
         const auto writeStart = std::chrono::steady_clock::now();
         if (png)
-            png->finish();
+            png->finish(output);
         else
             writeImageAndAovs(image, aovImages, aovs, output, encoding, f);
         const double writeMs = millisecondsSince(writeStart);

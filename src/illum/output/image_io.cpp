@@ -211,12 +211,16 @@ void writeImage(const Image& image, const std::string& path, Encoding encoding, 
     file.commit();
 }
 
-void writePngAsRendered(const Image& image, const std::string& path, Encoding encoding,
-                        const std::function<bool(int)>& waitForRow) {
-    AtomicFile file(path);
+std::string pngBytesAsRendered(const Image& image, Encoding encoding,
+                               const std::function<bool(int)>& waitForRow) {
     std::size_t length = 0;
     const auto png = encodeImagePng(image, encoding, length, false, waitForRow);
-    writeBytes(file.temp(), png.get(), length, path);
+    return std::string(static_cast<const char*>(png.get()), length);
+}
+
+void writeFileBytes(const std::string& path, const std::string& bytes) {
+    AtomicFile file(path);
+    writeBytes(file.temp(), bytes.data(), bytes.size(), path);
     file.commit();
 }
 

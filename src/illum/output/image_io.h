@@ -30,13 +30,16 @@ ImageFormat imageFormatFor(const std::string& path);
 void writeImage(const Image& image, const std::string& path, Encoding encoding,
                 bool fastPng = false);
 
-/// writeImage for a PNG whose image is still being rendered (into `image`, at its final size),
-/// run on a thread beside the render's: each row is converted and encoded once
-/// `waitForRow(y)` returns, which it does when row y is final (TileRowsInOrder::waitForRow).
-/// When it returns false (the render stopped or failed), throws Error("interrupted") and
-/// writes nothing. The file's bytes are writeImage's.
-void writePngAsRendered(const Image& image, const std::string& path, Encoding encoding,
-                        const std::function<bool(int)>& waitForRow);
+/// pngBytes (not fast) for an image still being rendered (into `image`, at its final size), on
+/// a thread beside the render's: each row is converted and encoded once `waitForRow(y)`
+/// returns, which it does when row y is final (TileRowsInOrder::waitForRow). When it returns
+/// false (the render stopped or failed), throws Error("interrupted"). The bytes are those
+/// writeImage writes; writeFileBytes writes them once the render is known to be complete.
+std::string pngBytesAsRendered(const Image& image, Encoding encoding,
+                               const std::function<bool(int)>& waitForRow);
+
+/// Writes `bytes` (an encoded image) to `path`, atomically like writeImage.
+void writeFileBytes(const std::string& path, const std::string& bytes);
 
 /// Writes `layers` (name → image, all the same size) as one multi-layer OpenEXR file: the
 /// channels of layer L are L.R, L.G, L.B; atomic like writeImage.

@@ -114,11 +114,11 @@ std::string fileBytes(const std::string& path) {
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-TEST(ImageIo, PngWrittenBesideTheRenderIsThePngWrittenAfterIt) {
+TEST(ImageIo, PngEncodedBesideTheRenderIsThePngWrittenAfterIt) {
     // `illum render`'s way: tiles top to bottom, the rows encoded on a thread as they are
     // final. 331 × 205 at 4 spp: tiles cut by both edges, a render long enough that rows read
-    // too early would be read (one render thread, so that the writer has a core of its own).
-    // The bytes are writeImage's.
+    // too early would be read (one render thread, so that the encoder has a core of its own).
+    // The bytes are writeImage's, and writeFileBytes writes them.
     const Scene scene(
         loadSceneString(defaultSceneText(), "phong-grid.yaml",
                         {"output.width=331", "output.height=205", "output.samples=4"}));
@@ -133,33 +133,28 @@ TEST(ImageIo, PngWrittenBesideTheRenderIsThePngWrittenAfterIt) {
     options.threads = 1;
     options.nextTile = [&] { return rows.nextTile(); };
     options.tileDone = [&](int tile) { rows.tileDone(tile); };
+    std::string bytes;
     std::exception_ptr error;
-    std::thread writer([&] {
+    std::thread encoder([&] {
         try {
-            writePngAsRendered(image, got, Encoding::srgb,
-                               [&](int y) { return rows.waitForRow(y); });
+            bytes = pngBytesAsRendered(image, Encoding::srgb,
+                                       [&](int y) { return rows.waitForRow(y); });
         } catch (...) {
             error = std::current_exception();
         }
     });
     renderInto(scene, image, options);
-    writer.join();
+    encoder.join();
     ASSERT_FALSE(error);
+    EXPECT_EQ(bytes, fileBytes(expected));
+    writeFileBytes(got, bytes);
     EXPECT_EQ(fileBytes(got), fileBytes(expected));
 }
 
-TEST(ImageIo, PngWrittenBesideAStoppedRenderWritesNothing) {
-    const std::string path = temp("beside-stopped.png");
-    std::filesystem::remove(path);
-    const Image image = gradient();
+TEST(ImageIo, PngEncodedBesideAStoppedRenderThrows) {
     // Rows 0 and 1 final, then the render stops.
-    EXPECT_THROW(writePngAsRendered(image, path, Encoding::srgb, [](int y) { return y < 2; }),
+    EXPECT_THROW((void)pngBytesAsRendered(gradient(), Encoding::srgb, [](int y) { return y < 2; }),
                  Error);
-    EXPECT_FALSE(std::filesystem::exists(path));
-    for (const auto& entry : std::filesystem::directory_iterator(::testing::TempDir()))
-        EXPECT_EQ(entry.path().filename().string().find("beside-stopped.png.tmp"),
-                  std::string::npos)
-            << entry.path();
 }
 
 TEST(ImageIo, PfmHoldsTheFloatsAsComputed) {
