@@ -23,7 +23,6 @@
 #if ILLUM_BIG_ALLOCATIONS
 
 #include <malloc.h>
-#include <sys/mman.h>
 
 #include <cerrno>
 #include <cstddef>
@@ -32,9 +31,11 @@
 #include <limits>
 #include <new>
 
+#include "illum/util/huge_pages.h"
+
 namespace {
 
-constexpr std::size_t kHugePage = std::size_t{2} << 20;
+constexpr std::size_t kHugePage = illum::kHugePageBytes;
 
 // `size` bytes at a 2 MiB boundary, rounded up to whole huge pages (the rest of the last one
 // would be faulted with it anyway), advised as huge pages; null when there is no memory.
@@ -42,8 +43,7 @@ void* bigBlock(std::size_t size) {
     if (size > std::numeric_limits<std::size_t>::max() - kHugePage) return nullptr;
     const std::size_t length = (size + kHugePage - 1) / kHugePage * kHugePage;
     void* p = ::memalign(kHugePage, length);
-    // A request only: where the kernel refuses it, the pages fault in as before.
-    if (p != nullptr) (void)::madvise(p, length, MADV_HUGEPAGE);
+    if (p != nullptr) illum::adviseHugePages(p, length);
     return p;
 }
 

@@ -34,7 +34,8 @@ struct RenderOptions {
     std::optional<int> adaptiveThreshold;
     /// Some tiles only (distributed rendering): the render's threads take the tiles to render
     /// from here, concurrently, until it returns −1; the pixels of the other tiles are left as
-    /// they were. A tile's pixels are the same however the tiles are handed out.
+    /// they were. A tile's pixels are the same however the tiles are handed out. Also how
+    /// `illum render` orders a still's tiles top to bottom (TileRowsInOrder, tile_rows.h).
     std::function<int()> nextTile;
     /// With nextTile: called once each tile is written, from the thread that rendered it.
     std::function<void(int)> tileDone;

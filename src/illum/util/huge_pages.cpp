@@ -24,7 +24,7 @@ namespace illum {
 
 namespace {
 
-constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
+constexpr std::uintptr_t kHugePage = kHugePageBytes;
 
 #if defined(__linux__)
 
