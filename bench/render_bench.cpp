@@ -99,13 +99,19 @@ double residentMiB() {
     return resident * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
 }
 
+// S2's scene built for one frame (many:0, as `illum render` builds a still) or for many
+// (many:1, as the viewer and SceneDocument build theirs): Embree's LOW or MEDIUM build.
+illum::SceneUse s2Use(const benchmark::State& state, int arg) {
+    return state.range(arg) != 0 ? illum::SceneUse::manyFrames : illum::SceneUse::oneFrame;
+}
+
 void BM_BuildS2(benchmark::State& state) {
     if (s2Dir().empty()) return state.SkipWithError("ILLUM_S2_DIR is not set");
     const illum::SceneDescription description = s2Description();
     double built = 0;
     for (auto _ : state) {
         const double before = residentMiB();
-        illum::Scene scene(description);
+        illum::Scene scene(description, s2Use(state, 0));
         built = residentMiB() - before;
         benchmark::DoNotOptimize(&scene);
     }
@@ -116,11 +122,16 @@ void BM_BuildS2(benchmark::State& state) {
         static_cast<double>((mesh.positions.size() + mesh.normals.size()) * sizeof(float)) /
         (1024.0 * 1024.0);
 }
-BENCHMARK(BM_BuildS2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_BuildS2)
+    ->Arg(0)
+    ->Arg(1)
+    ->ArgName("many")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_RenderS2(benchmark::State& state) {
     if (s2Dir().empty()) return state.SkipWithError("ILLUM_S2_DIR is not set");
-    const illum::Scene scene(s2Description());
+    const illum::Scene scene(s2Description(), s2Use(state, 1));
     illum::RenderOptions options;
     options.threads = static_cast<int>(state.range(0));
     illum::Image image;
@@ -129,7 +140,12 @@ void BM_RenderS2(benchmark::State& state) {
         benchmark::DoNotOptimize(image.pixels.data());
     }
 }
-BENCHMARK(BM_RenderS2)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderS2)
+    ->Args({2, 1})
+    ->Args({2, 0})
+    ->ArgNames({"threads", "many"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // Animated transforms: S2's camera and light, a floor and two spheres (static), and S2's mesh
 // (1,000,000 triangles), dynamic or not, turned about y by one degree a frame.

@@ -42,7 +42,10 @@ declare -A samples
 add() { samples[$1]+="$2"$'\n'; }
 for round in $(seq "$rounds"); do
     echo "round $round/$rounds" >&2
-    add illumR "$(gbench 'BM_RenderS2/threads:2/' 3)"
+    # Rendered frame after frame: the scene built for many frames (Embree's MEDIUM BVH), as the
+    # viewer's; and built for one, as `illum render`'s still (LOW), whose build is faster.
+    add illumR "$(gbench 'BM_RenderS2/threads:2/many:1/' 3)"
+    add illumR1 "$(gbench 'BM_RenderS2/threads:2/many:0/' 3)"
     add llvmR "$("$llvmpipe" "$out/s2.obj" --frames 9 | sed 's/render_ms=//')"
     t=$(now)
     /usr/bin/time -f '%M' -o "$out/rss" "$illum" render "$out/s2.obj" --scene "$out/s2.yaml" -q \
@@ -65,19 +68,21 @@ for round in $(seq "$rounds"); do
     fi
 done
 load=$(gbench 'BM_LoadObjS2' 3)
-build_ms=$(gbench 'BM_BuildS2' 3)
+build_ms=$(gbench 'BM_BuildS2/many:0/' 3)
+build_many_ms=$(gbench 'BM_BuildS2/many:1/' 3)
 # The counters by their column names.
 counter() {
-    "$bench" --benchmark_filter=BM_BuildS2 --benchmark_format=csv 2>/dev/null |
+    "$bench" --benchmark_filter="BM_BuildS2/many:$2/" --benchmark_format=csv 2>/dev/null |
         awk -F, -v want="\"$1\"" 'NR == 1 {for (i = 1; i <= NF; ++i) if ($i == want) c = i}
                                    NR > 1 && c {v = $c} END {print v}'
 }
-scene_mib=$(counter scene_MiB)
-mesh_mib=$(counter mesh_float_MiB)
+scene_mib=$(counter scene_MiB 0)
+scene_many_mib=$(counter scene_MiB 1)
+mesh_mib=$(counter mesh_float_MiB 0)
 
 m() { printf '%s' "${samples[$1]:-}" | { grep -v '^$' || true; } | median; }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN {printf "%.2f", a / b}'; }
-iR=$(m illumR) lR=$(m llvmR) pR=$(m povR) iP=$(m illumP) lP=$(m llvmP) pP=$(m povP)
+iR=$(m illumR) iR1=$(m illumR1) lR=$(m llvmR) pR=$(m povR) iP=$(m illumP) lP=$(m llvmP) pP=$(m povP)
 iM=$(m illumM) pParse=$(m povParse) plyP=$(m plyP) gltfP=$(m gltfP)
 [ -n "$povray" ] || pR=1 pP=1 pParse=-
 budget=$(awk -v a="$mesh_mib" -v b="$scene_mib" 'BEGIN {printf "%.1f", 2.5 * (a + b)}')
@@ -86,7 +91,8 @@ S2 "mesh", 1,000,000 triangles, 1920x1080, 1 spp, 2 threads, median of $rounds i
 
 | system | render (ms) | whole process, OBJ read to PNG written (ms) |
 |---|---|---|
-| illum | $iR | $iP |
+| illum (render: the scene built for many frames, as the viewer's) | $iR | $iP |
+| illum, the scene built for one frame (\`illum render\`'s still) | $iR1 | |
 | Mesa llvmpipe (OSMesa, back-face culling, per-fragment Blinn-Phong) | $lR | $lP |
 | POV-Ray 3.7 (mesh2, +Q3; parse $pParse ms) | $pR | $pP |
 | illum, the mesh as binary PLY (assimp) | | $plyP |
@@ -94,11 +100,13 @@ S2 "mesh", 1,000,000 triangles, 1920x1080, 1 spp, 2 threads, median of $rounds i
 
 ratios (peer time / illum time, higher is better for illum):
   render:        llvmpipe $(ratio "$lR" "$iR")x  POV-Ray $(ratio "$pR" "$iR")x
+  render, built for one frame: llvmpipe $(ratio "$lR" "$iR1")x
   whole process: llvmpipe $(ratio "$lP" "$iP")x  POV-Ray $(ratio "$pP" "$iP")x
   whole process of the other formats against the OBJ's: PLY $(ratio "$plyP" "$iP")x  glTF $(ratio "$gltfP" "$iP")x
   (their time / the OBJ's: above 1 is slower); llvmpipe against them: PLY $(ratio "$lP" "$plyP")x  glTF $(ratio "$lP" "$gltfP")x
 
-illum in-process: OBJ read $load ms, scene build (Embree BVH) $build_ms ms
+illum in-process: OBJ read $load ms, scene build (Embree BVH) $build_ms ms for one frame
+  (LOW, as \`illum render\` builds it), $build_many_ms ms for many (MEDIUM: $scene_many_mib MiB built)
 illum peak memory (whole process, max RSS): $iM MiB; mesh floats $mesh_mib MiB + built scene
   (Embree's vertex copy and BVH) $scene_mib MiB; 2.5x their sum = $budget MiB
 TABLE

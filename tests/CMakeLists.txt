@@ -25,6 +25,7 @@ add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/render/whitted_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/mesh_render_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/scene/instancing_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/scene/scene_use_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/obj_scene_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/api/document_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/output/svg_plot_test.cpp

@@ -64,7 +64,9 @@ struct SceneDocument::State {
                     defaultSceneText(), "phong-grid.yaml", state->overrides));
                 break;
         }
-        state->scene = std::make_shared<const Scene>(state->animation->at(0.0), reuse);
+        // Rendered again at each edit, sharing the geometry: built for many frames.
+        state->scene =
+            std::make_shared<const Scene>(state->animation->at(0.0), reuse, SceneUse::manyFrames);
         return state;
     }
 
@@ -79,7 +81,8 @@ struct SceneDocument::State {
             previous = frame ? frame : scene;
         }
         // Built outside the lock: threads rendering other times do not wait for each other.
-        auto built = std::make_shared<const Scene>(animation->at(time), previous.get());
+        auto built = std::make_shared<const Scene>(animation->at(time), previous.get(),
+                                                   SceneUse::manyFrames);
         const std::lock_guard<std::mutex> lock(frameMutex);
         frame = built;
         frameTime = time;

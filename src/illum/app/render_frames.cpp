@@ -187,6 +187,8 @@ int runFrames(const RenderFlags& f, const AnimatedScene& scene, const std::vecto
     options.aovs = aovs;
     double renderSeconds = 0.0;
     std::optional<Scene> previous;
+    // Frames whose objects stay put share the first frame's geometry, built for them all.
+    const SceneUse use = sceneUseFor(frames.size());
     std::optional<int> failure;
     for (std::size_t i = 0; i < frames.size() && !failure; ++i) {
         const int k = frames[i];
@@ -207,7 +209,7 @@ int runFrames(const RenderFlags& f, const AnimatedScene& scene, const std::vecto
             break;
         }
         try {
-            Scene current(std::move(*description), previous ? &*previous : nullptr);
+            Scene current(std::move(*description), previous ? &*previous : nullptr, use);
             Frame frame = writer.recycled();
             frame.number = k;
             RenderStats stats;

@@ -406,6 +406,12 @@ RTCDevice newDevice() {
     return device;
 }
 
+// Embree's memory monitor: adds what its device allocates and frees to the counter `user`.
+bool countBytes(void* user, ssize_t bytes, bool /*post*/) {
+    static_cast<std::atomic<std::int64_t>*>(user)->fetch_add(bytes, std::memory_order_relaxed);
+    return true;
+}
+
 // Commits `g`, attaches it to `scene` and records what it is in `slots`, by its geomID.
 void attach(RTCScene scene, RTCGeometry g, const GeometrySlot& what,
             std::vector<GeometrySlot>& slots) {
@@ -536,10 +542,11 @@ void attachWorldMeshes(RTCDevice device, RTCScene scene, const SceneDescription&
 }
 
 // One level: every object in world space in one Embree scene (no dynamic object).
-std::shared_ptr<const Geometry> buildGeometry(const SceneDescription& description) {
+std::shared_ptr<const Geometry> buildGeometry(const SceneDescription& description, SceneUse use) {
     auto built = std::make_shared<Geometry>();
     Geometry& d = *built;
     d.device = newDevice();
+    rtcSetDeviceMemoryMonitorFunction(d.device, countBytes, &d.embreeBytes);
     d.scene = rtcNewScene(d.device);
     rtcSetSceneBuildQuality(d.scene, RTC_BUILD_QUALITY_HIGH);
 
@@ -559,9 +566,12 @@ std::shared_ptr<const Geometry> buildGeometry(const SceneDescription& descriptio
     }
     attachShapes(d.device, d.scene, d.spheres, &d.planes, d.triangles, d.slots, d.points, d.lines);
     // Built for one frame: LOW (Embree's Morton builder) builds S2's 10⁶ triangles in about a
-    // third of MEDIUM's time and traces its primary rays as fast, within the noise.
-    attachWorldMeshes(d.device, d.scene, description, d.meshes, d.slots, d.bounds, box,
-                      RTC_BUILD_QUALITY_LOW);
+    // third of MEDIUM's time; for many, MEDIUM, whose BVH traces S2's rays about 10 % faster
+    // (bench/README.md, "Embree build quality").
+    d.builtFor = use;
+    attachWorldMeshes(
+        d.device, d.scene, description, d.meshes, d.slots, d.bounds, box,
+        use == SceneUse::manyFrames ? RTC_BUILD_QUALITY_MEDIUM : RTC_BUILD_QUALITY_LOW);
     d.lo = box.lo;
     d.hi = box.hi;
     d.builtScale = sceneScale(d.lo, d.hi, description.camera.eye);
@@ -673,6 +683,7 @@ std::shared_ptr<const Geometry> buildTwoLevel(const SceneDescription& descriptio
                                               const SceneData* previous) {
     auto built = std::make_shared<Geometry>();
     Geometry& d = *built;
+    d.builtFor = SceneUse::manyFrames;  // the children shared from frame to frame
     // The children of one frame are instanced by the next: one device for all of them.
     const Geometry* before = previous ? previous->geometry.get() : nullptr;
     if (before) {
@@ -763,7 +774,7 @@ const GeometryPart* meshPartOf(const Geometry& g, int object) {
 
 }  // namespace
 
-Scene::Scene(SceneDescription description, const Scene* reuse)
+Scene::Scene(SceneDescription description, const Scene* reuse, SceneUse use)
     : data_(std::make_unique<SceneData>()) {
     SceneData& d = *data_;
     d.description = std::move(description);
@@ -778,7 +789,7 @@ Scene::Scene(SceneDescription description, const Scene* reuse)
     if (!d.geometry)
         d.geometry = anyDynamic(d.description)
                          ? buildTwoLevel(d.description, reuse ? &reuse->data() : nullptr)
-                         : buildGeometry(d.description);
+                         : buildGeometry(d.description, use);
     d.scale = sceneScale(d.geometry->lo, d.geometry->hi, d.description.camera.eye);
     for (const Material& m : d.description.materials)
         d.anyTransparent = d.anyTransparent || m.transmission != Rgb(0.0) || m.opacity < 1.0;
@@ -789,6 +800,12 @@ Scene::Scene(Scene&&) noexcept = default;
 Scene& Scene::operator=(Scene&&) noexcept = default;
 
 const SceneDescription& Scene::description() const { return data_->description; }
+
+SceneUse Scene::builtFor() const { return data_->geometry->builtFor; }
+
+std::int64_t Scene::acceleratorBytes() const {
+    return data_->geometry->embreeBytes.load(std::memory_order_relaxed);
+}
 
 bool Scene::sharesGeometryWith(const Scene& other) const {
     return data_->geometry == other.data_->geometry;

@@ -5,6 +5,8 @@
 // committed. Immutable after construction, so threads and concurrent viewer requests can share
 // it. Embree stays behind the pimpl.
 
+#include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <utility>
 
@@ -16,17 +18,34 @@ namespace detail {
 struct SceneData;
 }
 
+/// How many renders a scene's acceleration structure is built for. It decides the quality of
+/// Embree's build for big meshes (over 200,000 triangles in all), and nothing else: the image
+/// is the same. One frame: Embree's Morton builder (LOW), about a third of MEDIUM's build time
+/// for S2's 10⁶ triangles; many frames (a viewer, a document edited and rendered again, a long
+/// animation whose frames share the geometry): MEDIUM, whose BVH traces S2's rays about 10 %
+/// faster and is smaller (bench/README.md, "Embree build quality").
+enum class SceneUse { oneFrame, manyFrames };
+
+/// The use of a scene whose geometry `renders` renders share (the frames of an animation whose
+/// objects stay put): many frames from 32 on, where the slower build pays (S2 at 1920×1080:
+/// about 110 ms more to build, about 4 ms less a frame).
+constexpr SceneUse sceneUseFor(std::size_t renders) {
+    return renders >= 32 ? SceneUse::manyFrames : SceneUse::oneFrame;
+}
+
 class Scene {
   public:
     /// Builds `description`; throws Error (with the object's position) for what only building
     /// finds, such as a degenerate box.
-    explicit Scene(SceneDescription description) : Scene(std::move(description), nullptr) {}
+    explicit Scene(SceneDescription description, SceneUse use = SceneUse::oneFrame)
+        : Scene(std::move(description), nullptr, use) {}
     /// The same, sharing `reuse`'s acceleration structure where `description`'s objects are
     /// the same as its (edits of materials, lights, camera, model or output): the result is
     /// the same scene as a fresh build, without building Embree's BVH again. With dynamic
     /// objects (an animation's next frame) it shares the parts that are the same: the static
     /// objects' BVH, and each dynamic mesh's object-space BVH, instanced at its new transform.
-    Scene(SceneDescription description, const Scene* reuse);
+    /// `use` applies to what is built, not to what is shared.
+    Scene(SceneDescription description, const Scene* reuse, SceneUse use = SceneUse::oneFrame);
     ~Scene();
     Scene(Scene&&) noexcept;
     Scene& operator=(Scene&&) noexcept;
@@ -42,6 +61,12 @@ class Scene {
     /// True when object `object` (an index into the objects) is a dynamic mesh in both and
     /// both instance one object-space BVH of it (for tests and benchmarks).
     bool sharesMeshBvhWith(const Scene& other, int object) const;
+    /// What the world-space geometry of the one-level build (no dynamic object) was built for:
+    /// `use`, or the use of the scene it shares it with (for tests and benchmarks).
+    SceneUse builtFor() const;
+    /// The bytes Embree holds for the one-level build's geometry (BVH and buffers), shared
+    /// with the scenes that share it; 0 for two levels (for tests and benchmarks).
+    std::int64_t acceleratorBytes() const;
     /// The internals, for the render module.
     const detail::SceneData& data() const { return *data_; }
 

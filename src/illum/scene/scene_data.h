@@ -6,6 +6,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <atomic>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -14,6 +15,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "illum/scene/scene.h"
 #include "illum/scene/scene_description.h"
 
 namespace illum::detail {
@@ -184,6 +186,12 @@ struct Geometry {
     bool unbounded = false;   ///< an infinite plane: every pixel may hit something
     Vec3 lo{0.0}, hi{0.0};    ///< the finite objects' box (lo > hi: none)
     double builtScale = 1.0;  ///< the scale the planes' extent was built for
+    /// What the big meshes' BVH was built for (two levels: many frames, which the shared
+    /// static child and each dynamic mesh's child are built for).
+    SceneUse builtFor = SceneUse::oneFrame;
+    /// One level: the bytes Embree's device holds for it (its BVH and buffers), counted by
+    /// its memory monitor; 0 for two levels.
+    std::atomic<std::int64_t> embreeBytes{0};
 
     /// The slot of a hit: of geometry `geomID` in the child that top-level instance `instID`
     /// instances, or of `geomID` itself where instID is RTC_INVALID_GEOMETRY_ID (one level).
