@@ -4,7 +4,8 @@
 // a 16×16-sample reference, and the render time, at 1 spp, uniform 4 and 16 spp and adaptive
 // (output.adaptive at its defaults); medians of interleaved rounds, 2 threads.
 //
-//   adaptive_bench SOURCE_DIR [ROUNDS] [S1|refraction|obj ...]
+//   adaptive_bench SOURCE_DIR [ROUNDS] [S1|refraction|obj ...] [--thresholds T,T...]
+//       (--thresholds: also adaptive at each of those output.adaptive_threshold values)
 //   adaptive_bench SOURCE_DIR --profile ROUNDS SCENE CONFIG   (renders one of the samplings
 //       ROUNDS times and nothing else, for a profiler; CONFIG 0-3 in the table's order)
 //   adaptive_bench SOURCE_DIR --frames N SCENE CONFIG   (prints "render_ms=<median over N
@@ -28,18 +29,32 @@
 namespace {
 
 struct Config {
-    const char* name;
+    std::string name;
     std::vector<std::string> overrides;
 };
 
-const std::vector<Config>& configs() {
-    static const std::vector<Config> all = {
+std::vector<Config>& configs() {
+    static std::vector<Config> all = {
         {"1 spp", {"output.samples=1", "output.adaptive=false"}},
         {"uniform 4 spp", {"output.samples=4", "output.adaptive=false"}},
         {"uniform 16 spp", {"output.samples=16", "output.adaptive=false"}},
         {"adaptive", {"output.samples=1", "output.adaptive=true"}},
     };
     return all;
+}
+
+// --thresholds 8,16: an adaptive row for each threshold, after the default's.
+void addThresholds(const std::string& list) {
+    for (std::size_t at = 0; at <= list.size();) {
+        std::size_t end = list.find(',', at);
+        if (end == std::string::npos) end = list.size();
+        const std::string t = list.substr(at, end - at);
+        if (!t.empty())
+            configs().push_back(
+                {"adaptive, threshold " + t,
+                 {"output.samples=1", "output.adaptive=true", "output.adaptive_threshold=" + t}});
+        at = end + 1;
+    }
 }
 
 illum::SceneDescription load(const std::string& root, const std::string& scene,
@@ -101,7 +116,13 @@ int main(int argc, char** argv) {
     }
     const int rounds = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
     std::vector<std::string> scenes;
-    for (int i = 3; i < argc; ++i) scenes.emplace_back(argv[i]);
+    for (int i = 3; i < argc; ++i) {
+        if (std::string(argv[i]) == "--thresholds" && i + 1 < argc) {
+            addThresholds(argv[++i]);
+            continue;
+        }
+        scenes.emplace_back(argv[i]);
+    }
     if (scenes.empty()) scenes = {"S1", "refraction", "obj"};
     illum::RenderOptions options;
     options.threads = 2;

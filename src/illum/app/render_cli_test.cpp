@@ -46,25 +46,27 @@ TEST(RenderCli, EmbeddedGridWithOverridesMatchesTheLibrary) {
 
 TEST(RenderCli, AdaptiveFlagIsTheSceneKey) {
     // --adaptive is output.adaptive=true: the image the library makes with the key, and the
-    // closing line says how many pixels were refined; --aov samples shows 1 and 9 samples.
+    // closing line says how many pixels were refined; --aov samples shows 1, 5 and 9 samples.
     const std::string out = cliTemp("grid-adaptive.pfm");
     fs::remove(out);
     const auto r = runIllum("render -o " + out +
                             " --width 96 --height 54 --adaptive --aov samples --aov-format pfm");
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_NE(r.err.find("96x54, adaptive 1 or 9 spp ("), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("96x54, adaptive 1, 5 or 9 spp ("), std::string::npos) << r.err;
     const Image cli = readPfm(out);
     const Image lib = render(
         Scene(loadSceneString(defaultSceneText(), "phong-grid.yaml",
                               {"output.width=96", "output.height=54", "output.adaptive=true"})));
     EXPECT_TRUE(cli.pixels == lib.pixels);
     const Image samples = readPfm(cliTemp("grid-adaptive.samples.pfm"));
-    int refined = 0;
+    int five = 0, nine = 0;
     for (float v : samples.pixels) {
-        EXPECT_TRUE(v == 1.0f || v == 9.0f) << v;
-        refined += v == 9.0f;
+        EXPECT_TRUE(v == 1.0f || v == 5.0f || v == 9.0f) << v;
+        five += v == 5.0f;
+        nine += v == 9.0f;
     }
-    EXPECT_GT(refined, 0);
+    EXPECT_GT(five, 0);
+    EXPECT_GT(nine, 0);
 }
 
 TEST(RenderCli, DefaultOutputNameIsTheSceneName) {

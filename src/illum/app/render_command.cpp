@@ -223,7 +223,10 @@ int renderStill(const RenderFlags& f, const AnimatedScene& animated, const std::
             const double pixels = static_cast<double>(d.output.width) * d.output.height;
             const std::string spp =
                 d.output.adaptive
-                    ? fmt::format("adaptive 1 or {} spp ({:.1f}% refined)",
+                    ? fmt::format("adaptive 1{} or {} spp ({:.1f}% refined)",
+                                  adaptiveStaged(d.output.samples)
+                                      ? fmt::format(", {}", kAdaptiveFirstStage)
+                                      : "",
                                   adaptiveRefinedSamples(d.output.samples),
                                   100.0 * static_cast<double>(stats.refinedPixels) / pixels)
                     : fmt::format("{} spp", d.output.samples);

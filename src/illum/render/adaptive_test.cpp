@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -65,22 +66,48 @@ TEST(AdaptiveSampling, SameBitsForAnyThreadCountAndTileOrder) {
     }
 }
 
+// The mean of the five samples a refined pixel (x, y) of 3×3 strata takes first (its centre
+// and the four corner strata, at (i + 0.5)/3 of the pixel for i = 0, 2), from `third`, a 1-spp
+// image of three times the width and height: its pixel (3x + i, 3y + j) has its centre there.
+float firstStageMean(const Image& third, int x, int y, int c) {
+    float sum = 0.0f;
+    for (const auto& [i, j] : {std::pair{0, 0}, {2, 0}, {1, 1}, {0, 2}, {2, 2}})
+        sum += third.at(3 * x + i, 3 * y + j)[c];
+    return sum / 5.0f;
+}
+
 TEST(AdaptiveSampling, PixelsAreTheFirstSampleOrTheUniformAverage) {
-    // Unrefined pixels are the 1-spp image's; refined ones the uniform k×k image's (their
-    // samples at the same strata, summed in the same order; with odd k the centre stratum's
-    // sample is the first pass's).
+    // Unrefined pixels are the 1-spp image's; refined ones with every stratum the uniform k×k
+    // image's (their samples at the same strata, summed in the same order; with odd k the
+    // centre stratum's sample is the first pass's). With 3×3 strata a refined pixel whose five
+    // first samples agree keeps those five: their mean.
     for (const int samples : {4, 9}) {
         const std::string spp = "output.samples=" + std::to_string(samples);
         const AdaptiveRender adaptive = renderWithSamples(adaptiveGrid({spp}), {});
         const Image first = render(adaptiveGrid({"output.adaptive=false", "output.samples=1"}));
         const Image uniform = render(adaptiveGrid({"output.adaptive=false", spp}));
-        int refined = 0;
+        const Image third = render(adaptiveGrid({"output.adaptive=false", "output.samples=1",
+                                                 "output.width=600", "output.height=360"}));
+        int refined = 0, five = 0, fiveOff = 0;
         for (int y = 0; y < 120; ++y) {
             for (int x = 0; x < 200; ++x) {
                 const float count = adaptive.samples.at(x, y)[0];
-                ASSERT_TRUE(count == 1.0f || count == static_cast<float>(samples));
-                const Image& expected = count == 1.0f ? first : uniform;
+                ASSERT_TRUE(count == 1.0f || count == static_cast<float>(samples) ||
+                            (samples == 9 && count == 5.0f))
+                    << count;
                 refined += count > 1.0f;
+                if (count == 5.0f) {
+                    // The same rays as the large image's up to the rounding of their
+                    // directions, which can move a sample across a silhouette.
+                    ++five;
+                    bool off = false;
+                    for (int c = 0; c < 3; ++c)
+                        off = off || std::fabs(adaptive.image.at(x, y)[c] -
+                                               firstStageMean(third, x, y, c)) > 1e-5f;
+                    fiveOff += off;
+                    continue;
+                }
+                const Image& expected = count == 1.0f ? first : uniform;
                 for (int c = 0; c < 3; ++c)
                     ASSERT_NEAR(adaptive.image.at(x, y)[c], expected.at(x, y)[c], 1e-6)
                         << x << "," << y << " at " << count << " samples";
@@ -90,6 +117,10 @@ TEST(AdaptiveSampling, PixelsAreTheFirstSampleOrTheUniformAverage) {
         // and, this small, much of the shading's gradients: neither none nor all.
         EXPECT_GT(refined, 15 * 2 * 90) << samples;
         EXPECT_LT(refined, 200 * 120 / 2) << samples;
+        if (samples == 9) {
+            EXPECT_GT(five, refined / 10);  // the pixels beside an edge, not on it
+            EXPECT_LE(fiveOff, five / 100) << five;
+        }
     }
 }
 
@@ -169,6 +200,25 @@ TEST(AdaptiveSampling, ADifferentHitRefinesWhereTheColourIsTheSame) {
     EXPECT_EQ(b.samples.at(22, 32)[0], 1.0f);
 }
 
+TEST(AdaptiveSampling, AnotherHitAmongTheFiveSamplesTakesTheOtherFour) {
+    // Two overlapping spheres of one colour, shifted so that the seam between them (where
+    // their surfaces meet, at about 0.04·9.19 pixels right of the image centre on the middle
+    // rows) crosses pixel 32 of row 32 between its left corner strata (32 + 1/6) and its centre
+    // (32.5): its colour agrees everywhere, what it hits does not, so it takes all nine samples;
+    // pixel 31, refined beside it, sees the left sphere with all five and keeps them.
+    std::string text = kFlatSphere;
+    text.replace(text.find("  - {type: sphere"), std::string::npos,
+                 "  - {type: sphere, center: [-0.86, 0, 0], radius: 1, material: a}\n"
+                 "  - {type: sphere, center: [0.94, 0, 0], radius: 1, material: a}\n"
+                 "output: {width: 64, height: 64, samples: 1, adaptive: true}\n");
+    const AdaptiveRender r = renderWithSamples(Scene(loadSceneString(text, "seam.yaml")), {});
+    EXPECT_EQ(r.samples.at(31, 32)[0], 5.0f);
+    EXPECT_EQ(r.samples.at(32, 32)[0], 9.0f);
+    EXPECT_EQ(r.samples.at(22, 32)[0], 1.0f);
+    for (const int x : {31, 32})
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(r.image.at(x, 32)[c], r.image.at(22, 32)[c], 1e-6);
+}
+
 TEST(AdaptiveSampling, ThresholdDecidesColourEdges) {
     // The shaded grid: with the largest threshold only what the pixels hit refines (the
     // silhouettes); with 0 every change of code does (the shading gradients too).
@@ -206,11 +256,14 @@ output: {width: 203, height: 117, samples: 1, adaptive: true}
 }
 
 TEST(AdaptiveSampling, RefinedPixelsAreThoseADifferentNeighbourMakesChange) {
-    // Worked out from the 1-spp and uniform 9-spp images alone: a refined pixel has a
-    // neighbour (8 around, beyond the image none) of another colour, and is the 9-spp
-    // image's pixel; every pixel with such a neighbour whose 9 samples differ from its first
-    // is refined. Perspective and orthographic (their rays are computed for refined pixels
-    // one by one).
+    // Worked out from the 1-spp and uniform 9-spp images and a 1-spp image three times as
+    // large (whose pixels' centres are the 3×3 strata's) alone: a refined pixel has a
+    // neighbour (8 around, beyond the image none) of another colour; every pixel with such a
+    // neighbour whose 9 samples differ from its first is refined. A refined pixel whose five
+    // first samples (the centre and the corner strata) are of one colour keeps those five
+    // (their colour: 5 samples), and one whose five differ takes all nine (the 9-spp image's
+    // pixel). Perspective and orthographic (their rays are computed for refined pixels one by
+    // one).
     for (const char* camera : {"{eye: [0, 0, 10], look_at: [0, 0, 0], up: [0, 1, 0], fov_y: 40}",
                                "{type: orthographic, eye: [0, 0, 10], look_at: [0, 0, 0], up: [0, "
                                "1, 0], height: 7.3}"}) {
@@ -221,13 +274,16 @@ TEST(AdaptiveSampling, RefinedPixelsAreThoseADifferentNeighbourMakesChange) {
             render(Scene(loadSceneString(text, "flat.yaml", {"output.adaptive=false"})));
         const Image nine = render(Scene(
             loadSceneString(text, "flat.yaml", {"output.adaptive=false", "output.samples=9"})));
+        const Image third = render(Scene(
+            loadSceneString(text, "flat.yaml",
+                            {"output.adaptive=false", "output.width=609", "output.height=351"})));
         const int w = 203, h = 117;
         const auto same = [](const Image& a, int x0, int y0, const Image& b, int x1, int y1) {
             for (int c = 0; c < 3; ++c)
                 if (a.at(x0, y0)[c] != b.at(x1, y1)[c]) return false;
             return true;
         };
-        int refined = 0, cut = 0;
+        int refined = 0, cut = 0, five = 0, flipped = 0;
         for (int y = 0; y < h; ++y) {
             for (int x = 0; x < w; ++x) {
                 bool differs = false;
@@ -237,14 +293,27 @@ TEST(AdaptiveSampling, RefinedPixelsAreThoseADifferentNeighbourMakesChange) {
                         if (nx >= 0 && ny >= 0 && nx < w && ny < h)
                             differs = differs || !same(first, x, y, first, nx, ny);
                     }
+                // Whether the five first samples agree, as the large image has them.
+                bool agree = true;
+                for (const auto& [i, j] : {std::pair{0, 0}, {2, 0}, {0, 2}, {2, 2}})
+                    agree = agree && same(third, 3 * x + i, 3 * y + j, first, x, y);
                 const float count = adaptive.samples.at(x, y)[0];
-                ASSERT_TRUE(count == 1.0f || count == 9.0f) << x << "," << y;
-                if (count == 9.0f) {
+                ASSERT_TRUE(count == 1.0f || count == 5.0f || count == 9.0f) << x << "," << y;
+                if (count > 1.0f) {
                     ++refined;
                     cut += x >= 192 || y >= 112;
                     EXPECT_TRUE(differs) << x << "," << y << " " << camera;
+                }
+                if (count == 9.0f) {
+                    flipped += agree;
                     for (int c = 0; c < 3; ++c)
                         ASSERT_NEAR(adaptive.image.at(x, y)[c], nine.at(x, y)[c], 1e-6)
+                            << x << "," << y << " " << camera;
+                } else if (count == 5.0f) {
+                    ++five;
+                    flipped += !agree;
+                    for (int c = 0; c < 3; ++c)
+                        ASSERT_NEAR(adaptive.image.at(x, y)[c], first.at(x, y)[c], 1e-6)
                             << x << "," << y << " " << camera;
                 } else {
                     EXPECT_FALSE(differs && !same(nine, x, y, first, x, y))
@@ -253,8 +322,12 @@ TEST(AdaptiveSampling, RefinedPixelsAreThoseADifferentNeighbourMakesChange) {
                 }
             }
         }
-        EXPECT_GT(refined, 200) << camera;  // three silhouettes and an overlap
-        EXPECT_GT(cut, 5) << camera;        // in the tiles the image's edges cut
+        EXPECT_GT(refined, 200) << camera;       // three silhouettes and an overlap
+        EXPECT_GT(cut, 5) << camera;             // in the tiles the image's edges cut
+        EXPECT_GT(five, refined / 4) << camera;  // beside the silhouettes, not on them
+        // The large image's rays are the strata's up to rounding, which may move a sample
+        // lying on a silhouette across it: a few at most.
+        EXPECT_LE(flipped, 3) << camera;
     }
 }
 

@@ -249,6 +249,16 @@ class FirstPassMemory {
     Buffer buffer_;
 };
 
+// Two-stage refinement: a thread's buffer for the strata's values of a tile's refined pixels,
+// `channels` × kStrataStride floats, grown once per thread to the largest asked for.
+constexpr std::size_t kStrataStride = std::size_t{8} * kTile * kTile;  // 8 strata × pixels
+float* stagedValues(int channels) {
+    thread_local std::vector<float> values;
+    const std::size_t size = static_cast<std::size_t>(channels) * kStrataStride;
+    if (values.size() < size) values.resize(size);
+    return values.data();
+}
+
 }  // namespace
 
 int renderTileCount(int width, int height) {
@@ -311,6 +321,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     alignas(64) std::atomic<bool> cancelled{false};
     alignas(64) std::atomic<std::uint64_t> shadowRaysTraced{0};
     alignas(64) std::atomic<std::uint64_t> refinedPixels{0};
+    alignas(64) std::atomic<std::uint64_t> refinedRays{0};
     std::mutex progressMutex;
     // Refined pixels take the k×k strata of uniform sampling (samples: 1 takes 3×3); with an
     // odd k the centre stratum's sample is the first pass's, which is kept.
@@ -318,6 +329,19 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     const int refineSide = static_cast<int>(std::lround(std::sqrt(refineCount)));
     const bool keepCentre = refineSide % 2 == 1;
     const int centre = refineCount / 2;
+    // Refined pixels of 3×3 strata (samples: 1) take them in two stages: the four corner
+    // strata first (five samples with the centre), the other four only where those five
+    // differ (docs/cli.md, "Adaptive anti-aliasing").
+    const bool staged = adaptive && adaptiveStaged(samples);
+    static constexpr int kCorners[4] = {0, 2, 6, 8};
+    static constexpr int kEdges[4] = {1, 3, 5, 7};
+    const auto isCorner = [](int sample) { return sample % 2 == 0; };  // of 3×3, not the centre
+    // Where a staged pixel's channel c of stratum `sample` is in TileWork::strataValue.
+    const auto valueAt = [](int c, int sample, int i) {
+        const int slot = sample < 4 ? sample : sample - 1;  // the centre (4) is not kept
+        return static_cast<std::size_t>(c) * kStrataStride +
+               static_cast<std::size_t>(slot * kTile * kTile + i);
+    };
     // The centre of stratum i of a refined pixel's side, from its corner.
     std::vector<double> strata(static_cast<std::size_t>(refineSide));
     for (int i = 0; i < refineSide; ++i)
@@ -331,6 +355,9 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     };
     static const SrgbCodes codes;
     const int planeCount = planesFor(data);
+    // The bytes of hitIdentity the first pass keeps: all that the scene's identities need.
+    const std::uint32_t identityMask =
+        planeCount - kColorPlanes >= 4 ? ~0u : (1u << (8 * (planeCount - kColorPlanes))) - 1u;
     // The first pass's planes of a block that sees only the background: its codes, no hit.
     std::uint8_t missPlanes[kPlanes][kLanes] = {};
     for (int lane = 0; lane < kLanes; ++lane) {
@@ -372,8 +399,17 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         // it (clamped to the image), and which pixels differ from a neighbour.
         std::uint8_t pad[kPlanes][kTile + 2][kTile + 2];
         TileRow differs[kTile];
+        // Two stages: each traced stratum's values, `channels` × 8 strata (the centre's left
+        // out) × the tile's pixels, in the thread's own buffer (stagedValues); and each
+        // pixel's range of codes, centre identity and whether it takes every stratum.
+        float* strataValue = nullptr;
+        std::uint8_t lo[kColorPlanes][kTile * kTile];
+        std::uint8_t hi[kColorPlanes][kTile * kTile];
+        std::uint32_t identity[kTile * kTile];
+        bool split[kTile * kTile];
     };
     const auto initWork = [&](TileWork& w) {
+        if (staged) w.strataValue = stagedValues(channels);
         rtcInitIntersectContext(&w.ictx);
         w.ictx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
         initPacket(w.packet);
@@ -688,8 +724,11 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
             y = r.y0 + w.refined[i] / kTile;
         };
         int lanes = 0;
-        // Traces the lanes set so far and adds them to their pixels' sums, in sample order
-        // (a pixel's samples are summed in the order uniform sampling sums them).
+        // Traces the lanes set so far. In one stage, adds them to their pixels' sums in sample
+        // order (a pixel's samples are summed in the order uniform sampling sums them). In two,
+        // keeps each stratum's values, to be summed in that order at the end, and in the first
+        // stage widens each pixel's range of codes and marks a pixel whose sample hit another
+        // object or material than its centre's.
         const auto flush = [&] {
             for (int lane = 0; lane < kLanes; ++lane) w.valid[lane] = lane < lanes ? -1 : 0;
             // The rays as rawRays4 computes a block's (the same floats).
@@ -699,7 +738,23 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
             tracePacket(w);
             for (int lane = 0; lane < lanes; ++lane) {
                 const int i = w.lanePixel[lane];
-                if (keepCentre && w.laneSample[lane] == centre + 1) {
+                const int sample = w.laneSample[lane];
+                if (staged) {
+                    float* values = w.strataValue + valueAt(0, sample, i);
+                    for (int c = 0; c < channels; ++c)
+                        values[c * kStrataStride] = w.out.value[c][lane];
+                    if (!isCorner(sample)) continue;
+                    for (int c = 0; c < kColorPlanes; ++c) {
+                        const std::uint8_t code =
+                            codes.of(w.out.value[PacketOutput::kColor + c][lane]);
+                        w.lo[c][i] = std::min(w.lo[c][i], code);
+                        w.hi[c][i] = std::max(w.hi[c][i], code);
+                    }
+                    if ((hitIdentity(data, w.packet, lane) & identityMask) != w.identity[i])
+                        w.split[i] = true;
+                    continue;
+                }
+                if (keepCentre && sample == centre + 1) {
                     int x = 0, y = 0;
                     pixelOf(i, x, y);
                     addCentre(i, x, y);
@@ -708,29 +763,85 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
             }
             lanes = 0;
         };
+        // Sample `sample` (stratum (sample % k, sample / k), at its centre) of refined pixel i.
+        const auto addSample = [&](int i, int sample) {
+            int x = 0, y = 0;
+            pixelOf(i, x, y);
+            w.laneX[lanes] =
+                static_cast<float>(x + strata[static_cast<std::size_t>(sample % refineSide)]);
+            w.laneY[lanes] = y + strata[static_cast<std::size_t>(sample / refineSide)];
+            w.lanePixel[lanes] = i;
+            w.laneSample[lanes] = sample;
+            if (++lanes == kLanes) flush();
+        };
+        if (!staged) {
+            for (int i = 0; i < count; ++i) {
+                if (stopped()) return;
+                for (int sample = 0; sample < refineCount; ++sample)
+                    if (!keepCentre || sample != centre) addSample(i, sample);
+            }
+            if (lanes > 0) flush();
+            refinedRays += static_cast<std::uint64_t>(count) *
+                           static_cast<std::uint64_t>(refineCount - (keepCentre ? 1 : 0));
+            const float invSamples = 1.0f / static_cast<float>(refineCount);
+            for (int i = 0; i < count; ++i) {
+                int x = 0, y = 0;
+                pixelOf(i, x, y);
+                writePixel(x, y, &w.refinedSum[0][0], kRefined, i, invSamples, refineCount);
+            }
+            return;
+        }
+        // Two stages: the four corner strata, then the four others where the five samples
+        // (the centre's included) differ as neighbours do for the first pass.
+        for (int i = 0; i < count; ++i) {
+            int x = 0, y = 0;
+            pixelOf(i, x, y);
+            const std::size_t at = view.at(x, y);
+            for (int c = 0; c < kColorPlanes; ++c) w.lo[c][i] = w.hi[c][i] = view.plane[c][at];
+            std::uint32_t identity = 0;
+            for (int b = 0; b < planeCount - kColorPlanes; ++b)
+                identity |= std::uint32_t{view.plane[kColorPlanes + b][at]} << (8 * b);
+            w.identity[i] = identity;
+            w.split[i] = false;
+        }
         for (int i = 0; i < count; ++i) {
             if (stopped()) return;
-            int x = 0, y = 0;
-            pixelOf(i, x, y);
-            // Stratum (sx, sy) is sample sy·k + sx, at its centre.
-            for (int sy = 0, s = 0; sy < refineSide; ++sy) {
-                const double py = y + strata[static_cast<std::size_t>(sy)];
-                for (int sx = 0; sx < refineSide; ++sx, ++s) {
-                    if (keepCentre && s == centre) continue;
-                    w.laneX[lanes] = static_cast<float>(x + strata[static_cast<std::size_t>(sx)]);
-                    w.laneY[lanes] = py;
-                    w.lanePixel[lanes] = i;
-                    w.laneSample[lanes] = s;
-                    if (++lanes == kLanes) flush();
-                }
-            }
+            for (const int sample : kCorners) addSample(i, sample);
         }
         if (lanes > 0) flush();
-        const float invSamples = 1.0f / static_cast<float>(refineCount);
+        int splitCount = 0;
+        for (int i = 0; i < count; ++i) {
+            for (int c = 0; c < kColorPlanes && !w.split[i]; ++c)
+                w.split[i] = w.hi[c][i] - w.lo[c][i] > threshold;
+            if (!w.split[i]) continue;
+            if (stopped()) return;
+            ++splitCount;
+            for (const int sample : kEdges) addSample(i, sample);
+        }
+        if (lanes > 0) flush();
+        refinedRays += 4u * static_cast<std::uint64_t>(count + splitCount);
+        // The sums in stratum order, the centre's sample from the first pass.
+        for (int sample = 0; sample < refineCount; ++sample) {
+            if (sample == centre) {
+                for (int i = 0; i < count; ++i) {
+                    int x = 0, y = 0;
+                    pixelOf(i, x, y);
+                    addCentre(i, x, y);
+                }
+                continue;
+            }
+            const bool corner = isCorner(sample);
+            for (int c = 0; c < channels; ++c) {
+                const float* values = w.strataValue + valueAt(c, sample, 0);
+                for (int i = 0; i < count; ++i)
+                    if (corner || w.split[i]) w.refinedSum[c][i] += values[i];
+            }
+        }
         for (int i = 0; i < count; ++i) {
             int x = 0, y = 0;
             pixelOf(i, x, y);
-            writePixel(x, y, &w.refinedSum[0][0], kRefined, i, invSamples, refineCount);
+            const int n = w.split[i] ? refineCount : kAdaptiveFirstStage;
+            writePixel(x, y, &w.refinedSum[0][0], kRefined, i, 1.0f / static_cast<float>(n), n);
         }
     };
 
@@ -812,9 +923,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         const auto pixels = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height);
         stats->refinedPixels = refinedPixels;
         stats->primaryRays =
-            adaptive ? pixels + refinedPixels *
-                                    static_cast<std::uint64_t>(refineCount - (keepCentre ? 1 : 0))
-                     : pixels * static_cast<std::uint64_t>(k * k);
+            adaptive ? pixels + refinedRays : pixels * static_cast<std::uint64_t>(k * k);
         stats->shadowRays = shadowRaysTraced;
     }
 }

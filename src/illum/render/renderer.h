@@ -44,6 +44,11 @@ struct RenderOptions {
 /// The samples adaptive sampling takes at a refined pixel for the `samples` setting: samples
 /// itself (k×k), or 9 (3×3) where it is 1.
 constexpr int adaptiveRefinedSamples(int samples) { return samples > 1 ? samples : 9; }
+/// Whether refined pixels take their samples in two stages (samples: 1, 3×3 strata): the four
+/// corner strata, kAdaptiveFirstStage samples with the centre, then the other four where those
+/// differ.
+constexpr bool adaptiveStaged(int samples) { return adaptiveRefinedSamples(samples) == 9; }
+constexpr int kAdaptiveFirstStage = 5;
 
 /// The tiles renderInto cuts a width × height image into, in row-major order.
 struct RenderTile {

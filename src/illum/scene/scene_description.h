@@ -92,11 +92,13 @@ struct OutputSettings {
     int height = 1080;
     int samples = 1;  ///< per pixel, a square k×k (adaptive: at the pixels refined)
     Encoding encoding = Encoding::srgb;
-    /// Adaptive anti-aliasing: one sample per pixel, then samples (k×k; 9 where samples is 1)
-    /// at the pixels whose 8 neighbours differ from them in colour or in what they hit.
+    /// Adaptive anti-aliasing: one sample per pixel, then samples (k×k; 3×3 where samples is 1,
+    /// in two stages: the corner strata, the others where those differ) at the pixels whose 8
+    /// neighbours differ from them in colour or in what they hit.
     bool adaptive = false;
-    /// The colour difference that refines, in 8-bit sRGB codes (any channel, greater than).
-    int adaptiveThreshold = 4;
+    /// The colour difference that refines, in 8-bit sRGB codes (any channel, greater than):
+    /// chosen by measurement (bench/README.md, "Adaptive anti-aliasing").
+    int adaptiveThreshold = 16;
 };
 
 struct SceneDescription {
