@@ -4,7 +4,6 @@
 // for (and Embree's build differs: MEDIUM's BVH is the smaller); documents, which are rendered
 // again at each edit, build for many frames.
 
-#include <cstring>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -30,18 +29,15 @@ objects:
 output: {width: 96, height: 64, encoding: linear}
 )";
 
-bool sameBits(const Image& a, const Image& b) {
-    return a.width == b.width && a.height == b.height &&
-           std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float)) == 0;
-}
-
 TEST(SceneUse, ABigMeshBuiltForManyFramesRendersWhatOneFrameRenders) {
     const SceneDescription d = loadSceneString(kBigMesh, "big.yaml");
     const Scene one(d);
     const Scene many(d, SceneUse::manyFrames);
     EXPECT_EQ(one.builtFor(), SceneUse::oneFrame);
     EXPECT_EQ(many.builtFor(), SceneUse::manyFrames);
-    EXPECT_TRUE(sameBits(render(one), render(many)));
+    const Image a = render(one);
+    const Image b = render(many);
+    EXPECT_TRUE(a.pixels == b.pixels);  // the same floats (no NaN here)
     // Embree's MEDIUM build (binned SAH) gives a smaller BVH than its Morton builder (LOW).
     EXPECT_GT(many.acceleratorBytes(), 0);
     EXPECT_LT(many.acceleratorBytes(), one.acceleratorBytes());
