@@ -337,8 +337,8 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     static constexpr int kEdges[4] = {1, 3, 5, 7};
     const auto isCorner = [](int sample) { return sample % 2 == 0; };  // of 3×3, not the centre
     // Where a staged pixel's channel c of stratum `sample` is in TileWork::strataValue.
-    const auto valueAt = [](int c, int sample, int i) {
-        const int slot = sample < 4 ? sample : sample - 1;  // the centre (4) is not kept
+    const auto valueAt = [centre](int c, int sample, int i) {
+        const int slot = sample < centre ? sample : sample - 1;  // the centre is not kept
         return static_cast<std::size_t>(c) * kStrataStride +
                static_cast<std::size_t>(slot * kTile * kTile + i);
     };
