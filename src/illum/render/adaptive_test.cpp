@@ -140,6 +140,15 @@ objects:
 output: {width: 64, height: 64, samples: 16, adaptive: true}
 )";
 
+// kFlatSphere with `objects` (YAML list items) for its sphere, adaptive at `samples`.
+std::string flatSphereReplaced(const std::string& objects, int samples) {
+    std::string text = kFlatSphere;
+    text.replace(text.find("  - {type: sphere"), std::string::npos,
+                 objects + "output: {width: 64, height: 64, samples: " + std::to_string(samples) +
+                     ", adaptive: true}\n");
+    return text;
+}
+
 TEST(AdaptiveSampling, EdgePixelsGetMoreSamplesThanFlatOnes) {
     RenderStats stats;
     const AdaptiveRender r =
@@ -176,11 +185,10 @@ TEST(AdaptiveSampling, EdgePixelsGetMoreSamplesThanFlatOnes) {
 TEST(AdaptiveSampling, ADifferentHitRefinesWhereTheColourIsTheSame) {
     // Two spheres side by side of one colour, of one material or of two: colour alone would
     // refine only the outer silhouette; the objects differ, so where they meet is refined.
-    std::string one = kFlatSphere;
-    one.replace(one.find("  - {type: sphere"), std::string::npos,
-                "  - {type: sphere, center: [-1, 0, 0], radius: 1, material: a}\n"
-                "  - {type: sphere, center: [1, 0, 0], radius: 1, material: MAT}\n"
-                "output: {width: 64, height: 64, samples: 4, adaptive: true}\n");
+    const std::string one = flatSphereReplaced(
+        "  - {type: sphere, center: [-1, 0, 0], radius: 1, material: a}\n"
+        "  - {type: sphere, center: [1, 0, 0], radius: 1, material: MAT}\n",
+        4);
     std::string same = one;
     same.replace(same.find("MAT"), 3, "a");
     std::string other = one;
@@ -206,11 +214,10 @@ TEST(AdaptiveSampling, AnotherHitAmongTheFiveSamplesTakesTheOtherFour) {
     // rows) crosses pixel 32 of row 32 between its left corner strata (32 + 1/6) and its centre
     // (32.5): its colour agrees everywhere, what it hits does not, so it takes all nine samples;
     // pixel 31, refined beside it, sees the left sphere with all five and keeps them.
-    std::string text = kFlatSphere;
-    text.replace(text.find("  - {type: sphere"), std::string::npos,
-                 "  - {type: sphere, center: [-0.86, 0, 0], radius: 1, material: a}\n"
-                 "  - {type: sphere, center: [0.94, 0, 0], radius: 1, material: a}\n"
-                 "output: {width: 64, height: 64, samples: 1, adaptive: true}\n");
+    const std::string text = flatSphereReplaced(
+        "  - {type: sphere, center: [-0.86, 0, 0], radius: 1, material: a}\n"
+        "  - {type: sphere, center: [0.94, 0, 0], radius: 1, material: a}\n",
+        1);
     const AdaptiveRender r = renderWithSamples(Scene(loadSceneString(text, "seam.yaml")), {});
     EXPECT_EQ(r.samples.at(31, 32)[0], 5.0f);
     EXPECT_EQ(r.samples.at(32, 32)[0], 9.0f);
