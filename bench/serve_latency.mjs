@@ -90,7 +90,8 @@ const size = `${frames[0].width}x${frames[0].height}`;
 console.log(`slider round trip at 960x540 (previews ${size}), 1 spp, ${trips.length} moves${fill ? ' (fill)' : ''}: median ${median.toFixed(1)} ms, ` +
             `p90 ${quantile(trips, 0.9).toFixed(1)} ms (${(1000 / median).toFixed(0)} updates/s); ` +
             `server (scene + render + pixels) median ${serverMedian.toFixed(1)} ms: the round trip is ` +
-            `${(median / serverMedian).toFixed(2)}x the server's time; the response's headers ` +
+            `${(median / serverMedian).toFixed(2)}x the server's time (p90 ` +
+            `${quantile(serverMs, 0.9).toFixed(1)} ms); the response's headers ` +
             `arrive after ${quantile(headersMs, 0.5).toFixed(1)} ms (median)`);
 console.log(`let go -> full image 960x540, ${full.length} moves: median ${quantile(full, 0.5).toFixed(1)} ms, ` +
             `p90 ${quantile(full, 0.9).toFixed(1)} ms`);
