@@ -124,6 +124,52 @@ TEST(AdaptiveSampling, PixelsAreTheFirstSampleOrTheUniformAverage) {
     }
 }
 
+TEST(AdaptiveSampling, AovsAverageTheSamplesTheColourAverages) {
+    // The diffuse term and the depth of each pixel average the same samples as its colour:
+    // the 1-spp image's, the uniform 9-spp image's, or the five first samples' (from the 1-spp
+    // image three times as large, as above).
+    const auto withAovs = [](const Scene& scene) {
+        RenderOptions options;
+        options.aovs = {Aov::diffuse, Aov::depth, Aov::samples};
+        std::vector<Image> aovs;
+        Image image;
+        renderInto(scene, image, options, nullptr, &aovs);
+        return aovs;
+    };
+    const std::vector<Image> adaptive = withAovs(adaptiveGrid({}));
+    const std::vector<Image> first = withAovs(adaptiveGrid({"output.adaptive=false"}));
+    const std::vector<Image> nine =
+        withAovs(adaptiveGrid({"output.adaptive=false", "output.samples=9"}));
+    const std::vector<Image> third =
+        withAovs(adaptiveGrid({"output.adaptive=false", "output.width=600", "output.height=360"}));
+    int counted[10] = {}, fiveOff = 0;
+    for (int y = 0; y < 120; ++y) {
+        for (int x = 0; x < 200; ++x) {
+            const float count = adaptive[2].at(x, y)[0];
+            ASSERT_TRUE(count == 1.0f || count == 5.0f || count == 9.0f) << count;
+            ++counted[static_cast<int>(count)];
+            for (int a = 0; a < 2; ++a) {
+                for (int c = 0; c < 3; ++c) {
+                    const float got = adaptive[static_cast<std::size_t>(a)].at(x, y)[c];
+                    if (count == 5.0f) {
+                        fiveOff +=
+                            std::fabs(got - firstStageMean(third[static_cast<std::size_t>(a)], x, y,
+                                                           c)) > 1e-4f;
+                        continue;
+                    }
+                    const std::vector<Image>& expected = count == 1.0f ? first : nine;
+                    ASSERT_NEAR(got, expected[static_cast<std::size_t>(a)].at(x, y)[c], 1e-5)
+                        << x << "," << y << " AOV " << a << " at " << count << " samples";
+                }
+            }
+        }
+    }
+    EXPECT_GT(counted[5], 100);
+    EXPECT_GT(counted[9], 100);
+    // (Values, 6 a pixel: a few, where a sample lies on a silhouette.)
+    EXPECT_LE(fiveOff, counted[5] / 100) << counted[5];
+}
+
 // A flat-coloured sphere (ambient only: ka·Ia·Od everywhere on it, SPEC §3.1) on a black
 // background, radius 1 at distance 10 under a 40° field of view, 64×64 pixels: its silhouette
 // is a circle of radius tan(asin(1/10))/tan(20°)·32 = 0.10050/0.36397·32 ≈ 8.836 pixels about
