@@ -61,8 +61,9 @@ class Scene {
     /// True when object `object` (an index into the objects) is a dynamic mesh in both and
     /// both instance one object-space BVH of it (for tests and benchmarks).
     bool sharesMeshBvhWith(const Scene& other, int object) const;
-    /// What the world-space geometry of the one-level build (no dynamic object) was built for:
-    /// `use`, or the use of the scene it shares it with (for tests and benchmarks).
+    /// What the geometry was built for: `use`, or the use of the scene it shares it with; many
+    /// frames for a two-level build (some object dynamic), whose shared children are built
+    /// for them (for tests and benchmarks).
     SceneUse builtFor() const;
     /// The bytes Embree holds for the one-level build's geometry (BVH and buffers), shared
     /// with the scenes that share it; 0 for two levels (for tests and benchmarks).
