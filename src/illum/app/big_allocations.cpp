@@ -41,7 +41,7 @@ constexpr std::size_t kHugePage = illum::kHugePageBytes;
 // would be faulted with it anyway), advised as huge pages; null when there is no memory.
 void* bigBlock(std::size_t size) {
     if (size > std::numeric_limits<std::size_t>::max() - kHugePage) return nullptr;
-    const std::size_t length = (size + kHugePage - 1) / kHugePage * kHugePage;
+    const std::size_t length = illum::wholeHugePages(size);
     void* p = ::memalign(kHugePage, length);
     if (p != nullptr) illum::adviseHugePages(p, length);
     return p;

@@ -743,7 +743,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                     float* values = w.strataValue + valueAt(0, sample, i);
                     for (int c = 0; c < channels; ++c)
                         values[c * kStrataStride] = w.out.value[c][lane];
-                    if (!isCorner(sample)) continue;
+                    if (!isCorner(sample) || w.split[i]) continue;  // decided already
                     for (int c = 0; c < kColorPlanes; ++c) {
                         const std::uint8_t code =
                             codes.of(w.out.value[PacketOutput::kColor + c][lane]);

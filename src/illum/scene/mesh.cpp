@@ -36,10 +36,6 @@ void pushVec(std::vector<float>& out, const glm::dvec3& v) {
     out.push_back(static_cast<float>(v.z));
 }
 
-}  // namespace
-
-namespace {
-
 bool isDegenerate(const TriangleMesh& mesh, std::size_t triangle) {
     const double area = glm::length(areaNormal(mesh, triangle));
     return !(area > 0.0) || !std::isfinite(area);

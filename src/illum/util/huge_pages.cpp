@@ -94,10 +94,9 @@ std::pair<void*, std::size_t> growHeapOnHugePages(std::size_t bytes) {
     std::free(block);                           // back to the top of the heap, which stays
     char* const after = static_cast<char*>(::sbrk(0));
     if (after <= before) return {nullptr, 0};  // not grown in place (glibc mapped the block)
-    const auto [first, length] =
-        wholeUnitsInside(before, static_cast<std::size_t>(after - before), kHugePage);
-    if (length > 0) (void)::madvise(first, length, MADV_HUGEPAGE);
-    return {first, length};
+    const auto grown = static_cast<std::size_t>(after - before);
+    adviseHugePages(before, grown);
+    return wholeUnitsInside(before, grown, kHugePage);
 #else
     (void)bytes;
     return {nullptr, 0};
@@ -123,8 +122,7 @@ void* WriteOnceArena::allocate(std::size_t bytes) {
         // A new block of whole huge pages, aligned to one: mapped a huge page longer, the
         // start moved up (so that its last part, too, is advised: S2's text ended in 4 KiB
         // pages, 256 faults).
-        const std::size_t length =
-            (std::max(kBlock, bytes) + kHugePage - 1) / kHugePage * kHugePage + kHugePage;
+        const std::size_t length = wholeHugePages(std::max(kBlock, bytes)) + kHugePage;
 #if defined(__linux__)
         void* start =
             ::mmap(nullptr, length, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);

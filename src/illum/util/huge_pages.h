@@ -18,6 +18,11 @@ namespace illum {
 /// The size of a huge page where the system grants them (x86-64's 2 MiB).
 constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
 
+/// `bytes` rounded up to whole huge pages (not to overflow: bytes ≤ SIZE_MAX − kHugePageBytes).
+constexpr std::size_t wholeHugePages(std::size_t bytes) {
+    return (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
+}
+
 /// Asks for huge pages (transparent, where the system grants them on request: Linux's
 /// "madvise" mode, Debian's default) over the whole 2 MiB pages inside [p, p + bytes).
 void adviseHugePages(void* p, std::size_t bytes);
