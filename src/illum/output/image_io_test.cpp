@@ -14,6 +14,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include <algorithm>
 #include <bit>
@@ -87,6 +88,36 @@ TEST(ImageIo, SrgbCodesOfEveryFloatRangeMatchTheFunction) {
             ADD_FAILURE() << values[i] << " → " << int(rgb[3 * i]);
     }
     EXPECT_EQ(wrong, 0);
+}
+
+TEST(ImageIo, LinearCodesOfAWholeImageAreThoseOfOneValue) {
+    // toRgb8's loop over a row (vectorised) against toByte's one value, for every kind of
+    // float: NaN, the infinities, zero's two signs, subnormals, values either side of each
+    // code's half step, and past 1.
+    std::vector<float> values = {std::numeric_limits<float>::quiet_NaN(),
+                                 std::numeric_limits<float>::infinity(),
+                                 -std::numeric_limits<float>::infinity(),
+                                 0.0f,
+                                 -0.0f,
+                                 std::numeric_limits<float>::denorm_min(),
+                                 std::nextafter(1.0f, 0.0f),
+                                 1.0f,
+                                 2.5f,
+                                 -1e-30f};
+    for (int v = 0; v < 256; ++v) {
+        const float half = (static_cast<float>(v) + 0.5f) / 255.0f;
+        values.insert(values.end(), {std::nextafter(half, 0.0f), half, std::nextafter(half, 1.0f)});
+    }
+    Image image(static_cast<int>(values.size()), 1);
+    for (std::size_t i = 0; i < values.size(); ++i)
+        image.pixels[3 * i] = image.pixels[3 * i + 1] = image.pixels[3 * i + 2] = values[i];
+    const auto rgb = toRgb8(image, Encoding::linear);
+    for (std::size_t i = 0; i < values.size(); ++i)
+        EXPECT_EQ(int(rgb[3 * i]), int(toByte(values[i], Encoding::linear))) << values[i];
+    EXPECT_EQ(rgb[0], 0);        // NaN
+    EXPECT_EQ(rgb[3], 255);      // +inf
+    EXPECT_EQ(rgb[6], 0);        // −inf
+    EXPECT_EQ(rgb[3 * 6], 255);  // just below 1: 254.99997 + 0.5
 }
 
 TEST(ImageIo, LinearEncodingClampsAndScales) {
