@@ -13,6 +13,13 @@ import { markKeyed, relabelTimeline, timeline } from './timeline.js';
 import { checkbox, choice, coefficient, colour, maxOf, row, section, slider } from './widgets.js';
 
 export const $ = (id) => document.getElementById(id);
+// The status line has a fixed width (style.css): a longer text ends in an ellipsis, and the
+// whole of it is the line's tooltip.
+function setStatus(text) {
+  const status = $('status');
+  status.textContent = text;
+  status.title = text;
+}
 const PREVIEW_PIXELS = 960 * 540;
 
 export const state = {
@@ -137,15 +144,15 @@ async function start(kind) {
                     srgb: res.headers.get('X-Illum-Encoding') === 'srgb' };
     if (!live)
       state.lastFull = { blob, width: size.width, height: size.height, view: state.view };
-    $('status').textContent =
+    setStatus(
       t('{0}×{1}, {2} spp: render {3} ms, round trip {4} ms', size.width, size.height,
         size.samples, res.headers.get('X-Illum-Render-Ms'), ms.toFixed(1)) +
-      (live ? ` (${kind === 'preview' ? t('preview') : t('frame')})` : '');
+      (live ? ` (${kind === 'preview' ? t('preview') : t('frame')})` : ''));
     document.body.dataset.rendered = String(state.roundTrips.length);
     document.dispatchEvent(new CustomEvent('illum:frame', { detail: kind }));
     if (!live && state.pixel) explain(state.pixel.x, state.pixel.y, false);
   } catch (e) {
-    if (e.name !== 'AbortError') $('status').textContent = t('error: {0}', e.message);
+    if (e.name !== 'AbortError') setStatus(t('error: {0}', e.message));
   } finally {
     if (render.inflight === controller) {
       render.inflight = null;
@@ -158,7 +165,7 @@ async function start(kind) {
 // good value, so the other controls keep working and the last good image stays.
 function rejected(error, sent) {
   const path = error.path;
-  $('status').textContent = t('error: {0}', error.message);
+  setStatus(t('error: {0}', error.message));
   if (!path) return;
   if (state.edits.has(path) && new Map(sent).get(path) === state.edits.get(path)) {
     if (state.good.has(path)) state.edits.set(path, state.good.get(path));
@@ -447,7 +454,7 @@ async function downloadPng() {
                  ...timeField() };
   const res = await fetch('api/render', { method: 'POST', body: JSON.stringify(body),
                                           headers: { 'Content-Type': 'application/json' } });
-  if (!res.ok) { $('status').textContent = t('error: {0}', (await res.json()).message); return; }
+  if (!res.ok) { setStatus(t('error: {0}', (await res.json()).message)); return; }
   save(await res.blob(), `${state.scene.name || 'scene'}${state.view === 'image' ? '' : '.' + state.view}.png`);
 }
 
@@ -455,7 +462,7 @@ async function downloadYaml() {
   const res = await fetch('api/export', { method: 'POST',
     headers: { 'Content-Type': 'application/json' },
     body: JSON.stringify({ overrides: [...state.good.entries()] }) });
-  if (!res.ok) { $('status').textContent = t('error: {0}', (await res.json()).message); return; }
+  if (!res.ok) { setStatus(t('error: {0}', (await res.json()).message)); return; }
   save(await res.blob(), `${state.scene.name || 'scene'}-edited.yaml`);
 }
 
