@@ -171,6 +171,19 @@ class SrgbCodes {
         const int i = scaled > 0.0f ? static_cast<int>(std::min(scaled, float{kSteps})) : 0;
         return table_[static_cast<std::size_t>(i)];
     }
+    /// of() for 16 values, their table indices 4 at a time (maxps gives 0 for NaN, as of()).
+    void ofLanes(const float* linear, std::uint8_t* out) const {
+        const __m128 scale = _mm_set1_ps(static_cast<float>(kSteps));
+        const __m128 last = _mm_set1_ps(static_cast<float>(kSteps));
+        alignas(16) std::int32_t index[16];
+        for (int q = 0; q < 16; q += 4) {
+            const __m128 scaled = _mm_mul_ps(_mm_loadu_ps(linear + q), scale);
+            _mm_store_si128(
+                reinterpret_cast<__m128i*>(index + q),
+                _mm_cvttps_epi32(_mm_min_ps(_mm_max_ps(scaled, _mm_setzero_ps()), last)));
+        }
+        for (int i = 0; i < 16; ++i) out[i] = table_[static_cast<std::size_t>(index[i])];
+    }
 
   private:
     static constexpr int kSteps = 4096;
@@ -544,11 +557,14 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     const auto storeBlock = [&](const FirstPassView& view, int bx, int by, int xEnd, int yEnd,
                                 const std::uint8_t(*planes)[kLanes]) {
         const auto n = static_cast<std::size_t>(xEnd - bx);
-        for (int y = by; y < yEnd; ++y) {
-            const std::size_t i = view.at(bx, y);
-            for (int c = 0; c < planeCount; ++c) {
-                std::uint8_t* to = view.plane[c] + i;
-                const std::uint8_t* from = planes[c] + static_cast<std::ptrdiff_t>(y - by) * kBlock;
+        // A block's rows are a row apart in the view: kTile bytes within a tile (tiles are
+        // whole blocks), `stride` in a tile's own region.
+        const std::size_t first = view.at(bx, by);
+        const std::size_t step = view.tilesX > 0 ? kTile : static_cast<std::size_t>(view.stride);
+        for (int c = 0; c < planeCount; ++c) {
+            std::uint8_t* to = view.plane[c] + first;
+            const std::uint8_t* from = planes[c];
+            for (int y = by; y < yEnd; ++y, to += step, from += kBlock) {
                 if (n == kBlock)
                     std::memcpy(to, from, kBlock);  // inlined: one store
                 else
@@ -578,15 +594,23 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                 traceBlock(w, bx, by, width, height, 1);
                 // The block's planes, lane by lane, then copied a block row at a time.
                 std::uint8_t planes[kPlanes][kLanes];
+                static_assert(kLanes == 16);
                 for (int c = 0; c < kColorPlanes; ++c)
-                    for (int lane = 0; lane < kLanes; ++lane)
-                        planes[c][lane] = codes.of(w.sum[PacketOutput::kColor + c][lane]);
+                    codes.ofLanes(w.sum[PacketOutput::kColor + c], planes[c]);
                 // One primitive hit by every lane (inside an object) is one identity.
-                bool one = true;
-                for (int lane = 1; lane < kLanes && one; ++lane)
-                    one = w.packet.hit.geomID[lane] == w.packet.hit.geomID[0] &&
-                          w.packet.hit.primID[lane] == w.packet.hit.primID[0] &&
-                          w.packet.hit.instID[0][lane] == w.packet.hit.instID[0][0];
+                const auto sameAsFirst = [](const unsigned* ids) {
+                    const __m128i first = _mm_set1_epi32(static_cast<int>(ids[0]));
+                    __m128i same = _mm_set1_epi32(-1);
+                    for (int q = 0; q < kLanes; q += 4)
+                        same = _mm_and_si128(
+                            same,
+                            _mm_cmpeq_epi32(
+                                _mm_loadu_si128(reinterpret_cast<const __m128i*>(ids + q)), first));
+                    return _mm_movemask_epi8(same) == 0xffff;
+                };
+                const bool one = sameAsFirst(w.packet.hit.geomID) &&
+                                 sameAsFirst(w.packet.hit.primID) &&
+                                 sameAsFirst(w.packet.hit.instID[0]);
                 const std::uint32_t first = hitIdentity(data, w.packet, 0);
                 for (int lane = 0; lane < kLanes; ++lane) {
                     const std::uint32_t hit =
@@ -604,6 +628,20 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     // (in `view`, which holds the tile and the pixels around it) get refineSide² samples.
     const auto refineTile = [&](TileWork& w, const FirstPassView& view, int tile) {
         const RenderTile r = renderTileRect(width, height, tile);
+        if (view.tilesX > 0 && tile + 1 < tileCount) {
+            // The next tile's planes and the first row of the one below it, which the next
+            // call reads: on their way from memory while this tile is compared (the whole
+            // image's first pass is megabytes, written long before).
+            const std::uint8_t* next = view.plane[0] + view.tileBytes * (tile + 1);
+            for (std::size_t at = 0; at < view.tileBytes; at += 64)
+                _mm_prefetch(reinterpret_cast<const char*>(next + at), _MM_HINT_T0);
+            if (tile + 1 + view.tilesX < tileCount)
+                for (int c = 0; c < planeCount; ++c)
+                    _mm_prefetch(reinterpret_cast<const char*>(
+                                     view.plane[c] + view.tileBytes * static_cast<std::size_t>(
+                                                                          tile + 1 + view.tilesX)),
+                                 _MM_HINT_T0);
+        }
         bool any = false;
         for (int by = r.y0; by < r.y1 && !any; by += kBlock)
             for (int bx = r.x0; bx < r.x1 && !any; bx += kBlock) any = covered(bx, by);
@@ -639,40 +677,42 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         }
         // A pixel differs where one of its 8 neighbours hit another object or material, or
         // is more than `threshold` codes away in a channel. By rows of 16 pixels in SSE2
-        // registers, a plane at a time: each row and the row shifted a pixel either way (the
-        // pixel beside the tile shifted in), the largest difference in a colour channel
-        // (|a − b| as two saturated subtractions) and the bits in which an identity byte
-        // differs, each compared with the limit once at the end.
-        struct Shifted {
-            __m128i left, centre, right;  // lane x: the pixel at x − 1, x, x + 1
+        // registers, a plane at a time: the largest and smallest value of each pixel's 3×3
+        // neighbourhood, itself included (of three pixels across, each row shifted a pixel
+        // either way with the pixel beside the tile shifted in, then of three rows), so that
+        // max |a − b| over the neighbours b is max(largest − a, a − smallest), as saturated
+        // subtractions. A colour channel's is compared with the limit at the end; an identity
+        // byte differs where either is not 0.
+        struct Across {
+            __m128i centre, largest, smallest;  // lane x: the pixel at x, the extremes of x ± 1
         };
         const auto rowOf = [&](const std::uint8_t* plane, int py) {
             const __m128i c = loadRow(plane + middle[py]);
-            return Shifted{_mm_or_si128(_mm_slli_si128(c, 1), _mm_cvtsi32_si128(plane[left[py]])),
-                           c,
-                           _mm_or_si128(_mm_srli_si128(c, 1),
-                                        _mm_slli_si128(_mm_cvtsi32_si128(plane[right[py]]), 15))};
+            const __m128i west =
+                _mm_or_si128(_mm_slli_si128(c, 1), _mm_cvtsi32_si128(plane[left[py]]));
+            const __m128i east = _mm_or_si128(
+                _mm_srli_si128(c, 1), _mm_slli_si128(_mm_cvtsi32_si128(plane[right[py]]), 15));
+            return Across{c, _mm_max_epu8(_mm_max_epu8(west, c), east),
+                          _mm_min_epu8(_mm_min_epu8(west, c), east)};
         };
         __m128i largest[kTile], bits[kTile];
         for (int ty = 0; ty < kTile; ++ty) largest[ty] = bits[ty] = _mm_setzero_si128();
         for (int c = 0; c < planeCount; ++c) {
-            Shifted above = rowOf(source[c], 0);
-            Shifted here = rowOf(source[c], 1);
+            Across above = rowOf(source[c], 0);
+            Across here = rowOf(source[c], 1);
             for (int ty = 0; ty < kTile; ++ty) {
-                const Shifted below = rowOf(source[c], ty + 2);
+                const Across below = rowOf(source[c], ty + 2);
                 const __m128i a = here.centre;
-                const __m128i others[8] = {above.left, above.centre, above.right,  here.left,
-                                           here.right, below.left,   below.centre, below.right};
-                if (c < kColorPlanes) {
-                    __m128i m = largest[ty];
-                    for (const __m128i& b : others)
-                        m = _mm_max_epu8(m, _mm_or_si128(_mm_subs_epu8(a, b), _mm_subs_epu8(b, a)));
-                    largest[ty] = m;
-                } else {
-                    __m128i m = bits[ty];
-                    for (const __m128i& b : others) m = _mm_or_si128(m, _mm_xor_si128(a, b));
-                    bits[ty] = m;
-                }
+                const __m128i hi =
+                    _mm_max_epu8(_mm_max_epu8(above.largest, here.largest), below.largest);
+                const __m128i lo =
+                    _mm_min_epu8(_mm_min_epu8(above.smallest, here.smallest), below.smallest);
+                const __m128i up = _mm_subs_epu8(hi, a);
+                const __m128i down = _mm_subs_epu8(a, lo);
+                if (c < kColorPlanes)
+                    largest[ty] = _mm_max_epu8(largest[ty], _mm_max_epu8(up, down));
+                else
+                    bits[ty] = _mm_or_si128(bits[ty], _mm_or_si128(up, down));
                 above = here;
                 here = below;
             }
