@@ -462,7 +462,13 @@ ApiReply ViewerApi::renderRequest(const Request& request) {
         aov = parseAov(request.view);
         options.aovs = {*aov};
     }
-    Image image;
+    Image& image = scratch_;  // the slot's
+    struct Trim {
+        Image& image;
+        ~Trim() {
+            if (image.pixels.size() > 3 * kKeptPixels) image = Image();
+        }
+    } trim{image};
     std::vector<Image> aovImages;
     RenderStats stats;
     try {

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "illum/illum.h"
+#include "illum/image/image.h"
 #include "illum/io/load_limits.h"
 
 namespace illum {
@@ -103,6 +104,10 @@ class ViewerApi {
     std::condition_variable slotFree_;
     bool rendering_ = false;
     int waiting_ = 0;
+    /// The image the render holding the slot renders into, kept for the next one up to
+    /// kKeptPixels: frame after frame of one size, no fresh pages to fault in and clear.
+    Image scratch_;
+    static constexpr std::size_t kKeptPixels = std::size_t{1920} * 1080;
 
     std::atomic<std::uint64_t> rendersCancelled_{0};
 };

@@ -135,6 +135,24 @@ TEST(ViewerApi, RenderIsTheCommandLinesPngAndMaterialEditsKeepTheBvh) {
     EXPECT_NE(spec.body, api.render(request(json::array(), 32, 18)).body);
 }
 
+TEST(ViewerApi, FramesRenderedIntoTheKeptImageAreThoseOfAFreshOne) {
+    // The server renders into one image, kept from frame to frame: after frames of another
+    // size, another scene and adaptive sampling, each is the command line's PNG still.
+    ViewerApi api(SceneDocument::lecture());
+    const json a = json::array({json::array({"materials.n27-ks050.n", 200})});
+    const json b = json::array(
+        {json::array({"output.adaptive", true}), json::array({"materials.n3-ks025.kd", 0.9})});
+    const std::string pngA =
+        expectedPng({"materials.n27-ks050.n=200", "output.width=96", "output.height=54"});
+    EXPECT_EQ(api.render(request(a, 96, 54)).body, pngA);
+    EXPECT_EQ(api.render(request(b, 96, 54)).body,
+              expectedPng({"output.adaptive=true", "materials.n3-ks025.kd=0.9", "output.width=96",
+                           "output.height=54"}));
+    EXPECT_EQ(api.render(request(a, 40, 30)).body,
+              expectedPng({"materials.n27-ks050.n=200", "output.width=40", "output.height=30"}));
+    EXPECT_EQ(api.render(request(a, 96, 54)).body, pngA);
+}
+
 TEST(ViewerApi, BadRequestsAre400WithTheMessageAndThePath) {
     ViewerApi api(SceneDocument::lecture());
     const auto refused = [&](const std::string& body) {
