@@ -173,14 +173,13 @@ class SrgbCodes {
     }
     /// of() for 16 values, their table indices 4 at a time (maxps gives 0 for NaN, as of()).
     void ofLanes(const float* linear, std::uint8_t* out) const {
-        const __m128 scale = _mm_set1_ps(static_cast<float>(kSteps));
-        const __m128 last = _mm_set1_ps(static_cast<float>(kSteps));
+        const __m128 steps = _mm_set1_ps(static_cast<float>(kSteps));  // the scale and the last
         alignas(16) std::int32_t index[16];
         for (int q = 0; q < 16; q += 4) {
-            const __m128 scaled = _mm_mul_ps(_mm_loadu_ps(linear + q), scale);
+            const __m128 scaled = _mm_mul_ps(_mm_loadu_ps(linear + q), steps);
             _mm_store_si128(
                 reinterpret_cast<__m128i*>(index + q),
-                _mm_cvttps_epi32(_mm_min_ps(_mm_max_ps(scaled, _mm_setzero_ps()), last)));
+                _mm_cvttps_epi32(_mm_min_ps(_mm_max_ps(scaled, _mm_setzero_ps()), steps)));
         }
         for (int i = 0; i < 16; ++i) out[i] = table_[static_cast<std::size_t>(index[i])];
     }
