@@ -741,6 +741,12 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                 if (m[tx] != 0) w.refined[count++] = ty * kTile + tx;
         }
         if (count == 0) return;
+        // The refined pixels' first samples, which their sums take at the end: on their way
+        // from memory while the strata are traced (the first pass wrote them long before).
+        for (int i = 0; i < count; ++i)
+            _mm_prefetch(reinterpret_cast<const char*>(
+                             image.at(r.x0 + w.refined[i] % kTile, r.y0 + w.refined[i] / kTile)),
+                         _MM_HINT_T0);
         refinedPixels += static_cast<std::uint64_t>(count);
         for (int c = 0; c < channels; ++c)
             for (int i = 0; i < count; ++i) w.refinedSum[c][i] = 0.0f;
