@@ -2,7 +2,9 @@
 // The viewer's round trip for a slider move (issues #7, #17): `illum serve` on the sphere grid
 // at 960×540, 1 sample; the page's own clock from the request sent to the image decoded, over
 // MOVES slider moves of one material's n, each waiting for its image: the previews a drag
-// shows (a quarter of the pixels, 480×270). Prints the median, the 90th percentile and,
+// shows (a quarter of the pixels, 480×270). The first WARMUP (10) moves, a drag's start (the
+// server's first frames of that size, chromium's first decodes and draws), are timed and
+// reported apart, not among the MOVES. Prints the median, the 90th percentile and,
 // measured in the same run, the server's time for those requests (scene, render and
 // encoding, from its response headers): the round trip as a ratio of it. Then the full image
 // (960×540) when the slider is let go, over 20 moves.
@@ -15,6 +17,7 @@ const require = createRequire(new URL('../tests/web/package.json', import.meta.u
 const { chromium } = require('playwright-core');
 const cli = process.argv[2] || 'build/release/illum';
 const moves = Number(process.argv.slice(3).find((a) => /^\d+$/.test(a)) || 100);
+const warmup = 10;
 
 const server = spawn(cli, ['serve', '--port', '0', '--set', 'output.width=960',
                            '--set', 'output.height=540', '--set', 'output.samples=1'],
@@ -40,7 +43,7 @@ const range = page.locator('[data-path="materials.n27-ks050.n"] input[type=range
 // default), or Playwright's fill() on the slider (--fill: its actionability checks run in the
 // page too, and cost the server CPU).
 const fill = process.argv.includes('--fill');
-for (let i = 0; i < moves; ++i) {
+for (let i = 0; i < warmup + moves; ++i) {
   const frame = page.evaluate(() => new Promise((resolve) =>
     document.addEventListener('illum:frame', resolve, { once: true })));
   const value = String(300 + (i % 2 ? 1 : -1) * (50 + (i % 50)));
@@ -74,7 +77,9 @@ for (let i = 0; i < fulls; ++i) {
   await frame;
 }
 const all = await page.evaluate(() => window.illum.roundTrips.slice(1));
-const frames = all.filter((t) => t.kind === 'preview');
+const previews = all.filter((t) => t.kind === 'preview');
+const start = previews.slice(0, warmup).map((t) => t.ms);
+const frames = previews.slice(warmup);
 const full = all.slice(-fulls).filter((t) => t.kind === 'full').map((t) => t.ms);
 const trips = frames.map((t) => t.ms);
 const serverMs = frames.map((t) => t.server);
@@ -93,5 +98,10 @@ console.log(`slider round trip at 960x540 (previews ${size}), 1 spp, ${trips.len
             `${(median / serverMedian).toFixed(2)}x the server's time (p90 ` +
             `${quantile(serverMs, 0.9).toFixed(1)} ms); the response's headers ` +
             `arrive after ${quantile(headersMs, 0.5).toFixed(1)} ms (median)`);
+const every = previews.map((t) => t.ms);
+console.log(`the drag's first ${start.length} moves (not among them): median ` +
+            `${quantile(start, 0.5).toFixed(1)} ms, slowest ${Math.max(...start).toFixed(1)} ms; ` +
+            `all ${every.length} moves: median ${quantile(every, 0.5).toFixed(1)} ms, p90 ` +
+            `${quantile(every, 0.9).toFixed(1)} ms`);
 console.log(`let go -> full image 960x540, ${full.length} moves: median ${quantile(full, 0.5).toFixed(1)} ms, ` +
             `p90 ${quantile(full, 0.9).toFixed(1)} ms`);
