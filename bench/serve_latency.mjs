@@ -2,9 +2,9 @@
 // The viewer's round trip for a slider move (issues #7, #17): `illum serve` on the sphere grid
 // at 960×540, 1 sample; the page's own clock from the request sent to the image decoded, over
 // MOVES slider moves of one material's n, each waiting for its image: the previews a drag
-// shows (a quarter of the pixels, 480×270). The first WARMUP (10) moves, a drag's start (the
-// server's first frames of that size, chromium's first decodes and draws), are timed and
-// reported apart, not among the MOVES. Prints the median, the 90th percentile and,
+// shows (a quarter of the pixels, 480×270). The first 10 moves, the start of the page's first
+// drag (the server's first frames of that size, chromium's first decodes and draws; a later
+// drag starts as fast as the rest goes), are timed and reported apart, not among the MOVES. Prints the median, the 90th percentile and,
 // measured in the same run, the server's time for those requests (scene, render and
 // encoding, from its response headers): the round trip as a ratio of it. Then the full image
 // (960×540) when the slider is let go, over 20 moves.
