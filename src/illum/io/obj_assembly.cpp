@@ -270,28 +270,34 @@ CornerUse resolveIndices(std::vector<Chunk>& chunks, const Counts& counts, const
                                      static_cast<std::int64_t>(vs[k]) + 1, count[0],
                                      count[0] == 1 ? "vertex" : "vertices"));
         }
+        // The flags are kept in registers and stored once: the chunks' bytes share cache lines,
+        // and a store per corner would pass those lines from core to core all the while.
+        bool allVt = true, allVn = true, someVt = false, someVn = false, same = true, inRange = true;
         for (std::size_t at = 0; at < c.corners.size(); at += 3) {
             const Index* idx = &c.corners[at];
-            for (std::size_t a = 0; a < 3; ++a) {
-                if (idx[a] == kMissing) continue;
-                if (static_cast<std::size_t>(idx[a]) >= count[a] && !rangeError[i])
+            for (std::size_t a = 0; a < 3; ++a)
+                inRange &= idx[a] == kMissing || static_cast<std::size_t>(idx[a]) < count[a];
+            allVt &= idx[1] != kMissing;
+            someVt |= idx[1] != kMissing;
+            allVn &= idx[2] != kMissing;
+            someVn |= idx[2] != kMissing;
+            same &= (idx[1] == kMissing || idx[1] == idx[0]) &&
+                    (idx[2] == kMissing || idx[2] == idx[0]);
+        }
+        for (std::size_t at = 0; !inRange && at < c.corners.size() && !rangeError[i]; at += 3) {
+            const Index* idx = &c.corners[at];
+            for (std::size_t a = 0; a < 3 && !rangeError[i]; ++a)
+                if (idx[a] != kMissing && static_cast<std::size_t>(idx[a]) >= count[a])
                     fail(rangeError[i], cornerPosition(at + a),
                          fmt::format("{} index {} out of range (the file has {} {})", kWhat[a],
                                      static_cast<std::int64_t>(idx[a]) + 1, count[a],
                                      count[a] == 1 ? kWhat[a] : kPlural[a]));
-            }
-            if (idx[1] == kMissing)
-                allHaveVt[i] = 0;
-            else
-                anyVt[i] = 1;
-            if (idx[2] == kMissing)
-                allHaveVn[i] = 0;
-            else
-                anyVn[i] = 1;
-            if ((idx[1] != kMissing && idx[1] != idx[0]) ||
-                (idx[2] != kMissing && idx[2] != idx[0]))
-                direct[i] = 0;
         }
+        allHaveVt[i] = allVt;
+        allHaveVn[i] = allVn;
+        anyVt[i] = someVt;
+        anyVn[i] = someVn;
+        direct[i] = same;
     });
     for (const auto& e : rangeError)
         if (e) throw Error(where.at(e->at), e->message);

@@ -29,7 +29,7 @@ constexpr Index kMissing = std::numeric_limits<Index>::min();
 constexpr std::int64_t kMaxIndex = std::numeric_limits<Index>::max();
 
 /// The statements of one chunk of whole lines, in the order written.
-struct Chunk {
+struct alignas(64) Chunk {  // a cache line of its own: chunks are parsed in parallel
     Chunk() = default;
     /// The big arrays (v, vt, vn, corners, faceSize, faceAt) drawn from `arena`.
     explicit Chunk(const std::shared_ptr<WriteOnceArena>& arena)
