@@ -77,10 +77,11 @@ if(NOT ILLUM_SANITIZE AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
         ${PROJECT_SOURCE_DIR}/src/illum/app/big_allocations_test.cpp
         ${PROJECT_SOURCE_DIR}/src/illum/app/big_allocations.cpp
         ${PROJECT_SOURCE_DIR}/src/illum/testing/memory_maps.cpp
-        ${PROJECT_SOURCE_DIR}/src/illum/util/huge_pages.cpp)
+        ${PROJECT_SOURCE_DIR}/src/illum/util/huge_pages.cpp
+        ${PROJECT_SOURCE_DIR}/src/illum/util/error.cpp)
     target_include_directories(illum_big_allocations_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
     target_link_libraries(illum_big_allocations_test PRIVATE GTest::gtest_main TBB::tbb
-        illum_options illum_warnings)
+        fmt::fmt illum_options illum_warnings)
     add_test(NAME alloc.big-blocks COMMAND illum_big_allocations_test)
     if(CMAKE_NM)
         set(ILLUM_PROGRAMS $<TARGET_FILE:illum_cli>)

@@ -684,10 +684,14 @@ ObjModel importInChild(const std::function<ObjModel()>& read, const std::string&
     if (pid == 0) {
         ::close(fds[0]);
         quietChild();
-        // assimp's many small blocks from a heap on huge pages (util/huge_pages.h).
-        growHeapOnHugePages(kChildHeap);
         std::string out;
         try {
+            // assimp's many small blocks from a heap on huge pages, where fresh ones pay
+            // (util/huge_pages.h); elsewhere none asked for, the child's memory being fresh.
+            if (freshHugePagesPay())
+                growHeapOnHugePages(kChildHeap);
+            else
+                stopAskingForHugePages();
             out = packModel(read());
         } catch (const Error& e) {
             out = packError(e);

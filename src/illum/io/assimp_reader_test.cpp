@@ -13,6 +13,7 @@
 #include <assimp/Exporter.hpp>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -72,6 +73,27 @@ TEST(AssimpReader, ExtensionsPickTheReader) {
     EXPECT_TRUE(isModelPath("a.OBJ"));
     EXPECT_FALSE(isModelPath("scene.yaml"));
     EXPECT_FALSE(isModelPath("model.blend"));  // assimp reads it, illum does not offer it
+}
+
+TEST(AssimpReader, TheChildsHugePagesFollowTheSetting) {
+    // The import's child decides on its own (util/huge_pages.h): on, off and measured import
+    // alike; a setting it does not know is the import's error.
+    const std::string stl =
+        "solid t\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 2 0 0\n"
+        "   vertex 0 3 0\n  endloop\n endfacet\nendsolid t\n";
+    const char* old = std::getenv("ILLUM_HUGE_PAGES");
+    const std::string kept = old ? old : "";
+    for (const char* setting : {"on", "off", "auto"}) {
+        ::setenv("ILLUM_HUGE_PAGES", setting, 1);
+        EXPECT_EQ(read(stl, "stl").mesh.triangleCount(), 1u) << setting;
+    }
+    ::setenv("ILLUM_HUGE_PAGES", "maybe", 1);
+    EXPECT_EQ(importErrorOf(stl, "stl"),
+              "error: ILLUM_HUGE_PAGES=maybe: unknown setting (expected auto, on or off)");
+    if (old)
+        ::setenv("ILLUM_HUGE_PAGES", kept.c_str(), 1);
+    else
+        ::unsetenv("ILLUM_HUGE_PAGES");
 }
 
 TEST(AssimpReader, AsciiStlIsOneTriangleWithTheDefaultMaterial) {

@@ -272,7 +272,8 @@ CornerUse resolveIndices(std::vector<Chunk>& chunks, const Counts& counts, const
         }
         // The flags are kept in registers and stored once: the chunks' bytes share cache lines,
         // and a store per corner would pass those lines from core to core all the while.
-        bool allVt = true, allVn = true, someVt = false, someVn = false, same = true, inRange = true;
+        bool allVt = true, allVn = true, someVt = false, someVn = false, same = true,
+             inRange = true;
         for (std::size_t at = 0; at < c.corners.size(); at += 3) {
             const Index* idx = &c.corners[at];
             for (std::size_t a = 0; a < 3; ++a)

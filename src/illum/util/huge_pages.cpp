@@ -2,11 +2,19 @@
 #include "illum/util/huge_pages.h"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <limits>
 #include <new>
+#include <string>
+#include <string_view>
 
 #include <tbb/parallel_for.h>
 
+#include "illum/util/error.h"
 #include "illum/util/sanitizers.h"
 
 #if defined(__linux__)
@@ -15,9 +23,6 @@
 #endif
 #if defined(__GLIBC__) && !defined(ILLUM_UNDER_SANITIZER)
 #include <malloc.h>
-
-#include <cstdlib>
-#include <limits>
 #endif
 
 namespace illum {
@@ -38,10 +43,62 @@ std::pair<char*, std::size_t> wholeUnitsInside(void* p, std::size_t bytes, std::
 }
 #endif
 
+std::atomic<bool> askForHugePages{true};
+
 }  // namespace
+
+double freshPageMicroseconds(int pages, int tries) {
+    double least = std::numeric_limits<double>::infinity();
+#if defined(__linux__) && defined(MADV_NOHUGEPAGE)
+    static const auto page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+    const std::size_t length = page * static_cast<std::size_t>(std::max(pages, 1));
+    // The least of the tries: one that lost the core to another process counts for nothing.
+    for (int t = 0; t < tries; ++t) {
+        void* map =
+            ::mmap(nullptr, length, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+        if (map == MAP_FAILED) break;
+        (void)::madvise(map, length, MADV_NOHUGEPAGE);
+        auto* bytes = static_cast<volatile char*>(map);
+        const auto start = std::chrono::steady_clock::now();
+        for (std::size_t at = 0; at < length; at += page) bytes[at] = 1;
+        const std::chrono::duration<double, std::micro> took =
+            std::chrono::steady_clock::now() - start;
+        ::munmap(map, length);
+        least =
+            std::min(least, took.count() * static_cast<double>(page) / static_cast<double>(length));
+    }
+#else
+    (void)pages;
+    (void)tries;
+#endif
+    return least;
+}
+
+std::optional<bool> hugePagesSetting(const char* value) {
+    const std::string_view s = value ? value : "";
+    if (s.empty() || s == "auto") return std::nullopt;
+    if (s == "on") return true;
+    if (s == "off") return false;
+    throw Error("ILLUM_HUGE_PAGES=" + std::string(s) +
+                ": unknown setting (expected auto, on or off)");
+}
+
+bool freshHugePagesPay() {
+    static const bool pay = [] {
+        if (const std::optional<bool> set = hugePagesSetting(std::getenv("ILLUM_HUGE_PAGES")))
+            return *set;
+        constexpr double kMicroseconds = 4.0;
+        const double fault = freshPageMicroseconds(64, 3);
+        return std::isfinite(fault) && fault >= kMicroseconds;
+    }();
+    return pay;
+}
+
+void stopAskingForHugePages() { askForHugePages.store(false, std::memory_order_relaxed); }
 
 void adviseHugePages(void* p, std::size_t bytes) {
     // Requests only: a kernel without one refuses it, and the pages fault in as usual.
+    if (!askForHugePages.load(std::memory_order_relaxed)) return;
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
     if (const auto [first, length] = wholeUnitsInside(p, bytes, kHugePage); length > 0)
         (void)::madvise(first, length, MADV_HUGEPAGE);
@@ -83,6 +140,7 @@ void prepareForWriting(void* p, std::size_t bytes) {
 std::pair<void*, std::size_t> growHeapOnHugePages(std::size_t bytes) {
 #if defined(__linux__) && defined(__GLIBC__) && !defined(ILLUM_UNDER_SANITIZER) && \
     defined(MADV_HUGEPAGE)
+    if (!askForHugePages.load(std::memory_order_relaxed)) return {nullptr, 0};
     // Every block from the heap, which keeps what is freed: the process exits soon.
     (void)::mallopt(M_MMAP_MAX, 0);
     (void)::mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());

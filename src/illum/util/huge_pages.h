@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -37,6 +38,31 @@ void reserveForWriting(std::vector<T, A>& out, std::size_t n) {
     out.reserve(n);
     prepareForWriting(out.data(), out.capacity() * sizeof(T));
 }
+
+/// Whether fresh memory is cheaper on huge pages on this machine: the first write to a 4 KiB
+/// page of fresh memory timed (64 pages mapped for it, the least of 3 tries) against 4 µs.
+/// Where the host maps each page as it is first touched, a fault cost 11-14 µs (a 2-core AMD
+/// EPYC virtual machine), and fresh huge pages paid; where it cost 0.8-1.4 µs (a 2-core Intel
+/// Xeon one), fresh huge pages cost more than the 4 KiB faults they saved (S2's PLY, whose
+/// child lives on fresh memory: 0.86 s against 0.70 s; bench/README.md, "Huge pages, machine
+/// by machine"). `ILLUM_HUGE_PAGES`
+/// decides instead (hugePagesSetting). Decided once per process; throws Error for a setting
+/// it does not know.
+bool freshHugePagesPay();
+
+/// `ILLUM_HUGE_PAGES`' value read: `on` true, `off` false, `auto`, empty or none (null):
+/// nothing, to be measured. Throws Error for anything else.
+std::optional<bool> hugePagesSetting(const char* value);
+
+/// The first write to a 4 KiB page of fresh memory, in µs: the least of `tries` mappings of
+/// `pages` pages each, asked for as small pages. Infinity where no memory could be mapped or
+/// on a system without the requests.
+double freshPageMicroseconds(int pages, int tries);
+
+/// Turns every later request of adviseHugePages (and so of prepareForWriting, WriteOnceArena
+/// and growHeapOnHugePages) into nothing, for this process: for one that lives on fresh memory
+/// where freshHugePagesPay is false. Memory already advised keeps its advice.
+void stopAskingForHugePages();
 
 /// For a process that allocates much and then exits, never to live on (the child that imports
 /// a model through assimp): glibc's heap grown by `bytes` at once and advised for huge pages,

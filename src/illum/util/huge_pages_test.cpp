@@ -4,8 +4,11 @@
 
 #include "illum/util/huge_pages.h"
 
+#include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <set>
 #include <thread>
 #include <vector>
@@ -13,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "illum/testing/memory_maps.h"
+#include "illum/util/error.h"
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -127,6 +131,47 @@ TEST(HugePages, PreparedMemoryIsResidentToItsLastWholePage) {
     EXPECT_EQ(inside, endWhole - firstWhole);
     for (std::size_t i = firstWhole; i < endWhole; i += 1021) EXPECT_EQ(base[i * page], 0) << i;
     ::munmap(map, length);
+}
+#endif
+
+TEST(HugePages, SettingIsAutoOnOrOff) {
+    EXPECT_EQ(hugePagesSetting(nullptr), std::nullopt);
+    EXPECT_EQ(hugePagesSetting(""), std::nullopt);
+    EXPECT_EQ(hugePagesSetting("auto"), std::nullopt);
+    EXPECT_EQ(hugePagesSetting("on"), std::optional<bool>(true));
+    EXPECT_EQ(hugePagesSetting("off"), std::optional<bool>(false));
+    try {
+        hugePagesSetting("yes");
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_STREQ(e.what(),
+                     "error: ILLUM_HUGE_PAGES=yes: unknown setting (expected auto, on or off)");
+    }
+}
+
+#if defined(__linux__) && defined(MADV_NOHUGEPAGE)
+TEST(HugePages, FreshPagesAreTimed) {
+    const double us = freshPageMicroseconds(16, 2);
+    EXPECT_TRUE(std::isfinite(us));
+    EXPECT_GT(us, 0.0);
+    EXPECT_LT(us, 1e6);  // a second a page: no clock read so
+}
+
+TEST(HugePagesDeathTest, StoppedRequestsLeaveNewMemoryUnadvised) {
+    // In a child of its own: the switch holds for the rest of the process.
+    GTEST_FLAG_SET(death_test_style, "threadsafe");
+    EXPECT_EXIT(
+        {
+            WriteOnceArena before;
+            auto* advised = static_cast<unsigned char*>(before.allocate(std::size_t{3} << 20));
+            stopAskingForHugePages();
+            WriteOnceArena after;
+            auto* plain = static_cast<unsigned char*>(after.allocate(std::size_t{3} << 20));
+            const bool ok = testing::advisedHugeAt(advised) && !testing::advisedHugeAt(plain) &&
+                            growHeapOnHugePages(std::size_t{8} << 20).first == nullptr;
+            std::_Exit(ok ? 0 : 1);
+        },
+        ::testing::ExitedWithCode(0), "");
 }
 #endif
 
