@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <string>
 
@@ -78,6 +79,32 @@ TEST(RenderCli, DefaultOutputNameIsTheSceneName) {
     EXPECT_TRUE(r.err.empty()) << r.err;  // -q
     const auto png = testing::readPng((dir / "phong-grid.png").string());
     EXPECT_EQ(png.width, 32);
+}
+
+TEST(RenderCli, HugePagesSettingLeavesTheImageAsItWas) {
+    // ILLUM_HUGE_PAGES (util/huge_pages.h): on, off and timed render the same bytes; a value it
+    // does not know is refused before anything is read or written.
+    std::string first;
+    for (const char* setting : {"on", "off", "auto"}) {
+        const std::string out = cliTemp(std::string("huge-") + setting + ".png");
+        const auto r =
+            testing::runCommand(std::string("ILLUM_HUGE_PAGES=") + setting + " " + ILLUM_CLI_PATH +
+                                " render -q --width 64 --height 36 " + "-o " + out);
+        ASSERT_EQ(r.exitCode, 0) << setting << ": " << r.err;
+        std::ifstream in(out, std::ios::binary);
+        const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+        if (first.empty()) first = bytes;
+        EXPECT_TRUE(bytes == first) << setting;
+    }
+    const std::string out = cliTemp("huge-maybe.png");
+    fs::remove(out);
+    const auto r = testing::runCommand("ILLUM_HUGE_PAGES=maybe " + std::string(ILLUM_CLI_PATH) +
+                                       " render -q --width 64 --height 36 -o " + out);
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_EQ(r.err,
+              "illum render: error: ILLUM_HUGE_PAGES=maybe: unknown setting (expected auto, on "
+              "or off)\n");
+    EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(RenderCli, EveryLectureSceneRenders) {

@@ -29,6 +29,8 @@
 #include "illum/render/renderer.h"
 #include "illum/render/tile_rows.h"
 #include "illum/scene/scene.h"
+#include "illum/util/error.h"
+#include "illum/util/huge_pages.h"
 
 namespace illum::app {
 
@@ -251,6 +253,14 @@ int renderStill(const RenderFlags& f, const AnimatedScene& animated, const std::
 int runRender(const RenderFlags& f) {
     const std::optional<std::vector<Aov>> aovs = parseAovFlag(f.aovs);
     if (!aovs) return kExitUsage;
+    // Without --frames most likely one image, a process on fresh memory: on huge pages only
+    // where fresh ones pay (util/huge_pages.h).
+    try {
+        if (f.frames.empty() && !freshHugePagesPay()) stopAskingForHugePages();
+    } catch (const Error& e) {
+        fmt::print(stderr, "illum render: {}\n", e.what());
+        return kExitBadInput;
+    }
     if (f.aovLayers && aovs->empty()) {
         fmt::print(stderr, "illum render: error: --aov-layers: needs --aov\n");
         return kExitUsage;

@@ -16,6 +16,7 @@
 
 #include "illum/scene/analytic_shapes.h"
 #include "illum/scene/scene_data.h"
+#include "illum/util/huge_pages.h"
 
 namespace illum {
 
@@ -400,7 +401,7 @@ RTCDevice newDevice() {
     // Huge pages for Embree's BVH and vertex copies where the system grants them: S2's build
     // 110 -> 80 ms and its render 71 -> 60 ms in a fresh process (fewer page faults and TLB
     // misses; bench/README.md, "S2: the whole process").
-    RTCDevice device = rtcNewDevice("verbose=0,hugepages=1");
+    RTCDevice device = rtcNewDevice(askingForHugePages() ? "verbose=0,hugepages=1" : "verbose=0");
     if (!device) throw Error("cannot create the Embree device");
     rtcSetDeviceErrorFunction(device, errorCallback, nullptr);
     return device;

@@ -19,6 +19,7 @@
 
 #if defined(__linux__)
 #include <sys/mman.h>
+#include <sys/prctl.h>
 #include <unistd.h>
 #endif
 #if defined(__GLIBC__) && !defined(ILLUM_UNDER_SANITIZER)
@@ -94,7 +95,16 @@ bool freshHugePagesPay() {
     return pay;
 }
 
-void stopAskingForHugePages() { askForHugePages.store(false, std::memory_order_relaxed); }
+void stopAskingForHugePages() {
+    askForHugePages.store(false, std::memory_order_relaxed);
+#if defined(__linux__) && defined(PR_SET_THP_DISABLE)
+    // And none for the requests of others (Embree advises its every big block): the kernel
+    // then leaves this process's memory, and its children's, on 4 KiB pages.
+    (void)::prctl(PR_SET_THP_DISABLE, 1, 0, 0, 0);
+#endif
+}
+
+bool askingForHugePages() { return askForHugePages.load(std::memory_order_relaxed); }
 
 void adviseHugePages(void* p, std::size_t bytes) {
     // Requests only: a kernel without one refuses it, and the pages fault in as usual.

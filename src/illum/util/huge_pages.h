@@ -43,11 +43,11 @@ void reserveForWriting(std::vector<T, A>& out, std::size_t n) {
 /// page of fresh memory timed (64 pages mapped for it, the least of 3 tries) against 4 µs.
 /// Where the host maps each page as it is first touched, a fault cost 11-14 µs (a 2-core AMD
 /// EPYC virtual machine), and fresh huge pages paid; where it cost 0.8-1.4 µs (a 2-core Intel
-/// Xeon one), fresh huge pages cost more than the 4 KiB faults they saved (S2's PLY, whose
-/// child lives on fresh memory: 0.86 s against 0.70 s; bench/README.md, "Huge pages, machine
-/// by machine"). `ILLUM_HUGE_PAGES`
-/// decides instead (hugePagesSetting). Decided once per process; throws Error for a setting
-/// it does not know.
+/// Xeon one), fresh huge pages, erratic (0.1-2.4 ms a MiB), cost more than the 4 KiB faults
+/// they saved (bench/README.md, "Huge pages, machine by machine"). Asked by the processes that
+/// live on fresh memory: `illum render` without `--frames`, and the child that imports a model
+/// through assimp. `ILLUM_HUGE_PAGES` decides instead (hugePagesSetting). Decided once per
+/// process; throws Error for a setting it does not know.
 bool freshHugePagesPay();
 
 /// `ILLUM_HUGE_PAGES`' value read: `on` true, `off` false, `auto`, empty or none (null):
@@ -60,9 +60,13 @@ std::optional<bool> hugePagesSetting(const char* value);
 double freshPageMicroseconds(int pages, int tries);
 
 /// Turns every later request of adviseHugePages (and so of prepareForWriting, WriteOnceArena
-/// and growHeapOnHugePages) into nothing, for this process: for one that lives on fresh memory
-/// where freshHugePagesPay is false. Memory already advised keeps its advice.
+/// and growHeapOnHugePages) into nothing, and has the kernel ignore those of others (Embree's:
+/// PR_SET_THP_DISABLE), for this process and the children it starts: for one that lives on
+/// fresh memory where freshHugePagesPay is false.
 void stopAskingForHugePages();
+
+/// False once stopAskingForHugePages was called (Embree's device is then made without them).
+bool askingForHugePages();
 
 /// For a process that allocates much and then exits, never to live on (the child that imports
 /// a model through assimp): glibc's heap grown by `bytes` at once and advised for huge pages,

@@ -20,6 +20,7 @@
 
 #if defined(__linux__)
 #include <sys/mman.h>
+#include <sys/prctl.h>
 #include <unistd.h>
 #endif
 
@@ -167,8 +168,12 @@ TEST(HugePagesDeathTest, StoppedRequestsLeaveNewMemoryUnadvised) {
             stopAskingForHugePages();
             WriteOnceArena after;
             auto* plain = static_cast<unsigned char*>(after.allocate(std::size_t{3} << 20));
-            const bool ok = testing::advisedHugeAt(advised) && !testing::advisedHugeAt(plain) &&
-                            growHeapOnHugePages(std::size_t{8} << 20).first == nullptr;
+            bool ok = testing::advisedHugeAt(advised) && !testing::advisedHugeAt(plain) &&
+                      growHeapOnHugePages(std::size_t{8} << 20).first == nullptr &&
+                      !askingForHugePages();
+#if defined(PR_GET_THP_DISABLE)
+            ok = ok && ::prctl(PR_GET_THP_DISABLE, 0, 0, 0, 0) == 1;  // others' requests too
+#endif
             std::_Exit(ok ? 0 : 1);
         },
         ::testing::ExitedWithCode(0), "");
