@@ -102,6 +102,18 @@ TEST_F(ObjFiles, MalformedFilesNameLineAndColumn) {
     EXPECT_EQ(errorOf("v 0 nan 0\n"), "m.obj:1:5: error: the number must be finite");
     EXPECT_EQ(errorOf("v 1 2 3 4 5 6 7 8\n"),
               "m.obj:1:17: error: unexpected text after the numbers");
+    // Texture coordinates and normals too; of several, the first in the file (its corner's
+    // column), in a chunk of its own or not.
+    EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/2\n"),
+              "m.obj:5:11: error: texture coordinate index 2 out of range (the file has 1 "
+              "texture coordinate)");
+    EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvn 0 0 1\n"
+                      "f 1//1 2//1 3//1\nf 1//3 2//9 3//1\nf 9//1 2//1 3//1\n"),
+              "m.obj:7:3: error: normal index 3 out of range (the file has 2 normals)");
+    EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 4/1\nf 1/5 2/1 3/1\n"),
+              "m.obj:5:11: error: vertex index 4 out of range (the file has 3 vertices)");
+    EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 5/7 3/1\n"),
+              "m.obj:5:7: error: vertex index 5 out of range (the file has 3 vertices)");
     EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/x 2 3\n"),
               "m.obj:4:5: error: expected a texture coordinate index");
     EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1x 2 3\n"),
