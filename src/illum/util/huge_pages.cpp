@@ -88,9 +88,15 @@ bool freshHugePagesPay() {
     static const bool pay = [] {
         if (const std::optional<bool> set = hugePagesSetting(std::getenv("ILLUM_HUGE_PAGES")))
             return *set;
+        // Up to 3 tries of 32 pages: the first fast one decides (a slow one may have lost the
+        // core to another process), so a machine where pages are cheap pays a try, about
+        // 0.03 ms, and one where they are dear three, about 1.3 ms.
         constexpr double kMicroseconds = 4.0;
-        const double fault = freshPageMicroseconds(64, 3);
-        return std::isfinite(fault) && fault >= kMicroseconds;
+        for (int tries = 0; tries < 3; ++tries) {
+            const double fault = freshPageMicroseconds(32, 1);
+            if (!std::isfinite(fault) || fault < kMicroseconds) return false;
+        }
+        return true;
     }();
     return pay;
 }

@@ -40,7 +40,7 @@ void reserveForWriting(std::vector<T, A>& out, std::size_t n) {
 }
 
 /// Whether fresh memory is cheaper on huge pages on this machine: the first write to a 4 KiB
-/// page of fresh memory timed (64 pages mapped for it, the least of 3 tries) against 4 µs.
+/// page of fresh memory timed (32 pages mapped for it, up to 3 tries) against 4 µs.
 /// Where the host maps each page as it is first touched, a fault cost 11-14 µs (a 2-core AMD
 /// EPYC virtual machine), and fresh huge pages paid; where it cost 0.8-1.4 µs (a 2-core Intel
 /// Xeon one), fresh huge pages, erratic (0.1-2.4 ms a MiB), cost more than the 4 KiB faults
