@@ -158,25 +158,26 @@ TEST(HugePages, FreshPagesAreTimed) {
     EXPECT_LT(us, 1e6);  // a second a page: no clock read so
 }
 
+// In the child of the test below: an arena's block advised before the switch, one after it
+// not, no heap grown, and the kernel told to ignore others' requests too.
+bool requestsStopAndStay() {
+    WriteOnceArena before;
+    auto* advised = static_cast<unsigned char*>(before.allocate(std::size_t{3} << 20));
+    stopAskingForHugePages();
+    WriteOnceArena after;
+    auto* plain = static_cast<unsigned char*>(after.allocate(std::size_t{3} << 20));
+    bool ok = testing::advisedHugeAt(advised) && !testing::advisedHugeAt(plain) &&
+              growHeapOnHugePages(std::size_t{8} << 20).first == nullptr && !askingForHugePages();
+#if defined(PR_GET_THP_DISABLE)
+    ok = ok && ::prctl(PR_GET_THP_DISABLE, 0, 0, 0, 0) == 1;
+#endif
+    return ok;
+}
+
 TEST(HugePagesDeathTest, StoppedRequestsLeaveNewMemoryUnadvised) {
     // In a child of its own: the switch holds for the rest of the process.
     GTEST_FLAG_SET(death_test_style, "threadsafe");
-    EXPECT_EXIT(
-        {
-            WriteOnceArena before;
-            auto* advised = static_cast<unsigned char*>(before.allocate(std::size_t{3} << 20));
-            stopAskingForHugePages();
-            WriteOnceArena after;
-            auto* plain = static_cast<unsigned char*>(after.allocate(std::size_t{3} << 20));
-            bool ok = testing::advisedHugeAt(advised) && !testing::advisedHugeAt(plain) &&
-                      growHeapOnHugePages(std::size_t{8} << 20).first == nullptr &&
-                      !askingForHugePages();
-#if defined(PR_GET_THP_DISABLE)
-            ok = ok && ::prctl(PR_GET_THP_DISABLE, 0, 0, 0, 0) == 1;  // others' requests too
-#endif
-            std::_Exit(ok ? 0 : 1);
-        },
-        ::testing::ExitedWithCode(0), "");
+    EXPECT_EXIT(std::_Exit(requestsStopAndStay() ? 0 : 1), ::testing::ExitedWithCode(0), "");
 }
 #endif
 
