@@ -400,7 +400,8 @@ void addMeshBounds(const detail::MeshSet& m, std::vector<std::pair<Vec3, double>
 RTCDevice newDevice() {
     // Huge pages for Embree's BVH and vertex copies where the system grants them: S2's build
     // 110 -> 80 ms and its render 71 -> 60 ms in a fresh process (fewer page faults and TLB
-    // misses; bench/README.md, "S2: the whole process").
+    // misses; bench/README.md, "S2: the whole process"). Not in a process that stopped asking
+    // for them, where fresh ones cost more than they save (util/huge_pages.h).
     RTCDevice device = rtcNewDevice(askingForHugePages() ? "verbose=0,hugepages=1" : "verbose=0");
     if (!device) throw Error("cannot create the Embree device");
     rtcSetDeviceErrorFunction(device, errorCallback, nullptr);
