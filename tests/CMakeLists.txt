@@ -13,6 +13,7 @@ add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/io/scene_yaml_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/io/animated_scene_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/render_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/render/primary_spheres_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/golden_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/isa_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/output/image_io_test.cpp

@@ -361,6 +361,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
 
     const int blocksX = (width + kBlock - 1) / kBlock;
     const std::vector<std::uint8_t> coverage = blockCoverage(data, camera, width, height, kBlock);
+    const PrimarySpheres primary = primarySpheres(data, camera, width, height);
     const Rgb miss = context.missColor();
     const auto covered = [&](int bx, int by) {
         return coverage[static_cast<std::size_t>(by / kBlock) * blocksX + bx / kBlock] != 0;
@@ -451,11 +452,35 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
             }
         }
     };
+    // Shades the packet's lanes, traced, into w.out.
+    const auto shadeTraced = [&](TileWork& w) {
+        std::memcpy(w.out.value, w.missed.value, sizeof(float) * kLanes * channels);
+        context.shadePacket(w.packet, w.valid, w.out, w.shadowRays);
+    };
     // Traces and shades the packet's lanes, ready for tracing, into w.out.
     const auto traceReady = [&](TileWork& w) {
         rtcIntersect16(w.valid, data.geometry->scene, &w.ictx, &w.packet);
-        std::memcpy(w.out.value, w.missed.value, sizeof(float) * kLanes * channels);
-        context.shadePacket(w.packet, w.valid, w.out, w.shadowRays);
+        shadeTraced(w);
+    };
+    // The same for primary rays of the block at (bx, by): in a small scene of spheres, the
+    // spheres whose rectangle meets the block, in order, by their own callback (coverage.h).
+    const auto tracePrimary = [&](TileWork& w, int bx, int by) {
+        if (primary.spheres == nullptr) return traceReady(w);
+        RTCIntersectFunctionNArguments args{};
+        args.valid = w.valid;
+        args.geometryUserPtr = const_cast<detail::SphereSet*>(primary.spheres);
+        args.context = &w.ictx;
+        args.rayhit = reinterpret_cast<RTCRayHitN*>(&w.packet);
+        args.N = kLanes;
+        args.geomID = primary.geomID;
+        const double x0 = bx, x1 = bx + kBlock, y0 = by, y1 = by + kBlock;
+        for (std::size_t i = 0; i < primary.rects.size(); ++i) {
+            const PixelRect& r = primary.rects[i];
+            if (r.x1 < x0 || r.x0 > x1 || r.y1 < y0 || r.y0 > y1) continue;
+            args.primID = primary.prims[i];
+            primary.intersect(&args);
+        }
+        shadeTraced(w);
     };
     // The same for lanes whose rays are set but not their hits.
     const auto tracePacket = [&](TileWork& w) {
@@ -479,7 +504,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                                    static_cast<float>(bx + 3 + ox)};
                 const double py[kBlock] = {by + oy, by + 1 + oy, by + 2 + oy, by + 3 + oy};
                 primaryRays(camera, px, py, w.packet);
-                traceReady(w);
+                tracePrimary(w, bx, by);
 
                 for (int c = 0; c < channels; ++c)
                     for (int lane = 0; lane < kLanes; ++lane)

@@ -120,24 +120,33 @@ RTCGeometry newUserGeometry(RTCDevice device, void* user, std::size_t count,
 
 }  // namespace
 
-RTCGeometry newSphereGeometry(RTCDevice device, SphereSet& spheres) {
+RTCIntersectFunctionN sphereIntersectFunction() {
     // The lane width of the instruction set the renderer uses (math/isa.h).
-    RTCIntersectFunctionN intersect = sphereIntersectCallback<Float4>;
+    switch (activeIsa()) {
+        case Isa::avx512:
+            return sphereIntersectAvx512;
+        case Isa::avx2:
+            return sphereIntersectAvx2;
+        case Isa::sse:
+            break;
+    }
+    return sphereIntersectCallback<Float4>;
+}
+
+RTCGeometry newSphereGeometry(RTCDevice device, SphereSet& spheres) {
     RTCOccludedFunctionN occluded = sphereOccludedCallback<Float4>;
     switch (activeIsa()) {
         case Isa::avx512:
-            intersect = sphereIntersectAvx512;
             occluded = sphereOccludedAvx512;
             break;
         case Isa::avx2:
-            intersect = sphereIntersectAvx2;
             occluded = sphereOccludedAvx2;
             break;
         case Isa::sse:
             break;
     }
-    return newUserGeometry(device, &spheres, spheres.radius.size(), sphereBounds, intersect,
-                           occluded);
+    return newUserGeometry(device, &spheres, spheres.radius.size(), sphereBounds,
+                           sphereIntersectFunction(), occluded);
 }
 
 RTCGeometry newPlaneGeometry(RTCDevice device, PlaneSet& planes) {
