@@ -27,6 +27,7 @@
 #include "illum/io/model_reader.h"
 #include "illum/io/obj_scene.h"
 #include "illum/output/image_io.h"
+#include "illum/testing/env_setting.h"
 
 namespace illum {
 namespace {
@@ -81,19 +82,13 @@ TEST(AssimpReader, TheChildsHugePagesFollowTheSetting) {
     const std::string stl =
         "solid t\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 2 0 0\n"
         "   vertex 0 3 0\n  endloop\n endfacet\nendsolid t\n";
-    const char* old = std::getenv("ILLUM_HUGE_PAGES");
-    const std::string kept = old ? old : "";
     for (const char* setting : {"on", "off", "auto"}) {
-        ::setenv("ILLUM_HUGE_PAGES", setting, 1);
+        const testing::EnvSetting guard("ILLUM_HUGE_PAGES", setting);
         EXPECT_EQ(read(stl, "stl").mesh.triangleCount(), 1u) << setting;
     }
-    ::setenv("ILLUM_HUGE_PAGES", "maybe", 1);
+    const testing::EnvSetting guard("ILLUM_HUGE_PAGES", "maybe");
     EXPECT_EQ(importErrorOf(stl, "stl"),
               "error: ILLUM_HUGE_PAGES=maybe: unknown setting (expected auto, on or off)");
-    if (old)
-        ::setenv("ILLUM_HUGE_PAGES", kept.c_str(), 1);
-    else
-        ::unsetenv("ILLUM_HUGE_PAGES");
 }
 
 TEST(AssimpReader, AsciiStlIsOneTriangleWithTheDefaultMaterial) {

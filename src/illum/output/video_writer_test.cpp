@@ -24,6 +24,7 @@
 #include <webp/demux.h>
 
 #include "illum/image/srgb.h"
+#include "illum/testing/env_setting.h"
 #include "illum/util/error.h"
 
 namespace illum {
@@ -61,23 +62,8 @@ class VideoScratch {
 };
 
 // PATH set to `value` for the test's duration.
-class VideoPathOverride {
-  public:
-    explicit VideoPathOverride(const std::string& value) {
-        if (const char* old = std::getenv("PATH")) saved_ = old;
-        ::setenv("PATH", value.c_str(), 1);
-    }
-    ~VideoPathOverride() {
-        if (saved_)
-            ::setenv("PATH", saved_->c_str(), 1);
-        else
-            ::unsetenv("PATH");
-    }
-    VideoPathOverride(const VideoPathOverride&) = delete;
-    VideoPathOverride& operator=(const VideoPathOverride&) = delete;
-
-  private:
-    std::optional<std::string> saved_;
+struct VideoPathOverride : testing::EnvSetting {
+    explicit VideoPathOverride(const std::string& value) : EnvSetting("PATH", value.c_str()) {}
 };
 
 // An odd size on purpose: H.264 needs an even one, WebP's YUV an even one for its chroma.

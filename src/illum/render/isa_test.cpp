@@ -18,32 +18,15 @@
 #include "illum/io/scene_yaml.h"
 #include "illum/math/isa.h"
 #include "illum/render/renderer.h"
+#include "illum/testing/env_setting.h"
 #include "illum/util/error.h"
 
 namespace illum {
 namespace {
 
-// Sets ILLUM_ISA for the lifetime of the guard, then puts back what was there.
-class IsaSetting {
-  public:
-    explicit IsaSetting(const char* value) {
-        if (const char* old = std::getenv("ILLUM_ISA")) old_ = old;
-        if (value)
-            setenv("ILLUM_ISA", value, 1);
-        else
-            unsetenv("ILLUM_ISA");
-    }
-    ~IsaSetting() {
-        if (old_)
-            setenv("ILLUM_ISA", old_->c_str(), 1);
-        else
-            unsetenv("ILLUM_ISA");
-    }
-    IsaSetting(const IsaSetting&) = delete;
-    IsaSetting& operator=(const IsaSetting&) = delete;
-
-  private:
-    std::optional<std::string> old_;
+// ILLUM_ISA set for the lifetime of the guard (null: unset), then put back as it was.
+struct IsaSetting : testing::EnvSetting {
+    explicit IsaSetting(const char* value) : EnvSetting("ILLUM_ISA", value) {}
 };
 
 TEST(Isa, LaneCounts) {

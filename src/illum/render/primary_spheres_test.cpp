@@ -18,31 +18,15 @@
 #include "illum/io/scene_yaml.h"
 #include "illum/render/renderer.h"
 #include "illum/scene/camera.h"
+#include "illum/testing/env_setting.h"
 
 namespace illum {
 namespace {
 
-// Sets ILLUM_PRIMARY_SPHERES for the guard's lifetime (null: unset), then puts back the old.
-class PrimarySpheresSetting {
-  public:
-    explicit PrimarySpheresSetting(const char* value) {
-        if (const char* old = std::getenv("ILLUM_PRIMARY_SPHERES")) old_ = old;
-        if (value)
-            ::setenv("ILLUM_PRIMARY_SPHERES", value, 1);
-        else
-            ::unsetenv("ILLUM_PRIMARY_SPHERES");
-    }
-    ~PrimarySpheresSetting() {
-        if (old_)
-            ::setenv("ILLUM_PRIMARY_SPHERES", old_->c_str(), 1);
-        else
-            ::unsetenv("ILLUM_PRIMARY_SPHERES");
-    }
-    PrimarySpheresSetting(const PrimarySpheresSetting&) = delete;
-    PrimarySpheresSetting& operator=(const PrimarySpheresSetting&) = delete;
-
-  private:
-    std::optional<std::string> old_;
+// ILLUM_PRIMARY_SPHERES set for the guard's lifetime (null: unset), then put back.
+struct PrimarySpheresSetting : testing::EnvSetting {
+    explicit PrimarySpheresSetting(const char* value)
+        : EnvSetting("ILLUM_PRIMARY_SPHERES", value) {}
 };
 
 PrimarySpheres primaryOf(const Scene& scene) {
@@ -51,8 +35,8 @@ PrimarySpheres primaryOf(const Scene& scene) {
     return primarySpheres(scene.data(), camera, d.output.width, d.output.height);
 }
 
-std::string sceneText(const std::string& camera, const std::string& objects,
-                      const std::string& output = "width: 97, height: 61") {
+std::string spheresSceneText(const std::string& camera, const std::string& objects,
+                             const std::string& output = "width: 97, height: 61") {
     return fmt::format(R"(
 camera: {}
 ambient: [1, 1, 1]
@@ -78,8 +62,8 @@ const char* kSpheres = R"(  - {type: sphere, center: [0.3, -0.2, 0], radius: 1.5
   - {type: sphere, center: [0, 0, 14], radius: 1.0, material: a})";
 
 // The colour and every AOV of `text`, rendered with the setting given.
-std::vector<Image> renderAll(const std::string& text, const char* setting,
-                             const std::vector<std::string>& overrides = {}) {
+std::vector<Image> renderEveryAov(const std::string& text, const char* setting,
+                                  const std::vector<std::string>& overrides = {}) {
     const PrimarySpheresSetting guard(setting);
     const Scene scene(loadSceneString(text, "spheres.yaml", overrides));
     RenderOptions options;
@@ -91,9 +75,9 @@ std::vector<Image> renderAll(const std::string& text, const char* setting,
     return images;
 }
 
-void expectSameBits(const std::string& text, const std::vector<std::string>& overrides = {}) {
-    const std::vector<Image> embree = renderAll(text, "off", overrides);
-    const std::vector<Image> own = renderAll(text, nullptr, overrides);
+void expectEmbreesBits(const std::string& text, const std::vector<std::string>& overrides = {}) {
+    const std::vector<Image> embree = renderEveryAov(text, "off", overrides);
+    const std::vector<Image> own = renderEveryAov(text, nullptr, overrides);
     ASSERT_EQ(embree.size(), own.size());
     for (std::size_t i = 0; i < embree.size(); ++i) {
         ASSERT_EQ(embree[i].pixels.size(), own[i].pixels.size());
@@ -105,7 +89,7 @@ void expectSameBits(const std::string& text, const std::vector<std::string>& ove
 }
 
 TEST(PrimarySpheres, SmallSceneOfSpheresTakesTheirOwnPath) {
-    const Scene scene(loadSceneString(sceneText(kPerspective, kSpheres), "spheres.yaml"));
+    const Scene scene(loadSceneString(spheresSceneText(kPerspective, kSpheres), "spheres.yaml"));
     const PrimarySpheres p = primaryOf(scene);
     ASSERT_NE(p.spheres, nullptr);
     EXPECT_NE(p.intersect, nullptr);
@@ -119,7 +103,7 @@ TEST(PrimarySpheres, SmallSceneOfSpheresTakesTheirOwnPath) {
 TEST(PrimarySpheres, OtherScenesGoThroughEmbree) {
     const auto primary = [](const std::string& objects, const char* setting = nullptr) {
         const PrimarySpheresSetting guard(setting);
-        const Scene scene(loadSceneString(sceneText(kPerspective, objects), "s.yaml"));
+        const Scene scene(loadSceneString(spheresSceneText(kPerspective, objects), "s.yaml"));
         return primaryOf(scene).spheres != nullptr;
     };
     EXPECT_TRUE(primary(kSpheres));
@@ -139,16 +123,17 @@ TEST(PrimarySpheres, OtherScenesGoThroughEmbree) {
 }
 
 TEST(PrimarySpheres, ImagesAreEmbreesBitForBit) {
-    expectSameBits(sceneText(kPerspective, kSpheres));
+    expectEmbreesBits(spheresSceneText(kPerspective, kSpheres));
     // Adaptive sampling, whose first pass takes the path (its refinement goes through Embree).
-    expectSameBits(sceneText(kPerspective, kSpheres), {"output.adaptive=true", "output.samples=9"});
-    expectSameBits(sceneText(kPerspective, kSpheres), {"output.samples=4"});
+    expectEmbreesBits(spheresSceneText(kPerspective, kSpheres),
+                      {"output.adaptive=true", "output.samples=9"});
+    expectEmbreesBits(spheresSceneText(kPerspective, kSpheres), {"output.samples=4"});
     // Orthographic, and the lecture's grid.
-    expectSameBits(
-        sceneText("{eye: [0, 0, 10], look_at: [0, 0, 0], up: [0, 1, 0], "
-                  "type: orthographic, height: 7}",
-                  kSpheres));
-    expectSameBits(std::string(defaultSceneText()), {"output.width=192", "output.height=108"});
+    expectEmbreesBits(
+        spheresSceneText("{eye: [0, 0, 10], look_at: [0, 0, 0], up: [0, 1, 0], "
+                         "type: orthographic, height: 7}",
+                         kSpheres));
+    expectEmbreesBits(std::string(defaultSceneText()), {"output.width=192", "output.height=108"});
 }
 
 }  // namespace
