@@ -77,7 +77,7 @@ std::vector<std::uint8_t> blockCoverage(const detail::SceneData& data, const Cam
 }
 
 PrimarySpheres primarySpheres(const detail::SceneData& data, const Camera& camera, int width,
-                              int height) {
+                              int height, int block) {
     PrimarySpheres out;
     if (const char* s = std::getenv("ILLUM_PRIMARY_SPHERES"); s && std::string_view(s) == "off")
         return out;
@@ -97,6 +97,18 @@ PrimarySpheres primarySpheres(const detail::SceneData& data, const Camera& camer
         if (!r) continue;
         out.rects.push_back(*r);
         out.prims.push_back(static_cast<unsigned>(p));
+    }
+    // Each row of blocks, [y, y + block] in pixels, and the rectangles that meet it (as many
+    // as 64 spheres a row otherwise: a grid of 8 × 8 small ones was no faster than Embree).
+    const int rows = (height + block - 1) / block;
+    out.rowFirst.assign(static_cast<std::size_t>(rows) + 1, 0);
+    for (int row = 0; row < rows; ++row) {
+        const double y0 = static_cast<double>(row) * block, y1 = y0 + block;
+        for (std::size_t i = 0; i < out.rects.size(); ++i)
+            if (!(out.rects[i].y1 < y0 || out.rects[i].y0 > y1))
+                out.rowRects.push_back(static_cast<std::uint32_t>(i));
+        out.rowFirst[static_cast<std::size_t>(row) + 1] =
+            static_cast<std::uint32_t>(out.rowRects.size());
     }
     out.spheres = &spheres;
     out.geomID = 0;

@@ -37,9 +37,10 @@ std::vector<std::uint8_t> blockCoverage(const detail::SceneData& data, const Cam
                                         int width, int height, int block);
 
 /// The primary rays of a scene whose only geometry is at most kMaxPrimarySpheres spheres (one
-/// level, none reaching the eye plane): each sphere's rectangle, for a packet to be tested
-/// against the spheres whose rectangle meets its block, in their order, with the callback
-/// Embree would call. The hits are those of Embree's traversal, bit for bit (the callback
+/// level, none reaching the eye plane): each sphere's rectangle, and for each row of blocks of
+/// `block` × `block` pixels the rectangles that meet it, for a packet to be tested against the
+/// spheres whose rectangle meets its block, in their order, with the callback Embree would
+/// call. The hits are those of Embree's traversal, bit for bit (the callback
 /// decides each hit either way; Embree only skips the spheres a ray's box test rules out).
 /// `spheres` null: the scene is not one of those (or `ILLUM_PRIMARY_SPHERES=off`, for tests
 /// and benchmarks): its primary rays go through Embree.
@@ -50,9 +51,12 @@ struct PrimarySpheres {
     RTCIntersectFunctionN intersect = nullptr;
     std::vector<PixelRect> rects;  ///< the spheres seen, in the order of `prims`
     std::vector<unsigned> prims;
+    /// Block row r's rectangles: indices into `rects`, ascending, rowRects[rowFirst[r]] to
+    /// rowRects[rowFirst[r + 1]] (exclusive).
+    std::vector<std::uint32_t> rowFirst, rowRects;
 };
 
 PrimarySpheres primarySpheres(const detail::SceneData& data, const Camera& camera, int width,
-                              int height);
+                              int height, int block);
 
 }  // namespace illum

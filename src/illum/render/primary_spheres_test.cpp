@@ -32,7 +32,7 @@ struct PrimarySpheresSetting : testing::EnvSetting {
 PrimarySpheres primaryOf(const Scene& scene) {
     const SceneDescription& d = scene.description();
     const Camera camera(d.camera, d.output.width, d.output.height);
-    return primarySpheres(scene.data(), camera, d.output.width, d.output.height);
+    return primarySpheres(scene.data(), camera, d.output.width, d.output.height, 4);
 }
 
 std::string spheresSceneText(const std::string& camera, const std::string& objects,
@@ -98,6 +98,19 @@ TEST(PrimarySpheres, SmallSceneOfSpheresTakesTheirOwnPath) {
     ASSERT_EQ(p.rects.size(), 3u);
     EXPECT_LT(p.rects[2].x0, 0.0);  // across the left edge
     EXPECT_GT(p.rects[2].x1, 0.0);
+    // Each row of blocks lists the rectangles that meet it, in order.
+    const int rows = (61 + 3) / 4;
+    ASSERT_EQ(p.rowFirst.size(), static_cast<std::size_t>(rows) + 1);
+    for (int row = 0; row < rows; ++row) {
+        std::vector<std::uint32_t> expected;
+        for (std::uint32_t i = 0; i < 3; ++i)
+            if (p.rects[i].y1 >= 4.0 * row && p.rects[i].y0 <= 4.0 * row + 4.0)
+                expected.push_back(i);
+        EXPECT_EQ(std::vector<std::uint32_t>(p.rowRects.begin() + p.rowFirst[row],
+                                             p.rowRects.begin() + p.rowFirst[row + 1]),
+                  expected)
+            << "row " << row;
+    }
 }
 
 TEST(PrimarySpheres, OtherScenesGoThroughEmbree) {

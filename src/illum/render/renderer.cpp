@@ -361,7 +361,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
 
     const int blocksX = (width + kBlock - 1) / kBlock;
     const std::vector<std::uint8_t> coverage = blockCoverage(data, camera, width, height, kBlock);
-    const PrimarySpheres primary = primarySpheres(data, camera, width, height);
+    const PrimarySpheres primary = primarySpheres(data, camera, width, height, kBlock);
     const Rgb miss = context.missColor();
     const auto covered = [&](int bx, int by) {
         return coverage[static_cast<std::size_t>(by / kBlock) * blocksX + bx / kBlock] != 0;
@@ -473,10 +473,12 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         args.rayhit = reinterpret_cast<RTCRayHitN*>(&w.packet);
         args.N = kLanes;
         args.geomID = primary.geomID;
-        const double x0 = bx, x1 = bx + kBlock, y0 = by, y1 = by + kBlock;
-        for (std::size_t i = 0; i < primary.rects.size(); ++i) {
+        const double x0 = bx, x1 = bx + kBlock;
+        const auto row = static_cast<std::size_t>(by / kBlock);
+        for (std::uint32_t at = primary.rowFirst[row]; at < primary.rowFirst[row + 1]; ++at) {
+            const std::uint32_t i = primary.rowRects[at];
             const PixelRect& r = primary.rects[i];
-            if (r.x1 < x0 || r.x0 > x1 || r.y1 < y0 || r.y0 > y1) continue;
+            if (r.x1 < x0 || r.x0 > x1) continue;  // the row's rectangles meet its y range
             args.primID = primary.prims[i];
             primary.intersect(&args);
         }
