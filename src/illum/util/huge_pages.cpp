@@ -48,31 +48,23 @@ std::atomic<bool> askForHugePages{true};
 
 }  // namespace
 
-double freshPageMicroseconds(int pages, int tries) {
-    double least = std::numeric_limits<double>::infinity();
+double freshPageMicroseconds(int pages) {
 #if defined(__linux__) && defined(MADV_NOHUGEPAGE)
     static const auto page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
     const std::size_t length = page * static_cast<std::size_t>(std::max(pages, 1));
-    // The least of the tries: one that lost the core to another process counts for nothing.
-    for (int t = 0; t < tries; ++t) {
-        void* map =
-            ::mmap(nullptr, length, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-        if (map == MAP_FAILED) break;
-        (void)::madvise(map, length, MADV_NOHUGEPAGE);
-        auto* bytes = static_cast<volatile char*>(map);
-        const auto start = std::chrono::steady_clock::now();
-        for (std::size_t at = 0; at < length; at += page) bytes[at] = 1;
-        const std::chrono::duration<double, std::micro> took =
-            std::chrono::steady_clock::now() - start;
-        ::munmap(map, length);
-        least =
-            std::min(least, took.count() * static_cast<double>(page) / static_cast<double>(length));
-    }
+    void* map = ::mmap(nullptr, length, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (map == MAP_FAILED) return std::numeric_limits<double>::infinity();
+    (void)::madvise(map, length, MADV_NOHUGEPAGE);
+    auto* bytes = static_cast<volatile char*>(map);
+    const auto start = std::chrono::steady_clock::now();
+    for (std::size_t at = 0; at < length; at += page) bytes[at] = 1;
+    const std::chrono::duration<double, std::micro> took = std::chrono::steady_clock::now() - start;
+    ::munmap(map, length);
+    return took.count() * static_cast<double>(page) / static_cast<double>(length);
 #else
     (void)pages;
-    (void)tries;
+    return std::numeric_limits<double>::infinity();
 #endif
-    return least;
 }
 
 std::optional<bool> hugePagesSetting(const char* value) {
@@ -93,7 +85,7 @@ bool freshHugePagesPay() {
         // 0.03 ms, and one where they are dear three, about 1.3 ms.
         constexpr double kMicroseconds = 4.0;
         for (int tries = 0; tries < 3; ++tries) {
-            const double fault = freshPageMicroseconds(32, 1);
+            const double fault = freshPageMicroseconds(32);
             if (!std::isfinite(fault) || fault < kMicroseconds) return false;
         }
         return true;

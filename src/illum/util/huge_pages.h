@@ -54,10 +54,10 @@ bool freshHugePagesPay();
 /// nothing, to be measured. Throws Error for anything else.
 std::optional<bool> hugePagesSetting(const char* value);
 
-/// The first write to a 4 KiB page of fresh memory, in µs: the least of `tries` mappings of
-/// `pages` pages each, asked for as small pages. Infinity where no memory could be mapped or
-/// on a system without the requests.
-double freshPageMicroseconds(int pages, int tries);
+/// The first write to a 4 KiB page of fresh memory, in µs: a mapping of `pages` pages, asked
+/// for as small pages, each written once. Infinity where no memory could be mapped or on a
+/// system without the requests.
+double freshPageMicroseconds(int pages);
 
 /// Turns every later request of adviseHugePages (and so of prepareForWriting, WriteOnceArena
 /// and growHeapOnHugePages) into nothing, and has the kernel ignore those of others (Embree's:

@@ -152,7 +152,7 @@ TEST(HugePages, SettingIsAutoOnOrOff) {
 
 #if defined(__linux__) && defined(MADV_NOHUGEPAGE)
 TEST(HugePages, FreshPagesAreTimed) {
-    const double us = freshPageMicroseconds(16, 2);
+    const double us = freshPageMicroseconds(16);
     EXPECT_TRUE(std::isfinite(us));
     EXPECT_GT(us, 0.0);
     EXPECT_LT(us, 1e6);  // a second a page: no clock read so
