@@ -131,6 +131,27 @@ inline bool allOf(Mask m) {
     }
 }
 
+// The same for the lane masks, in a few instructions each: GCC turns the loops above into a
+// chain of a lane extraction and an OR per lane. Any bit of a lane counts for anyOf, all 32
+// for allOf, as there. Mask8's and Mask16's exist only where the compiler targets AVX and
+// AVX-512, as their square roots do.
+inline bool anyOf(Mask4 m) {
+    return _mm_movemask_epi8(_mm_cmpeq_epi32(__m128i(m), _mm_setzero_si128())) != 0xFFFF;
+}
+inline bool allOf(Mask4 m) {
+    return _mm_movemask_epi8(_mm_cmpeq_epi32(__m128i(m), _mm_set1_epi32(-1))) == 0xFFFF;
+}
+#ifdef __AVX__
+inline bool anyOf(Mask8 m) { return _mm256_testz_si256(__m256i(m), __m256i(m)) == 0; }
+inline bool allOf(Mask8 m) { return _mm256_testc_si256(__m256i(m), _mm256_set1_epi32(-1)) != 0; }
+#endif
+#ifdef __AVX512F__
+inline bool anyOf(Mask16 m) { return _mm512_test_epi32_mask(__m512i(m), __m512i(m)) != 0; }
+inline bool allOf(Mask16 m) {
+    return _mm512_cmpeq_epi32_mask(__m512i(m), _mm512_set1_epi32(-1)) == 0xFFFF;
+}
+#endif
+
 /// x^n for x ≥ 0 and one exponent for every lane: binary powering for whole n up to 1024
 /// (exact to rounding, far cheaper than pow), std::pow per lane otherwise; 0^0 = 1.
 template <typename Real>

@@ -150,6 +150,27 @@ bool nearEdge(const LightTermsT<double>& t, const Light& light) {
     return t.distance < 1e-3;
 }
 
+// anyOf and allOf of Float4's masks (one instruction each) against their definition: any
+// bit of any lane, every bit of every lane.
+TEST(LanesParity, MaskReductions) {
+    const int values[] = {0, -1, 1, 0x40000000, static_cast<int>(0x80000000u), -2, 7};
+    for (const int a : values)
+        for (const int b : values)
+            for (const int c : values)
+                for (const int d : values) {
+                    const Mask4 m = {a, b, c, d};
+                    EXPECT_EQ(anyOf(m), (a | b | c | d) != 0)
+                        << a << ' ' << b << ' ' << c << ' ' << d;
+                    EXPECT_EQ(allOf(m), (a & b & c & d) == -1)
+                        << a << ' ' << b << ' ' << c << ' ' << d;
+                }
+    const Float4 x = {1.0f, 2.0f, 3.0f, 4.0f};
+    EXPECT_TRUE(anyOf(x > 3.5f));
+    EXPECT_FALSE(allOf(x > 3.5f));
+    EXPECT_TRUE(allOf(x > 0.5f));
+    EXPECT_FALSE(anyOf(x > 4.5f));
+}
+
 TEST(LanesParity, PowerOf) {
     Random r(1);
     for (int round = 0; round < kRounds; ++round) {
