@@ -383,8 +383,11 @@ template <typename Real>
 
     LanesResult<Real> r;
     r.nDotL = Real{};
-    SumsT<Real> sums{zero3, zero3, zero3, zero3, zero3};
+    // Set by either branch (zeroed only where lanes are then set one by one: the five sums
+    // of 16 lanes are 960 bytes).
+    SumsT<Real> sums;
     if (g.gouraud) {
+        sums = {zero3, zero3, zero3, zero3, zero3};
         // SPEC §8: the vertex terms of the frame, interpolated (no per-pixel model).
         for (int k = 0; k < active; ++k) {
             const LaneGeometry& lane = *g.lanes[k];
@@ -470,8 +473,9 @@ template <typename Real>
     r.reflected = r.transmitted = zero3;
     const bool secondary =
         d.maxDepth >= 1 && (m.reflection != Rgb(0.0) || m.transmission != Rgb(0.0));
-    bool dissolved = false;
-    for (int k = 0; k < active; ++k) dissolved = dissolved || opacity[k] < 1.0f;
+    // Without maps every lane has the material's opacity.
+    bool dissolved = !g.textured && active > 0 && opacity[0] < 1.0f;
+    for (int k = 0; g.textured && k < active; ++k) dissolved = dissolved || opacity[k] < 1.0f;
     dissolved = dissolved && d.maxDepth >= 1;
     V3<Real> behind = zero3;
     if (secondary || dissolved) {
