@@ -233,14 +233,15 @@ TEST(AnimationCli, SkipExistingRendersOnlyTheMissingFrames) {
 }
 
 // Ctrl-C in the middle of a sequence: the frames written are complete images, nothing else
-// is left in the folder; in the middle of a video: nothing at all.
+// is left in the folder; in the middle of a video: nothing at all. (100 samples: the 96 frames
+// take about 6 s on 2 cores, far from the 1.5 s the signal waits; at 16 they took 1.3 s.)
 TEST(AnimationCli, CtrlCLeavesOnlyCompleteFrames) {
     const fs::path dir = freshDir("anim-stop");
     const std::string scene =
         std::string(ILLUM_SOURCE_DIR) + "/examples/lecture/highlight-orbit.yaml";
     for (const char* out : {"f-##.png", "a.webp"}) {
         const std::string script = fmt::format(
-            "{} render {} --width 640 --height 480 --samples 16 -q -o {} & pid=$!; sleep 1.5; "
+            "{} render {} --width 640 --height 480 --samples 100 -q -o {} & pid=$!; sleep 1.5; "
             "kill -INT $pid; wait $pid; echo $?",
             ILLUM_CLI_PATH, scene, (dir / out).string());
         const auto r = testing::runCommand("bash -c '" + script + "'");
