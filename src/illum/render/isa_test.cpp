@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "illum/image/aov.h"
 #include "illum/io/scene_yaml.h"
 #include "illum/math/isa.h"
+#include "illum/render/packet.h"
 #include "illum/render/renderer.h"
 #include "illum/testing/env_setting.h"
 #include "illum/util/error.h"
@@ -90,6 +92,72 @@ TEST(Isa, InstructionSetTheCpuLacksIsAnError) {
 TEST(Isa, RenderWithABadSettingFails) {
     const IsaSetting setting("avx3");
     EXPECT_THROW(render(Scene(loadSceneString(defaultSceneText(), "phong-grid.yaml"))), Error);
+}
+
+// The rays of a primary packet, every float of it, from `isa`'s lanes and from the baseline.
+TEST(Isa, PrimaryRaysAreTheSameBitsInEveryInstructionSet) {
+    CameraDescription perspective;
+    perspective.eye = {0.3, -1.2, 20.0};
+    perspective.lookAt = {0.5, 0.25, -1.0};
+    perspective.up = {0.1, 1.0, 0.0};
+    perspective.fovY = 23.141;
+    CameraDescription orthographic = perspective;
+    orthographic.orthographic = true;
+    orthographic.height = 7.5;
+    int compared = 0;
+    for (const CameraDescription& d : {perspective, orthographic}) {
+        const Camera camera(d, 1921, 1079);
+        // Blocks across the image, at pixel centres and at strata of 3×3 and 4×4.
+        for (const int x : {0, 4, 960, 1916})
+            for (const int y : {0, 536, 1075})
+                for (const double o : {0.5, 1.0 / 6.0, 0.875}) {
+                    RTCRayHit16 baseline;
+                    initPacket(baseline);
+                    primaryRays(camera, Isa::sse, x, y, o, 1.0 - o, baseline);
+                    // rawRays4 row by row: what the baseline's lanes must hold.
+                    for (int r = 0; r < 4; ++r) {
+                        float px[4], ox[4], oy[4], oz[4], dx[4], dy[4], dz[4];
+                        for (int i = 0; i < 4; ++i) px[i] = static_cast<float>(x + i + o);
+                        camera.rawRays4(px, y + r + (1.0 - o), ox, oy, oz, dx, dy, dz);
+                        for (int i = 0; i < 4; ++i) {
+                            ASSERT_EQ(baseline.ray.dir_x[4 * r + i], dx[i]);
+                            ASSERT_EQ(baseline.ray.dir_y[4 * r + i], dy[i]);
+                            ASSERT_EQ(baseline.ray.dir_z[4 * r + i], dz[i]);
+                            ASSERT_EQ(baseline.ray.org_x[4 * r + i], ox[i]);
+                            ASSERT_EQ(baseline.ray.org_y[4 * r + i], oy[i]);
+                            ASSERT_EQ(baseline.ray.org_z[4 * r + i], oz[i]);
+                        }
+                    }
+                    for (const Isa isa : {Isa::avx2, Isa::avx512}) {
+                        if (!isaSupported(isa)) continue;
+                        ++compared;
+                        RTCRayHit16 wide;
+                        initPacket(wide);
+                        // Hits left over from an earlier trace, which primaryRays clears.
+                        for (int lane = 0; lane < 16; ++lane) {
+                            wide.ray.tfar[lane] = 1.0f;
+                            wide.hit.geomID[lane] = 3;
+                            wide.hit.instID[0][lane] = 2;
+                        }
+                        primaryRays(camera, isa, x, y, o, 1.0 - o, wide);
+                        const auto same = [](const auto& a, const auto& b) {
+                            return std::memcmp(&a, &b, sizeof a) == 0;
+                        };
+                        EXPECT_TRUE(same(wide.ray.org_x, baseline.ray.org_x)) << nameOf(isa);
+                        EXPECT_TRUE(same(wide.ray.org_y, baseline.ray.org_y)) << nameOf(isa);
+                        EXPECT_TRUE(same(wide.ray.org_z, baseline.ray.org_z)) << nameOf(isa);
+                        EXPECT_TRUE(same(wide.ray.dir_x, baseline.ray.dir_x)) << nameOf(isa);
+                        EXPECT_TRUE(same(wide.ray.dir_y, baseline.ray.dir_y)) << nameOf(isa);
+                        EXPECT_TRUE(same(wide.ray.dir_z, baseline.ray.dir_z)) << nameOf(isa);
+                        EXPECT_TRUE(same(wide.ray.tnear, baseline.ray.tnear)) << nameOf(isa);
+                        EXPECT_TRUE(same(wide.ray.tfar, baseline.ray.tfar)) << nameOf(isa);
+                        EXPECT_TRUE(same(wide.hit.geomID, baseline.hit.geomID)) << nameOf(isa);
+                        EXPECT_TRUE(same(wide.hit.instID[0], baseline.hit.instID[0]))
+                            << nameOf(isa);
+                    }
+                }
+    }
+    if (compared == 0) GTEST_SKIP() << "this CPU has only the SSE lanes: nothing to compare";
 }
 
 struct IsaCase {

@@ -46,7 +46,19 @@ void ShadingContext::shadePacket(const RTCRayHit16& packet, const int* valid, Pa
     shadePacketLanes<Float4>(packet, valid, out, shadowRays);
 }
 
-void primaryRays(const Camera& camera, const Float4& px, const double py[4], RTCRayHit16& packet) {
+void primaryRays(const Camera& camera, Isa isa, int x, int y, double ox, double oy,
+                 RTCRayHit16& packet) {
+    switch (isa) {
+        case Isa::avx512:
+            return primaryRaysAvx512(camera, x, y, ox, oy, packet);
+        case Isa::avx2:
+            return primaryRaysAvx2(camera, x, y, ox, oy, packet);
+        case Isa::sse:
+            break;
+    }
+    const Float4 px = {static_cast<float>(x + ox), static_cast<float>(x + 1 + ox),
+                       static_cast<float>(x + 2 + ox), static_cast<float>(x + 3 + ox)};
+    const double py[4] = {y + oy, y + 1 + oy, y + 2 + oy, y + 3 + oy};
     camera.rawRays16(px, py, packet.ray.org_x, packet.ray.org_y, packet.ray.org_z, packet.ray.dir_x,
                      packet.ray.dir_y, packet.ray.dir_z);
     resetPacketHits(packet);

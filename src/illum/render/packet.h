@@ -6,6 +6,7 @@
 
 #include <embree3/rtcore.h>
 
+#include "illum/math/isa.h"
 #include "illum/math/vec.h"
 #include "illum/scene/camera.h"
 
@@ -16,9 +17,17 @@ void initPacket(RTCRayHit16& packet);
 /// Readies a packet whose origins and directions are set for tracing: tnear 0, tfar ∞, no hit.
 void resetPacketHits(RTCRayHit16& packet);
 
-/// Sets `packet`'s 16 rays through the image positions (px[i], py[r]) of a 4×4 block, lane
-/// 4r + i (Camera::rawRays4 row by row, the same floats), ready for tracing.
-void primaryRays(const Camera& camera, const Float4& px, const double py[4], RTCRayHit16& packet);
+/// Sets `packet`'s 16 rays through the image positions (x + i + ox, y + r + oy) of a 4×4
+/// block, lane 4r + i, ready for tracing: Camera::rawRays4 row by row, the same floats (px[i]
+/// the float of x + i + ox, py[r] = y + r + oy), in the lanes of `isa` (the shading's,
+/// ShadingContext::isa), whose loads then take whole stores.
+void primaryRays(const Camera& camera, Isa isa, int x, int y, double ox, double oy,
+                 RTCRayHit16& packet);
+/// primaryRays in 8 and 16 lanes (render/rays_avx2.cpp, render/rays_avx512.cpp): call them only
+/// where the CPU has those instruction sets.
+void primaryRaysAvx2(const Camera& camera, int x, int y, double ox, double oy, RTCRayHit16& packet);
+void primaryRaysAvx512(const Camera& camera, int x, int y, double ox, double oy,
+                       RTCRayHit16& packet);
 
 /// What shading a packet produces, per lane, as planes: the colour and, when `aovs` is set,
 /// the terms and quantities the per-term images show.

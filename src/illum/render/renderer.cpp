@@ -38,6 +38,19 @@ constexpr int kSamplesChannel = -2;
 // Adaptive sampling with tiles handed out: the pixels of a tile and one block around it.
 constexpr int kOwn = (kTile + 2 * kBlock) * (kTile + 2 * kBlock);
 
+// Lanes r, g and b of a block's row as its 4 pixels' RGB, at `to` (any alignment).
+void storeRgb4(float* to, __m128 r, __m128 g, __m128 b) {
+    const __m128 rgLo = _mm_unpacklo_ps(r, g);                                   // r0 g0 r1 g1
+    const __m128 rgHi = _mm_unpackhi_ps(r, g);                                   // r2 g2 r3 g3
+    const __m128 gbLo = _mm_unpacklo_ps(g, b);                                   // g0 b0 g1 b1
+    const __m128 gbHi = _mm_unpackhi_ps(g, b);                                   // g2 b2 g3 b3
+    const __m128 b0r1 = _mm_shuffle_ps(b, r, _MM_SHUFFLE(1, 1, 0, 0));           // b0 b0 r1 r1
+    const __m128 b2r3 = _mm_shuffle_ps(gbHi, rgHi, _MM_SHUFFLE(2, 2, 1, 1));     // b2 b2 r3 r3
+    _mm_storeu_ps(to, _mm_shuffle_ps(rgLo, b0r1, _MM_SHUFFLE(2, 0, 1, 0)));      // r0 g0 b0 r1
+    _mm_storeu_ps(to + 4, _mm_shuffle_ps(gbLo, rgHi, _MM_SHUFFLE(1, 0, 3, 2)));  // g1 b1 r2 g2
+    _mm_storeu_ps(to + 8, _mm_shuffle_ps(b2r3, gbHi, _MM_SHUFFLE(3, 2, 2, 0)));  // b2 r3 g3 b3
+}
+
 }  // namespace
 
 namespace {
@@ -454,7 +467,11 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     };
     // Shades the packet's lanes, traced, into w.out.
     const auto shadeTraced = [&](TileWork& w) {
-        std::memcpy(w.out.value, w.missed.value, sizeof(float) * kLanes * channels);
+        // (The colour alone by a copy of constant size, inlined: a call took 5 % of S1.)
+        if (aovs)
+            std::memcpy(w.out.value, w.missed.value, sizeof w.out.value);
+        else
+            std::memcpy(w.out.value, w.missed.value, sizeof(float) * kLanes * 3);
         context.shadePacket(w.packet, w.valid, w.out, w.shadowRays);
     };
     // Traces and shades the packet's lanes, ready for tracing, into w.out.
@@ -489,11 +506,15 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         resetPacketHits(w.packet);
         traceReady(w);
     };
-    // The sums of `side`×`side` stratified samples of the block at (bx, by) into w.sum, its
-    // lanes inside [0, x1) × [0, y1) valid.
-    const auto traceBlock = [&](TileWork& w, int bx, int by, int x1, int y1, int side) {
-        for (int c = 0; c < channels; ++c)
-            for (int lane = 0; lane < kLanes; ++lane) w.sum[c][lane] = 0.0f;
+    // The sums of `side`×`side` stratified samples of the block at (bx, by), its lanes inside
+    // [0, x1) × [0, y1) valid: w.sum, or w.out's values where one sample without AOVs is
+    // summed (writeBlock adds the +0 of the sum's start).
+    const auto traceBlock = [&](TileWork& w, int bx, int by, int x1, int y1,
+                                int side) -> const float(*)[kLanes] {
+        const bool direct = side == 1 && !aovs;
+        if (!direct)
+            for (int c = 0; c < channels; ++c)
+                for (int lane = 0; lane < kLanes; ++lane) w.sum[c][lane] = 0.0f;
         for (int lane = 0; lane < kLanes; ++lane)
             w.valid[lane] = (bx + lane % kBlock < x1 && by + lane / kBlock < y1) ? -1 : 0;
         for (int sy = 0; sy < side; ++sy) {
@@ -501,18 +522,16 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                 // Stratified k×k: sample (sx, sy) at the centre of its stratum.
                 const double ox = (sx + 0.5) / side;
                 const double oy = (sy + 0.5) / side;
-                const Float4 px = {static_cast<float>(bx + ox), static_cast<float>(bx + 1 + ox),
-                                   static_cast<float>(bx + 2 + ox),
-                                   static_cast<float>(bx + 3 + ox)};
-                const double py[kBlock] = {by + oy, by + 1 + oy, by + 2 + oy, by + 3 + oy};
-                primaryRays(camera, px, py, w.packet);
+                primaryRays(camera, context.isa(), bx, by, ox, oy, w.packet);
                 tracePrimary(w, bx, by);
+                if (direct) return w.out.value;
 
                 for (int c = 0; c < channels; ++c)
                     for (int lane = 0; lane < kLanes; ++lane)
                         w.sum[c][lane] += w.out.value[c][lane];
             }
         }
+        return w.sum;
     };
     const auto stopped = [&] {
         if (options.cancel && options.cancel->load(std::memory_order_relaxed)) cancelled = true;
@@ -544,12 +563,34 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                                 float scale, bool one, int count) {
         const int w = std::min(kBlock, x1 - bx);
         const int h = std::min(kBlock, y1 - by);
+        // (A sum plus +0 is itself: it is never −0. Lanes shaded once, the values of one sample,
+        // take the +0 here that the sum would have added.)
+        const __m128 zero = _mm_setzero_ps();
+        const __m128 times = _mm_set1_ps(scale);
+        const float* r = values[PacketOutput::kColor];
+        const float* g = values[PacketOutput::kColor + 1];
+        const float* b = values[PacketOutput::kColor + 2];
         for (int row = 0; row < h; ++row) {
             float* p = image.at(bx, by + row);
+            if (w == kBlock && one) {
+                storeRgb4(p, _mm_set1_ps(r[0] * scale), _mm_set1_ps(g[0] * scale),
+                          _mm_set1_ps(b[0] * scale));
+                continue;
+            }
+            if (w == kBlock) {
+                const auto at = static_cast<std::size_t>(row) * kBlock;
+                const auto lanes = [&](const float* c) {
+                    return _mm_mul_ps(_mm_add_ps(_mm_loadu_ps(c + at), zero), times);
+                };
+                storeRgb4(p, lanes(r), lanes(g), lanes(b));
+                continue;
+            }
             for (int i = 0; i < w; ++i) {
                 const int lane = one ? 0 : row * kBlock + i;
-                for (int c = 0; c < 3; ++c)
-                    p[3 * i + c] = values[PacketOutput::kColor + c][lane] * scale;
+                for (int c = 0; c < 3; ++c) {
+                    const float v = values[PacketOutput::kColor + c][lane];
+                    p[3 * i + c] = (one ? v : v + 0.0f) * scale;
+                }
             }
         }
         if (!aovs) return;
@@ -572,8 +613,8 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                     writeBlock(w.missed.value, bx, by, x1, y1, 1.0f, true, k * k);
                     continue;
                 }
-                traceBlock(w, bx, by, x1, y1, k);
-                writeBlock(w.sum, bx, by, x1, y1, 1.0f / static_cast<float>(k * k), false, k * k);
+                writeBlock(traceBlock(w, bx, by, x1, y1, k), bx, by, x1, y1,
+                           1.0f / static_cast<float>(k * k), false, k * k);
             }
         }
         finishTile(w, tile, true);
@@ -617,12 +658,13 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                     if (inside) writeBlock(w.missed.value, bx, by, width, height, 1.0f, true, 1);
                     continue;
                 }
-                traceBlock(w, bx, by, width, height, 1);
-                // The block's planes, lane by lane, then copied a block row at a time.
+                const float(*values)[kLanes] = traceBlock(w, bx, by, width, height, 1);
+                // The block's planes, lane by lane, then copied a block row at a time (a code
+                // is the same of −0 and +0).
                 std::uint8_t planes[kPlanes][kLanes];
                 static_assert(kLanes == 16);
                 for (int c = 0; c < kColorPlanes; ++c)
-                    codes.ofLanes(w.sum[PacketOutput::kColor + c], planes[c]);
+                    codes.ofLanes(values[PacketOutput::kColor + c], planes[c]);
                 // One primitive hit by every lane (inside an object) is one identity.
                 const auto sameAsFirst = [](const unsigned* ids) {
                     const __m128i first = _mm_set1_epi32(static_cast<int>(ids[0]));
@@ -645,7 +687,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                         planes[kColorPlanes + b][lane] = static_cast<std::uint8_t>(hit >> (8 * b));
                 }
                 storeBlock(view, bx, by, xEnd, yEnd, planes);
-                if (inside) writeBlock(w.sum, bx, by, width, height, 1.0f, false, 1);
+                if (inside) writeBlock(values, bx, by, width, height, 1.0f, false, 1);
             }
         }
     };

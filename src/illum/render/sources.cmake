@@ -8,6 +8,8 @@ set(ILLUM_RENDER_SOURCES
     illum/render/shade_lanes_sse.cpp
     illum/render/shade_lanes_avx2.cpp
     illum/render/shade_lanes_avx512.cpp
+    illum/render/rays_avx2.cpp
+    illum/render/rays_avx512.cpp
     illum/render/whitted.cpp
     illum/render/packet.cpp
     illum/render/coverage.cpp

@@ -53,6 +53,17 @@ class Camera {
                    float originZ[16], float directionX[16], float directionY[16],
                    float directionZ[16]) const;
 
+    /// rawRays16 for the block of image positions (x + i + ox, y + r + oy), i and r in 0–3
+    /// (the px and py the renderer gives rawRays16, the same floats out), in lanes of `Real`:
+    /// Float8 (two rows a vector) or Float16 (all four), each output stored a vector at a time,
+    /// so that the 32- or 64-byte loads of the intersection and shading that follow take them
+    /// from one store each (no forwarding from narrower stores). Defined in
+    /// scene/camera_lanes.h, for the files built for those instruction sets only.
+    template <typename Real>
+    void rawRaysBlockLanes(int x, int y, double ox, double oy, float originX[16], float originY[16],
+                           float originZ[16], float directionX[16], float directionY[16],
+                           float directionZ[16]) const;
+
     /// rawRays4 for `count` image positions each of its own, (px[i], py[i]) into lane i (the
     /// same floats as rawRays4 computes for that position): the rays of scattered samples.
     void rawRaysAt(int count, const float* px, const double* py, float* originX, float* originY,

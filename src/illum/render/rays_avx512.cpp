@@ -1,0 +1,13 @@
+// SPDX-License-Identifier: Apache-2.0
+// primaryRays in 16 float lanes (Float16), compiled with -mavx512f -mavx512dq -mavx512bw -mavx512vl
+// (src/CMakeLists.txt) and called only where the CPU has them (math/isa.h).
+#include "illum/render/rays_lanes.h"
+
+namespace illum {
+
+[[gnu::flatten]] void primaryRaysAvx512(const Camera& camera, int x, int y, double ox, double oy,
+                                        RTCRayHit16& packet) {
+    detail::primaryRaysLanes<Float16>(camera, x, y, ox, oy, packet);
+}
+
+}  // namespace illum
