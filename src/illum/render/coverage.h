@@ -39,11 +39,11 @@ std::vector<std::uint8_t> blockCoverage(const detail::SceneData& data, const Cam
 /// The primary rays of a scene whose only geometry is at most kMaxPrimarySpheres spheres (one
 /// level, none reaching the eye plane): each sphere's rectangle, and for each row of blocks of
 /// `block` × `block` pixels the rectangles that meet it, for a packet to be tested against the
-/// spheres whose rectangle meets its block, in their order, with the callback Embree would
-/// call. The hits are those of Embree's traversal, bit for bit (the callback
-/// decides each hit either way; Embree only skips the spheres a ray's box test rules out).
-/// `spheres` null: the scene is not one of those (or `ILLUM_PRIMARY_SPHERES=off`, for tests
-/// and benchmarks): its primary rays go through Embree.
+/// spheres whose rectangle meets its block (adaptive refinement's packets, scattered over a
+/// tile: its tile), in their order, with the callback Embree would call. The hits are those of
+/// Embree's traversal, bit for bit (the callback decides each hit either way; Embree only skips the
+/// spheres a ray's box test rules out). `spheres` null: the scene is not one of those (or
+/// `ILLUM_PRIMARY_SPHERES=off`, for tests and benchmarks): its primary rays go through Embree.
 struct PrimarySpheres {
     static constexpr std::size_t kMaxPrimarySpheres = 64;
     const detail::SphereSet* spheres = nullptr;

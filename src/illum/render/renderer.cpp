@@ -481,8 +481,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     };
     // The same for primary rays of the block at (bx, by): in a small scene of spheres, the
     // spheres whose rectangle meets the block, in order, by their own callback (coverage.h).
-    const auto tracePrimary = [&](TileWork& w, int bx, int by) {
-        if (primary.spheres == nullptr) return traceReady(w);
+    const auto sphereArguments = [&](TileWork& w) {
         RTCIntersectFunctionNArguments args{};
         args.valid = w.valid;
         args.geometryUserPtr = const_cast<detail::SphereSet*>(primary.spheres);
@@ -490,6 +489,11 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         args.rayhit = reinterpret_cast<RTCRayHitN*>(&w.packet);
         args.N = kLanes;
         args.geomID = primary.geomID;
+        return args;
+    };
+    const auto tracePrimary = [&](TileWork& w, int bx, int by) {
+        if (primary.spheres == nullptr) return traceReady(w);
+        RTCIntersectFunctionNArguments args = sphereArguments(w);
         const double x0 = bx, x1 = bx + kBlock;
         const auto row = static_cast<std::size_t>(by / kBlock);
         for (std::uint32_t at = primary.rowFirst[row]; at < primary.rowFirst[row + 1]; ++at) {
@@ -501,10 +505,19 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         }
         shadeTraced(w);
     };
-    // The same for lanes whose rays are set but not their hits.
-    const auto tracePacket = [&](TileWork& w) {
+    // The same for lanes anywhere in tile t whose rays are set but not their hits (adaptive
+    // refinement's): the spheres whose rectangle meets the tile.
+    const auto traceInTile = [&](TileWork& w, const RenderTile& t) {
         resetPacketHits(w.packet);
-        traceReady(w);
+        if (primary.spheres == nullptr) return traceReady(w);
+        RTCIntersectFunctionNArguments args = sphereArguments(w);
+        for (std::size_t i = 0; i < primary.rects.size(); ++i) {
+            const PixelRect& rect = primary.rects[i];
+            if (rect.x1 < t.x0 || rect.x0 > t.x1 || rect.y1 < t.y0 || rect.y0 > t.y1) continue;
+            args.primID = primary.prims[i];
+            primary.intersect(&args);
+        }
+        shadeTraced(w);
     };
     // The sums of `side`×`side` stratified samples of the block at (bx, by), its lanes inside
     // [0, x1) × [0, y1) valid: w.sum, or w.out's values where one sample without AOVs is
@@ -849,7 +862,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
             camera.rawRaysAt(lanes, w.laneX, w.laneY, w.packet.ray.org_x, w.packet.ray.org_y,
                              w.packet.ray.org_z, w.packet.ray.dir_x, w.packet.ray.dir_y,
                              w.packet.ray.dir_z);
-            tracePacket(w);
+            traceInTile(w, r);
             for (int lane = 0; lane < lanes; ++lane) {
                 const int i = w.lanePixel[lane];
                 const int sample = w.laneSample[lane];
