@@ -133,20 +133,26 @@ RTCIntersectFunctionN sphereIntersectFunction() {
     return sphereIntersectCallback<Float4>;
 }
 
-RTCGeometry newSphereGeometry(RTCDevice device, SphereSet& spheres) {
-    RTCOccludedFunctionN occluded = sphereOccludedCallback<Float4>;
+namespace {
+
+// The occluded callback in the same lanes as sphereIntersectFunction's.
+RTCOccludedFunctionN sphereOccludedFunction() {
     switch (activeIsa()) {
         case Isa::avx512:
-            occluded = sphereOccludedAvx512;
-            break;
+            return sphereOccludedAvx512;
         case Isa::avx2:
-            occluded = sphereOccludedAvx2;
-            break;
+            return sphereOccludedAvx2;
         case Isa::sse:
             break;
     }
+    return sphereOccludedCallback<Float4>;
+}
+
+}  // namespace
+
+RTCGeometry newSphereGeometry(RTCDevice device, SphereSet& spheres) {
     return newUserGeometry(device, &spheres, spheres.radius.size(), sphereBounds,
-                           sphereIntersectFunction(), occluded);
+                           sphereIntersectFunction(), sphereOccludedFunction());
 }
 
 RTCGeometry newPlaneGeometry(RTCDevice device, PlaneSet& planes) {
