@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "illum/image/srgb.h"
 #include "illum/io/scene_yaml.h"
 #include "illum/render/renderer.h"
 
@@ -381,6 +382,73 @@ TEST(AdaptiveSampling, RefinedPixelsAreThoseADifferentNeighbourMakesChange) {
         // The large image's rays are the strata's up to rounding, which may move a sample
         // lying on a silhouette across it: a few at most.
         EXPECT_LE(flipped, 3) << camera;
+    }
+}
+
+TEST(AdaptiveSampling, ColourStepsAndGradientsRefineWhereNeighboursDifferByMoreThanTheThreshold) {
+    // One plane filling the view, every pixel hitting it, so that only the colour decides:
+    // lit from close above, its shading falls from steep (under the light) to gentle (at the
+    // edges); lit from straight above with an occluder behind the camera, it is flat but for
+    // a shadow's edge a step of about 11 codes, within a neighbourhood's range a little above
+    // the threshold. The comparison takes its codes from a table within one code of the exact
+    // encoding: a pixel whose exact codes differ from a neighbour's by more than threshold + 2
+    // is refined, one whose differ by at most threshold − 2 everywhere is not. Flat stretches
+    // are skipped block by block (their neighbourhoods' ranges within the threshold); the tiles
+    // cut by the image's edges too (203 × 117).
+    const std::string gradient = R"(
+ambient: 0
+lights:
+  - {type: point, position: [0.4, 0.25, -0.3], intensity: 1}
+)";
+    const std::string step = R"(
+ambient: 0.2
+model: {shadows: true}
+lights:
+  - {type: directional, direction: [0, -1, 0], intensity: 0.04}
+)";
+    for (const std::string& lighting : {gradient, step}) {
+        const std::string text = lighting + R"(
+camera: {eye: [0, 3, 0.01], look_at: [0, 0, 0], up: [0, 1, 0], fov_y: 100}
+background: [0, 0, 0]
+materials:
+  m: {ka: 1, kd: 1, ks: 0, color: [1, 0.8, 0.6]}
+objects:
+  - {type: plane, point: [0, 0, 0], normal: [0, 1, 0], material: m}
+  - {type: sphere, center: [0.7, 8, 0.3], radius: 2, material: m}
+output: {width: 203, height: 117, samples: 1, adaptive: true, adaptive_threshold: 6}
+)";
+        const Scene scene(loadSceneString(text, "plane.yaml", {}));
+        const AdaptiveRender adaptive = renderWithSamples(scene, {});
+        const Image first =
+            render(Scene(loadSceneString(text, "plane.yaml", {"output.adaptive=false"})));
+        const int w = first.width, h = first.height, threshold = 6;
+        const auto code = [&](int x, int y, int c) {
+            return static_cast<int>(toByte(first.at(x, y)[c], Encoding::srgb));
+        };
+        int must = 0, mustNot = 0;
+        for (int y = 0; y < h; ++y) {
+            for (int x = 0; x < w; ++x) {
+                int largest = 0;  // the largest difference of codes from a neighbour's
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        const int nx = x + dx, ny = y + dy;
+                        if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+                        for (int c = 0; c < 3; ++c)
+                            largest = std::max(largest, std::abs(code(x, y, c) - code(nx, ny, c)));
+                    }
+                const bool refined = adaptive.samples.at(x, y)[0] > 1.0f;
+                if (largest > threshold + 2) {
+                    ++must;
+                    EXPECT_TRUE(refined) << x << "," << y << " differs by " << largest;
+                } else if (largest <= threshold - 2) {
+                    ++mustNot;
+                    EXPECT_FALSE(refined) << x << "," << y << " differs by " << largest;
+                }
+            }
+        }
+        // Both kinds are plentiful: the steep middle or the shadow's edge, and the rest.
+        EXPECT_GT(must, 150) << lighting;
+        EXPECT_GT(mustNot, 5000) << lighting;
     }
 }
 

@@ -35,8 +35,8 @@ constexpr int kBlock = 4;  // a packet covers kBlock × kBlock pixels
 constexpr int kLanes = kBlock * kBlock;
 // aovChannel's answer for the samples AOV, which is no channel of the packets.
 constexpr int kSamplesChannel = -2;
-// Adaptive sampling with tiles handed out: the pixels of a tile and one block around it.
-constexpr int kOwn = (kTile + 2 * kBlock) * (kTile + 2 * kBlock);
+// Adaptive sampling with tiles handed out: the blocks of a tile and one around it, a side.
+constexpr int kOwnBlocks = kTile / kBlock + 2;
 
 // Lanes r, g and b of a block's row as its 4 pixels' RGB, at `to` (any alignment).
 void storeRgb4(float* to, __m128 r, __m128 g, __m128 b) {
@@ -132,31 +132,70 @@ std::uint32_t hitIdentity(const detail::SceneData& data, const RTCRayHit16& pack
 
 // Adaptive sampling's first pass over a region of the image, in byte planes: each pixel's
 // colour in 8-bit sRGB codes (planes 0-2), then the low bytes of what it hit (hitIdentity,
-// as many as the scene needs: planesFor); plane c's byte of the pixel at index at(x, y) is
-// plane[c][at(x, y)]. The whole image's is stored tile after tile (`tilesX` of them a row),
-// a tile's planes one after the other, each its kTile × kTile pixels row-major: a tile's
-// bytes (1.75 KiB at most) are contiguous, and the second pass reads them together. A tile's
-// own region (tilesX 0) is row-major from (x0, y0), `stride` pixels a row. Either way the
-// kTile pixels of a tile's row are contiguous.
+// as many as the scene needs: planesFor). A plane holds the region's blocks row after row,
+// `blocksX` a row from block (bx0, by0) (in blocks), each block's 16 bytes its lanes (its
+// pixels row-major): a block's plane is one 16-byte store. Plane c's byte of the pixel (x, y)
+// is plane[c][at(x, y)]. Each block also has a summary (summarise), at summary[block(x, y)].
+// The region is the whole image's blocks, or a tile's and one block around it.
 constexpr int kColorPlanes = 3;
 constexpr int kPlanes = kColorPlanes + 4;  // at most (planesFor)
+constexpr int kSummaryPlanes = 8;          // a summary's: kPlanes and one left 0
 
 struct FirstPassView {
     std::uint8_t* plane[kPlanes] = {};
-    int tilesX = 0;
-    std::size_t tileBytes = 0;  // the whole image's: a tile's planes
-    int x0 = 0, y0 = 0, stride = 0;
+    __m128i* summary = nullptr;
+    int bx0 = 0, by0 = 0, blocksX = 0;
+    /// The index of the block holding pixel (x, y).
+    std::size_t block(int x, int y) const {
+        return static_cast<std::size_t>(y / kBlock - by0) * static_cast<std::size_t>(blocksX) +
+               static_cast<std::size_t>(x / kBlock - bx0);
+    }
     std::size_t at(int x, int y) const {
-        if (tilesX > 0) {
-            const auto tile =
-                static_cast<std::size_t>(y / kTile) * static_cast<std::size_t>(tilesX) +
-                static_cast<std::size_t>(x / kTile);
-            return tile * tileBytes + static_cast<std::size_t>((y % kTile) * kTile + x % kTile);
-        }
-        return static_cast<std::size_t>(y - y0) * static_cast<std::size_t>(stride) +
-               static_cast<std::size_t>(x - x0);
+        return block(x, y) * kLanes + static_cast<std::size_t>((y % kBlock) * kBlock + x % kBlock);
     }
 };
+
+// The largest byte of each of 8 vectors of 16 bytes, as bytes 0-7 (and again 8-15): a tree of
+// byte maxima, two vectors' halves side by side at each level.
+__m128i largestBytes8(const __m128i (&v)[kSummaryPlanes]) {
+    __m128i half[4];  // bytes 0-7: v[2i]'s 8 maxima of pairs, 8-15: v[2i + 1]'s
+    for (int i = 0; i < 4; ++i)
+        half[i] = _mm_max_epu8(_mm_unpacklo_epi64(v[2 * i], v[2 * i + 1]),
+                               _mm_unpackhi_epi64(v[2 * i], v[2 * i + 1]));
+    __m128i quarter[2];  // dword j: v[4i + j]'s 4 maxima of quarters
+    for (int i = 0; i < 2; ++i) {
+        const __m128 a = _mm_castsi128_ps(half[2 * i]);
+        const __m128 b = _mm_castsi128_ps(half[2 * i + 1]);
+        quarter[i] = _mm_max_epu8(_mm_castps_si128(_mm_shuffle_ps(a, b, _MM_SHUFFLE(2, 0, 2, 0))),
+                                  _mm_castps_si128(_mm_shuffle_ps(a, b, _MM_SHUFFLE(3, 1, 3, 1))));
+        quarter[i] = _mm_max_epu8(quarter[i], _mm_srli_epi32(quarter[i], 16));
+        quarter[i] = _mm_and_si128(_mm_max_epu8(quarter[i], _mm_srli_epi32(quarter[i], 8)),
+                                   _mm_set1_epi32(0xff));
+    }
+    const __m128i words = _mm_packs_epi32(quarter[0], quarter[1]);  // 8 values below 256
+    return _mm_packus_epi16(words, words);
+}
+
+// A block's summary, from its planes (those a scene does not use 0): bytes 0-7 each plane's
+// largest value over the block's lanes, bytes 8-15 the largest of its complement (255 − the
+// smallest value). The summary of several blocks is their summaries' bytewise maximum.
+__m128i summarise(const __m128i (&planes)[kSummaryPlanes]) {
+    const __m128i ones = _mm_set1_epi8(-1);
+    __m128i complement[kSummaryPlanes];
+    for (int c = 0; c < kSummaryPlanes; ++c) complement[c] = _mm_xor_si128(planes[c], ones);
+    return _mm_unpacklo_epi64(largestBytes8(planes), largestBytes8(complement));
+}
+
+// Whether no two pixels of the blocks a summary covers differ as adaptive sampling compares
+// neighbours: in each plane the largest value less the smallest at most limit's 16-bit lane
+// (the threshold for the colour planes, 0 for the others).
+bool flat(__m128i summary, __m128i limit) {
+    const __m128i zero = _mm_setzero_si128();
+    const __m128i spread = _mm_sub_epi16(
+        _mm_add_epi16(_mm_unpacklo_epi8(summary, zero), _mm_unpackhi_epi8(summary, zero)),
+        _mm_set1_epi16(255));
+    return _mm_movemask_epi8(_mm_cmpgt_epi16(spread, limit)) == 0;
+}
 
 // The planes a scene's first pass uses: the colour's and the low bytes of hitIdentity that its
 // largest identity needs ((objects + 1)·materials − 1): one byte for up to 255 pairs.
@@ -215,8 +254,9 @@ __m128i loadRow(const std::uint8_t* p) {
 // One buffer of at most kKeptWords is kept; concurrent renders take their own.
 class FirstPassMemory {
   public:
-    /// For `pixels`, the image's tiles' pixels (whole tiles).
-    explicit FirstPassMemory(std::size_t pixels) : words_((kPlanes * pixels + 3) / 4) {
+    /// For an image of `blocks` blocks: kPlanes planes and the summaries.
+    explicit FirstPassMemory(std::size_t blocks)
+        : blocks_(blocks), words_((kPlanes + 1) * blocks * (kLanes / 4)) {
         {
             Kept& k = kept();
             const std::lock_guard lock(k.mutex);
@@ -244,14 +284,15 @@ class FirstPassMemory {
     FirstPassMemory(const FirstPassMemory&) = delete;
     FirstPassMemory& operator=(const FirstPassMemory&) = delete;
 
-    /// A view of the whole image, `tilesX` tiles wide, `planes` planes a tile.
-    FirstPassView view(int tilesX, int planes) const {
+    /// A view of the whole image, `blocksX` blocks a row.
+    FirstPassView view(int blocksX) const {
         FirstPassView v;
         auto* bytes = reinterpret_cast<std::uint8_t*>(buffer_.get());
-        for (int c = 0; c < planes; ++c)
-            v.plane[c] = bytes + static_cast<std::size_t>(c) * kTile * kTile;
-        v.tilesX = tilesX;
-        v.tileBytes = static_cast<std::size_t>(planes) * kTile * kTile;
+        const std::size_t planeBytes = blocks_ * kLanes;
+        for (int c = 0; c < kPlanes; ++c)
+            v.plane[c] = bytes + static_cast<std::size_t>(c) * planeBytes;
+        v.summary = reinterpret_cast<__m128i*>(bytes + kPlanes * planeBytes);
+        v.blocksX = blocksX;
         return v;
     }
 
@@ -270,6 +311,7 @@ class FirstPassMemory {
         static Kept k;
         return k;
     }
+    std::size_t blocks_;
     std::size_t words_;
     Buffer buffer_;
 };
@@ -373,6 +415,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         strata[static_cast<std::size_t>(i)] = (i + 0.5) / refineSide;
 
     const int blocksX = (width + kBlock - 1) / kBlock;
+    const int blocksY = (height + kBlock - 1) / kBlock;
     const std::vector<std::uint8_t> coverage = blockCoverage(data, camera, width, height, kBlock);
     const PrimarySpheres primary = primarySpheres(data, camera, width, height, kBlock);
     const Rgb miss = context.missColor();
@@ -384,21 +427,23 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     // The bytes of hitIdentity the first pass keeps: all that the scene's identities need.
     const std::uint32_t identityMask =
         planeCount - kColorPlanes >= 4 ? ~0u : (1u << (8 * (planeCount - kColorPlanes))) - 1u;
-    // The first pass's planes of a block that sees only the background: its codes, no hit.
-    std::uint8_t missPlanes[kPlanes][kLanes] = {};
-    for (int lane = 0; lane < kLanes; ++lane) {
-        missPlanes[0][lane] = codes.of(static_cast<float>(miss.r));
-        missPlanes[1][lane] = codes.of(static_cast<float>(miss.g));
-        missPlanes[2][lane] = codes.of(static_cast<float>(miss.b));
-    }
+    // The first pass's planes of a block that sees only the background (its codes, no hit)
+    // and their summary; the limit of each plane's spread in a flat summary (flat()).
+    __m128i missPlanes[kSummaryPlanes] = {};
+    missPlanes[0] = _mm_set1_epi8(static_cast<char>(codes.of(static_cast<float>(miss.r))));
+    missPlanes[1] = _mm_set1_epi8(static_cast<char>(codes.of(static_cast<float>(miss.g))));
+    missPlanes[2] = _mm_set1_epi8(static_cast<char>(codes.of(static_cast<float>(miss.b))));
+    const __m128i missSummary = summarise(missPlanes);
+    const auto t16 = static_cast<short>(threshold);
+    const __m128i flatLimit = _mm_setr_epi16(t16, t16, t16, 0, 0, 0, 0, 0);
 
     // The first pass of adaptive sampling, for the whole image (tiles from elsewhere keep
     // their own, of the tile and the blocks around it).
     std::optional<FirstPassMemory> firstMemory;
     FirstPassView whole;
     if (adaptive && !options.nextTile) {
-        firstMemory.emplace(static_cast<std::size_t>(tileCount) * kTile * kTile);
-        whole = firstMemory->view((width + kTile - 1) / kTile, planeCount);
+        firstMemory.emplace(static_cast<std::size_t>(blocksX) * static_cast<std::size_t>(blocksY));
+        whole = firstMemory->view(blocksX);
     }
 
     // A thread's state for one tile: the packet, the sums of its lanes and the refined pixels'.
@@ -420,7 +465,8 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         int refined[kTile * kTile];
         float refinedSum[PacketOutput::kCount][kTile * kTile];
         // Tiles from elsewhere: the first pass of the tile and one block around it.
-        std::uint8_t own[kPlanes][kOwn];
+        std::uint8_t own[kPlanes][kOwnBlocks * kOwnBlocks * kLanes];
+        __m128i ownSummary[kOwnBlocks * kOwnBlocks];
         // The second pass's neighbourhoods: the first pass of the tile and one pixel around
         // it (clamped to the image), and which pixels differ from a neighbour.
         std::uint8_t pad[kPlanes][kTile + 2][kTile + 2];
@@ -633,24 +679,13 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         finishTile(w, tile, true);
     };
 
-    // Stores a block's planes (lane by lane) into `view`, clipped to [bx, xEnd) × [by, yEnd).
-    const auto storeBlock = [&](const FirstPassView& view, int bx, int by, int xEnd, int yEnd,
-                                const std::uint8_t(*planes)[kLanes]) {
-        const auto n = static_cast<std::size_t>(xEnd - bx);
-        // A block's rows are a row apart in the view: kTile bytes within a tile (tiles are
-        // whole blocks), `stride` in a tile's own region.
-        const std::size_t first = view.at(bx, by);
-        const std::size_t step = view.tilesX > 0 ? kTile : static_cast<std::size_t>(view.stride);
-        for (int c = 0; c < planeCount; ++c) {
-            std::uint8_t* to = view.plane[c] + first;
-            const std::uint8_t* from = planes[c];
-            for (int y = by; y < yEnd; ++y, to += step, from += kBlock) {
-                if (n == kBlock)
-                    std::memcpy(to, from, kBlock);  // inlined: one store
-                else
-                    std::memcpy(to, from, n);
-            }
-        }
+    // Stores a block's planes and their summary into `view`.
+    const auto storeBlock = [&](const FirstPassView& view, int bx, int by,
+                                const __m128i(&planes)[kSummaryPlanes], __m128i summary) {
+        const std::size_t block = view.block(bx, by);
+        for (int c = 0; c < planeCount; ++c)
+            _mm_storeu_si128(reinterpret_cast<__m128i*>(view.plane[c] + block * kLanes), planes[c]);
+        view.summary[block] = summary;
     };
     // Adaptive, first pass: one sample per pixel of the blocks in [bx0, bx1) × [by0, by1),
     // into `view`, and into the image inside `write` (the tile's own pixels). A block's
@@ -663,21 +698,23 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                 // blocks), and clipped to the image.
                 const bool inside =
                     bx >= write.x0 && bx < write.x1 && by >= write.y0 && by < write.y1;
-                const int xEnd = std::min(bx + kBlock, width);
-                const int yEnd = std::min(by + kBlock, height);
                 if (!covered(bx, by)) {
                     // The background's codes and no hit.
-                    storeBlock(view, bx, by, xEnd, yEnd, missPlanes);
+                    storeBlock(view, bx, by, missPlanes, missSummary);
                     if (inside) writeBlock(w.missed.value, bx, by, width, height, 1.0f, true, 1);
                     continue;
                 }
                 const float(*values)[kLanes] = traceBlock(w, bx, by, width, height, 1);
-                // The block's planes, lane by lane, then copied a block row at a time (a code
-                // is the same of −0 and +0).
-                std::uint8_t planes[kPlanes][kLanes];
+                // The block's planes (a code is the same of −0 and +0); lanes outside the image
+                // are the background's, missed, and count in the summary as if they were pixels
+                // (which only ever makes it less flat).
                 static_assert(kLanes == 16);
-                for (int c = 0; c < kColorPlanes; ++c)
-                    codes.ofLanes(values[PacketOutput::kColor + c], planes[c]);
+                __m128i planes[kSummaryPlanes] = {};
+                alignas(16) std::uint8_t colour[kColorPlanes][kLanes];
+                for (int c = 0; c < kColorPlanes; ++c) {
+                    codes.ofLanes(values[PacketOutput::kColor + c], colour[c]);
+                    planes[c] = _mm_load_si128(reinterpret_cast<const __m128i*>(colour[c]));
+                }
                 // One primitive hit by every lane (inside an object) is one identity.
                 const auto sameAsFirst = [](const unsigned* ids) {
                     const __m128i first = _mm_set1_epi32(static_cast<int>(ids[0]));
@@ -692,14 +729,29 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                 const bool one = sameAsFirst(w.packet.hit.geomID) &&
                                  sameAsFirst(w.packet.hit.primID) &&
                                  sameAsFirst(w.packet.hit.instID[0]);
-                const std::uint32_t first = hitIdentity(data, w.packet, 0);
-                for (int lane = 0; lane < kLanes; ++lane) {
-                    const std::uint32_t hit =
-                        one ? first : (w.valid[lane] ? hitIdentity(data, w.packet, lane) : 0u);
+                if (one) {
+                    const std::uint32_t hit = hitIdentity(data, w.packet, 0);
                     for (int b = 0; b < planeCount - kColorPlanes; ++b)
-                        planes[kColorPlanes + b][lane] = static_cast<std::uint8_t>(hit >> (8 * b));
+                        planes[kColorPlanes + b] = _mm_set1_epi8(static_cast<char>(hit >> (8 * b)));
+                } else {
+                    alignas(16) std::uint32_t hit[kLanes];
+                    for (int lane = 0; lane < kLanes; ++lane)
+                        hit[lane] = w.valid[lane] ? hitIdentity(data, w.packet, lane) : 0u;
+                    // Byte b of the 16 identities: 4 at a time shifted down and masked, then
+                    // packed (without saturating: each is below 256).
+                    for (int b = 0; b < planeCount - kColorPlanes; ++b) {
+                        __m128i q[4];
+                        for (int i = 0; i < 4; ++i)
+                            q[i] = _mm_and_si128(
+                                _mm_srl_epi32(
+                                    _mm_load_si128(reinterpret_cast<const __m128i*>(hit + 4 * i)),
+                                    _mm_cvtsi32_si128(8 * b)),
+                                _mm_set1_epi32(0xff));
+                        planes[kColorPlanes + b] = _mm_packus_epi16(_mm_packs_epi32(q[0], q[1]),
+                                                                    _mm_packs_epi32(q[2], q[3]));
+                    }
                 }
-                storeBlock(view, bx, by, xEnd, yEnd, planes);
+                storeBlock(view, bx, by, planes, summarise(planes));
                 if (inside) writeBlock(values, bx, by, width, height, 1.0f, false, 1);
             }
         }
@@ -709,39 +761,49 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     // (in `view`, which holds the tile and the pixels around it) get refineSide² samples.
     const auto refineTile = [&](TileWork& w, const FirstPassView& view, int tile) {
         const RenderTile r = renderTileRect(width, height, tile);
-        if (view.tilesX > 0 && tile + 1 < tileCount) {
-            // The next tile's planes and the first row of the one below it, which the next
-            // call reads: on their way from memory while this tile is compared (the whole
-            // image's first pass is megabytes, written long before).
-            const std::uint8_t* next = view.plane[0] + view.tileBytes * (tile + 1);
-            for (std::size_t at = 0; at < view.tileBytes; at += 64)
-                _mm_prefetch(reinterpret_cast<const char*>(next + at), _MM_HINT_T0);
-            if (tile + 1 + view.tilesX < tileCount)
-                for (int c = 0; c < planeCount; ++c)
-                    _mm_prefetch(reinterpret_cast<const char*>(
-                                     view.plane[c] + view.tileBytes * static_cast<std::size_t>(
-                                                                          tile + 1 + view.tilesX)),
-                                 _MM_HINT_T0);
-        }
         bool any = false;
         for (int by = r.y0; by < r.y1 && !any; by += kBlock)
             for (int bx = r.x0; bx < r.x1 && !any; bx += kBlock) any = covered(bx, by);
         // Where no object's bounds reach, every sample is the background: nothing to refine.
         if (!any) return;
-        // The neighbourhoods: for rows py = 0 to kTile + 1 (the image's y0 − 1 to y0 + kTile,
-        // clamped), plane c's kTile pixels of the tile's columns from source[c] + middle[py],
-        // the pixel left of them at left[py] and the one right at right[py]; beyond the image
-        // a pixel is its own neighbour (no difference). A whole tile's are read where the first
-        // pass wrote them; one cut by the image's right edge is padded first.
-        const std::uint8_t* source[kPlanes];
-        std::size_t middle[kTile + 2], left[kTile + 2], right[kTile + 2];
-        if (r.x0 + kTile <= width) {
-            for (int c = 0; c < planeCount; ++c) source[c] = view.plane[c];
+        {
+            // Nor where each of the tile's blocks is flat with the 8 around it (those in the
+            // image): their summaries' maxima of 3 blocks across, then of 3 rows of those.
+            const int bx0 = r.x0 / kBlock, by0 = r.y0 / kBlock;
+            const int nx = (r.x1 - r.x0 + kBlock - 1) / kBlock;
+            const int ny = (r.y1 - r.y0 + kBlock - 1) / kBlock;
+            const auto summary = [&](int bx, int by) {
+                return view.summary[view.block(std::clamp(bx, 0, blocksX - 1) * kBlock,
+                                               std::clamp(by, 0, blocksY - 1) * kBlock)];
+            };
+            __m128i across[kTile / kBlock + 2][kTile / kBlock];
+            for (int j = 0; j < ny + 2; ++j)
+                for (int i = 0; i < nx; ++i)
+                    across[j][i] = _mm_max_epu8(_mm_max_epu8(summary(bx0 + i - 1, by0 + j - 1),
+                                                             summary(bx0 + i, by0 + j - 1)),
+                                                summary(bx0 + i + 1, by0 + j - 1));
+            bool allFlat = true;
+            for (int j = 0; j < ny; ++j)
+                for (int i = 0; i < nx; ++i)
+                    allFlat =
+                        allFlat && flat(_mm_max_epu8(_mm_max_epu8(across[j][i], across[j + 1][i]),
+                                                     across[j + 2][i]),
+                                        flatLimit);
+            if (allFlat) return;
+        }
+        // The neighbourhoods, plane by plane: rows py = 0 to kTile + 1 (the image's y0 − 1 to
+        // y0 + kTile, clamped) of the kTile pixels of the tile's columns, the pixel left of
+        // each row at side[leftAt[py]] and the one right at side[rightAt[py]]; beyond the image
+        // a pixel is its own neighbour (no difference). A whole tile's rows are its blocks'
+        // planes transposed (4 blocks, a row each in 4 bytes, to 4 rows of 16 bytes); one cut
+        // by the image's right edge is padded first.
+        const bool wholeRows = r.x0 + kTile <= width;
+        std::size_t leftAt[kTile + 2], rightAt[kTile + 2];
+        if (wholeRows) {
             for (int py = 0; py < kTile + 2; ++py) {
                 const int y = std::clamp(r.y0 - 1 + py, 0, height - 1);
-                middle[py] = view.at(r.x0, y);
-                left[py] = view.at(std::max(r.x0 - 1, 0), y);
-                right[py] = view.at(std::min(r.x0 + kTile, width - 1), y);
+                leftAt[py] = view.at(std::max(r.x0 - 1, 0), y);
+                rightAt[py] = view.at(std::min(r.x0 + kTile, width - 1), y);
             }
         } else {
             for (int py = 0; py < kTile + 2; ++py) {
@@ -750,12 +812,44 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                     const std::size_t i = view.at(std::clamp(r.x0 - 1 + px, 0, width - 1), y);
                     for (int c = 0; c < planeCount; ++c) w.pad[c][py][px] = view.plane[c][i];
                 }
-                left[py] = static_cast<std::size_t>(py) * (kTile + 2);
-                middle[py] = left[py] + 1;
-                right[py] = left[py] + kTile + 1;
+                leftAt[py] = static_cast<std::size_t>(py) * (kTile + 2);
+                rightAt[py] = leftAt[py] + kTile + 1;
             }
-            for (int c = 0; c < planeCount; ++c) source[c] = &w.pad[c][0][0];
         }
+        // Rows y to y + 3 of the tile's columns, from the 4 blocks of a row (contiguous).
+        const auto blockRows = [&](const std::uint8_t* plane, int y, __m128i* out) {
+            const std::uint8_t* b = plane + view.block(r.x0, y) * kLanes;
+            const __m128i b0 = loadRow(b), b1 = loadRow(b + 16);
+            const __m128i b2 = loadRow(b + 32), b3 = loadRow(b + 48);
+            const __m128i rows01Left = _mm_unpacklo_epi32(b0, b1);
+            const __m128i rows01Right = _mm_unpacklo_epi32(b2, b3);
+            const __m128i rows23Left = _mm_unpackhi_epi32(b0, b1);
+            const __m128i rows23Right = _mm_unpackhi_epi32(b2, b3);
+            out[0] = _mm_unpacklo_epi64(rows01Left, rows01Right);
+            out[1] = _mm_unpackhi_epi64(rows01Left, rows01Right);
+            out[2] = _mm_unpacklo_epi64(rows23Left, rows23Right);
+            out[3] = _mm_unpackhi_epi64(rows23Left, rows23Right);
+        };
+        // Row y alone: its 4 bytes in each of the 4 blocks.
+        const auto oneRow = [&](const std::uint8_t* plane, int y) {
+            const std::uint8_t* b = plane + view.at(r.x0, y);
+            std::int32_t part[4];
+            for (int j = 0; j < 4; ++j) std::memcpy(&part[j], b + j * kLanes, 4);
+            return _mm_setr_epi32(part[0], part[1], part[2], part[3]);
+        };
+        const int rowsInside = r.y1 - r.y0;
+        const auto rowsOf = [&](int c, __m128i(&rows)[kTile + 2]) {
+            if (!wholeRows) {
+                for (int py = 0; py < kTile + 2; ++py) rows[py] = loadRow(&w.pad[c][py][1]);
+                return;
+            }
+            for (int ty = 0; ty < rowsInside; ty += kBlock)
+                blockRows(view.plane[c], r.y0 + ty, rows + 1 + ty);
+            for (int ty = rowsInside; ty < kTile; ++ty) rows[1 + ty] = rows[rowsInside];
+            rows[0] = r.y0 > 0 ? oneRow(view.plane[c], r.y0 - 1) : rows[1];
+            rows[kTile + 1] =
+                r.y0 + kTile < height ? oneRow(view.plane[c], r.y0 + kTile) : rows[kTile];
+        };
         // A pixel differs where one of its 8 neighbours hit another object or material, or
         // is more than `threshold` codes away in a channel. By rows of 16 pixels in SSE2
         // registers, a plane at a time: the largest and smallest value of each pixel's 3×3
@@ -767,22 +861,26 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         struct Across {
             __m128i centre, largest, smallest;  // lane x: the pixel at x, the extremes of x ± 1
         };
-        const auto rowOf = [&](const std::uint8_t* plane, int py) {
-            const __m128i c = loadRow(plane + middle[py]);
-            const __m128i west =
-                _mm_or_si128(_mm_slli_si128(c, 1), _mm_cvtsi32_si128(plane[left[py]]));
-            const __m128i east = _mm_or_si128(
-                _mm_srli_si128(c, 1), _mm_slli_si128(_mm_cvtsi32_si128(plane[right[py]]), 15));
+        const auto rowOf = [&](__m128i c, std::uint8_t leftPixel, std::uint8_t rightPixel) {
+            const __m128i west = _mm_or_si128(_mm_slli_si128(c, 1), _mm_cvtsi32_si128(leftPixel));
+            const __m128i east = _mm_or_si128(_mm_srli_si128(c, 1),
+                                              _mm_slli_si128(_mm_cvtsi32_si128(rightPixel), 15));
             return Across{c, _mm_max_epu8(_mm_max_epu8(west, c), east),
                           _mm_min_epu8(_mm_min_epu8(west, c), east)};
         };
         __m128i largest[kTile], bits[kTile];
         for (int ty = 0; ty < kTile; ++ty) largest[ty] = bits[ty] = _mm_setzero_si128();
         for (int c = 0; c < planeCount; ++c) {
-            Across above = rowOf(source[c], 0);
-            Across here = rowOf(source[c], 1);
+            __m128i rows[kTile + 2];
+            rowsOf(c, rows);
+            const std::uint8_t* side = wholeRows ? view.plane[c] : &w.pad[c][0][0];
+            const auto across = [&](int py) {
+                return rowOf(rows[py], side[leftAt[py]], side[rightAt[py]]);
+            };
+            Across above = across(0);
+            Across here = across(1);
             for (int ty = 0; ty < kTile; ++ty) {
-                const Across below = rowOf(source[c], ty + 2);
+                const Across below = across(ty + 2);
                 const __m128i a = here.centre;
                 const __m128i hi =
                     _mm_max_epu8(_mm_max_epu8(above.largest, here.largest), below.largest);
@@ -995,9 +1093,10 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         const int by1 = std::min(r.y1 + kBlock, height);
         FirstPassView own;
         for (int c = 0; c < kPlanes; ++c) own.plane[c] = w.own[c];
-        own.x0 = bx0;
-        own.y0 = by0;
-        own.stride = kTile + 2 * kBlock;
+        own.summary = w.ownSummary;
+        own.bx0 = bx0 / kBlock;
+        own.by0 = by0 / kBlock;
+        own.blocksX = kOwnBlocks;
         firstPass(w, own, bx0, by0, bx1, by1, r);
         ++w.tiles;
         refineTile(w, own, tile);
