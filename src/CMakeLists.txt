@@ -62,7 +62,8 @@ foreach(isa avx2 avx512)
     set(ILLUM_ISA_SOURCES_${isa}
         illum/scene/sphere_lanes_${isa}.cpp
         illum/render/shade_lanes_${isa}.cpp
-        illum/render/rays_${isa}.cpp)
+        illum/render/rays_${isa}.cpp
+        illum/render/srgb_codes_${isa}.cpp)
     set_source_files_properties(${ILLUM_ISA_SOURCES_${isa}} PROPERTIES
         COMPILE_OPTIONS "${ILLUM_ISA_FLAGS_${isa}}" SKIP_UNITY_BUILD_INCLUSION ON)
 endforeach()

@@ -177,8 +177,8 @@ std::vector<Image> renderWith(const char* isa, const IsaCase& c) {
     options.width = 157;
     options.height = 89;
     options.samples = c.samples;
-    options.aovs = {Aov::ambient, Aov::diffuse, Aov::specular,  Aov::normal,     Aov::depth,
-                    Aov::s0,      Aov::nDotL,   Aov::reflected, Aov::transmitted};
+    options.aovs = {Aov::ambient, Aov::diffuse, Aov::specular,  Aov::normal,      Aov::depth,
+                    Aov::s0,      Aov::nDotL,   Aov::reflected, Aov::transmitted, Aov::samples};
     std::vector<Image> images(1);
     std::vector<Image> aovImages;
     renderInto(scene, images[0], options, nullptr, &aovImages);
@@ -230,7 +230,10 @@ INSTANTIATE_TEST_SUITE_P(
         IsaCase{"lecture/attenuation-faces", {}, 1}, IsaCase{"lecture/phong-vs-blinn", {}, 1},
         IsaCase{"lecture/rgb", {}, 1}, IsaCase{"lecture/depth-cue", {}, 1},
         IsaCase{"lecture/refraction", {}, 1}, IsaCase{"mirror", {}, 1}, IsaCase{"meshes", {}, 1},
-        IsaCase{"obj/illum-models", {}, 4}));
+        IsaCase{"obj/illum-models", {}, 4},
+        // Adaptive sampling: the same pixels refined (its codes are gathered in the wider ones).
+        IsaCase{"lecture/phong-grid", {"output.adaptive=true", "output.adaptive_threshold=2"}, 1},
+        IsaCase{"meshes", {"output.adaptive=true"}, 4}));
 
 }  // namespace
 }  // namespace illum

@@ -22,6 +22,7 @@
 #include "illum/image/srgb.h"
 #include "illum/render/coverage.h"
 #include "illum/render/integrator.h"
+#include "illum/render/srgb_codes.h"
 #include "illum/scene/camera.h"
 #include "illum/scene/scene_data.h"
 #include "illum/util/error.h"
@@ -223,8 +224,13 @@ class SrgbCodes {
         const int i = scaled > 0.0f ? static_cast<int>(std::min(scaled, float{kSteps})) : 0;
         return table_[static_cast<std::size_t>(i)];
     }
-    /// of() for 16 values, their table indices 4 at a time (maxps gives 0 for NaN, as of()).
-    void ofLanes(const float* linear, std::uint8_t* out) const {
+    /// of() for 16 values: in the baseline their table indices 4 at a time (maxps gives 0
+    /// for NaN, as of()), then the bytes one by one; in the wider instruction sets gathered.
+    void ofLanes(Isa isa, const float* linear, std::uint8_t* out) const {
+        if (isa == Isa::avx512)
+            return detail::srgbCodesAvx512(linear, table_.data(), float{kSteps}, out);
+        if (isa == Isa::avx2)
+            return detail::srgbCodesAvx2(linear, table_.data(), float{kSteps}, out);
         const __m128 steps = _mm_set1_ps(static_cast<float>(kSteps));  // the scale and the last
         alignas(16) std::int32_t index[16];
         for (int q = 0; q < 16; q += 4) {
@@ -238,7 +244,8 @@ class SrgbCodes {
 
   private:
     static constexpr int kSteps = 4096;
-    std::array<std::uint8_t, kSteps + 1> table_{};
+    // kSteps + 1 codes, and 3 bytes that the gathers read past the last (4 bytes a lane).
+    std::array<std::uint8_t, kSteps + 4> table_{};
 };
 
 // A row of a tile, 16 bytes: one SSE2 register.
@@ -712,7 +719,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                 __m128i planes[kSummaryPlanes] = {};
                 alignas(16) std::uint8_t colour[kColorPlanes][kLanes];
                 for (int c = 0; c < kColorPlanes; ++c) {
-                    codes.ofLanes(values[PacketOutput::kColor + c], colour[c]);
+                    codes.ofLanes(context.isa(), values[PacketOutput::kColor + c], colour[c]);
                     planes[c] = _mm_load_si128(reinterpret_cast<const __m128i*>(colour[c]));
                 }
                 // One primitive hit by every lane (inside an object) is one identity.

@@ -10,6 +10,8 @@ set(ILLUM_RENDER_SOURCES
     illum/render/shade_lanes_avx512.cpp
     illum/render/rays_avx2.cpp
     illum/render/rays_avx512.cpp
+    illum/render/srgb_codes_avx2.cpp
+    illum/render/srgb_codes_avx512.cpp
     illum/render/whitted.cpp
     illum/render/packet.cpp
     illum/render/coverage.cpp
