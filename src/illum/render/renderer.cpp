@@ -323,9 +323,13 @@ class FirstPassMemory {
     Buffer buffer_;
 };
 
-// Two-stage refinement: a thread's buffer for the strata's values of a tile's refined pixels,
-// `channels` × kStrataStride floats, grown once per thread to the largest asked for.
-constexpr std::size_t kStrataStride = std::size_t{8} * kTile * kTile;  // 8 strata × pixels
+// Two-stage refinement: a thread's buffer for the values of a tile's traced strata, as the
+// packets left them (a channel's 16 lanes after another packet's), `channels` × kStrataStride
+// floats, grown once per thread to the largest asked for: 8 strata of every pixel at most,
+// then 16 lanes of zeros (kZeroSlot), never written, that the strata not traced take.
+constexpr int kStrataSlots = 8 * kTile * kTile;
+constexpr int kZeroSlot = kStrataSlots;
+constexpr std::size_t kStrataStride = kStrataSlots + 16;
 float* stagedValues(int channels) {
     thread_local std::vector<float> values;
     const std::size_t size = static_cast<std::size_t>(channels) * kStrataStride;
@@ -409,13 +413,8 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     const bool staged = adaptive && adaptiveStaged(samples);
     static constexpr int kCorners[4] = {0, 2, 6, 8};
     static constexpr int kEdges[4] = {1, 3, 5, 7};
-    const auto isCorner = [](int sample) { return sample % 2 == 0; };  // of 3×3, not the centre
-    // Where a staged pixel's channel c of stratum `sample` is in TileWork::strataValue.
-    const auto valueAt = [centre](int c, int sample, int i) {
-        const int slot = sample < centre ? sample : sample - 1;  // the centre is not kept
-        return static_cast<std::size_t>(c) * kStrataStride +
-               static_cast<std::size_t>(slot * kTile * kTile + i);
-    };
+    // A staged pixel's strata but the centre's, numbered 0 to 7 (TileWork::slot).
+    const auto strataIndex = [centre](int sample) { return sample < centre ? sample : sample - 1; };
     // The centre of stratum i of a refined pixel's side, from its corner.
     std::vector<double> strata(static_cast<std::size_t>(refineSide));
     for (int i = 0; i < refineSide; ++i)
@@ -478,10 +477,13 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         // it (clamped to the image), and which pixels differ from a neighbour.
         std::uint8_t pad[kPlanes][kTile + 2][kTile + 2];
         TileRow differs[kTile];
-        // Two stages: each traced stratum's values, `channels` × 8 strata (the centre's left
-        // out) × the tile's pixels, in the thread's own buffer (stagedValues); and each
-        // pixel's range of codes, centre identity and whether it takes every stratum.
+        // Two stages: the traced strata's values, in the thread's own buffer (stagedValues),
+        // and where each pixel's are (slot[strataIndex(sample)][i], a lane of the buffer; the
+        // zeros where not traced), the lanes of the buffer used; each pixel's range of codes,
+        // centre identity and whether it takes every stratum.
         float* strataValue = nullptr;
+        std::uint16_t slot[8][kTile * kTile];
+        int slotsUsed = 0;
         std::uint8_t lo[kColorPlanes][kTile * kTile];
         std::uint8_t hi[kColorPlanes][kTile * kTile];
         std::uint32_t identity[kTile * kTile];
@@ -956,6 +958,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
             y = r.y0 + w.refined[i] / kTile;
         };
         int lanes = 0;
+        bool cornerStage = true;  // two stages: the first
         // Traces the lanes set so far. In one stage, adds them to their pixels' sums in sample
         // order (a pixel's samples are summed in the order uniform sampling sums them). In two,
         // keeps each stratum's values, to be summed in that order at the end, and in the first
@@ -968,24 +971,33 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                              w.packet.ray.org_z, w.packet.ray.dir_x, w.packet.ray.dir_y,
                              w.packet.ray.dir_z);
             traceInTile(w, r);
-            for (int lane = 0; lane < lanes; ++lane) {
-                const int i = w.lanePixel[lane];
-                const int sample = w.laneSample[lane];
-                if (staged) {
-                    float* values = w.strataValue + valueAt(0, sample, i);
-                    for (int c = 0; c < channels; ++c)
-                        values[c * kStrataStride] = w.out.value[c][lane];
-                    if (!isCorner(sample) || w.split[i]) continue;  // decided already
+            if (staged) {
+                // The packet's values whole, at the lanes addSample gave its strata.
+                for (int c = 0; c < channels; ++c)
+                    std::memcpy(w.strataValue + static_cast<std::size_t>(c) * kStrataStride +
+                                    static_cast<std::size_t>(w.slotsUsed),
+                                w.out.value[c], sizeof w.out.value[c]);
+                w.slotsUsed += kLanes;
+                lanes = 0;
+                if (!cornerStage) return;
+                alignas(16) std::uint8_t code[kColorPlanes][kLanes];
+                for (int c = 0; c < kColorPlanes; ++c)
+                    codes.ofLanes(context.isa(), w.out.value[PacketOutput::kColor + c], code[c]);
+                for (int lane = 0; lane < kLanes && w.valid[lane]; ++lane) {
+                    const int i = w.lanePixel[lane];
+                    if (w.split[i]) continue;  // decided already
                     for (int c = 0; c < kColorPlanes; ++c) {
-                        const std::uint8_t code =
-                            codes.of(w.out.value[PacketOutput::kColor + c][lane]);
-                        w.lo[c][i] = std::min(w.lo[c][i], code);
-                        w.hi[c][i] = std::max(w.hi[c][i], code);
+                        w.lo[c][i] = std::min(w.lo[c][i], code[c][lane]);
+                        w.hi[c][i] = std::max(w.hi[c][i], code[c][lane]);
                     }
                     if ((hitIdentity(data, w.packet, lane) & identityMask) != w.identity[i])
                         w.split[i] = true;
-                    continue;
                 }
+                return;
+            }
+            for (int lane = 0; lane < lanes; ++lane) {
+                const int i = w.lanePixel[lane];
+                const int sample = w.laneSample[lane];
                 if (keepCentre && sample == centre + 1) {
                     int x = 0, y = 0;
                     pixelOf(i, x, y);
@@ -1004,6 +1016,8 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
             w.laneY[lanes] = y + strata[static_cast<std::size_t>(sample / refineSide)];
             w.lanePixel[lanes] = i;
             w.laneSample[lanes] = sample;
+            if (staged)
+                w.slot[strataIndex(sample)][i] = static_cast<std::uint16_t>(w.slotsUsed + lanes);
             if (++lanes == kLanes) flush();
         };
         if (!staged) {
@@ -1036,16 +1050,21 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
             w.identity[i] = identity;
             w.split[i] = false;
         }
+        w.slotsUsed = 0;
         for (int i = 0; i < count; ++i) {
             if (stopped()) return;
             for (const int sample : kCorners) addSample(i, sample);
         }
         if (lanes > 0) flush();
+        cornerStage = false;
         int splitCount = 0;
         for (int i = 0; i < count; ++i) {
             for (int c = 0; c < kColorPlanes && !w.split[i]; ++c)
                 w.split[i] = w.hi[c][i] - w.lo[c][i] > threshold;
-            if (!w.split[i]) continue;
+            if (!w.split[i]) {
+                for (const int sample : kEdges) w.slot[strataIndex(sample)][i] = kZeroSlot;
+                continue;
+            }
             if (stopped()) return;
             ++splitCount;
             for (const int sample : kEdges) addSample(i, sample);
@@ -1062,11 +1081,11 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                 }
                 continue;
             }
-            const bool corner = isCorner(sample);
+            // (The strata not traced add the zeros: a sum plus +0 is itself, never −0.)
+            const std::uint16_t* at = w.slot[strataIndex(sample)];
             for (int c = 0; c < channels; ++c) {
-                const float* values = w.strataValue + valueAt(c, sample, 0);
-                for (int i = 0; i < count; ++i)
-                    if (corner || w.split[i]) w.refinedSum[c][i] += values[i];
+                const float* values = w.strataValue + static_cast<std::size_t>(c) * kStrataStride;
+                for (int i = 0; i < count; ++i) w.refinedSum[c][i] += values[at[i]];
             }
         }
         for (int i = 0; i < count; ++i) {
