@@ -146,13 +146,15 @@ struct FirstPassView {
     std::uint8_t* plane[kPlanes] = {};
     __m128i* summary = nullptr;
     int bx0 = 0, by0 = 0, blocksX = 0;
+    std::size_t blockStride = kLanes;  // from a block's bytes of a plane to the next block's
     /// The index of the block holding pixel (x, y).
     std::size_t block(int x, int y) const {
         return static_cast<std::size_t>(y / kBlock - by0) * static_cast<std::size_t>(blocksX) +
                static_cast<std::size_t>(x / kBlock - bx0);
     }
     std::size_t at(int x, int y) const {
-        return block(x, y) * kLanes + static_cast<std::size_t>((y % kBlock) * kBlock + x % kBlock);
+        return block(x, y) * blockStride +
+               static_cast<std::size_t>((y % kBlock) * kBlock + x % kBlock);
     }
 };
 
@@ -291,14 +293,14 @@ class FirstPassMemory {
     FirstPassMemory(const FirstPassMemory&) = delete;
     FirstPassMemory& operator=(const FirstPassMemory&) = delete;
 
-    /// A view of the whole image, `blocksX` blocks a row.
-    FirstPassView view(int blocksX) const {
+    /// A view of the whole image, `blocksX` blocks a row, `planes` planes: a block's planes
+    /// side by side (a block's bytes, a cache line for 4 planes, written at once).
+    FirstPassView view(int blocksX, int planes) const {
         FirstPassView v;
         auto* bytes = reinterpret_cast<std::uint8_t*>(buffer_.get());
-        const std::size_t planeBytes = blocks_ * kLanes;
-        for (int c = 0; c < kPlanes; ++c)
-            v.plane[c] = bytes + static_cast<std::size_t>(c) * planeBytes;
-        v.summary = reinterpret_cast<__m128i*>(bytes + kPlanes * planeBytes);
+        for (int c = 0; c < planes; ++c) v.plane[c] = bytes + static_cast<std::size_t>(c) * kLanes;
+        v.blockStride = static_cast<std::size_t>(planes) * kLanes;
+        v.summary = reinterpret_cast<__m128i*>(bytes + kPlanes * blocks_ * kLanes);
         v.blocksX = blocksX;
         return v;
     }
@@ -449,7 +451,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     FirstPassView whole;
     if (adaptive && !options.nextTile) {
         firstMemory.emplace(static_cast<std::size_t>(blocksX) * static_cast<std::size_t>(blocksY));
-        whole = firstMemory->view(blocksX);
+        whole = firstMemory->view(blocksX, planeCount);
     }
 
     // A thread's state for one tile: the packet, the sums of its lanes and the refined pixels'.
@@ -693,7 +695,8 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                                 const __m128i(&planes)[kSummaryPlanes], __m128i summary) {
         const std::size_t block = view.block(bx, by);
         for (int c = 0; c < planeCount; ++c)
-            _mm_storeu_si128(reinterpret_cast<__m128i*>(view.plane[c] + block * kLanes), planes[c]);
+            _mm_storeu_si128(reinterpret_cast<__m128i*>(view.plane[c] + block * view.blockStride),
+                             planes[c]);
         view.summary[block] = summary;
     };
     // Adaptive, first pass: one sample per pixel of the blocks in [bx0, bx1) × [by0, by1),
@@ -827,9 +830,10 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         }
         // Rows y to y + 3 of the tile's columns, from the 4 blocks of a row (contiguous).
         const auto blockRows = [&](const std::uint8_t* plane, int y, __m128i* out) {
-            const std::uint8_t* b = plane + view.block(r.x0, y) * kLanes;
-            const __m128i b0 = loadRow(b), b1 = loadRow(b + 16);
-            const __m128i b2 = loadRow(b + 32), b3 = loadRow(b + 48);
+            const std::size_t step = view.blockStride;
+            const std::uint8_t* b = plane + view.block(r.x0, y) * step;
+            const __m128i b0 = loadRow(b), b1 = loadRow(b + step);
+            const __m128i b2 = loadRow(b + 2 * step), b3 = loadRow(b + 3 * step);
             const __m128i rows01Left = _mm_unpacklo_epi32(b0, b1);
             const __m128i rows01Right = _mm_unpacklo_epi32(b2, b3);
             const __m128i rows23Left = _mm_unpackhi_epi32(b0, b1);
@@ -843,7 +847,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         const auto oneRow = [&](const std::uint8_t* plane, int y) {
             const std::uint8_t* b = plane + view.at(r.x0, y);
             std::int32_t part[4];
-            for (int j = 0; j < 4; ++j) std::memcpy(&part[j], b + j * kLanes, 4);
+            for (int j = 0; j < 4; ++j) std::memcpy(&part[j], b + j * view.blockStride, 4);
             return _mm_setr_epi32(part[0], part[1], part[2], part[3]);
         };
         const int rowsInside = r.y1 - r.y0;
