@@ -255,6 +255,24 @@ TEST(AdaptiveSampling, ADifferentHitRefinesWhereTheColourIsTheSame) {
     EXPECT_EQ(b.samples.at(22, 32)[0], 1.0f);
 }
 
+TEST(AdaptiveSampling, HitsThatDifferOnlyAboveTheirLowByteRefine) {
+    // 300 spheres of one material (identities 1 to 300: two bytes), all of one colour, two of
+    // them side by side in view: objects 10 and 266, whose identities 11 and 267 share their low
+    // byte. Where they meet is refined all the same; within one of them, nothing is.
+    std::string objects;
+    for (int k = 0; k < 300; ++k) {
+        const double x = k == 10 ? -1.0 : k == 266 ? 1.0 : 1000.0 + 3.0 * k;
+        objects += "  - {type: sphere, center: [" + std::to_string(x) +
+                   ", 0, 0], radius: 1, material: a}\n";
+    }
+    const AdaptiveRender r =
+        renderWithSamples(Scene(loadSceneString(flatSphereReplaced(objects, 4), "bytes.yaml")), {});
+    EXPECT_EQ(r.samples.at(31, 32)[0], 4.0f);
+    EXPECT_EQ(r.samples.at(32, 32)[0], 4.0f);
+    EXPECT_EQ(r.samples.at(22, 32)[0], 1.0f);
+    EXPECT_EQ(r.samples.at(41, 32)[0], 1.0f);
+}
+
 TEST(AdaptiveSampling, AnotherHitAmongTheFiveSamplesTakesTheOtherFour) {
     // Two overlapping spheres of one colour, shifted so that the seam between them (where
     // their surfaces meet, at about 0.04·9.19 pixels right of the image centre on the middle

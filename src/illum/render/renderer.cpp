@@ -162,11 +162,11 @@ struct FirstPassView {
 // byte maxima, two vectors' halves side by side at each level.
 __m128i largestBytes8(const __m128i (&v)[kSummaryPlanes]) {
     __m128i half[4];  // bytes 0-7: v[2i]'s 8 maxima of pairs, 8-15: v[2i + 1]'s
-    for (int i = 0; i < 4; ++i)
+    for (std::size_t i = 0; i < 4; ++i)
         half[i] = _mm_max_epu8(_mm_unpacklo_epi64(v[2 * i], v[2 * i + 1]),
                                _mm_unpackhi_epi64(v[2 * i], v[2 * i + 1]));
     __m128i quarter[2];  // dword j: v[4i + j]'s 4 maxima of quarters
-    for (int i = 0; i < 2; ++i) {
+    for (std::size_t i = 0; i < 2; ++i) {
         const __m128 a = _mm_castsi128_ps(half[2 * i]);
         const __m128 b = _mm_castsi128_ps(half[2 * i + 1]);
         quarter[i] = _mm_max_epu8(_mm_castps_si128(_mm_shuffle_ps(a, b, _MM_SHUFFLE(2, 0, 2, 0))),
@@ -263,9 +263,11 @@ __m128i loadRow(const std::uint8_t* p) {
 // One buffer of at most kKeptWords is kept; concurrent renders take their own.
 class FirstPassMemory {
   public:
-    /// For an image of `blocks` blocks: kPlanes planes and the summaries.
-    explicit FirstPassMemory(std::size_t blocks)
-        : blocks_(blocks), words_((kPlanes + 1) * blocks * (kLanes / 4)) {
+    /// For an image of `blocks` blocks: `planes` planes and the summaries.
+    FirstPassMemory(std::size_t blocks, int planes)
+        : blocks_(blocks),
+          planes_(planes),
+          words_((static_cast<std::size_t>(planes) + 1) * blocks * (kLanes / 4)) {
         {
             Kept& k = kept();
             const std::lock_guard lock(k.mutex);
@@ -276,8 +278,8 @@ class FirstPassMemory {
             }
         }
         // Not zeroed: the first pass writes every pixel before the second reads it. On huge
-        // pages as images are: in a fresh process a 1080p image's 15 MB of planes faulted in
-        // 4 KiB at a time cost the first pass more than its rays (bench/README.md,
+        // pages as images are: in a fresh process a 1080p image's planes (then 15 MB) faulted
+        // in 4 KiB at a time cost the first pass more than its rays (bench/README.md,
         // "Adaptive anti-aliasing").
         if (!buffer_) buffer_.reset(static_cast<std::uint32_t*>(allocateImageMemory(words_ * 4)));
     }
@@ -293,20 +295,20 @@ class FirstPassMemory {
     FirstPassMemory(const FirstPassMemory&) = delete;
     FirstPassMemory& operator=(const FirstPassMemory&) = delete;
 
-    /// A view of the whole image, `blocksX` blocks a row, `planes` planes: a block's planes
-    /// side by side (a block's bytes, a cache line for 4 planes, written at once).
-    FirstPassView view(int blocksX, int planes) const {
+    /// A view of the whole image, `blocksX` blocks a row: a block's planes side by side (a
+    /// block's bytes, a cache line for 4 planes, written at once), then the summaries.
+    FirstPassView view(int blocksX) const {
         FirstPassView v;
         auto* bytes = reinterpret_cast<std::uint8_t*>(buffer_.get());
-        for (int c = 0; c < planes; ++c) v.plane[c] = bytes + static_cast<std::size_t>(c) * kLanes;
-        v.blockStride = static_cast<std::size_t>(planes) * kLanes;
-        v.summary = reinterpret_cast<__m128i*>(bytes + kPlanes * blocks_ * kLanes);
+        for (int c = 0; c < planes_; ++c) v.plane[c] = bytes + static_cast<std::size_t>(c) * kLanes;
+        v.blockStride = static_cast<std::size_t>(planes_) * kLanes;
+        v.summary = reinterpret_cast<__m128i*>(bytes + v.blockStride * blocks_);
         v.blocksX = blocksX;
         return v;
     }
 
   private:
-    static constexpr std::size_t kKeptWords = std::size_t{1} << 24;  // 64 MiB: 8K images
+    static constexpr std::size_t kKeptWords = std::size_t{1} << 25;  // 128 MiB: 4K images
     struct Free {
         void operator()(std::uint32_t* p) const { std::free(p); }
     };
@@ -321,6 +323,7 @@ class FirstPassMemory {
         return k;
     }
     std::size_t blocks_;
+    int planes_;
     std::size_t words_;
     Buffer buffer_;
 };
@@ -450,8 +453,9 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     std::optional<FirstPassMemory> firstMemory;
     FirstPassView whole;
     if (adaptive && !options.nextTile) {
-        firstMemory.emplace(static_cast<std::size_t>(blocksX) * static_cast<std::size_t>(blocksY));
-        whole = firstMemory->view(blocksX, planeCount);
+        firstMemory.emplace(static_cast<std::size_t>(blocksX) * static_cast<std::size_t>(blocksY),
+                            planeCount);
+        whole = firstMemory->view(blocksX);
     }
 
     // A thread's state for one tile: the packet, the sums of its lanes and the refined pixels'.
@@ -753,7 +757,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                     // packed (without saturating: each is below 256).
                     for (int b = 0; b < planeCount - kColorPlanes; ++b) {
                         __m128i q[4];
-                        for (int i = 0; i < 4; ++i)
+                        for (std::size_t i = 0; i < 4; ++i)
                             q[i] = _mm_and_si128(
                                 _mm_srl_epi32(
                                     _mm_load_si128(reinterpret_cast<const __m128i*>(hit + 4 * i)),

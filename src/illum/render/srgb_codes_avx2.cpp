@@ -3,6 +3,8 @@
 // only where the CPU has them (math/isa.h).
 #include <immintrin.h>
 
+#include <cstddef>
+
 #include "illum/render/srgb_codes.h"
 
 namespace illum::detail {
@@ -10,7 +12,7 @@ namespace illum::detail {
 void srgbCodesAvx2(const float* linear, const std::uint8_t* table, float steps, std::uint8_t* out) {
     const __m256 scale = _mm256_set1_ps(steps);  // the scale and the last index
     __m256i code[2];
-    for (int half = 0; half < 2; ++half) {
+    for (std::size_t half = 0; half < 2; ++half) {
         // maxps gives its second operand, 0, for NaN.
         const __m256 scaled = _mm256_mul_ps(_mm256_loadu_ps(linear + 8 * half), scale);
         const __m256i index =
