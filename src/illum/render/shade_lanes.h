@@ -19,6 +19,7 @@
 #include <array>
 #include <cstring>
 #include <new>
+#include <type_traits>
 
 #include "illum/render/integrator.h"
 #include "illum/shading/combine.h"
@@ -81,6 +82,37 @@ inline Mask hitLanes(const RTCRayHit16& packet, const int* valid, int first) {
     return (idLanes<Mask>(&valid[first]) != 0) &
            (idLanes<Mask>(&packet.hit.geomID[first]) != static_cast<int>(RTC_INVALID_GEOMETRY_ID));
 }
+
+#ifdef __AVX512F__
+/// gatherRay's lanes for a row of 16 some of whose lanes hit (`hits`, n of them): the hits'
+/// rays compressed to the front, the lanes after them repeating the last (the same floats,
+/// moved by two instructions an array instead of lane by lane). (The masked forms, all lanes
+/// on: GCC 12's unmasked ones read an undefined register that -Wuninitialized flags.)
+inline void gatherHits16(const RTCRayHit16& packet, __mmask16 hits, int n, V3<Float16>& o,
+                         V3<Float16>& dir, Float16& t) {
+    constexpr __mmask16 kAll = 0xFFFF;
+    const __m512i order = _mm512_maskz_min_epi32(
+        kAll, _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15),
+        _mm512_set1_epi32(n - 1));
+    const auto pack = [&](const float* from) {
+        return Float16(_mm512_maskz_permutexvar_ps(
+            kAll, order, _mm512_maskz_compress_ps(hits, _mm512_loadu_ps(from))));
+    };
+    o = {pack(packet.ray.org_x), pack(packet.ray.org_y), pack(packet.ray.org_z)};
+    dir = {pack(packet.ray.dir_x), pack(packet.ray.dir_y), pack(packet.ray.dir_z)};
+    t = pack(packet.ray.tfar);
+}
+
+/// storeLane's colour for those hits: lane k of `colour` into the k-th lane `hits` holds.
+inline void storeHitColours16(const V3<Float16>& colour, __mmask16 hits, PacketOutput& out) {
+    const auto put = [&](float* to, Float16 v) {
+        _mm512_storeu_ps(to, _mm512_mask_expand_ps(_mm512_loadu_ps(to), hits, __m512(v)));
+    };
+    put(out.value[PacketOutput::kColor], colour.x);
+    put(out.value[PacketOutput::kColor + 1], colour.y);
+    put(out.value[PacketOutput::kColor + 2], colour.z);
+}
+#endif
 
 }  // namespace detail
 
@@ -153,12 +185,27 @@ template <typename Real>
                 storeLanes(&out.value[PacketOutput::kColor + 2][row], r.color.z);
                 continue;
             }
+            V3<Real> o, dir;
+            Real t;
+#ifdef __AVX512F__
+            if constexpr (std::is_same_v<Real, Float16>) {
+                // The whole packet is one row: its hits compressed and expanded back.
+                static_assert(kW == kPacket);
+                if (!out.aovs) {
+                    const auto bits = _mm512_test_epi32_mask(__m512i(hits), __m512i(hits));
+                    const int n = __builtin_popcount(bits);
+                    detail::gatherHits16(packet, bits, n, o, dir, t);
+                    const LanesResult<Real> r =
+                        shadeLanes<Real>(o, dir, t, g, one.material, n, false, shadowRays);
+                    detail::storeHitColours16(r.color, bits, out);
+                    continue;
+                }
+            }
+#endif
             int lanes[kW];
             int n = 0;
             for (int k = 0; k < kW; ++k)
                 if (hits[k]) lanes[n++] = row + k;
-            V3<Real> o, dir;
-            Real t;
             for (int k = 0; k < kW; ++k)
                 detail::gatherRay(packet, lanes[std::min(k, n - 1)], k, o, dir, t);
             const LanesResult<Real> r =
