@@ -226,22 +226,27 @@ class SrgbCodes {
         const int i = scaled > 0.0f ? static_cast<int>(std::min(scaled, float{kSteps})) : 0;
         return table_[static_cast<std::size_t>(i)];
     }
-    /// of() for 16 values: in the baseline their table indices 4 at a time (maxps gives 0
-    /// for NaN, as of()), then the bytes one by one; in the wider instruction sets gathered.
-    void ofLanes(Isa isa, const float* linear, std::uint8_t* out) const {
+    /// of() for the 16 values of each of `rows` rows (linear[r][0..15] into out[r]): in the
+    /// baseline their table indices 4 at a time (maxps gives 0 for NaN, as of()), then the
+    /// bytes one by one; in the wider instruction sets gathered.
+    void ofLanes(Isa isa, const float (*linear)[kLanes], int rows,
+                 std::uint8_t (*out)[kLanes]) const {
         if (isa == Isa::avx512)
-            return detail::srgbCodesAvx512(linear, table_.data(), float{kSteps}, out);
+            return detail::srgbCodesAvx512(linear[0], rows, table_.data(), float{kSteps}, out[0]);
         if (isa == Isa::avx2)
-            return detail::srgbCodesAvx2(linear, table_.data(), float{kSteps}, out);
+            return detail::srgbCodesAvx2(linear[0], rows, table_.data(), float{kSteps}, out[0]);
         const __m128 steps = _mm_set1_ps(static_cast<float>(kSteps));  // the scale and the last
-        alignas(16) std::int32_t index[16];
-        for (int q = 0; q < 16; q += 4) {
-            const __m128 scaled = _mm_mul_ps(_mm_loadu_ps(linear + q), steps);
-            _mm_store_si128(
-                reinterpret_cast<__m128i*>(index + q),
-                _mm_cvttps_epi32(_mm_min_ps(_mm_max_ps(scaled, _mm_setzero_ps()), steps)));
+        for (int row = 0; row < rows; ++row) {
+            alignas(16) std::int32_t index[kLanes];
+            for (int q = 0; q < kLanes; q += 4) {
+                const __m128 scaled = _mm_mul_ps(_mm_loadu_ps(linear[row] + q), steps);
+                _mm_store_si128(
+                    reinterpret_cast<__m128i*>(index + q),
+                    _mm_cvttps_epi32(_mm_min_ps(_mm_max_ps(scaled, _mm_setzero_ps()), steps)));
+            }
+            for (int i = 0; i < kLanes; ++i)
+                out[row][i] = table_[static_cast<std::size_t>(index[i])];
         }
-        for (int i = 0; i < 16; ++i) out[i] = table_[static_cast<std::size_t>(index[i])];
     }
 
   private:
@@ -589,8 +594,12 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         if (!direct)
             for (int c = 0; c < channels; ++c)
                 for (int lane = 0; lane < kLanes; ++lane) w.sum[c][lane] = 0.0f;
-        for (int lane = 0; lane < kLanes; ++lane)
-            w.valid[lane] = (bx + lane % kBlock < x1 && by + lane / kBlock < y1) ? -1 : 0;
+        if (bx + kBlock <= x1 && by + kBlock <= y1) {
+            std::fill(std::begin(w.valid), std::end(w.valid), -1);  // a whole block
+        } else {
+            for (int lane = 0; lane < kLanes; ++lane)
+                w.valid[lane] = (bx + lane % kBlock < x1 && by + lane / kBlock < y1) ? -1 : 0;
+        }
         for (int sy = 0; sy < side; ++sy) {
             for (int sx = 0; sx < side; ++sx) {
                 // Stratified k×k: sample (sx, sy) at the centre of its stratum.
@@ -727,10 +736,9 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                 static_assert(kLanes == 16);
                 __m128i planes[kSummaryPlanes] = {};
                 alignas(16) std::uint8_t colour[kColorPlanes][kLanes];
-                for (int c = 0; c < kColorPlanes; ++c) {
-                    codes.ofLanes(context.isa(), values[PacketOutput::kColor + c], colour[c]);
+                codes.ofLanes(context.isa(), values + PacketOutput::kColor, kColorPlanes, colour);
+                for (int c = 0; c < kColorPlanes; ++c)
                     planes[c] = _mm_load_si128(reinterpret_cast<const __m128i*>(colour[c]));
-                }
                 // One primitive hit by every lane (inside an object) is one identity.
                 const auto sameAsFirst = [](const unsigned* ids) {
                     const __m128i first = _mm_set1_epi32(static_cast<int>(ids[0]));
@@ -989,8 +997,8 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                 lanes = 0;
                 if (!cornerStage) return;
                 alignas(16) std::uint8_t code[kColorPlanes][kLanes];
-                for (int c = 0; c < kColorPlanes; ++c)
-                    codes.ofLanes(context.isa(), w.out.value[PacketOutput::kColor + c], code[c]);
+                codes.ofLanes(context.isa(), w.out.value + PacketOutput::kColor, kColorPlanes,
+                              code);
                 for (int lane = 0; lane < kLanes && w.valid[lane]; ++lane) {
                     const int i = w.lanePixel[lane];
                     if (w.split[i]) continue;  // decided already

@@ -10,10 +10,12 @@
 
 namespace illum::detail {
 
-/// The codes of linear[0..15] into out[0..15]; `table` holds steps + 1 codes and 3 bytes more
-/// (each lane's gather reads 4 bytes from its index).
-void srgbCodesAvx2(const float* linear, const std::uint8_t* table, float steps, std::uint8_t* out);
-void srgbCodesAvx512(const float* linear, const std::uint8_t* table, float steps,
+/// The codes of `rows` rows of 16 values, linear[16 r .. 16 r + 15], into out[16 r ..]; `table`
+/// holds steps + 1 codes and 3 bytes more (each lane's gather reads 4 bytes from its index).
+/// The rows' gathers are independent, so that their latencies overlap.
+void srgbCodesAvx2(const float* linear, int rows, const std::uint8_t* table, float steps,
+                   std::uint8_t* out);
+void srgbCodesAvx512(const float* linear, int rows, const std::uint8_t* table, float steps,
                      std::uint8_t* out);
 
 }  // namespace illum::detail
