@@ -160,6 +160,53 @@ TEST(Isa, PrimaryRaysAreTheSameBitsInEveryInstructionSet) {
     if (compared == 0) GTEST_SKIP() << "this CPU has only the SSE lanes: nothing to compare";
 }
 
+TEST(Isa, ScatteredRaysAreRawRaysAtsBitsInEveryInstructionSet) {
+    // Adaptive refinement's rays, each at a position of its own (raysAt): the floats of
+    // Camera::rawRaysAt in every instruction set, for 1 to 16 lanes, the lanes after them
+    // left as they were.
+    CameraDescription perspective;
+    perspective.eye = {0.3, -1.2, 20.0};
+    perspective.lookAt = {0.5, 0.25, -1.0};
+    perspective.up = {0.1, 1.0, 0.0};
+    perspective.fovY = 23.141;
+    CameraDescription orthographic = perspective;
+    orthographic.orthographic = true;
+    orthographic.height = 7.5;
+    float px[16];
+    double py[16];
+    for (int i = 0; i < 16; ++i) {
+        px[i] = static_cast<float>(37 * i % 1921) + static_cast<float>(i % 3 + 0.5) / 3.0f;
+        py[i] = 61 * i % 1079 + (i % 4 + 0.5) / 4.0;
+    }
+    int compared = 0;
+    for (const CameraDescription& d : {perspective, orthographic}) {
+        const Camera camera(d, 1921, 1079);
+        for (int count = 1; count <= 16; ++count) {
+            float ox[16], oy[16], oz[16], dx[16], dy[16], dz[16];
+            camera.rawRaysAt(count, px, py, ox, oy, oz, dx, dy, dz);
+            for (const Isa isa : {Isa::sse, Isa::avx2, Isa::avx512}) {
+                if (!isaSupported(isa)) continue;
+                compared += isa != Isa::sse;
+                RTCRayHit16 packet;
+                initPacket(packet);
+                for (int lane = 0; lane < 16; ++lane) packet.ray.dir_x[lane] = -7.0f;
+                raysAt(camera, isa, count, px, py, packet);
+                for (int i = 0; i < count; ++i) {
+                    ASSERT_EQ(packet.ray.dir_x[i], dx[i]) << nameOf(isa) << " " << i;
+                    ASSERT_EQ(packet.ray.dir_y[i], dy[i]) << nameOf(isa) << " " << i;
+                    ASSERT_EQ(packet.ray.dir_z[i], dz[i]) << nameOf(isa) << " " << i;
+                    ASSERT_EQ(packet.ray.org_x[i], ox[i]) << nameOf(isa) << " " << i;
+                    ASSERT_EQ(packet.ray.org_y[i], oy[i]) << nameOf(isa) << " " << i;
+                    ASSERT_EQ(packet.ray.org_z[i], oz[i]) << nameOf(isa) << " " << i;
+                }
+                for (int lane = count; lane < 16; ++lane)
+                    ASSERT_EQ(packet.ray.dir_x[lane], -7.0f) << nameOf(isa) << " " << lane;
+            }
+        }
+    }
+    if (compared == 0) GTEST_SKIP() << "this CPU has only the SSE lanes: nothing to compare";
+}
+
 struct IsaCase {
     const char* scene;  // examples/<scene>.yaml
     std::vector<std::string> overrides;

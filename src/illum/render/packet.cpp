@@ -64,4 +64,11 @@ void primaryRays(const Camera& camera, Isa isa, int x, int y, double ox, double 
     resetPacketHits(packet);
 }
 
+void raysAt(const Camera& camera, Isa isa, int count, const float* px, const double* py,
+            RTCRayHit16& packet) {
+    if (isa == Isa::avx512) return raysAtAvx512(camera, count, px, py, packet);
+    camera.rawRaysAt(count, px, py, packet.ray.org_x, packet.ray.org_y, packet.ray.org_z,
+                     packet.ray.dir_x, packet.ray.dir_y, packet.ray.dir_z);
+}
+
 }  // namespace illum

@@ -28,6 +28,13 @@ void primaryRays(const Camera& camera, Isa isa, int x, int y, double ox, double 
 void primaryRaysAvx2(const Camera& camera, int x, int y, double ox, double oy, RTCRayHit16& packet);
 void primaryRaysAvx512(const Camera& camera, int x, int y, double ox, double oy,
                        RTCRayHit16& packet);
+/// Sets lanes 0 to count − 1 (count ≤ 16) of `packet`'s rays through the image positions
+/// (px[i], py[i]), Camera::rawRaysAt's floats, in 16 lanes at once where `isa` is AVX-512
+/// (raysAtAvx512, render/rays_avx512.cpp); the other lanes and the hits are left alone.
+void raysAt(const Camera& camera, Isa isa, int count, const float* px, const double* py,
+            RTCRayHit16& packet);
+void raysAtAvx512(const Camera& camera, int count, const float* px, const double* py,
+                  RTCRayHit16& packet);
 
 /// What shading a packet produces, per lane, as planes: the colour and, when `aovs` is set,
 /// the terms and quantities the per-term images show.

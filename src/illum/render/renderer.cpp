@@ -983,9 +983,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         const auto flush = [&] {
             for (int lane = 0; lane < kLanes; ++lane) w.valid[lane] = lane < lanes ? -1 : 0;
             // The rays as rawRays4 computes a block's (the same floats).
-            camera.rawRaysAt(lanes, w.laneX, w.laneY, w.packet.ray.org_x, w.packet.ray.org_y,
-                             w.packet.ray.org_z, w.packet.ray.dir_x, w.packet.ray.dir_y,
-                             w.packet.ray.dir_z);
+            raysAt(camera, context.isa(), lanes, w.laneX, w.laneY, w.packet);
             traceInTile(w, r);
             if (staged) {
                 // The packet's values whole, at the lanes addSample gave its strata.

@@ -68,6 +68,13 @@ class Camera {
     /// same floats as rawRays4 computes for that position): the rays of scattered samples.
     void rawRaysAt(int count, const float* px, const double* py, float* originX, float* originY,
                    float* originZ, float* directionX, float* directionY, float* directionZ) const;
+    /// rawRaysAt for `count` ≤ 16 positions in the 16 lanes of `Real` (Float16), computed
+    /// together and stored under a mask (lanes from `count` on left as they were), the same
+    /// floats. Defined in scene/camera_lanes.h, for the files built for AVX-512 only.
+    template <typename Real>
+    void rawRaysAtLanes(int count, const float* px, const double* py, float originX[16],
+                        float originY[16], float originZ[16], float directionX[16],
+                        float directionY[16], float directionZ[16]) const;
 
     const Vec3& eye() const { return eye_; }
     const Vec3& right() const { return right_; }

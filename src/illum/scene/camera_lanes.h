@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
-// Camera::rawRaysBlockLanes, for the files built for AVX2 and AVX-512 only
+// Camera::rawRaysBlockLanes and rawRaysAtLanes, for the files built for AVX2 and AVX-512 only
 // (render/rays_avx2.cpp, render/rays_avx512.cpp), whose entry points are flattened
 // (render/shade_lanes.h says why). Internal to the renderer.
 
@@ -76,5 +76,45 @@ inline void Camera::rawRaysBlockLanes(int x, int y, double ox, double oy, float 
         }
     }
 }
+
+#ifdef __AVX512F__
+template <typename Real>
+inline void Camera::rawRaysAtLanes(int count, const float* px, const double* py, float originX[16],
+                                   float originY[16], float originZ[16], float directionX[16],
+                                   float directionY[16], float directionZ[16]) const {
+    static_assert(kLaneCount<Real> == 16);
+    // rawRaysAt's operations, 16 lanes at once: sy in double, rounded to float, then the float
+    // sums in its order. (The masked forms: GCC 12's plain ones read an "undefined" register
+    // that -Wuninitialized flags.)
+    const auto live = static_cast<__mmask16>((1u << count) - 1u);
+    const auto half = static_cast<__mmask8>(0xFF);
+    const auto all = static_cast<__mmask16>(0xFFFF);
+    const auto syOf = [&](const double* at, __mmask8 lanes) {
+        const __m512d y = _mm512_maskz_loadu_pd(lanes, at);
+        const __m512d s =
+            (_mm512_set1_pd(1.0) - _mm512_set1_pd(2.0) * y * _mm512_set1_pd(invHeight_)) *
+            _mm512_set1_pd(halfHeight_);
+        return _mm512_maskz_cvtpd_ps(half, s);
+    };
+    const Real sy = Real(_mm512_maskz_insertf32x8(
+        all, _mm512_maskz_insertf32x8(all, _mm512_setzero_ps(), syOf(py, live & 0xFFu), 0),
+        syOf(py + 8, static_cast<__mmask8>(live >> 8u)), 1));
+    const Real x = Real(_mm512_maskz_loadu_ps(live, px));
+    const Real sx =
+        (x * static_cast<float>(2.0 * invWidth_) - 1.0f) * static_cast<float>(halfWidth_);
+    const V3<float>& base = orthographic_ ? eyeF_ : forwardF_;
+    const V3<float>& fixed = orthographic_ ? forwardF_ : eyeF_;
+    float* varying[3] = {directionX, directionY, directionZ};
+    float* constant[3] = {originX, originY, originZ};
+    if (orthographic_) std::swap(varying, constant);
+    const auto store = [&](float* to, Real v) { _mm512_mask_storeu_ps(to, live, __m512(v)); };
+    store(varying[0], (base.x + sy * upF_.x) + sx * rightF_.x);
+    store(varying[1], (base.y + sy * upF_.y) + sx * rightF_.y);
+    store(varying[2], (base.z + sy * upF_.z) + sx * rightF_.z);
+    store(constant[0], splat<Real>(fixed.x));
+    store(constant[1], splat<Real>(fixed.y));
+    store(constant[2], splat<Real>(fixed.z));
+}
+#endif
 
 }  // namespace illum
