@@ -127,7 +127,8 @@ template <typename Real>
     // same sphere, plane, box face or point (the same primitive of the same geometry of the
     // same instance). Then that primitive's geometry serves every lane, and each packet row of
     // kW lanes is one group: loaded straight from Embree's arrays where all of its lanes hit,
-    // its hits gathered to the front where some missed (the rest repeat the last hit).
+    // its hits gathered to the front where some missed (the rest repeat the last hit; in 16
+    // lanes compressed there and expanded back, gatherHits16).
     const auto ids = [](const void* first) { return detail::idLanes<Mask>(first); };
     const auto hitsOf = [&](int first) { return detail::hitLanes<Mask>(packet, valid, first); };
     int firstHit = -1;
