@@ -94,8 +94,8 @@ TEST(Isa, RenderWithABadSettingFails) {
     EXPECT_THROW(render(Scene(loadSceneString(defaultSceneText(), "phong-grid.yaml"))), Error);
 }
 
-// The rays of a primary packet, every float of it, from `isa`'s lanes and from the baseline.
-TEST(Isa, PrimaryRaysAreTheSameBitsInEveryInstructionSet) {
+// A perspective camera looking a little askew, and the orthographic one of the same view.
+std::vector<CameraDescription> testCameras() {
     CameraDescription perspective;
     perspective.eye = {0.3, -1.2, 20.0};
     perspective.lookAt = {0.5, 0.25, -1.0};
@@ -104,8 +104,13 @@ TEST(Isa, PrimaryRaysAreTheSameBitsInEveryInstructionSet) {
     CameraDescription orthographic = perspective;
     orthographic.orthographic = true;
     orthographic.height = 7.5;
+    return {perspective, orthographic};
+}
+
+// The rays of a primary packet, every float of it, from `isa`'s lanes and from the baseline.
+TEST(Isa, PrimaryRaysAreTheSameBitsInEveryInstructionSet) {
     int compared = 0;
-    for (const CameraDescription& d : {perspective, orthographic}) {
+    for (const CameraDescription& d : testCameras()) {
         const Camera camera(d, 1921, 1079);
         // Blocks across the image, at pixel centres and at strata of 3×3 and 4×4.
         for (const int x : {0, 4, 960, 1916})
@@ -164,14 +169,6 @@ TEST(Isa, ScatteredRaysAreRawRaysAtsBitsInEveryInstructionSet) {
     // Adaptive refinement's rays, each at a position of its own (raysAt): the floats of
     // Camera::rawRaysAt in every instruction set, for 1 to 16 lanes, the lanes after them
     // left as they were.
-    CameraDescription perspective;
-    perspective.eye = {0.3, -1.2, 20.0};
-    perspective.lookAt = {0.5, 0.25, -1.0};
-    perspective.up = {0.1, 1.0, 0.0};
-    perspective.fovY = 23.141;
-    CameraDescription orthographic = perspective;
-    orthographic.orthographic = true;
-    orthographic.height = 7.5;
     float px[16];
     double py[16];
     for (int i = 0; i < 16; ++i) {
@@ -179,7 +176,7 @@ TEST(Isa, ScatteredRaysAreRawRaysAtsBitsInEveryInstructionSet) {
         py[i] = 61 * i % 1079 + (i % 4 + 0.5) / 4.0;
     }
     int compared = 0;
-    for (const CameraDescription& d : {perspective, orthographic}) {
+    for (const CameraDescription& d : testCameras()) {
         const Camera camera(d, 1921, 1079);
         for (int count = 1; count <= 16; ++count) {
             float ox[16], oy[16], oz[16], dx[16], dy[16], dz[16];
