@@ -21,6 +21,9 @@
 #include <vector>
 
 #include <embree3/rtcore.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "illum/io/obj_reader.h"
@@ -289,18 +292,24 @@ BENCHMARK(BM_EmbreeBuildS2)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// S2's 1920×1080 primary rays through its mesh alone, as packets of 16 (4×4 pixels, the
+// renderer's blocks), on `threads` threads (rows of packets shared out by TBB): Embree's own
+// time for the rays of S2's frame, with no shading, the least any render of S2 through
+// Embree can take (bench/README.md, "S2: Embree's floor").
 void BM_EmbreeTraceS2(benchmark::State& state) {
     RTCDevice device = rtcNewDevice("verbose=0");
     RTCScene scene = buildS2Embree(device, kQualities[state.range(0)]);
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    alignas(64) RTCRayHit16 packet;
-    alignas(64) int valid[16];
-    for (int& v : valid) v = -1;
+    const auto threads = static_cast<int>(state.range(1));
     const double h = std::tan(23.141 * M_PI / 360.0), w = h * 1920.0 / 1080.0;
-    for (auto _ : state) {
-        for (int by = 0; by < 1080; by += 4) {
+    // The packets of rows [by0, by1) of 4 pixels.
+    const auto traceRows = [&](int by0, int by1) {
+        RTCIntersectContext context;
+        rtcInitIntersectContext(&context);
+        context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+        alignas(64) RTCRayHit16 packet;
+        alignas(64) int valid[16];
+        for (int& v : valid) v = -1;
+        for (int by = 4 * by0; by < 4 * by1; by += 4) {
             for (int bx = 0; bx < 1920; bx += 4) {
                 for (int l = 0; l < 16; ++l) {  // S2's camera: eye (0, 0, 20), looking down −z
                     packet.ray.org_x[l] = packet.ray.org_y[l] = 0.0f;
@@ -321,13 +330,26 @@ void BM_EmbreeTraceS2(benchmark::State& state) {
                 benchmark::DoNotOptimize(packet.hit.geomID[0]);
             }
         }
+    };
+    tbb::task_arena arena(threads);
+    for (auto _ : state) {
+        if (threads == 1) {
+            traceRows(0, 1080 / 4);
+            continue;
+        }
+        arena.execute([&] {
+            tbb::parallel_for(
+                tbb::blocked_range<int>(0, 1080 / 4, 2),
+                [&](const tbb::blocked_range<int>& r) { traceRows(r.begin(), r.end()); });
+        });
     }
     rtcReleaseScene(scene);
     rtcReleaseDevice(device);
 }
 BENCHMARK(BM_EmbreeTraceS2)
-    ->ArgName("quality")
-    ->DenseRange(0, 2)
+    ->ArgsProduct({{0, 1, 2}, {1}})
+    ->Args({1, 2})
+    ->ArgNames({"quality", "threads"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -46,6 +46,8 @@ for round in $(seq "$rounds"); do
     # viewer's; and built for one, as `illum render`'s still (LOW), whose build is faster.
     add illumR "$(gbench 'BM_RenderS2/threads:2/many:1/' 3)"
     add illumR1 "$(gbench 'BM_RenderS2/threads:2/many:0/' 3)"
+    # Embree's own time for the frame's primary rays through the same BVH, nothing shaded.
+    add embreeR "$(gbench 'BM_EmbreeTraceS2/quality:1/threads:2/' 3)"
     add llvmR "$("$llvmpipe" "$out/s2.obj" --frames 9 | sed 's/render_ms=//')"
     t=$(now)
     /usr/bin/time -f '%M' -o "$out/rss" "$illum" render "$out/s2.obj" --scene "$out/s2.yaml" -q \
@@ -83,8 +85,10 @@ mesh_mib=$(counter mesh_float_MiB 0)
 m() { printf '%s' "${samples[$1]:-}" | { grep -v '^$' || true; } | median; }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN {printf "%.2f", a / b}'; }
 iR=$(m illumR) iR1=$(m illumR1) lR=$(m llvmR) pR=$(m povR) iP=$(m illumP) lP=$(m llvmP) pP=$(m povP)
-iM=$(m illumM) pParse=$(m povParse) plyP=$(m plyP) gltfP=$(m gltfP)
-[ -n "$povray" ] || pR=1 pP=1 pParse=-
+iM=$(m illumM) pParse=$(m povParse) plyP=$(m plyP) gltfP=$(m gltfP) eR=$(m embreeR)
+# Without POV-Ray its cells and ratios say so.
+povratio() { if [ -n "$povray" ]; then echo "$(ratio "$1" "$2")x"; else echo "(left out)"; fi; }
+[ -n "$povray" ] || pR=- pP=- pParse=-
 budget=$(awk -v a="$mesh_mib" -v b="$scene_mib" 'BEGIN {printf "%.1f", 2.5 * (a + b)}')
 cat <<TABLE
 S2 "mesh", 1,000,000 triangles, 1920x1080, 1 spp, 2 threads, median of $rounds interleaved rounds ($(nproc) CPUs)
@@ -93,15 +97,18 @@ S2 "mesh", 1,000,000 triangles, 1920x1080, 1 spp, 2 threads, median of $rounds i
 |---|---|---|
 | illum (render: the scene built for many frames, as the viewer's) | $iR | $iP |
 | illum, the scene built for one frame (\`illum render\`'s still) | $iR1 | |
+| Embree alone: the primary rays through the same BVH (\`rtcIntersect16\`), nothing shaded | $eR | |
 | Mesa llvmpipe (OSMesa, back-face culling, per-fragment Blinn-Phong) | $lR | $lP |
 | POV-Ray 3.7 (mesh2, +Q3; parse $pParse ms) | $pR | $pP |
 | illum, the mesh as binary PLY (assimp) | | $plyP |
 | illum, the mesh as glTF 2.0 + .bin (assimp) | | $gltfP |
 
 ratios (peer time / illum time, higher is better for illum):
-  render:        llvmpipe $(ratio "$lR" "$iR")x  POV-Ray $(ratio "$pR" "$iR")x
+  render:        llvmpipe $(ratio "$lR" "$iR")x  POV-Ray $(povratio "$pR" "$iR")
   render, built for one frame: llvmpipe $(ratio "$lR" "$iR1")x
-  whole process: llvmpipe $(ratio "$lP" "$iP")x  POV-Ray $(ratio "$pP" "$iP")x
+  Embree's primary rays alone: llvmpipe $(ratio "$lR" "$eR")x (the most any render through
+  Embree can reach); illum's render takes $(ratio "$iR" "$eR")x their time
+  whole process: llvmpipe $(ratio "$lP" "$iP")x  POV-Ray $(povratio "$pP" "$iP")
   whole process of the other formats against the OBJ's: PLY $(ratio "$plyP" "$iP")x  glTF $(ratio "$gltfP" "$iP")x
   (their time / the OBJ's: above 1 is slower); llvmpipe against them: PLY $(ratio "$lP" "$plyP")x  glTF $(ratio "$lP" "$gltfP")x
 
