@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -425,10 +426,14 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     static constexpr int kEdges[4] = {1, 3, 5, 7};
     // A staged pixel's strata but the centre's, numbered 0 to 7 (TileWork::slot).
     const auto strataIndex = [centre](int sample) { return sample < centre ? sample : sample - 1; };
-    // The centre of stratum i of a refined pixel's side, from its corner.
-    std::vector<double> strata(static_cast<std::size_t>(refineSide));
-    for (int i = 0; i < refineSide; ++i)
-        strata[static_cast<std::size_t>(i)] = (i + 0.5) / refineSide;
+    // The centre of a refined pixel's sample s, stratum (s % refineSide, s / refineSide), from
+    // the pixel's corner: across and down.
+    std::vector<double> stratumX(static_cast<std::size_t>(refineCount));
+    std::vector<double> stratumY(static_cast<std::size_t>(refineCount));
+    for (int s = 0; s < refineCount; ++s) {
+        stratumX[static_cast<std::size_t>(s)] = (s % refineSide + 0.5) / refineSide;
+        stratumY[static_cast<std::size_t>(s)] = (s / refineSide + 0.5) / refineSide;
+    }
 
     const int blocksX = (width + kBlock - 1) / kBlock;
     const int blocksY = (height + kBlock - 1) / kBlock;
@@ -473,13 +478,15 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         PacketOutput missed;
         std::uint64_t shadowRays = 0;
         int tiles = 0;  // tiles (of a pass) finished, not yet counted in tilesDone
-        // Adaptive: each lane's refined pixel (its index in `refined`), sample and image
-        // position, and those pixels' sums.
+        // Adaptive: each lane's refined pixel (its index in refinedX and refinedY, the image
+        // positions of the tile's refined pixels), sample and image position, and those
+        // pixels' sums.
         int lanePixel[kLanes];
         int laneSample[kLanes];
         float laneX[kLanes];
         double laneY[kLanes];
-        int refined[kTile * kTile];
+        int refinedX[kTile * kTile];
+        int refinedY[kTile * kTile];
         float refinedSum[PacketOutput::kCount][kTile * kTile];
         // Tiles from elsewhere: the first pass of the tile and one block around it.
         std::uint8_t own[kPlanes][kOwnBlocks * kOwnBlocks * kLanes];
@@ -932,25 +939,28 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         }
         // The tile's pixels inside the image, of blocks some object's bounds reach: a mask
         // for each row of blocks.
+        // (r.x0 is a whole number of blocks.)
         TileRow inside[kTile / kBlock] = {};
         for (int br = 0; br < kTile / kBlock && r.y0 + br * kBlock < r.y1; ++br)
-            for (int x = r.x0; x < r.x1; ++x)
-                if (covered(x - x % kBlock, r.y0 + br * kBlock)) inside[br][x - r.x0] = 0xff;
+            for (int bx = r.x0; bx < r.x1; bx += kBlock)
+                if (covered(bx, r.y0 + br * kBlock))
+                    for (int x = bx; x < std::min(bx + kBlock, r.x1); ++x)
+                        inside[br][x - r.x0] = 0xff;
+        // In row order, each row's pixels left to right (their bytes are 0 or 0xff).
         int count = 0;
         for (int ty = 0; ty < r.y1 - r.y0; ++ty) {
             const TileRow m = w.differs[ty] & inside[ty / kBlock];
-            std::uint64_t half[2];
-            std::memcpy(half, &m, sizeof half);
-            if ((half[0] | half[1]) == 0) continue;
-            for (int tx = 0; tx < kTile; ++tx)
-                if (m[tx] != 0) w.refined[count++] = ty * kTile + tx;
+            auto row = static_cast<unsigned>(_mm_movemask_epi8(reinterpret_cast<__m128i>(m)));
+            for (; row != 0; row &= row - 1) {
+                w.refinedX[count] = r.x0 + std::countr_zero(row);
+                w.refinedY[count++] = r.y0 + ty;
+            }
         }
         if (count == 0) return;
         // The refined pixels' first samples, which their sums take at the end: on their way
         // from memory while the strata are traced (the first pass wrote them long before).
         for (int i = 0; i < count; ++i)
-            _mm_prefetch(reinterpret_cast<const char*>(
-                             image.at(r.x0 + w.refined[i] % kTile, r.y0 + w.refined[i] / kTile)),
+            _mm_prefetch(reinterpret_cast<const char*>(image.at(w.refinedX[i], w.refinedY[i])),
                          _MM_HINT_T0);
         refinedPixels += static_cast<std::uint64_t>(count);
         for (int c = 0; c < channels; ++c)
@@ -970,8 +980,8 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
             }
         };
         const auto pixelOf = [&](int i, int& x, int& y) {
-            x = r.x0 + w.refined[i] % kTile;
-            y = r.y0 + w.refined[i] / kTile;
+            x = w.refinedX[i];
+            y = w.refinedY[i];
         };
         int lanes = 0;
         bool cornerStage = true;  // two stages: the first
@@ -997,6 +1007,10 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                 alignas(16) std::uint8_t code[kColorPlanes][kLanes];
                 codes.ofLanes(context.isa(), w.out.value + PacketOutput::kColor, kColorPlanes,
                               code);
+                // (A lane that hit what the lane before it hit has its identity.)
+                int identityLane = -1;
+                std::uint32_t identity = 0;
+                const RTCHit16& hit = w.packet.hit;
                 for (int lane = 0; lane < kLanes && w.valid[lane]; ++lane) {
                     const int i = w.lanePixel[lane];
                     if (w.split[i]) continue;  // decided already
@@ -1004,8 +1018,12 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                         w.lo[c][i] = std::min(w.lo[c][i], code[c][lane]);
                         w.hi[c][i] = std::max(w.hi[c][i], code[c][lane]);
                     }
-                    if ((hitIdentity(data, w.packet, lane) & identityMask) != w.identity[i])
-                        w.split[i] = true;
+                    if (identityLane < 0 || hit.geomID[lane] != hit.geomID[identityLane] ||
+                        hit.primID[lane] != hit.primID[identityLane] ||
+                        hit.instID[0][lane] != hit.instID[0][identityLane])
+                        identity = hitIdentity(data, w.packet, lane) & identityMask;
+                    identityLane = lane;
+                    if (identity != w.identity[i]) w.split[i] = true;
                 }
                 return;
             }
@@ -1025,9 +1043,8 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         const auto addSample = [&](int i, int sample) {
             int x = 0, y = 0;
             pixelOf(i, x, y);
-            w.laneX[lanes] =
-                static_cast<float>(x + strata[static_cast<std::size_t>(sample % refineSide)]);
-            w.laneY[lanes] = y + strata[static_cast<std::size_t>(sample / refineSide)];
+            w.laneX[lanes] = static_cast<float>(x + stratumX[static_cast<std::size_t>(sample)]);
+            w.laneY[lanes] = y + stratumY[static_cast<std::size_t>(sample)];
             w.lanePixel[lanes] = i;
             w.laneSample[lanes] = sample;
             if (staged)
@@ -1097,9 +1114,10 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
             }
             // (The strata not traced add the zeros: a sum plus +0 is itself, never −0.)
             const std::uint16_t* at = w.slot[strataIndex(sample)];
-            for (int c = 0; c < channels; ++c) {
-                const float* values = w.strataValue + static_cast<std::size_t>(c) * kStrataStride;
-                for (int i = 0; i < count; ++i) w.refinedSum[c][i] += values[at[i]];
+            for (int i = 0; i < count; ++i) {
+                const float* values = w.strataValue + at[i];
+                for (int c = 0; c < channels; ++c)
+                    w.refinedSum[c][i] += values[static_cast<std::size_t>(c) * kStrataStride];
             }
         }
         for (int i = 0; i < count; ++i) {
