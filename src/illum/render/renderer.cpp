@@ -741,11 +741,6 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                 // are the background's, missed, and count in the summary as if they were pixels
                 // (which only ever makes it less flat).
                 static_assert(kLanes == 16);
-                __m128i planes[kSummaryPlanes] = {};
-                alignas(16) std::uint8_t colour[kColorPlanes][kLanes];
-                codes.ofLanes(context.isa(), values + PacketOutput::kColor, kColorPlanes, colour);
-                for (int c = 0; c < kColorPlanes; ++c)
-                    planes[c] = _mm_load_si128(reinterpret_cast<const __m128i*>(colour[c]));
                 // One primitive hit by every lane (inside an object) is one identity.
                 const auto sameAsFirst = [](const unsigned* ids) {
                     const __m128i first = _mm_set1_epi32(static_cast<int>(ids[0]));
@@ -760,6 +755,18 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                 const bool one = sameAsFirst(w.packet.hit.geomID) &&
                                  sameAsFirst(w.packet.hit.primID) &&
                                  sameAsFirst(w.packet.hit.instID[0]);
+                if (one && w.packet.hit.geomID[0] == RTC_INVALID_GEOMETRY_ID) {
+                    // Every lane missed (a corner of a sphere's rectangle): the background's
+                    // values, so its codes, and no hit, as a block no object's bounds reach.
+                    storeBlock(view, bx, by, missPlanes, missSummary);
+                    if (inside) writeBlock(values, bx, by, width, height, 1.0f, false, 1);
+                    continue;
+                }
+                __m128i planes[kSummaryPlanes] = {};
+                alignas(16) std::uint8_t colour[kColorPlanes][kLanes];
+                codes.ofLanes(context.isa(), values + PacketOutput::kColor, kColorPlanes, colour);
+                for (int c = 0; c < kColorPlanes; ++c)
+                    planes[c] = _mm_load_si128(reinterpret_cast<const __m128i*>(colour[c]));
                 if (one) {
                     const std::uint32_t hit = hitIdentity(data, w.packet, 0);
                     for (int b = 0; b < planeCount - kColorPlanes; ++b)
