@@ -338,6 +338,12 @@ class FirstPassMemory {
 // packets left them (a channel's 16 lanes after another packet's), `channels` × kStrataStride
 // floats, grown once per thread to the largest asked for: 8 strata of every pixel at most,
 // then 16 lanes of zeros (kZeroSlot), never written, that the strata not traced take.
+// The valid lanes of a packet whose first n lanes are set: kLanes ints from
+// kFirstLanesValid + kLanes − n.
+constexpr int kFirstLanesValid[2 * kLanes] = {-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1,
+                                              -1, -1, -1, -1, -1, 0,  0,  0,  0,  0,  0,
+                                              0,  0,  0,  0,  0,  0,  0,  0,  0,  0};
+
 constexpr int kStrataSlots = 8 * kTile * kTile;
 constexpr int kZeroSlot = kStrataSlots;
 constexpr std::size_t kStrataStride = kStrataSlots + 16;
@@ -487,6 +493,9 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         double laneY[kLanes];
         int refinedX[kTile * kTile];
         int refinedY[kTile * kTile];
+        // Refinement in a scene of a few spheres: those whose rectangle meets the tile.
+        unsigned tileSpheres[PrimarySpheres::kMaxPrimarySpheres];
+        int tileSphereCount = 0;
         float refinedSum[PacketOutput::kCount][kTile * kTile];
         // Tiles from elsewhere: the first pass of the tile and one block around it.
         std::uint8_t own[kPlanes][kOwnBlocks * kOwnBlocks * kLanes];
@@ -578,16 +587,24 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         }
         shadeTraced(w);
     };
-    // The same for lanes anywhere in tile t whose rays are set but not their hits (adaptive
-    // refinement's): the spheres whose rectangle meets the tile.
-    const auto traceInTile = [&](TileWork& w, const RenderTile& t) {
-        resetPacketHits(w.packet);
-        if (primary.spheres == nullptr) return traceReady(w);
-        RTCIntersectFunctionNArguments args = sphereArguments(w);
+    // The spheres whose rectangle meets tile t, in order, into w.tileSpheres (a scene of a
+    // few spheres).
+    const auto spheresInTile = [&](TileWork& w, const RenderTile& t) {
+        w.tileSphereCount = 0;
         for (std::size_t i = 0; i < primary.rects.size(); ++i) {
             const PixelRect& rect = primary.rects[i];
             if (rect.x1 < t.x0 || rect.x0 > t.x1 || rect.y1 < t.y0 || rect.y0 > t.y1) continue;
-            args.primID = primary.prims[i];
+            w.tileSpheres[w.tileSphereCount++] = primary.prims[i];
+        }
+    };
+    // The same for lanes anywhere in a tile whose rays are set but not their hits (adaptive
+    // refinement's): the spheres whose rectangle meets the tile (spheresInTile).
+    const auto traceInTile = [&](TileWork& w) {
+        resetPacketHits(w.packet);
+        if (primary.spheres == nullptr) return traceReady(w);
+        RTCIntersectFunctionNArguments args = sphereArguments(w);
+        for (int i = 0; i < w.tileSphereCount; ++i) {
+            args.primID = w.tileSpheres[i];
             primary.intersect(&args);
         }
         shadeTraced(w);
@@ -964,14 +981,16 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
             }
         }
         if (count == 0) return;
+        if (primary.spheres != nullptr) spheresInTile(w, r);
         // The refined pixels' first samples, which their sums take at the end: on their way
         // from memory while the strata are traced (the first pass wrote them long before).
         for (int i = 0; i < count; ++i)
             _mm_prefetch(reinterpret_cast<const char*>(image.at(w.refinedX[i], w.refinedY[i])),
                          _MM_HINT_T0);
         refinedPixels += static_cast<std::uint64_t>(count);
-        for (int c = 0; c < channels; ++c)
-            for (int i = 0; i < count; ++i) w.refinedSum[c][i] = 0.0f;
+        if (!staged || aovs)  // (else each pixel's sums start in registers)
+            for (int c = 0; c < channels; ++c)
+                for (int i = 0; i < count; ++i) w.refinedSum[c][i] = 0.0f;
         constexpr int kRefined = kTile * kTile;
         // The first pass's sample of refined pixel i (the centre stratum's), added to its sums.
         const auto addCentre = [&](int i, int x, int y) {
@@ -998,10 +1017,10 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         // stage widens each pixel's range of codes and marks a pixel whose sample hit another
         // object or material than its centre's.
         const auto flush = [&] {
-            for (int lane = 0; lane < kLanes; ++lane) w.valid[lane] = lane < lanes ? -1 : 0;
+            std::memcpy(w.valid, kFirstLanesValid + kLanes - lanes, sizeof w.valid);
             // The rays as rawRays4 computes a block's (the same floats).
             raysAt(camera, context.isa(), lanes, w.laneX, w.laneY, w.packet);
-            traceInTile(w, r);
+            traceInTile(w);
             if (staged) {
                 // The packet's values whole, at the lanes addSample gave its strata.
                 for (int c = 0; c < channels; ++c)
@@ -1089,13 +1108,13 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
             w.split[i] = false;
         }
         w.slotsUsed = 0;
-        for (int i = 0; i < count; ++i) {
-            if (stopped()) return;
+        if (stopped()) return;
+        for (int i = 0; i < count; ++i)
             for (const int sample : kCorners) addSample(i, sample);
-        }
         if (lanes > 0) flush();
         cornerStage = false;
         int splitCount = 0;
+        if (stopped()) return;
         for (int i = 0; i < count; ++i) {
             for (int c = 0; c < kColorPlanes && !w.split[i]; ++c)
                 w.split[i] = w.hi[c][i] - w.lo[c][i] > threshold;
@@ -1103,14 +1122,30 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                 for (const int sample : kEdges) w.slot[strataIndex(sample)][i] = kZeroSlot;
                 continue;
             }
-            if (stopped()) return;
             ++splitCount;
             for (const int sample : kEdges) addSample(i, sample);
         }
         if (lanes > 0) flush();
         refinedRays += 4u * static_cast<std::uint64_t>(count + splitCount);
-        // The sums in stratum order, the centre's sample from the first pass.
-        for (int sample = 0; sample < refineCount; ++sample) {
+        // The sums in stratum order, the centre's sample from the first pass. (The strata not
+        // traced add the zeros: a sum plus +0 is itself, never −0.)
+        static_assert(PacketOutput::kColor == 0);
+        for (int i = 0; i < count && !aovs; ++i) {
+            // The colour alone: each pixel's three sums from 0 in registers.
+            const float* centreValue = image.at(w.refinedX[i], w.refinedY[i]);
+            const float* values = w.strataValue;
+            float sum[3] = {0.0f, 0.0f, 0.0f};
+            for (int sample = 0; sample < refineCount; ++sample) {
+                if (sample == centre) {
+                    for (int c = 0; c < 3; ++c) sum[c] += centreValue[c];
+                    continue;
+                }
+                const std::size_t at = w.slot[strataIndex(sample)][i];
+                for (int c = 0; c < 3; ++c) sum[c] += values[c * kStrataStride + at];
+            }
+            for (int c = 0; c < 3; ++c) w.refinedSum[c][i] = sum[c];
+        }
+        for (int sample = 0; sample < refineCount && aovs; ++sample) {
             if (sample == centre) {
                 for (int i = 0; i < count; ++i) {
                     int x = 0, y = 0;
@@ -1119,7 +1154,6 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                 }
                 continue;
             }
-            // (The strata not traced add the zeros: a sum plus +0 is itself, never −0.)
             const std::uint16_t* at = w.slot[strataIndex(sample)];
             for (int i = 0; i < count; ++i) {
                 const float* values = w.strataValue + at[i];
