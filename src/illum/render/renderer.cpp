@@ -816,17 +816,24 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     // (in `view`, which holds the tile and the pixels around it) get refineSide² samples.
     const auto refineTile = [&](TileWork& w, const FirstPassView& view, int tile) {
         const RenderTile r = renderTileRect(width, height, tile);
-        bool any = false;
-        for (int by = r.y0; by < r.y1 && !any; by += kBlock)
-            for (int bx = r.x0; bx < r.x1 && !any; bx += kBlock) any = covered(bx, by);
+        const int bx0 = r.x0 / kBlock, by0 = r.y0 / kBlock;
+        const int nx = (r.x1 - r.x0 + kBlock - 1) / kBlock;
+        const int ny = (r.y1 - r.y0 + kBlock - 1) / kBlock;
+        // The tile's blocks that some object's bounds reach: bit kTile / kBlock · row + column.
+        static_assert(kTile / kBlock == 4);
+        unsigned coveredBlocks = 0;
+        for (int j = 0; j < ny; ++j) {
+            const std::uint8_t* row =
+                &coverage[static_cast<std::size_t>(by0 + j) * static_cast<std::size_t>(blocksX) +
+                          static_cast<std::size_t>(bx0)];
+            for (int i = 0; i < nx; ++i)
+                if (row[i] != 0) coveredBlocks |= 1u << (4 * j + i);
+        }
         // Where no object's bounds reach, every sample is the background: nothing to refine.
-        if (!any) return;
+        if (coveredBlocks == 0) return;
         {
             // Nor where each of the tile's blocks is flat with the 8 around it (those in the
             // image): their summaries' maxima of 3 blocks across, then of 3 rows of those.
-            const int bx0 = r.x0 / kBlock, by0 = r.y0 / kBlock;
-            const int nx = (r.x1 - r.x0 + kBlock - 1) / kBlock;
-            const int ny = (r.y1 - r.y0 + kBlock - 1) / kBlock;
             const auto summary = [&](int bx, int by) {
                 return view.summary[view.block(std::clamp(bx, 0, blocksX - 1) * kBlock,
                                                std::clamp(by, 0, blocksY - 1) * kBlock)];
@@ -963,13 +970,12 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         }
         // The tile's pixels inside the image, of blocks some object's bounds reach: a mask
         // for each row of blocks.
-        // (r.x0 is a whole number of blocks.)
         TileRow inside[kTile / kBlock] = {};
-        for (int br = 0; br < kTile / kBlock && r.y0 + br * kBlock < r.y1; ++br)
-            for (int bx = r.x0; bx < r.x1; bx += kBlock)
-                if (covered(bx, r.y0 + br * kBlock))
-                    for (int x = bx; x < std::min(bx + kBlock, r.x1); ++x)
-                        inside[br][x - r.x0] = 0xff;
+        for (int j = 0; j < ny; ++j)
+            for (int i = 0; i < nx; ++i)
+                if ((coveredBlocks >> (4 * j + i) & 1u) != 0)
+                    for (int x = kBlock * i; x < std::min(kBlock * (i + 1), r.x1 - r.x0); ++x)
+                        inside[j][x] = 0xff;
         // In row order, each row's pixels left to right (their bytes are 0 or 0xff).
         int count = 0;
         for (int ty = 0; ty < r.y1 - r.y0; ++ty) {
