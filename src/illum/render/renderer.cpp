@@ -437,8 +437,9 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     std::vector<double> stratumX(static_cast<std::size_t>(refineCount));
     std::vector<double> stratumY(static_cast<std::size_t>(refineCount));
     for (int s = 0; s < refineCount; ++s) {
-        stratumX[static_cast<std::size_t>(s)] = (s % refineSide + 0.5) / refineSide;
-        stratumY[static_cast<std::size_t>(s)] = (s / refineSide + 0.5) / refineSide;
+        const int column = s % refineSide, row = s / refineSide;
+        stratumX[static_cast<std::size_t>(s)] = (column + 0.5) / refineSide;
+        stratumY[static_cast<std::size_t>(s)] = (row + 0.5) / refineSide;
     }
 
     const int blocksX = (width + kBlock - 1) / kBlock;
