@@ -15,6 +15,7 @@
 #include "illum/image/srgb.h"
 #include "illum/io/scene_yaml.h"
 #include "illum/render/renderer.h"
+#include "illum/util/error.h"
 
 namespace illum {
 namespace {
@@ -475,6 +476,33 @@ TEST(AdaptiveSampling, UniformSamplesAovIsTheSampleCount) {
         renderWithSamples(adaptiveGrid({"output.adaptive=false", "output.samples=9"}), {});
     EXPECT_TRUE(std::all_of(r.samples.pixels.begin(), r.samples.pixels.end(),
                             [](float v) { return v == 9.0f; }));
+}
+
+// Stopped during the second pass (once the first pass's tiles are all done), the render
+// throws at once: the refinement of the tiles left is not done (the progress reported stays
+// under 1), and the tile refining when the flag was set stops at its next stage.
+TEST(AdaptiveSampling, CancelledDuringRefinementThrows) {
+    const Scene scene = adaptiveGrid({"output.width=640", "output.height=360"});
+    for (const int threads : {1, 2}) {
+        std::atomic<bool> cancel{false};
+        double last = 0.0;
+        RenderOptions options;
+        options.threads = threads;
+        options.cancel = &cancel;
+        options.progress = [&](double done) {
+            last = done;
+            if (done > 0.5) cancel = true;  // the second of two passes begun
+        };
+        Image image;
+        try {
+            renderInto(scene, image, options);
+            ADD_FAILURE() << "no error on " << threads << " threads";
+        } catch (const Error& e) {
+            EXPECT_STREQ(e.what(), "error: interrupted") << threads;
+        }
+        EXPECT_GT(last, 0.5) << threads;
+        EXPECT_LT(last, 1.0) << threads;
+    }
 }
 
 }  // namespace
