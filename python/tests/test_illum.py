@@ -148,7 +148,9 @@ def test_rendering_releases_the_gil():
     time.sleep(0.05)
     before = ticks
     start = time.perf_counter()
-    scene.render(width=1920, height=1080, samples=4, threads=1)
+    # (16 samples: long enough, on one thread, to be measured beside the counter however
+    # fast the renderer gets; 4 took under 50 ms.)
+    scene.render(width=1920, height=1080, samples=16, threads=1)
     elapsed = time.perf_counter() - start
     during = ticks - before
     stop = True

@@ -334,16 +334,16 @@ class FirstPassMemory {
     Buffer buffer_;
 };
 
-// Two-stage refinement: a thread's buffer for the values of a tile's traced strata, as the
-// packets left them (a channel's 16 lanes after another packet's), `channels` × kStrataStride
-// floats, grown once per thread to the largest asked for: 8 strata of every pixel at most,
-// then 16 lanes of zeros (kZeroSlot), never written, that the strata not traced take.
 // The valid lanes of a packet whose first n lanes are set: kLanes ints from
 // kFirstLanesValid + kLanes − n.
 constexpr int kFirstLanesValid[2 * kLanes] = {-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1,
                                               -1, -1, -1, -1, -1, 0,  0,  0,  0,  0,  0,
                                               0,  0,  0,  0,  0,  0,  0,  0,  0,  0};
 
+// Two-stage refinement: a thread's buffer for the values of a tile's traced strata, as the
+// packets left them (a channel's 16 lanes after another packet's), `channels` × kStrataStride
+// floats, grown once per thread to the largest asked for: 8 strata of every pixel at most,
+// then 16 lanes of zeros (kZeroSlot), never written, that the strata not traced take.
 constexpr int kStrataSlots = 8 * kTile * kTile;
 constexpr int kZeroSlot = kStrataSlots;
 constexpr std::size_t kStrataStride = kStrataSlots + 16;
@@ -430,8 +430,6 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
     const bool staged = adaptive && adaptiveStaged(samples);
     static constexpr int kCorners[4] = {0, 2, 6, 8};
     static constexpr int kEdges[4] = {1, 3, 5, 7};
-    // A staged pixel's strata but the centre's, numbered 0 to 7 (TileWork::slot).
-    const auto strataIndex = [centre](int sample) { return sample < centre ? sample : sample - 1; };
     // The centre of a refined pixel's sample s, stratum (s % refineSide, s / refineSide), from
     // the pixel's corner: across and down.
     std::vector<double> stratumX(static_cast<std::size_t>(refineCount));
@@ -505,15 +503,13 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         // it (clamped to the image), and which pixels differ from a neighbour.
         std::uint8_t pad[kPlanes][kTile + 2][kTile + 2];
         TileRow differs[kTile];
-        // Two stages: the traced strata's values, in the thread's own buffer (stagedValues),
-        // and where each pixel's are (slot[strataIndex(sample)][i], a lane of the buffer; the
-        // zeros where not traced), the lanes of the buffer used; each pixel's range of codes,
-        // centre identity and whether it takes every stratum.
+        // Two stages: the traced strata's values, in the thread's own buffer (stagedValues):
+        // refined pixel i's corner strata at 4i to 4i + 3, its other four at edgeAt[i] to
+        // edgeAt[i] + 3 (kZeroSlot's zeros where not traced); each pixel's centre codes and
+        // identity (the first pass's) and whether it takes every stratum.
         float* strataValue = nullptr;
-        std::uint16_t slot[8][kTile * kTile];
-        int slotsUsed = 0;
-        std::uint8_t lo[kColorPlanes][kTile * kTile];
-        std::uint8_t hi[kColorPlanes][kTile * kTile];
+        std::uint16_t edgeAt[kTile * kTile];
+        std::uint8_t centreCode[kColorPlanes][kTile * kTile];
         std::uint32_t identity[kTile * kTile];
         bool split[kTile * kTile];
     };
@@ -1017,49 +1013,17 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
             y = w.refinedY[i];
         };
         int lanes = 0;
-        bool cornerStage = true;  // two stages: the first
-        // Traces the lanes set so far. In one stage, adds them to their pixels' sums in sample
-        // order (a pixel's samples are summed in the order uniform sampling sums them). In two,
-        // keeps each stratum's values, to be summed in that order at the end, and in the first
-        // stage widens each pixel's range of codes and marks a pixel whose sample hit another
-        // object or material than its centre's.
-        const auto flush = [&] {
+        // Traces the first `lanes` lanes, their rays at (w.laneX, w.laneY).
+        const auto tracePacket = [&] {
             std::memcpy(w.valid, kFirstLanesValid + kLanes - lanes, sizeof w.valid);
             // The rays as rawRays4 computes a block's (the same floats).
             raysAt(camera, context.isa(), lanes, w.laneX, w.laneY, w.packet);
             traceInTile(w);
-            if (staged) {
-                // The packet's values whole, at the lanes addSample gave its strata.
-                for (int c = 0; c < channels; ++c)
-                    std::memcpy(w.strataValue + static_cast<std::size_t>(c) * kStrataStride +
-                                    static_cast<std::size_t>(w.slotsUsed),
-                                w.out.value[c], sizeof w.out.value[c]);
-                w.slotsUsed += kLanes;
-                lanes = 0;
-                if (!cornerStage) return;
-                alignas(16) std::uint8_t code[kColorPlanes][kLanes];
-                codes.ofLanes(context.isa(), w.out.value + PacketOutput::kColor, kColorPlanes,
-                              code);
-                // (A lane that hit what the lane before it hit has its identity.)
-                int identityLane = -1;
-                std::uint32_t identity = 0;
-                const RTCHit16& hit = w.packet.hit;
-                for (int lane = 0; lane < kLanes && w.valid[lane]; ++lane) {
-                    const int i = w.lanePixel[lane];
-                    if (w.split[i]) continue;  // decided already
-                    for (int c = 0; c < kColorPlanes; ++c) {
-                        w.lo[c][i] = std::min(w.lo[c][i], code[c][lane]);
-                        w.hi[c][i] = std::max(w.hi[c][i], code[c][lane]);
-                    }
-                    if (identityLane < 0 || hit.geomID[lane] != hit.geomID[identityLane] ||
-                        hit.primID[lane] != hit.primID[identityLane] ||
-                        hit.instID[0][lane] != hit.instID[0][identityLane])
-                        identity = hitIdentity(data, w.packet, lane) & identityMask;
-                    identityLane = lane;
-                    if (identity != w.identity[i]) w.split[i] = true;
-                }
-                return;
-            }
+        };
+        // One stage: traces the lanes set so far and adds them to their pixels' sums in sample
+        // order (a pixel's samples are summed in the order uniform sampling sums them).
+        const auto flush = [&] {
+            tracePacket();
             for (int lane = 0; lane < lanes; ++lane) {
                 const int i = w.lanePixel[lane];
                 const int sample = w.laneSample[lane];
@@ -1080,8 +1044,6 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
             w.laneY[lanes] = y + stratumY[static_cast<std::size_t>(sample)];
             w.lanePixel[lanes] = i;
             w.laneSample[lanes] = sample;
-            if (staged)
-                w.slot[strataIndex(sample)][i] = static_cast<std::uint16_t>(w.slotsUsed + lanes);
             if (++lanes == kLanes) flush();
         };
         if (!staged) {
@@ -1102,77 +1064,131 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
             return;
         }
         // Two stages: the four corner strata, then the four others where the five samples
-        // (the centre's included) differ as neighbours do for the first pass.
+        // (the centre's included) differ as neighbours do for the first pass. Each stage's
+        // packets take 4 pixels, lane 4j + k stratum k (of kCorners, then of kEdges) of the
+        // packet's pixel j.
+        static_assert(kLanes == 16 && kStrataSlots >= 2 * 4 * kTile * kTile);
         for (int i = 0; i < count; ++i) {
-            int x = 0, y = 0;
-            pixelOf(i, x, y);
-            const std::size_t at = view.at(x, y);
-            for (int c = 0; c < kColorPlanes; ++c) w.lo[c][i] = w.hi[c][i] = view.plane[c][at];
+            const std::size_t at = view.at(w.refinedX[i], w.refinedY[i]);
+            for (int c = 0; c < kColorPlanes; ++c) w.centreCode[c][i] = view.plane[c][at];
             std::uint32_t identity = 0;
             for (int b = 0; b < planeCount - kColorPlanes; ++b)
                 identity |= std::uint32_t{view.plane[kColorPlanes + b][at]} << (8 * b);
             w.identity[i] = identity;
-            w.split[i] = false;
         }
-        w.slotsUsed = 0;
+        // Traces strata `strata` of the pixels first[0 .. n) (n ≤ 4) into strataValue at `to`.
+        const auto traceStrata = [&](const int* first, int n, const int(&strata)[4],
+                                     std::size_t to) {
+            for (int j = 0; j < n; ++j)
+                for (int q = 0; q < 4; ++q) {
+                    const auto sample = static_cast<std::size_t>(strata[q]);
+                    w.laneX[4 * j + q] =
+                        static_cast<float>(w.refinedX[first[j]] + stratumX[sample]);
+                    w.laneY[4 * j + q] = w.refinedY[first[j]] + stratumY[sample];
+                }
+            lanes = 4 * n;
+            tracePacket();
+            for (int c = 0; c < channels; ++c)
+                std::memcpy(w.strataValue + static_cast<std::size_t>(c) * kStrataStride + to,
+                            w.out.value[c], sizeof w.out.value[c]);
+        };
         if (stopped()) return;
-        for (int i = 0; i < count; ++i)
-            for (const int sample : kCorners) addSample(i, sample);
-        if (lanes > 0) flush();
-        cornerStage = false;
-        int splitCount = 0;
-        if (stopped()) return;
-        for (int i = 0; i < count; ++i) {
-            for (int c = 0; c < kColorPlanes && !w.split[i]; ++c)
-                w.split[i] = w.hi[c][i] - w.lo[c][i] > threshold;
-            if (!w.split[i]) {
-                for (const int sample : kEdges) w.slot[strataIndex(sample)][i] = kZeroSlot;
-                continue;
+        int pixels[kTile * kTile];  // the pixels of a stage, in order
+        for (int i = 0; i < count; ++i) pixels[i] = i;
+        for (int p = 0; p < count; p += 4) {
+            const int n = std::min(4, count - p);
+            traceStrata(pixels + p, n, kCorners, 4 * static_cast<std::size_t>(p));
+            // Pixel j splits where its corners' codes and its centre's span more than the
+            // threshold in a channel (the extremes of each lane group of 4, in its first byte),
+            // or a corner hit another object or material than the centre.
+            alignas(16) std::uint8_t code[kColorPlanes][kLanes];
+            codes.ofLanes(context.isa(), w.out.value + PacketOutput::kColor, kColorPlanes, code);
+            __m128i over = _mm_setzero_si128();
+            for (int c = 0; c < kColorPlanes; ++c) {
+                const __m128i v = _mm_load_si128(reinterpret_cast<const __m128i*>(code[c]));
+                __m128i lo = _mm_min_epu8(v, _mm_srli_epi32(v, 8));
+                lo = _mm_min_epu8(lo, _mm_srli_epi32(lo, 16));
+                __m128i hi = _mm_max_epu8(v, _mm_srli_epi32(v, 8));
+                hi = _mm_max_epu8(hi, _mm_srli_epi32(hi, 16));
+                alignas(16) std::int32_t centres[4] = {};
+                for (int j = 0; j < n; ++j) centres[j] = w.centreCode[c][p + j];
+                const __m128i centreCodes =
+                    _mm_load_si128(reinterpret_cast<const __m128i*>(centres));
+                lo = _mm_min_epu8(lo, centreCodes);
+                hi = _mm_max_epu8(hi, centreCodes);
+                over = _mm_or_si128(over, _mm_subs_epu8(_mm_subs_epu8(hi, lo), limit));
             }
-            ++splitCount;
-            for (const int sample : kEdges) addSample(i, sample);
+            alignas(16) std::uint8_t overBytes[kLanes];
+            _mm_store_si128(reinterpret_cast<__m128i*>(overBytes), over);
+            // (A lane that hit what the lane before it hit has its identity.)
+            int identityLane = -1;
+            std::uint32_t identity = 0;
+            const RTCHit16& hit = w.packet.hit;
+            for (int j = 0; j < n; ++j) {
+                const int i = p + j;
+                w.split[i] = overBytes[4 * static_cast<std::size_t>(j)] != 0;
+                for (int lane = 4 * j; lane < 4 * j + 4 && !w.split[i]; ++lane) {
+                    if (identityLane < 0 || hit.geomID[lane] != hit.geomID[identityLane] ||
+                        hit.primID[lane] != hit.primID[identityLane] ||
+                        hit.instID[0][lane] != hit.instID[0][identityLane])
+                        identity = hitIdentity(data, w.packet, lane) & identityMask;
+                    identityLane = lane;
+                    w.split[i] = identity != w.identity[i];
+                }
+            }
         }
-        if (lanes > 0) flush();
+        if (stopped()) return;
+        // The pixels split, in order; their edge strata after the corners' packets.
+        int splitCount = 0;
+        const std::size_t edgesFrom = 16 * static_cast<std::size_t>((count + 3) / 4);
+        for (int i = 0; i < count; ++i) {
+            w.edgeAt[i] = static_cast<std::uint16_t>(
+                w.split[i] ? edgesFrom + 4 * static_cast<std::size_t>(splitCount) : kZeroSlot);
+            if (w.split[i]) pixels[splitCount++] = i;
+        }
+        for (int p = 0; p < splitCount; p += 4)
+            traceStrata(pixels + p, std::min(4, splitCount - p), kEdges,
+                        edgesFrom + 4 * static_cast<std::size_t>(p));
         refinedRays += 4u * static_cast<std::uint64_t>(count + splitCount);
         // The sums in stratum order, the centre's sample from the first pass. (The strata not
-        // traced add the zeros: a sum plus +0 is itself, never −0.)
+        // traced add the zeros: a sum plus +0 is itself, never −0.) Sample s of pixel i is at
+        // 4i + kStratumAt[s] (a corner) or edgeAt[i] + kStratumAt[s] − 4 (another).
+        static constexpr int kStratumAt[9] = {0, 4, 1, 5, -1, 6, 2, 7, 3};
         static_assert(PacketOutput::kColor == 0);
+        const auto slotOf = [&](int i, int sample) {
+            const int at = kStratumAt[sample];
+            return static_cast<std::size_t>(at < 4 ? 4 * i + at : w.edgeAt[i] + at - 4);
+        };
         for (int i = 0; i < count && !aovs; ++i) {
             // The colour alone: each pixel's three sums from 0 in registers.
             const float* centreValue = image.at(w.refinedX[i], w.refinedY[i]);
             const float* values = w.strataValue;
             float sum[3] = {0.0f, 0.0f, 0.0f};
-            for (int sample = 0; sample < refineCount; ++sample) {
-                if (sample == centre) {
+            for (int sample = 0; sample < 9; ++sample) {
+                if (sample == 4) {
                     for (int c = 0; c < 3; ++c) sum[c] += centreValue[c];
                     continue;
                 }
-                const std::size_t at = w.slot[strataIndex(sample)][i];
+                const std::size_t at = slotOf(i, sample);
                 for (int c = 0; c < 3; ++c) sum[c] += values[c * kStrataStride + at];
             }
             for (int c = 0; c < 3; ++c) w.refinedSum[c][i] = sum[c];
         }
-        for (int sample = 0; sample < refineCount && aovs; ++sample) {
-            if (sample == centre) {
-                for (int i = 0; i < count; ++i) {
-                    int x = 0, y = 0;
-                    pixelOf(i, x, y);
-                    addCentre(i, x, y);
-                }
-                continue;
-            }
-            const std::uint16_t* at = w.slot[strataIndex(sample)];
+        for (int sample = 0; sample < 9 && aovs; ++sample) {
             for (int i = 0; i < count; ++i) {
-                const float* values = w.strataValue + at[i];
+                if (sample == 4) {
+                    addCentre(i, w.refinedX[i], w.refinedY[i]);
+                    continue;
+                }
+                const float* values = w.strataValue + slotOf(i, sample);
                 for (int c = 0; c < channels; ++c)
                     w.refinedSum[c][i] += values[static_cast<std::size_t>(c) * kStrataStride];
             }
         }
         for (int i = 0; i < count; ++i) {
-            int x = 0, y = 0;
-            pixelOf(i, x, y);
             const int n = w.split[i] ? refineCount : kAdaptiveFirstStage;
-            writePixel(x, y, &w.refinedSum[0][0], kRefined, i, 1.0f / static_cast<float>(n), n);
+            writePixel(w.refinedX[i], w.refinedY[i], &w.refinedSum[0][0], kRefined, i,
+                       1.0f / static_cast<float>(n), n);
         }
     };
 
