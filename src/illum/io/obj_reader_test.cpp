@@ -5,6 +5,8 @@
 #include "illum/io/obj_reader.h"
 
 #include <atomic>
+#include <charconv>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -15,6 +17,7 @@
 
 #include "illum/io/load_limits.h"
 #include "illum/io/model_reader.h"
+#include "illum/io/obj_tokenizer.h"
 #include "illum/output/image_io.h"
 
 namespace illum {
@@ -55,6 +58,43 @@ std::string errorOf(const std::string& text) {
         return e.what();
     }
     return "no error";
+}
+
+// The OBJ reader's whole numbers (face indices) are std::from_chars's: every count of digits
+// from 1 to 21, with and without '-', before each kind of byte that ends them (a byte over
+// 0xF9 among them, whose + 6 carries out of it in the reader's 8-byte test) or the buffer's
+// end, with fewer and more than 8 bytes left; and no number where no digit starts.
+TEST(ObjTokenizer, WholeNumbersAreFromCharsForEveryLength) {
+    const std::string digits = "9081726354453627180918273645";
+    for (int n = 1; n <= 21; ++n) {
+        for (const char* sign : {"", "-"}) {
+            for (const std::string& after :
+                 {std::string("/"), std::string(" 12"), std::string("\n"), std::string("x"),
+                  std::string("\xff\xfa"
+                              "9"),
+                  std::string("/2/3 4/5/6"), std::string()}) {
+                const std::string number = sign + digits.substr(0, static_cast<std::size_t>(n));
+                const std::string text = number + after;
+                const char* end = text.data() + text.size();
+                std::int64_t expected = 0;
+                const auto [next, ec] = std::from_chars(text.data(), end, expected);
+                const char* p = text.data();
+                std::int64_t got = -1;
+                const bool ok = obj::readInteger(p, end, got);
+                const std::string where = text + " (" + std::to_string(n) + " digits)";
+                EXPECT_EQ(ok, ec == std::errc()) << where;
+                if (!ok || ec != std::errc()) continue;
+                EXPECT_EQ(got, expected) << where;
+                EXPECT_EQ(p, next) << where;
+            }
+        }
+    }
+    for (const std::string text : {"", "-", "/1", "-/", " 1", "--1", "x123456789"}) {
+        const char* p = text.data();
+        std::int64_t got = 0;
+        EXPECT_FALSE(obj::readInteger(p, text.data() + text.size(), got)) << text;
+        EXPECT_EQ(p, text.data()) << text;
+    }
 }
 
 TEST_F(ObjFiles, ReadsVerticesNormalsTexcoordsAndTriangulatesPolygons) {

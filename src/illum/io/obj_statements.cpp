@@ -13,13 +13,12 @@ namespace illum::obj {
 
 namespace {
 
-// One index of a face corner: 1-based, or negative counting back from the newest.
-// `slot` is 0, 1 or 2 for v, vt or vn; `localCount` the chunk's own elements of that kind.
-bool parseIndex(const char*& p, const char* end, std::size_t localCount, std::size_t slot,
-                Index& out, Chunk& chunk) {
-    const char* start = p;
-    std::int64_t raw = 0;
-    if (!readInteger(p, end, raw)) {
+// parseIndex's other cases, out of the loop's way: no number (`read` false), 0, out of range,
+// or negative (a relative index).
+[[gnu::noinline, gnu::cold]] bool parseOtherIndex(const char* start, bool read, std::int64_t raw,
+                                                  std::size_t localCount, std::size_t slot,
+                                                  Index& out, Chunk& chunk) {
+    if (!read) {
         static constexpr const char* kExpected[3] = {"expected a vertex index",
                                                      "expected a texture coordinate index",
                                                      "expected a normal index"};
@@ -29,16 +28,25 @@ bool parseIndex(const char*& p, const char* end, std::size_t localCount, std::si
     if (raw > kMaxIndex || raw < -kMaxIndex)
         return fail(chunk.error, start,
                     "index out of range (illum reads up to 2,147,483,647 of each)");
-    if (raw > 0) {
-        out = static_cast<Index>(raw - 1);
-    } else {
-        // Resolved after all chunks are parsed; the corner that receives it is the next one
-        // stored.
-        chunk.relative.emplace_back(chunk.corners.size() + slot,
-                                    static_cast<std::int64_t>(localCount) + raw);
-        out = 0;
-    }
+    // Resolved after all chunks are parsed; the corner that receives it is the next one stored.
+    chunk.relative.emplace_back(chunk.corners.size() + slot,
+                                static_cast<std::int64_t>(localCount) + raw);
+    out = 0;
     return true;
+}
+
+// One index of a face corner: 1-based, or negative counting back from the newest.
+// `slot` is 0, 1 or 2 for v, vt or vn; `localCount` the chunk's own elements of that kind.
+inline bool parseIndex(const char*& p, const char* end, std::size_t localCount, std::size_t slot,
+                       Index& out, Chunk& chunk) {
+    const char* start = p;
+    std::int64_t raw = 0;
+    const bool read = readInteger(p, end, raw);
+    if (read && raw > 0 && raw <= kMaxIndex) [[likely]] {
+        out = static_cast<Index>(raw - 1);
+        return true;
+    }
+    return parseOtherIndex(start, read, raw, localCount, slot, out, chunk);
 }
 
 // f v1 v2 v3 ...: each corner v, v/vt, v//vn or v/vt/vn.

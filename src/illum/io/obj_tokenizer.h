@@ -6,10 +6,12 @@
 // it. The cursor functions are inline: the statement loop calls them for every character of
 // a file that may hold millions of lines.
 
+#include <bit>
 #include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -111,6 +113,26 @@ inline bool readInteger(const char*& p, const char* end, std::int64_t& out) {
     if (negative) ++q;
     const char* digits = q;
     std::uint64_t value = 0;
+    if (end - q >= 8) {
+        // The first 8 bytes at once (little-endian: the first in the lowest byte): a byte is
+        // a digit where its high nibble is 3 and stays 3 with 6 added (a carry out of a
+        // byte that is not a digit only reaches the bytes after it). The leading digits'
+        // values, shifted up to the top bytes, combine in three multiplications.
+        static_assert(std::endian::native == std::endian::little);
+        std::uint64_t chunk = 0;
+        std::memcpy(&chunk, q, sizeof chunk);
+        constexpr std::uint64_t kHigh = 0xF0F0F0F0F0F0F0F0u, kThrees = 0x3030303030303030u;
+        const std::uint64_t other =
+            ((chunk & kHigh) ^ kThrees) | (((chunk + 0x0606060606060606u) & kHigh) ^ kThrees);
+        const int n = other == 0 ? 8 : std::countr_zero(other) / 8;
+        if (n > 0) {
+            std::uint64_t v = (chunk & 0x0F0F0F0F0F0F0F0Fu) << (8 * (8 - n));
+            v = (v * 10 + (v >> 8)) & 0x00FF00FF00FF00FFu;
+            v = (v * (1 + (100ull << 16)) >> 16) & 0x0000FFFF0000FFFFu;
+            value = v * (1 + (10000ull << 32)) >> 32;
+            q += n;
+        }
+    }
     while (q < end && digit(*q) && q - digits < 18)
         value = value * 10 + static_cast<unsigned>(*q++ - '0');
     if (q == digits) return false;
