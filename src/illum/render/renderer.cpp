@@ -996,7 +996,8 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                 for (int i = 0; i < count; ++i) w.refinedSum[c][i] = 0.0f;
         constexpr int kRefined = kTile * kTile;
         // The first pass's sample of refined pixel i (the centre stratum's), added to its sums.
-        const auto addCentre = [&](int i, int x, int y) {
+        const auto addCentre = [&](int i) {
+            const int x = w.refinedX[i], y = w.refinedY[i];
             const float* p = image.at(x, y);
             for (int c = 0; c < 3; ++c) w.refinedSum[PacketOutput::kColor + c][i] += p[c];
             if (!aovs) return;
@@ -1007,10 +1008,6 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
                 const float* q = (*aovImages)[a].at(x, y);
                 for (int c = 0; c < (scalar ? 1 : 3); ++c) w.refinedSum[channel + c][i] += q[c];
             }
-        };
-        const auto pixelOf = [&](int i, int& x, int& y) {
-            x = w.refinedX[i];
-            y = w.refinedY[i];
         };
         int lanes = 0;
         // Traces the first `lanes` lanes, their rays at (w.laneX, w.laneY).
@@ -1027,21 +1024,16 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
             for (int lane = 0; lane < lanes; ++lane) {
                 const int i = w.lanePixel[lane];
                 const int sample = w.laneSample[lane];
-                if (keepCentre && sample == centre + 1) {
-                    int x = 0, y = 0;
-                    pixelOf(i, x, y);
-                    addCentre(i, x, y);
-                }
+                if (keepCentre && sample == centre + 1) addCentre(i);
                 for (int c = 0; c < channels; ++c) w.refinedSum[c][i] += w.out.value[c][lane];
             }
             lanes = 0;
         };
         // Sample `sample` (stratum (sample % k, sample / k), at its centre) of refined pixel i.
         const auto addSample = [&](int i, int sample) {
-            int x = 0, y = 0;
-            pixelOf(i, x, y);
-            w.laneX[lanes] = static_cast<float>(x + stratumX[static_cast<std::size_t>(sample)]);
-            w.laneY[lanes] = y + stratumY[static_cast<std::size_t>(sample)];
+            const auto s = static_cast<std::size_t>(sample);
+            w.laneX[lanes] = static_cast<float>(w.refinedX[i] + stratumX[s]);
+            w.laneY[lanes] = w.refinedY[i] + stratumY[s];
             w.lanePixel[lanes] = i;
             w.laneSample[lanes] = sample;
             if (++lanes == kLanes) flush();
@@ -1056,11 +1048,9 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
             refinedRays += static_cast<std::uint64_t>(count) *
                            static_cast<std::uint64_t>(refineCount - (keepCentre ? 1 : 0));
             const float invSamples = 1.0f / static_cast<float>(refineCount);
-            for (int i = 0; i < count; ++i) {
-                int x = 0, y = 0;
-                pixelOf(i, x, y);
-                writePixel(x, y, &w.refinedSum[0][0], kRefined, i, invSamples, refineCount);
-            }
+            for (int i = 0; i < count; ++i)
+                writePixel(w.refinedX[i], w.refinedY[i], &w.refinedSum[0][0], kRefined, i,
+                           invSamples, refineCount);
             return;
         }
         // Two stages: the four corner strata, then the four others where the five samples
@@ -1177,7 +1167,7 @@ void renderInto(const Scene& scene, Image& image, const RenderOptions& options, 
         for (int sample = 0; sample < 9 && aovs; ++sample) {
             for (int i = 0; i < count; ++i) {
                 if (sample == 4) {
-                    addCentre(i, w.refinedX[i], w.refinedY[i]);
+                    addCentre(i);
                     continue;
                 }
                 const float* values = w.strataValue + slotOf(i, sample);
