@@ -7,6 +7,9 @@ add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/shading/terms_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/shading/optics_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/shading/lanes_parity_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/math/lanes_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/image/srgb_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/render/edge_mask_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/shading/depth_cue_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/shading/probe_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/io/probe_yaml_test.cpp

@@ -14,11 +14,12 @@ LaneGeometry geometryOf(const detail::SceneData& d, unsigned instID, unsigned ge
         g.nz = g.gz = static_cast<float>(n.z);
     };
     const detail::GeometrySlot& slot = d.geometry->slot(instID, geomID);
+    const ObjectMaterial which = objectMaterialOf(*d.geometry, slot, primID);
+    g.object = which.object;
+    g.material = which.material;
     switch (slot.kind) {
         case detail::GeometryKind::spheres: {
             const detail::SphereSet& s = *slot.spheres;
-            g.material = s.material[primID];
-            g.object = s.object[primID];
             g.sphere = true;
             g.cx = s.centerX[primID];
             g.cy = s.centerY[primID];
@@ -27,13 +28,9 @@ LaneGeometry geometryOf(const detail::SceneData& d, unsigned instID, unsigned ge
             break;
         }
         case detail::GeometryKind::planes:
-            g.material = slot.planes->material[primID];
-            g.object = slot.planes->object[primID];
             setNormal(slot.planes->normal[primID]);
             break;
         case detail::GeometryKind::triangles:
-            g.material = slot.triangles->material[primID];
-            g.object = slot.triangles->object[primID];
             setNormal(slot.triangles->faceNormal[primID]);
             break;
         case detail::GeometryKind::points: {
@@ -41,8 +38,6 @@ LaneGeometry geometryOf(const detail::SceneData& d, unsigned instID, unsigned ge
             // for a sphere object.
             const detail::PointSet& s = *slot.points;
             const float* c = &s.xyzr[4 * static_cast<std::size_t>(primID)];
-            g.material = s.material[primID];
-            g.object = s.object[primID];
             g.sphere = true;
             g.cx = c[0];
             g.cy = c[1];
@@ -60,8 +55,6 @@ LaneGeometry geometryOf(const detail::SceneData& d, unsigned instID, unsigned ge
         case detail::GeometryKind::lines: {
             // A round tube: Embree's Ng is the swept surface's normal at the hit.
             const detail::LineSet& s = *slot.lines;
-            g.material = s.material[primID];
-            g.object = s.object[primID];
             Vec3 n(0.0, 1.0, 0.0);
             if (ng) {
                 const Vec3 raw(ng[0], ng[1], ng[2]);
@@ -84,8 +77,6 @@ LaneGeometry geometryOf(const detail::SceneData& d, unsigned instID, unsigned ge
             const detail::MeshSet& m = d.geometry->meshes[static_cast<std::size_t>(index)];
             g.mesh = index;
             g.primitive = primID;
-            g.material = m.materialOf(primID);
-            g.object = m.object;
             g.b1 = u;
             g.b2 = v;
             // In float, as the lanes will use it: this runs for every mesh hit. The face normal

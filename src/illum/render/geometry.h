@@ -67,6 +67,33 @@ struct LaneGeometry {
     float cr = 1, cg = 1, cb = 1;
 };
 
+/// The object (index into SceneDescription::objects) and material of primitive `primID` of
+/// the geometry in `slot`.
+struct ObjectMaterial {
+    int object = 0;
+    int material = 0;
+};
+inline ObjectMaterial objectMaterialOf(const detail::Geometry& geometry,
+                                       const detail::GeometrySlot& slot, unsigned primID) {
+    switch (slot.kind) {
+        case detail::GeometryKind::spheres:
+            return {slot.spheres->object[primID], slot.spheres->material[primID]};
+        case detail::GeometryKind::planes:
+            return {slot.planes->object[primID], slot.planes->material[primID]};
+        case detail::GeometryKind::triangles:
+            return {slot.triangles->object[primID], slot.triangles->material[primID]};
+        case detail::GeometryKind::mesh: {
+            const detail::MeshSet& m = geometry.meshes[static_cast<std::size_t>(slot.mesh)];
+            return {m.object, m.materialOf(primID)};
+        }
+        case detail::GeometryKind::points:
+            return {slot.points->object[primID], slot.points->material[primID]};
+        case detail::GeometryKind::lines:
+            return {slot.lines->object[primID], slot.lines->material[primID]};
+    }
+    return {};
+}
+
 /// The hit of primitive `primID` of geometry `geomID` (of the child that top-level instance
 /// `instID` instances, or of the scene itself where instID is RTC_INVALID_GEOMETRY_ID) at
 /// barycentrics (u, v); `ng` is Embree's geometric normal of the hit where the caller has it

@@ -16,6 +16,13 @@ set(ILLUM_RENDER_SOURCES
     illum/render/packet.cpp
     illum/render/coverage.cpp
     illum/render/explain.cpp
+    illum/render/frame.cpp
+    illum/render/film.cpp
+    illum/render/tile_tracer.cpp
+    illum/render/first_pass_planes.cpp
+    illum/render/edge_mask.cpp
+    illum/render/adaptive_first_pass.cpp
+    illum/render/adaptive_refine.cpp
     illum/render/renderer.cpp
     illum/render/tile_rows.cpp
     illum/render/limits.cpp)
