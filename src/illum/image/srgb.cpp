@@ -5,12 +5,10 @@
 #include <bit>
 #include <cmath>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+
+#include "illum/math/lanes.h"
 
 namespace illum {
 
@@ -95,21 +93,17 @@ std::uint8_t toByte(float value, Encoding encoding) {
 void toBytes(const float* in, std::size_t count, Encoding encoding, std::uint8_t* out) {
     if (encoding == Encoding::linear) {
         // encodeChannel's linear codes, 16 at a time (the viewer's frames of the lecture's
-        // linear scenes). maxps gives its second operand where the first is NaN: NaN → 0.
+        // linear scenes). The lanes' maximum gives its second operand where the first is NaN: NaN →
+        // 0.
         std::size_t i = 0;
-#if defined(__SSE2__)
-        const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
-        const __m128 scale = _mm_set1_ps(255.0f), half = _mm_set1_ps(0.5f);
+        const Float4 zero = splat<Float4>(0.0f), one = splat<Float4>(1.0f);
+        const Float4 scale = splat<Float4>(255.0f), half = splat<Float4>(0.5f);
         const auto codes = [&](const float* p) {
-            const __m128 v = _mm_min_ps(_mm_max_ps(_mm_loadu_ps(p), zero), one);
-            return _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(v, scale), half));
+            return truncateToInt(minOf(maxOf(loadLanes<Float4>(p), zero), one) * scale + half);
         };
-        for (; i + 16 <= count; i += 16) {
-            const __m128i lo = _mm_packs_epi32(codes(in + i), codes(in + i + 4));
-            const __m128i hi = _mm_packs_epi32(codes(in + i + 8), codes(in + i + 12));
-            _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i), _mm_packus_epi16(lo, hi));
-        }
-#endif
+        for (; i + 16 <= count; i += 16)
+            storeBytes16(out + i, packBytes(codes(in + i), codes(in + i + 4), codes(in + i + 8),
+                                            codes(in + i + 12)));
         for (; i < count; ++i) out[i] = encodeChannel(in[i], encoding, srgbThresholds());
         return;
     }
