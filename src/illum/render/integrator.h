@@ -156,6 +156,15 @@ class ShadingContext {
     template <typename Real>
     bool shadeSmoothMeshPacket(const RTCRayHit16& packet, const int* valid, PacketOutput& out,
                                std::uint64_t& shadowRays, unsigned inst0, unsigned geom0) const;
+    /// shadePacketLanes where every lane that hit, hit one primitive (inst0, geom0, prim0).
+    template <typename Real>
+    void shadeUniformPacket(const RTCRayHit16& packet, const int* valid, PacketOutput& out,
+                            std::uint64_t& shadowRays, unsigned inst0, unsigned geom0,
+                            unsigned prim0) const;
+    /// shadePacketLanes in general: the hits grouped by material and shading.
+    template <typename Real>
+    void shadeGroupedPacket(const RTCRayHit16& packet, const int* valid, PacketOutput& out,
+                            std::uint64_t& shadowRays) const;
 
     /// The channels of kLaneCount<Real> hits of one material at distances `t` along rays
     /// o + t·dir; lanes from `active` on are padding (no shadow rays).

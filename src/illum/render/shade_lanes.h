@@ -151,73 +151,91 @@ template <typename Real>
                                   (ids(&packet.hit.instID[0][first]) == static_cast<int>(inst0)));
         uniform = allOf(same);
     }
-    if (uniform) {
-        const LaneGeometry one = geometryOf(data_, inst0, geom0, prim0);
-        LanesGeometry<Real> g;
-        g.sphere = Mask{} + (one.sphere ? -1 : 0);
-        g.center = {broadcast<Real>(one.cx), broadcast<Real>(one.cy), broadcast<Real>(one.cz)};
-        g.radius = broadcast<Real>(one.radius);
-        g.normal = {broadcast<Real>(one.nx), broadcast<Real>(one.ny), broadcast<Real>(one.nz)};
-        g.geometric = {broadcast<Real>(one.gx), broadcast<Real>(one.gy), broadcast<Real>(one.gz)};
-        // Every lane's geometry is `one`, as the general path below gives each its own (a
-        // point's vertex colour, for one, is a factor of its terms).
-        for (int k = 0; k < kW; ++k) g.lanes[k] = &one;
-        g.flat = one.flat;
-        g.textured = one.textured;
-        for (int row = 0; row < kPacket; row += kW) {
-            const Mask hits = hitsOf(row);
-            if (!anyOf(hits)) continue;
-            if (allOf(hits)) {
-                const V3<Real> o{loadLanes<Real>(&packet.ray.org_x[row]),
-                                 loadLanes<Real>(&packet.ray.org_y[row]),
-                                 loadLanes<Real>(&packet.ray.org_z[row])};
-                const V3<Real> dir{loadLanes<Real>(&packet.ray.dir_x[row]),
-                                   loadLanes<Real>(&packet.ray.dir_y[row]),
-                                   loadLanes<Real>(&packet.ray.dir_z[row])};
-                const LanesResult<Real> r =
-                    shadeLanes<Real>(o, dir, loadLanes<Real>(&packet.ray.tfar[row]), g,
-                                     one.material, kW, out.aovs, shadowRays);
-                if (out.aovs) {
-                    for (int k = 0; k < kW; ++k) detail::storeLane(r, k, row + k, out);
-                    continue;
-                }
-                storeLanes(&out.value[PacketOutput::kColor][row], r.color.x);
-                storeLanes(&out.value[PacketOutput::kColor + 1][row], r.color.y);
-                storeLanes(&out.value[PacketOutput::kColor + 2][row], r.color.z);
+    if (uniform)
+        return shadeUniformPacket<Real>(packet, valid, out, shadowRays, inst0, geom0, prim0);
+    if (shadeSmoothMeshPacket<Real>(packet, valid, out, shadowRays, inst0, geom0)) return;
+    shadeGroupedPacket<Real>(packet, valid, out, shadowRays);
+}
+
+// Every lane that hit, hit one primitive (shadePacketLanes): its geometry serves every lane.
+template <typename Real>
+void ShadingContext::shadeUniformPacket(const RTCRayHit16& packet, const int* valid,
+                                        PacketOutput& out, std::uint64_t& shadowRays,
+                                        unsigned inst0, unsigned geom0, unsigned prim0) const {
+    constexpr int kW = kLaneCount<Real>;
+    constexpr int kPacket = detail::kPacketLanes;
+    using Mask = MaskOf<Real>;
+    const auto hitsOf = [&](int first) { return detail::hitLanes<Mask>(packet, valid, first); };
+    const LaneGeometry one = geometryOf(data_, inst0, geom0, prim0);
+    LanesGeometry<Real> g;
+    g.sphere = Mask{} + (one.sphere ? -1 : 0);
+    g.center = {broadcast<Real>(one.cx), broadcast<Real>(one.cy), broadcast<Real>(one.cz)};
+    g.radius = broadcast<Real>(one.radius);
+    g.normal = {broadcast<Real>(one.nx), broadcast<Real>(one.ny), broadcast<Real>(one.nz)};
+    g.geometric = {broadcast<Real>(one.gx), broadcast<Real>(one.gy), broadcast<Real>(one.gz)};
+    // Every lane's geometry is `one`, as the general path below gives each its own (a
+    // point's vertex colour, for one, is a factor of its terms).
+    for (int k = 0; k < kW; ++k) g.lanes[k] = &one;
+    g.flat = one.flat;
+    g.textured = one.textured;
+    for (int row = 0; row < kPacket; row += kW) {
+        const Mask hits = hitsOf(row);
+        if (!anyOf(hits)) continue;
+        if (allOf(hits)) {
+            const V3<Real> o{loadLanes<Real>(&packet.ray.org_x[row]),
+                             loadLanes<Real>(&packet.ray.org_y[row]),
+                             loadLanes<Real>(&packet.ray.org_z[row])};
+            const V3<Real> dir{loadLanes<Real>(&packet.ray.dir_x[row]),
+                               loadLanes<Real>(&packet.ray.dir_y[row]),
+                               loadLanes<Real>(&packet.ray.dir_z[row])};
+            const LanesResult<Real> r =
+                shadeLanes<Real>(o, dir, loadLanes<Real>(&packet.ray.tfar[row]), g, one.material,
+                                 kW, out.aovs, shadowRays);
+            if (out.aovs) {
+                for (int k = 0; k < kW; ++k) detail::storeLane(r, k, row + k, out);
                 continue;
             }
-            V3<Real> o, dir;
-            Real t;
-#ifdef __AVX512F__
-            if constexpr (std::is_same_v<Real, Float16>) {
-                // The whole packet is one row: its hits compressed and expanded back.
-                static_assert(kW == kPacket);
-                if (!out.aovs) {
-                    const auto bits = _mm512_test_epi32_mask(__m512i(hits), __m512i(hits));
-                    const int n = __builtin_popcount(bits);
-                    detail::gatherHits16(packet, bits, n, o, dir, t);
-                    const LanesResult<Real> r =
-                        shadeLanes<Real>(o, dir, t, g, one.material, n, false, shadowRays);
-                    detail::storeHitColours16(r.color, bits, out);
-                    continue;
-                }
-            }
-#endif
-            int lanes[kW];
-            int n = 0;
-            for (int k = 0; k < kW; ++k)
-                if (hits[k]) lanes[n++] = row + k;
-            for (int k = 0; k < kW; ++k)
-                detail::gatherRay(packet, lanes[std::min(k, n - 1)], k, o, dir, t);
-            const LanesResult<Real> r =
-                shadeLanes<Real>(o, dir, t, g, one.material, n, out.aovs, shadowRays);
-            for (int k = 0; k < n; ++k) detail::storeLane(r, k, lanes[k], out);
+            storeLanes(&out.value[PacketOutput::kColor][row], r.color.x);
+            storeLanes(&out.value[PacketOutput::kColor + 1][row], r.color.y);
+            storeLanes(&out.value[PacketOutput::kColor + 2][row], r.color.z);
+            continue;
         }
-        return;
+        V3<Real> o, dir;
+        Real t;
+#ifdef __AVX512F__
+        if constexpr (std::is_same_v<Real, Float16>) {
+            // The whole packet is one row: its hits compressed and expanded back.
+            static_assert(kW == kPacket);
+            if (!out.aovs) {
+                const auto bits = _mm512_test_epi32_mask(__m512i(hits), __m512i(hits));
+                const int n = __builtin_popcount(bits);
+                detail::gatherHits16(packet, bits, n, o, dir, t);
+                const LanesResult<Real> r =
+                    shadeLanes<Real>(o, dir, t, g, one.material, n, false, shadowRays);
+                detail::storeHitColours16(r.color, bits, out);
+                continue;
+            }
+        }
+#endif
+        int lanes[kW];
+        int n = 0;
+        for (int k = 0; k < kW; ++k)
+            if (hits[k]) lanes[n++] = row + k;
+        for (int k = 0; k < kW; ++k)
+            detail::gatherRay(packet, lanes[std::min(k, n - 1)], k, o, dir, t);
+        const LanesResult<Real> r =
+            shadeLanes<Real>(o, dir, t, g, one.material, n, out.aovs, shadowRays);
+        for (int k = 0; k < n; ++k) detail::storeLane(r, k, lanes[k], out);
     }
+}
 
-    if (shadeSmoothMeshPacket<Real>(packet, valid, out, shadowRays, inst0, geom0)) return;
-
+// The general case (shadePacketLanes): each hit's own geometry, the hits grouped by material
+// and shading, kW lanes a group.
+template <typename Real>
+void ShadingContext::shadeGroupedPacket(const RTCRayHit16& packet, const int* valid,
+                                        PacketOutput& out, std::uint64_t& shadowRays) const {
+    constexpr int kW = kLaneCount<Real>;
+    constexpr int kPacket = detail::kPacketLanes;
     // The hit lanes' geometry, constructed lane by lane as they are read: default-constructing
     // all sixteen (their member initialisers) would clear 1.6 KB per packet for nothing.
     union Lanes {
