@@ -11,188 +11,14 @@ import { pointerControls } from './camera.js';
 import { initialLang, lang, setLang, t, translatePage } from './i18n.js';
 import { markKeyed, relabelTimeline, timeline } from './timeline.js';
 import { checkbox, choice, coefficient, colour, maxOf, row, section, slider } from './widgets.js';
+import { $ } from './dom.js';
+import { setEdit } from './edits.js';
+import { getJson, post } from './request.js';
+import { schedule } from './render.js';
+import { current, fullSize, overrides, state, timeField } from './state.js';
+import { setStatus } from './status.js';
 
-export const $ = (id) => document.getElementById(id);
-// The status line has a fixed width (style.css): a longer text ends in an ellipsis, and the
-// whole of it is the line's tooltip.
-function setStatus(text) {
-  const status = $('status');
-  status.textContent = text;
-  status.title = text;
-}
-const PREVIEW_PIXELS = 960 * 540;
-
-export const state = {
-  scene: null,          // /api/scene: the scene as loaded, at time 0
-  now: null,            // the scene the controls show: at `time`, with the edits (animations)
-  time: 0,              // seconds into the animation
-  playing: false,
-  edits: new Map(),     // path -> JSON value, in the order set
-  good: new Map(),      // the edits of the last image that rendered
-  view: 'image',
-  lastFull: null,       // {blob, width, height, view} of the last full image
-  shown: null,          // {width, height, preview, srgb} of the image on screen
-  pixel: null,          // the explained pixel {x, y}
-  roundTrips: [],       // ms from request sent to image decoded, previews and full
-};
 window.illum = state;   // for tests and the latency benchmark
-
-// ---- edits -----------------------------------------------------------------------------------
-
-export function setEdit(path, value, kind = 'full') {
-  for (const key of [...state.edits.keys()])
-    if (key === path || key.startsWith(path + '.')) state.edits.delete(key);
-  state.edits.set(path, value);
-  clearError(path);
-  schedule(kind);
-}
-
-function overrides() { return [...state.edits.entries()]; }
-
-export function current(path, fallback) {
-  return state.edits.has(path) ? state.edits.get(path) : fallback;
-}
-
-// ---- rendering -------------------------------------------------------------------------------
-
-const render = { inflight: null, kind: null, pending: null, seq: 0 };
-export const busy = () => render.inflight !== null;
-
-// The time a request carries: only an animated scene's.
-const timeField = () => (state.scene.animation ? { time: state.time } : {});
-
-export function fullSize() {
-  const o = state.scene.output;
-  return {
-    width: current('output.width', o.width),
-    height: current('output.height', o.height),
-    samples: current('output.samples', o.samples),
-  };
-}
-
-// A preview: a quarter of the full image's pixels (half its width and height), and no more
-// than PREVIEW_PIXELS; `frame`: a frame of the animation playing, as small as a preview.
-function requestSize(kind) {
-  const full = fullSize();
-  if (kind !== 'preview' && kind !== 'frame') return full;
-  const k = Math.min(0.5, Math.sqrt(PREVIEW_PIXELS / (full.width * full.height)));
-  return { width: Math.max(1, Math.round(full.width * k)),
-           height: Math.max(1, Math.round(full.height * k)), samples: 1 };
-}
-
-export function schedule(kind) {
-  if (render.inflight) {
-    if (kind === 'preview' && render.kind === 'preview') { render.pending = 'preview'; return; }
-    render.inflight.abort();
-  }
-  render.pending = null;
-  start(kind);
-}
-
-async function start(kind) {
-  const controller = new AbortController();
-  render.inflight = controller;
-  render.kind = kind;
-  const size = requestSize(kind);
-  const sent = overrides();
-  // Live frames come as a fast PNG (zlib's fastest level: a tenth of raw RGBA's bytes, which
-  // cost more to move through the browser than to decode); the full image as the PNG that
-  // `illum render` writes.
-  const live = kind === 'preview' || kind === 'frame';
-  const format = live ? 'png-fast' : 'png';
-  const body = { overrides: sent, ...size, view: state.view, channel: 'view', seq: ++render.seq,
-                 format, ...timeField() };
-  const t0 = performance.now();
-  try {
-    const res = await fetch('api/render', {
-      method: 'POST', body: JSON.stringify(body), signal: controller.signal,
-      headers: { 'Content-Type': 'application/json' },
-    });
-    if (res.status === 409) return;  // overtaken by a newer request
-    if (!res.ok) {
-      rejected(await res.json(), sent);
-      return;
-    }
-    const canvas = $('image');
-    const ctx = canvas.getContext('2d');
-    let blob = null;
-    const tHeaders = performance.now();
-    if (format === 'rgba') {
-      const bytes = new Uint8ClampedArray(await res.arrayBuffer());
-      if (controller.signal.aborted) return;
-      // Resizing a canvas reallocates it: only when the size changes.
-      if (canvas.width !== size.width) canvas.width = size.width;
-      if (canvas.height !== size.height) canvas.height = size.height;
-      ctx.putImageData(new ImageData(bytes, size.width, size.height), 0, 0);
-    } else {
-      blob = await res.blob();
-      const bitmap = await createImageBitmap(blob);
-      if (controller.signal.aborted) return;
-      if (canvas.width !== bitmap.width) canvas.width = bitmap.width;
-      if (canvas.height !== bitmap.height) canvas.height = bitmap.height;
-      ctx.drawImage(bitmap, 0, 0);
-      bitmap.close();
-    }
-    const ms = performance.now() - t0;
-    state.roundTrips.push({ kind, ms, width: size.width, height: size.height,
-                            response: tHeaders - t0,
-                            server: ['Scene', 'Render', 'Encode'].reduce(
-                              (sum, k) => sum + Number(res.headers.get(`X-Illum-${k}-Ms`)), 0) });
-    state.good = new Map(sent);
-    // The server says how the pixels are encoded (an AOV's may differ from the scene's).
-    state.shown = { width: size.width, height: size.height, preview: live, time: body.time ?? 0,
-                    srgb: res.headers.get('X-Illum-Encoding') === 'srgb' };
-    if (!live)
-      state.lastFull = { blob, width: size.width, height: size.height, view: state.view };
-    setStatus(
-      t('{0}×{1}, {2} spp: render {3} ms, round trip {4} ms', size.width, size.height,
-        size.samples, res.headers.get('X-Illum-Render-Ms'), ms.toFixed(1)) +
-      (live ? ` (${kind === 'preview' ? t('preview') : t('frame')})` : ''));
-    document.body.dataset.rendered = String(state.roundTrips.length);
-    document.dispatchEvent(new CustomEvent('illum:frame', { detail: kind }));
-    if (!live && state.pixel) explain(state.pixel.x, state.pixel.y, false);
-  } catch (e) {
-    if (e.name !== 'AbortError') setStatus(t('error: {0}', e.message));
-  } finally {
-    if (render.inflight === controller) {
-      render.inflight = null;
-      if (render.pending) { const next = render.pending; render.pending = null; start(next); }
-    }
-  }
-}
-
-// A value the model rejects: the message beside its control; the edit goes back to its last
-// good value, so the other controls keep working and the last good image stays.
-function rejected(error, sent) {
-  const path = error.path;
-  setStatus(t('error: {0}', error.message));
-  if (!path) return;
-  if (state.edits.has(path) && new Map(sent).get(path) === state.edits.get(path)) {
-    if (state.good.has(path)) state.edits.set(path, state.good.get(path));
-    else state.edits.delete(path);
-  }
-  showError(path, error.message);
-}
-
-export function showError(path, message) {
-  const row = document.querySelector(`[data-path="${CSS.escape(path)}"]`) ||
-              document.querySelector(`[data-paths~="${CSS.escape(path)}"]`);
-  const target = row || $('controls');
-  let box = target.querySelector(':scope > .error');
-  if (!box) { box = document.createElement('div'); box.className = 'error'; target.append(box); }
-  box.textContent = message;
-  box.dataset.errorFor = path;
-  target.classList.add('invalid');
-}
-
-function clearError(path) {
-  for (const box of document.querySelectorAll('.error')) {
-    if (box.dataset.errorFor === path || box.parentElement.dataset.path === path) {
-      box.parentElement.classList.remove('invalid');
-      box.remove();
-    }
-  }
-}
 
 // ---- controls (the widgets are in widgets.js) ------------------------------------------
 
@@ -201,10 +27,7 @@ function clearError(path) {
 export async function refreshControls() {
   if (!state.scene.animation) return;
   const time = state.time;
-  const res = await fetch('api/scene', {
-    method: 'POST', headers: { 'Content-Type': 'application/json' },
-    body: JSON.stringify({ overrides: overrides(), time }),
-  });
+  const res = await post('api/scene', { overrides: overrides(), time });
   if (!res.ok || time !== state.time || state.playing) return;  // a newer time overtook it
   state.now = await res.json();
   const title = (d) => d.querySelector(':scope > summary').textContent;
@@ -364,10 +187,7 @@ async function relabel(l) {
   translatePage();
   viewLabels();
   relabelTimeline();
-  const res = await fetch('api/scene', {
-    method: 'POST', headers: { 'Content-Type': 'application/json' },
-    body: JSON.stringify({ overrides: overrides(), ...timeField() }),
-  });
+  const res = await post('api/scene', { overrides: overrides(), ...timeField() });
   if (res.ok) state.now = await res.json();
   const open = [...$('controls').querySelectorAll('details')].map((d) => d.open);
   buildControls(state.now);
@@ -390,11 +210,9 @@ export async function explain(x, y, fresh) {
   marker.hidden = false;
   marker.style.left = `${((x + 0.5) / full.width) * 100}%`;
   marker.style.top = `${((y + 0.5) / full.height) * 100}%`;
-  const res = await fetch('api/explain', {
-    method: 'POST', headers: { 'Content-Type': 'application/json' },
-    body: JSON.stringify({ overrides: [...state.good.entries()], x, y, width: full.width,
-                           height: full.height, lang: lang(), ...timeField() }),
-  });
+  const res = await post('api/explain', { overrides: [...state.good.entries()], x, y,
+                                          width: full.width, height: full.height, lang: lang(),
+                                          ...timeField() });
   const answer = await res.json();
   $('explain').textContent = res.ok ? answer.text : t('error: {0}', answer.message);
   document.body.dataset.explained = `${x},${y}`;
@@ -452,16 +270,13 @@ function save(blob, name) {
 async function downloadPng() {
   const body = { overrides: [...state.good.entries()], ...fullSize(), view: state.view,
                  ...timeField() };
-  const res = await fetch('api/render', { method: 'POST', body: JSON.stringify(body),
-                                          headers: { 'Content-Type': 'application/json' } });
+  const res = await post('api/render', body);
   if (!res.ok) { setStatus(t('error: {0}', (await res.json()).message)); return; }
   save(await res.blob(), `${state.scene.name || 'scene'}${state.view === 'image' ? '' : '.' + state.view}.png`);
 }
 
 async function downloadYaml() {
-  const res = await fetch('api/export', { method: 'POST',
-    headers: { 'Content-Type': 'application/json' },
-    body: JSON.stringify({ overrides: [...state.good.entries()] }) });
+  const res = await post('api/export', { overrides: [...state.good.entries()] });
   if (!res.ok) { setStatus(t('error: {0}', (await res.json()).message)); return; }
   save(await res.blob(), `${state.scene.name || 'scene'}-edited.yaml`);
 }
@@ -469,8 +284,7 @@ async function downloadYaml() {
 // ---- start -----------------------------------------------------------------------------------
 
 async function main() {
-  const res = await fetch('api/scene');
-  state.scene = await res.json();
+  state.scene = await getJson('api/scene');
   state.now = state.scene;
   setLang(initialLang(state.scene.language));
   translatePage();
@@ -500,6 +314,11 @@ async function main() {
   pointerControls();
   timeline();
   relabelTimeline();
+  // The explained pixel again with each full image.
+  document.addEventListener('illum:frame', (e) => {
+    if (e.detail !== 'preview' && e.detail !== 'frame' && state.pixel)
+      explain(state.pixel.x, state.pixel.y, false);
+  });
   document.body.dataset.lang = lang();
   schedule('full');
 }

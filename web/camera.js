@@ -5,7 +5,11 @@
 // the full image when it stops), from the camera at the current time (an animated camera's
 // keys give way to the constant the move sets).
 
-import { $, current, explain, fullSize, schedule, setEdit, state } from './app.js';
+import { explain } from './app.js';
+import { setEdit } from './edits.js';
+import { schedule } from './render.js';
+import { $ } from './dom.js';
+import { current, fullSize, state } from './state.js';
 
 const sub = (a, b) => a.map((x, i) => x - b[i]);
 const add = (a, b) => a.map((x, i) => x + b[i]);

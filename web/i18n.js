@@ -5,7 +5,9 @@
 // the address's ?lang=, else the server's --lang (/api/scene's `language`), else the
 // browser's first that the catalogue has, else English; the header's selector changes it.
 
-const catalogue = await (await fetch('messages.json')).json();
+import { getJson } from './request.js';
+
+const catalogue = await getJson('messages.json');
 export const languages = ['en', 'pt'];
 let current = 'en';
 

@@ -5,8 +5,11 @@
 // in flight: when rendering is slower, the frames in between are dropped, never queued. The
 // image, the explain panel and every control apply at the current time (app.js sends it).
 
-import { $, busy, refreshControls, schedule, state } from './app.js';
+import { refreshControls } from './app.js';
+import { $ } from './dom.js';
 import { t } from './i18n.js';
+import { busy, schedule } from './render.js';
+import { state } from './state.js';
 
 const play = { timer: 0, t0: 0, wall0: 0, frame: -1, shown: [] };
 

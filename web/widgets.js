@@ -3,8 +3,10 @@
 // logarithmic), RGB coefficients, colours, choices and switches. Each edits one override of
 // the scene through app.js's setEdit, or hands its value to an `onChange`/`onValue` callback.
 
-import { schedule, setEdit, showError } from './app.js';
+import { setEdit } from './edits.js';
+import { showError } from './errors.js';
 import { t } from './i18n.js';
+import { schedule } from './render.js';
 
 export const fmt = (v) => (Number.isInteger(v) ? String(v)
                    : Math.abs(v) >= 100 ? v.toFixed(0)

@@ -1,0 +1,12 @@
+// SPDX-License-Identifier: Apache-2.0
+// The status line of the header: the last image's size, samples and times, or an error.
+
+import { $ } from './dom.js';
+
+// The status line has a fixed width (style.css): a longer text ends in an ellipsis, and the
+// whole of it is the line's tooltip.
+export function setStatus(text) {
+  const status = $('status');
+  status.textContent = text;
+  status.title = text;
+}
