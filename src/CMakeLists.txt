@@ -149,14 +149,16 @@ target_link_libraries(illum_internal INTERFACE illum illum_options ${ILLUM_PRIVA
 
 # The viewer (`illum serve`): the JSON API and its HTTP server, with the page of web/ built in.
 # Kept out of libillum so that the library does not depend on cpp-httplib.
-set(ILLUM_WEB_FILES ${PROJECT_SOURCE_DIR}/web/index.html ${PROJECT_SOURCE_DIR}/web/app.js
-    ${PROJECT_SOURCE_DIR}/web/state.js ${PROJECT_SOURCE_DIR}/web/dom.js
-    ${PROJECT_SOURCE_DIR}/web/request.js ${PROJECT_SOURCE_DIR}/web/status.js
-    ${PROJECT_SOURCE_DIR}/web/errors.js ${PROJECT_SOURCE_DIR}/web/render.js
-    ${PROJECT_SOURCE_DIR}/web/edits.js
-    ${PROJECT_SOURCE_DIR}/web/widgets.js ${PROJECT_SOURCE_DIR}/web/camera.js
-    ${PROJECT_SOURCE_DIR}/web/timeline.js ${PROJECT_SOURCE_DIR}/web/style.css
-    ${PROJECT_SOURCE_DIR}/web/i18n.js ${ILLUM_MESSAGES_JSON})
+set(ILLUM_WEB_FILES ${PROJECT_SOURCE_DIR}/web/index.html ${PROJECT_SOURCE_DIR}/web/style.css
+    ${PROJECT_SOURCE_DIR}/web/app.js ${PROJECT_SOURCE_DIR}/web/state.js
+    ${PROJECT_SOURCE_DIR}/web/dom.js ${PROJECT_SOURCE_DIR}/web/request.js
+    ${PROJECT_SOURCE_DIR}/web/status.js ${PROJECT_SOURCE_DIR}/web/errors.js
+    ${PROJECT_SOURCE_DIR}/web/render.js ${PROJECT_SOURCE_DIR}/web/edits.js
+    ${PROJECT_SOURCE_DIR}/web/widgets.js ${PROJECT_SOURCE_DIR}/web/sections.js
+    ${PROJECT_SOURCE_DIR}/web/controls.js ${PROJECT_SOURCE_DIR}/web/explain.js
+    ${PROJECT_SOURCE_DIR}/web/camera.js ${PROJECT_SOURCE_DIR}/web/timeline.js
+    ${PROJECT_SOURCE_DIR}/web/views.js ${PROJECT_SOURCE_DIR}/web/language.js
+    ${PROJECT_SOURCE_DIR}/web/downloads.js ${PROJECT_SOURCE_DIR}/web/i18n.js ${ILLUM_MESSAGES_JSON})
 add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/generated/web_assets.cpp
     COMMAND ${CMAKE_COMMAND} -DOUTPUT=${PROJECT_BINARY_DIR}/generated/web_assets.cpp
             "-DFILES=${ILLUM_WEB_FILES}" -P ${PROJECT_SOURCE_DIR}/cmake/embed_web.cmake

@@ -5,10 +5,10 @@
 // the full image when it stops), from the camera at the current time (an animated camera's
 // keys give way to the constant the move sets).
 
-import { explain } from './app.js';
-import { setEdit } from './edits.js';
-import { schedule } from './render.js';
 import { $ } from './dom.js';
+import { setEdit } from './edits.js';
+import { explain } from './explain.js';
+import { schedule } from './render.js';
 import { current, fullSize, state } from './state.js';
 
 const sub = (a, b) => a.map((x, i) => x - b[i]);
@@ -60,6 +60,14 @@ function pan(dx, dy) {
   const perPixel = (2 * distance * Math.tan(fov / 2)) / $('image').clientHeight;
   const move = add(scale(right, -dx * perPixel), scale(upv, dy * perPixel));
   setCamera(add(eye, move), add(at, move), 'preview');
+}
+
+// Back to the scene's camera (the header's button): its edits gone.
+export function resetCamera() {
+  state.edits.delete('camera.eye');
+  state.edits.delete('camera.look_at');
+  state.edits.delete('camera.height');
+  schedule('full');
 }
 
 function zoom(factor, kind) {

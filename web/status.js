@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The status line of the header: the last image's size, samples and times, or an error.
+// What the page reports: the status line of the header (the last image's size, samples and
+// times, or an error), and the scene's warnings.
 
 import { $ } from './dom.js';
 
@@ -9,4 +10,11 @@ export function setStatus(text) {
   const status = $('status');
   status.textContent = text;
   status.title = text;
+}
+
+// The scene's warnings, under the image.
+export function showWarnings(warnings) {
+  if (!warnings.length) return;
+  $('warnings').hidden = false;
+  $('warnings').textContent = warnings.join('\n');
 }

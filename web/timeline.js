@@ -3,9 +3,9 @@
 // [0, duration] that snaps to the frames, the time and frame shown, and the frame rate the page
 // plays at. While playing, the frame due at the scene's fps is asked for whenever no render is
 // in flight: when rendering is slower, the frames in between are dropped, never queued. The
-// image, the explain panel and every control apply at the current time (app.js sends it).
+// image, the explain panel and every control apply at the current time (render.js sends it).
 
-import { refreshControls } from './app.js';
+import { refreshControls } from './controls.js';
 import { $ } from './dom.js';
 import { t } from './i18n.js';
 import { busy, schedule } from './render.js';
@@ -120,21 +120,9 @@ export function timeline() {
   setTime(0);
 }
 
-// The timeline's words again, in the page's language (app.js's language selector).
+// The timeline's words again, in the page's language (language.js's selector).
 export function relabelTimeline() {
   if (!state.scene.animation) return;
   $('play').textContent = state.playing ? t('❚❚ Pause') : t('▶ Play');
   readout();
-}
-
-// The controls of keyed values, marked: an edit replaces the keys with its constant.
-export function markKeyed(animation) {
-  for (const path of animation?.paths || []) {
-    const rows = document.querySelectorAll(
-      `[data-path="${CSS.escape(path)}"], [data-paths~="${CSS.escape(path)}"]`);
-    for (const r of rows) {
-      r.classList.add('keyed');
-      r.title = t('{0} is keyed: an edit here replaces its keys with the value set', path);
-    }
-  }
 }

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The viewer's controls, each a row of the panel: sliders with a number box (linear or
 // logarithmic), RGB coefficients, colours, choices and switches. Each edits one override of
-// the scene through app.js's setEdit, or hands its value to an `onChange`/`onValue` callback.
+// the scene through edits.js's setEdit, or hands its value to an `onChange`/`onValue` callback.
 
 import { setEdit } from './edits.js';
 import { showError } from './errors.js';
