@@ -182,6 +182,12 @@ if(ILLUM_NODE AND NOT ILLUM_SANITIZE)
     set_tests_properties(web.i18n PROPERTIES TIMEOUT 300
         ENVIRONMENT "ILLUM_CLI=$<TARGET_FILE:illum_cli>;LANGUAGE=en")
 endif()
+# The page's modules import one another without a circle, state.js nothing (read from the
+# files: no browser).
+if(ILLUM_NODE)
+    add_test(NAME web.imports
+        COMMAND ${ILLUM_NODE} --test ${PROJECT_SOURCE_DIR}/tests/web/imports.test.mjs)
+endif()
 
 # The layers run one way (CONTRIBUTING.md, "Layers"): for every layer and every layer it does
 # not link, a probe that includes the other's header with the first one's include paths must
