@@ -1,9 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// The viewer's page (docs/serve.md), the module index.html loads: it only wires the others.
-// state.js at the bottom imports nothing; request.js, dom.js, status.js, errors.js, render.js
-// (the scheduler) and edits.js sit above it; then the widgets and the panel's sections,
-// controls.js, explain.js, camera.js, timeline.js, views.js, language.js and downloads.js. No
-// module imports one that imports it (tests/web/imports.test.mjs).
+// The viewer's page, the module index.html loads: it only wires the others, which import one
+// another bottom to top without a circle, state.js at the bottom importing nothing
+// (docs/serve.md, "The page's modules"; tests/web/imports.test.mjs checks it).
 
 import { pointerControls, resetCamera } from './camera.js';
 import { buildControls, refreshControls } from './controls.js';

@@ -62,14 +62,6 @@ function pan(dx, dy) {
   setCamera(add(eye, move), add(at, move), 'preview');
 }
 
-// Back to the scene's camera (the header's button): its edits gone.
-export function resetCamera() {
-  state.edits.delete('camera.eye');
-  state.edits.delete('camera.look_at');
-  state.edits.delete('camera.height');
-  schedule('full');
-}
-
 function zoom(factor, kind) {
   const { eye, at } = camera();
   if (state.now.camera.type === 'orthographic') {
@@ -78,6 +70,14 @@ function zoom(factor, kind) {
     return;
   }
   setCamera(add(at, scale(sub(eye, at), factor)), at, kind);
+}
+
+// Back to the scene's camera (the header's button): its edits gone.
+export function resetCamera() {
+  state.edits.delete('camera.eye');
+  state.edits.delete('camera.look_at');
+  state.edits.delete('camera.height');
+  schedule('full');
 }
 
 export function pointerControls() {
