@@ -5,7 +5,11 @@
 // the full image when it stops), from the camera at the current time (an animated camera's
 // keys give way to the constant the move sets).
 
-import { $, current, explain, fullSize, schedule, setEdit, state } from './app.js';
+import { $ } from './dom.js';
+import { setEdit } from './edits.js';
+import { explain } from './explain.js';
+import { schedule } from './render.js';
+import { current, fullSize, state } from './state.js';
 
 const sub = (a, b) => a.map((x, i) => x - b[i]);
 const add = (a, b) => a.map((x, i) => x + b[i]);
@@ -66,6 +70,14 @@ function zoom(factor, kind) {
     return;
   }
   setCamera(add(at, scale(sub(eye, at), factor)), at, kind);
+}
+
+// Back to the scene's camera (the header's button): its edits gone.
+export function resetCamera() {
+  state.edits.delete('camera.eye');
+  state.edits.delete('camera.look_at');
+  state.edits.delete('camera.height');
+  schedule('full');
 }
 
 export function pointerControls() {

@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
 // The viewer's controls, each a row of the panel: sliders with a number box (linear or
 // logarithmic), RGB coefficients, colours, choices and switches. Each edits one override of
-// the scene through app.js's setEdit, or hands its value to an `onChange`/`onValue` callback.
+// the scene through edits.js's setEdit, or hands its value to an `onChange`/`onValue` callback.
 
-import { schedule, setEdit, showError } from './app.js';
+import { setEdit } from './edits.js';
+import { showError } from './errors.js';
 import { t } from './i18n.js';
+import { schedule } from './render.js';
 
 export const fmt = (v) => (Number.isInteger(v) ? String(v)
                    : Math.abs(v) >= 100 ? v.toFixed(0)
