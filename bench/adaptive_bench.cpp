@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Adaptive anti-aliasing's quality and time (bench/README.md, "Adaptive anti-aliasing"): for
+// Adaptive anti-aliasing's quality and time (reported in bench/README.md): for
 // scene S1, the refraction example and the OBJ example, the RMSE in 8-bit sRGB codes against
 // a 16×16-sample reference, and the render time, at 1 spp, uniform 4 and 16 spp and adaptive
 // (output.adaptive at its defaults); medians of interleaved rounds, 2 threads.

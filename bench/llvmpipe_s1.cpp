@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Peer for bench/run-s1.sh: scene S1 (bench/README.md, "Scenes") rasterised by Mesa's llvmpipe
+// Peer for bench/run-s1.sh: scene S1 (bench/README.md) rasterised by Mesa's llvmpipe
 // through OSMesa, as tessellated UV spheres (64 × 32) with per-fragment Phong shading, 1920×1080.
 //
 //   llvmpipe_s1 [--samples 1|4] [--frames N] [-o out.png]

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Peer for bench/run-s2.sh: scene S2 (bench/README.md, "Scenes", make_s2's s2.obj) rasterised by
+// Peer for bench/run-s2.sh: scene S2 (bench/README.md, make_s2's s2.obj) rasterised by
 // Mesa's llvmpipe through OSMesa: the OBJ read by a small from_chars parser of its own (v, vn, f
 // a//a b//b c//c), back-face culling, per-fragment Blinn-Phong, 1920×1080.
 //

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Writes scene S2 of bench/README.md, "Scenes" for bench/run-s2.sh:
+// Writes scene S2 of bench/README.md for bench/run-s2.sh:
 //   make_s2 DIR   → DIR/s2.obj (v, vn, f a//a b//b c//c), DIR/s2.yaml (illum's scene over the
 //                   OBJ: S1's camera and light, S2's material), DIR/s2.pov (POV-Ray, mesh2),
 //                   and the same mesh as DIR/s2.ply (binary PLY: float x y z nx ny nz, uint

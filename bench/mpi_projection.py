@@ -582,7 +582,7 @@ def main():
     png = a.png_ms * 1e3
     one = 500 * max(base, png)
     out.append(f"\nWith PNG frames ({a.png_ms:g} ms of one core each to compress and write, "
-               f"bench/README.md \"Animation\"): one process {one / 1e6:.1f} s (its writer "
+               f"measured, --png-ms): one process {one / 1e6:.1f} s (its writer "
                f"thread binds); illum-mpi --units tiles "
                + ", ".join(f"{500 * (periods[r] + png) / 1e6:.1f} s (R = {r})" for r in ranks_list)
                + "; a job array of R single-node jobs "

@@ -1,11 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
-// In-process render timings (Google Benchmark): scene S1 of bench/README.md, "Scenes", the
+// In-process render timings (Google Benchmark): scene S1 of bench/README.md, the
 // lecture's sphere grid, at 1920×1080 with 1 and 4 samples per pixel, and the 8-bit/PNG stage
 // alone; scene S2 (a 1,000,000-triangle mesh) loaded, built and rendered, from the files make_s2
 // writes into $ILLUM_S2_DIR (bench/run-s2.sh sets it; the S2 benchmarks are skipped without it);
 // animation frames that move only S2's mesh (generated in memory), built with the previous
-// frame to reuse against a full rebuild (bench/README.md, "Animated transforms: Embree
-// instances").
+// frame to reuse against a full rebuild.
 
 #include <benchmark/benchmark.h>
 
@@ -239,7 +238,7 @@ BENCHMARK(BM_RenderAnimatedS2)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// Embree's build quality on S2's mesh alone (bench/README.md, "Embree build quality"): the
+// Embree's build quality on S2's mesh alone (reported in bench/README.md): the
 // commit of a scene of its 1,000,000 triangles at LOW, MEDIUM or HIGH, and the 1920×1080
 // primary rays of S2's camera through the result (rtcIntersect16, one thread).
 const std::vector<float>& s2Positions() {
@@ -295,7 +294,7 @@ BENCHMARK(BM_EmbreeBuildS2)
 // S2's 1920×1080 primary rays through its mesh alone, as packets of 16 (4×4 pixels, the
 // renderer's blocks), on `threads` threads (rows of packets shared out by TBB): Embree's own
 // time for the rays of S2's frame, with no shading, the least any render of S2 through
-// Embree can take (bench/README.md, "S2: Embree's floor").
+// Embree can take.
 void BM_EmbreeTraceS2(benchmark::State& state) {
     RTCDevice device = rtcNewDevice("verbose=0");
     RTCScene scene = buildS2Embree(device, kQualities[state.range(0)]);

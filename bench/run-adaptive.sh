@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
-# Adaptive anti-aliasing (bench/README.md, "Adaptive anti-aliasing"): adaptive_bench's table of
+# Adaptive anti-aliasing (reported in bench/README.md): adaptive_bench's table of
 # RMSE (8-bit sRGB, against 16x16 samples) and render time at 1 spp, uniform 4 and 16 spp and
 # adaptive, for S1, the refraction example and the OBJ example; then S1 adaptive against Mesa
 # llvmpipe's 4x MSAA (llvmpipe_s1 --samples 4), in interleaved rounds.

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
-# Scene S1-orbit of bench/README.md, "Animation": the sphere grid at 1920×1080 with its light
+# Scene S1-orbit of bench/README.md: the sphere grid at 1920×1080 with its light
 # orbiting, 120 frames, rendered by one `illum render` process to PNG frames and to an
 # animated WebP, against 120 × the single-frame render time measured in process (Google
 # Benchmark's BM_RenderS1, 1 spp, 2 threads) in the same rounds; prints the medians and the

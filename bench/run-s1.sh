@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
-# Scene S1 of bench/README.md, "Scenes" (the lecture's sphere grid, 1920×1080) rendered by illum, Mesa's
+# Scene S1 of bench/README.md (the lecture's sphere grid, 1920×1080) rendered by illum, Mesa's
 # llvmpipe and POV-Ray 3.7 side by side, in interleaved rounds on this machine; prints the
 # medians and the ratios. Run through `scripts/setup.sh bench`, which installs the peers and
 # builds; or directly: bench/run-s1.sh BUILD_DIR [ROUNDS].

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
-# Scene S2 of bench/README.md, "Scenes" (a 1,000,000-triangle mesh, 1920×1080, 1 spp, Blinn-Phong per pixel)
+# Scene S2 of bench/README.md (a 1,000,000-triangle mesh, 1920×1080, 1 spp, Blinn-Phong per pixel)
 # rendered by illum, Mesa's llvmpipe and POV-Ray 3.7 side by side, in interleaved rounds on
 # this machine; prints the medians, the ratios and illum's peak memory. make_s2 writes the
 # mesh first, also as binary PLY and glTF, whose whole `illum render` (read through assimp) is

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Scene S1 of bench/README.md, "Scenes" (the lecture's sphere grid) for POV-Ray 3.7, the peer in run-s1.sh.
+// Scene S1 of bench/README.md (the lecture's sphere grid) for POV-Ray 3.7, the peer in run-s1.sh.
 // Phong highlights (phong ks, phong_size n), ambient 0.1 with ambient light 1, diffuse 0.45,
 // one white point light (not `shadowless`: such lights make no highlights); +Q3 skips shadow
 // rays; File_Gamma=1 writes linear values, as illum does for this scene.

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
-// Scene S2 of bench/README.md, "Scenes": a bumpy tube around a (2,3) torus knot, 2000 × 250 quads
+// Scene S2 of bench/README.md: a bumpy tube around a (2,3) torus knot, 2000 × 250 quads
 // split into 1,000,000 triangles over 500,000 vertices with area-weighted normals, tilted 35° about
 // x. Shared by make_s2 (which writes the OBJ, POV-Ray and scene files) and illum_bench.
 
