@@ -149,7 +149,7 @@ def test_rendering_releases_the_gil():
     before = ticks
     start = time.perf_counter()
     # (16 samples: long enough, on one thread, to be measured beside the counter however
-    # fast the renderer gets; 4 took under 50 ms.)
+    # fast the renderer gets; 4 no longer outlasted the bound asserted below.)
     scene.render(width=1920, height=1080, samples=16, threads=1)
     elapsed = time.perf_counter() - start
     during = ticks - before

@@ -233,8 +233,8 @@ TEST(AnimationCli, SkipExistingRendersOnlyTheMissingFrames) {
 }
 
 // Ctrl-C in the middle of a sequence: the frames written are complete images, nothing else
-// is left in the folder; in the middle of a video: nothing at all. (100 samples: the 96 frames
-// take about 6 s on 2 cores, far from the 1.5 s the signal waits; at 16 they took 1.3 s.)
+// is left in the folder; in the middle of a video: nothing at all. (The signal waits 1.5 s;
+// 100 samples keep the 96 frames rendering well past it on 2 cores, which 16 no longer did.)
 TEST(AnimationCli, CtrlCLeavesOnlyCompleteFrames) {
     const fs::path dir = freshDir("anim-stop");
     const std::string scene =

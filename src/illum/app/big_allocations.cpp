@@ -6,12 +6,12 @@
 // into libillum: a program that embeds the library keeps its own allocator.
 //
 // Why: on a virtual machine whose host maps each page (this project's 2-core one), the first
-// touch of a 4 KiB page costs about 14 µs, 3.5 ms a MiB, whether the process had the memory
-// before or not; on huge pages a MiB costs 0.07 ms when the process had it before, about
-// 1.9 ms when fresh. glibc's own big blocks are neither aligned nor advised, and Debian's
+// touch of a 4 KiB page costs the host a fault, whether the process had the memory before or
+// not, and a huge page costs one fault for 512 of them (far less again when the process had
+// it before). glibc's own big blocks are neither aligned nor advised, and Debian's
 // kernels grant huge pages only to memory advised for them ("madvise" mode): S2's one-shot
-// render faulted 2,000 4 KiB pages of one 8 MB array of Embree's alone (bench/README.md,
-// "S2: the whole process"). This is what glibc's `glibc.malloc.hugetlb=1` tunable does for
+// render faulted 2,000 4 KiB pages of one 8 MB array of Embree's alone (measured in
+// bench/). This is what glibc's `glibc.malloc.hugetlb=1` tunable does for
 // big blocks, without asking every user for an environment variable.
 //
 // The memory stays glibc's: `memalign` gives it, `free` (and so the default `operator

@@ -305,7 +305,7 @@ void expectStopsOn(const char* signal, int code) {
     ASSERT_EQ(std::sscanf(r.out.c_str(), "%d %d", &exitCode, &ms), 2) << r.out << r.err;
     EXPECT_EQ(exitCode, code) << r.err;
 #ifdef NDEBUG
-    constexpr int kLimit = 1000;  // optimised builds (CI): about 30 ms
+    constexpr int kLimit = 1000;  // optimised builds (CI): far within it
 #else
     // Unoptimised, the 200 MB image's element-wise set-up and tear-down alone take a second.
     constexpr int kLimit = 4000;

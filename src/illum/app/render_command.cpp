@@ -128,8 +128,8 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
 
 // A still PNG without AOVs is encoded on a thread of its own beside the render, each row as
 // soon as its tiles are done (the tiles handed out top to bottom): PNG's encoder takes one
-// core for a row at a time, which it used to take alone after the render (S2: 40 ms of its
-// 0.45 s with the other core idle; bench/README.md, "S2: the whole process"). The same bytes,
+// core for a row at a time, which it used to take alone after the render, the other core
+// idle at the end of the process (measured in bench/). The same bytes,
 // written by the render's thread once the render is complete and not stopped.
 struct PngBesideRender {
     PngBesideRender(int width, int height) : rows(width, height) {}

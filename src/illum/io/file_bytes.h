@@ -4,8 +4,7 @@
 // A model file read whole into memory (an internal header of the io layer): how the OBJ
 // reader gets its text, which it then parses in place, in parallel. Read, not mapped: on a
 // virtual machine every 4 KiB page of a mapping costs a fault on its first read, and copying
-// the file into huge pages took less time in every measurement (bench/README.md, "S2: the
-// whole process").
+// the file into huge pages took less time in every measurement (bench/).
 // Whole files read as text elsewhere are util/file_text.h's readFileText.
 
 #include <cstddef>

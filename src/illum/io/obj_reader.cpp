@@ -54,7 +54,7 @@ std::shared_ptr<const ObjModel> loadObjCached(const std::string& path) {
 
 std::uint64_t objMemoryEstimate(std::uint64_t fileBytes) {
     // The text, its parsed statements, the assembled mesh and its normals peak below 2.5 bytes
-    // per byte of text: 2.1 for S2's OBJ (bench/README.md, "Scenes"), whose read peaks at
+    // per byte of text: 2.1 for S2's OBJ (bench/README.md's scene S2), whose read peaks at
     // 162 MB resident for its 77 MB, the process's 7 MB included.
     return fileBytes * 5 / 2;
 }

@@ -3,8 +3,8 @@
 
 // Wavefront OBJ meshes and their MTL materials (docs/obj-mtl.md). The OBJ reader is the
 // project's own: a parallel parser over the file read into memory, because the
-// 1,000,000-triangle benchmark mesh must load in well under a second (tinyobjloader takes
-// 1.1 s for it alone); MTL files are read by tinyobjloader and mapped onto the lecture's
+// 1,000,000-triangle benchmark mesh must load in well under a second (tinyobjloader alone
+// takes longer); MTL files are read by tinyobjloader and mapped onto the lecture's
 // model here. Malformed files throw Error with file:line:col; what is only approximated or
 // ignored becomes a Warning with its line.
 

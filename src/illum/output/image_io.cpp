@@ -55,8 +55,8 @@ std::unique_ptr<void, decltype(&std::free)> encodePngRows(int width, int height,
     spng_set_option(ctx.get(), SPNG_ENCODE_TO_BUFFER, 1);
     // Rendered images are smooth and mostly flat: fast zlib levels lose little size. One
     // filter (up) rather than spng's choice of sub or up row by row: the choice tries both,
-    // a third of the encoding's time, for files 0.5-5 % smaller (bench/README.md, "S2: the
-    // whole process"). `fast` (a viewer's live frames): zlib's fastest level, no filtering.
+    // much of the encoding's time, for files a few % smaller (measured in bench/). `fast` (a
+    // viewer's live frames): zlib's fastest level, no filtering.
     spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, fast ? 1 : 2);
     spng_set_option(ctx.get(), SPNG_FILTER_CHOICE,
                     fast ? SPNG_DISABLE_FILTERING : SPNG_FILTER_CHOICE_UP);

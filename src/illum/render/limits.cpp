@@ -10,7 +10,7 @@ namespace illum {
 
 namespace {
 
-// Per element, from the S2 measurements (bench/README.md): Embree's BVH and vertex copy take
+// Per element, from S2's measured memory (bench/): Embree's BVH and vertex copy take
 // about 67 bytes per triangle; the index, position and normal arrays 12 + 12 + 12.
 constexpr double kBytesPerTriangle = 80.0;
 constexpr double kBytesPerVertex = 24.0;
@@ -18,7 +18,7 @@ constexpr double kGouraudBytesPerVertex = 72.0;
 // A point's or segment's FLOAT4 vertices (one or two), material, object and colour, and
 // Embree's BVH over it: about a triangle's.
 constexpr double kBytesPerPointOrSegment = 80.0;
-// A pessimistic rate: rays per second per thread, shading included (S1 and S2 run at 20–50).
+// A pessimistic rate: rays per second per thread, shading included (S1 and S2 run far faster).
 constexpr double kRaysPerSecondPerThread = 4e6;
 
 }  // namespace

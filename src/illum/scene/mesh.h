@@ -63,7 +63,7 @@ void computeNormals(TriangleMesh& mesh, double creaseDegrees = 60.0);
 void removeDegenerate(TriangleMesh& mesh);
 
 /// Whether removeDegenerate would remove any triangle, found by the threads together (oneTBB):
-/// most meshes have none (S2's 10⁶ triangles took one thread 5 ms while the other waited). Not
+/// most meshes have none, and one thread would read all of a big one while the others wait. Not
 /// for a forked child (the assimp import's), where oneTBB's threads are not to be used.
 bool anyDegenerate(const TriangleMesh& mesh);
 

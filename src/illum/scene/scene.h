@@ -20,15 +20,15 @@ struct SceneData;
 
 /// How many renders a scene's acceleration structure is built for. It decides the quality of
 /// Embree's build for big meshes (over 200,000 triangles in all), and nothing else: the image
-/// is the same. One frame: Embree's Morton builder (LOW), about a third of MEDIUM's build time
-/// for S2's 10⁶ triangles; many frames (a viewer, a document edited and rendered again, a long
-/// animation whose frames share the geometry): MEDIUM, whose BVH traces S2's rays about 10 %
-/// faster and is smaller (bench/README.md, "Embree build quality").
+/// is the same. One frame: Embree's Morton builder (LOW), much the faster build; many frames
+/// (a viewer, a document edited and rendered again, a long animation whose frames share the
+/// geometry): MEDIUM, whose BVH takes longer to build but traces faster and is smaller, so
+/// that its build pays back over enough frames (measured in bench/).
 enum class SceneUse { oneFrame, manyFrames };
 
 /// The use of a scene whose geometry `renders` renders share (the frames of an animation whose
-/// objects stay put): many frames from 32 on, where the slower build pays (S2 at 1920×1080:
-/// about 110 ms more to build, about 4 ms less a frame).
+/// objects stay put): many frames from 32 on, where MEDIUM's longer build is paid back by
+/// its faster frames (for S2 at 1920×1080, with a margin).
 constexpr SceneUse sceneUseFor(std::size_t renders) {
     return renders >= 32 ? SceneUse::manyFrames : SceneUse::oneFrame;
 }

@@ -97,7 +97,8 @@ struct OutputSettings {
     /// neighbours differ from them in colour or in what they hit.
     bool adaptive = false;
     /// The colour difference that refines, in 8-bit sRGB codes (any channel, greater than):
-    /// chosen by measurement (bench/README.md, "Adaptive anti-aliasing").
+    /// lower thresholds refine mostly gradients of a few codes (glass, mirrors, textures), for
+    /// little less error at much more time; chosen by measurement (bench/).
     int adaptiveThreshold = 16;
 };
 

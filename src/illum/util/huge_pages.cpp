@@ -81,8 +81,8 @@ bool freshHugePagesPay() {
         if (const std::optional<bool> set = hugePagesSetting(std::getenv("ILLUM_HUGE_PAGES")))
             return *set;
         // Up to 3 tries of 32 pages: the first fast one decides (a slow one may have lost the
-        // core to another process), so a machine where pages are cheap pays a try, about
-        // 0.03 ms, and one where they are dear three, about 1.3 ms.
+        // core to another process), so a machine where pages are cheap pays one short try,
+        // and one where they are dear three, a small part of the process's start either way.
         constexpr double kMicroseconds = 4.0;
         for (int tries = 0; tries < 3; ++tries) {
             const double fault = freshPageMicroseconds(32);
@@ -124,10 +124,10 @@ void prepareForWriting(void* p, std::size_t bytes) {
     char* const first = whole.first;
     const std::size_t length = whole.second;
     // In pieces of a huge page (split at their boundaries) shared by the threads: the first
-    // write to a page of fresh memory costs a virtual machine's host microseconds, and two
-    // threads had 128 MiB ready in 0.53x one thread's time (bench/README.md, "S2: the whole
-    // process"). From 4 MiB on: S2's positions and normals, 6 MB each, were made ready by one
-    // thread while the other waited.
+    // write to a page of fresh memory costs a virtual machine's host more than the write, and
+    // the host serves two threads' faults side by side, so sharing them shortens the wait
+    // (measured in bench/). From 4 MiB on: S2's positions and normals, 6 MB each, were made
+    // ready by one thread while the other waited.
     constexpr std::size_t kPiece = kHugePage;
     if (length < 2 * kPiece) {
         if (length > 0) (void)::madvise(first, length, MADV_POPULATE_WRITE);

@@ -3,9 +3,8 @@
 
 // Big arrays about to be written once (a model's statements and mesh as it is read), their
 // memory made ready in one request instead of a page fault a 4 KiB page: on a virtual
-// machine a fault costs microseconds, more than writing the page (bench/README.md, "S2: the
-// whole process"). Linux only; elsewhere, and on kernels without the requests, nothing
-// changes but the speed.
+// machine a fault costs more than writing the page (measured in bench/). Linux only;
+// elsewhere, and on kernels without the requests, nothing changes but the speed.
 
 #include <cstddef>
 #include <memory>
@@ -40,11 +39,11 @@ void reserveForWriting(std::vector<T, A>& out, std::size_t n) {
 }
 
 /// Whether fresh memory is cheaper on huge pages on this machine: the first write to a 4 KiB
-/// page of fresh memory timed (32 pages mapped for it, up to 3 tries) against 4 µs.
-/// Where the host maps each page as it is first touched, a fault cost 11-14 µs (a 2-core AMD
-/// EPYC virtual machine), and fresh huge pages paid; where it cost 0.8-1.4 µs (a 2-core Intel
-/// Xeon one), fresh huge pages, erratic (0.1-2.4 ms a MiB), cost more than the 4 KiB faults
-/// they saved (bench/README.md, "Huge pages, machine by machine"). Asked by the processes that
+/// page of fresh memory timed (32 pages mapped for it, up to 3 tries) against a threshold
+/// that tells two kinds of machine apart. Where the host maps each page as it is first
+/// touched, a fault costs many times the write, and fresh huge pages pay; where faults are
+/// cheap, fresh huge pages, whose cost there is erratic, cost more than the 4 KiB faults they
+/// save (measured on one machine of each kind in bench/). Asked by the processes that
 /// live on fresh memory: `illum render` without `--frames`, and the child that imports a model
 /// through assimp. `ILLUM_HUGE_PAGES` decides instead (hugePagesSetting). Decided once per
 /// process; throws Error for a setting it does not know.
@@ -72,7 +71,7 @@ bool askingForHugePages();
 /// a model through assimp): glibc's heap grown by `bytes` at once and advised for huge pages,
 /// every later block taken from the heap (none mapped on its own) and none given back. assimp
 /// allocates millions of small blocks, which grew the heap a 4 KiB page at a time: a fault
-/// each, 14 µs on a virtual machine (S2's PLY: 10,000 in the child). Nothing where the heap
+/// each, dear on a virtual machine (S2's PLY: 10,000 in the child). Nothing where the heap
 /// cannot grow so, without glibc, or under a sanitizer (its own allocator). Returns the part
 /// of the heap advised ({nullptr, 0} where none). Blocks freed before are still used first.
 std::pair<void*, std::size_t> growHeapOnHugePages(std::size_t bytes);
