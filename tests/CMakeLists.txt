@@ -108,6 +108,12 @@ if(CLANG_TIDY AND ILLUM_LINT_TESTS)
         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(lint.clang-tidy PROPERTIES TIMEOUT 900)
 endif()
+# Comments say why, not how fast: no timing and no bench/ section title in a comment.
+find_program(ILLUM_PERL perl)
+if(ILLUM_PERL AND ILLUM_LINT_TESTS)
+    add_test(NAME lint.comments
+        COMMAND ${PROJECT_SOURCE_DIR}/tests/comment_figures.sh ${PROJECT_SOURCE_DIR})
+endif()
 
 # The guided tour (docs/make-tour), in English and in Portuguese (docs/pt/tour.md, the same
 # slides), run into a scratch folder.
