@@ -49,24 +49,28 @@ DrawText label(double x, double baseline, std::string text, double size, TextAnc
     return DrawText{x, baseline, std::move(text), size, anchor, colour};
 }
 
-}  // namespace
+// Where the exercise's points, light and viewer are, at t and at the ends of their paths,
+// and the side view that fits them into the left panel.
+struct ExerciseGeometry {
+    Vec3 light0, light1, viewer0, viewer1, lightNow, viewerNow;
+    SideView view;
+    double x0 = 0.0, x1 = 0.0, spanX = 0.0, spanY = 0.0;  // the drawn extent along `right`, up
+};
 
-Drawing exerciseFigure(const Probe& probe, const SweepResult& result, double t) {
-    Drawing d;
-    d.width = kFigureW;
-    d.height = kFigureH;
+ExerciseGeometry exerciseGeometry(const Probe& probe, double t) {
+    ExerciseGeometry g;
     const Sweep& sweep = *probe.sweep;
     const Vec3 normal = glm::normalize(probe.points.front().surface.normal);
-    const Vec3 light0 = sweep.light ? sweep.light->from : probe.lights.front().position;
-    const Vec3 light1 = sweep.light ? sweep.light->to : light0;
-    const Vec3 viewer0 = sweep.viewer ? sweep.viewer->from : probe.viewer.position;
-    const Vec3 viewer1 = sweep.viewer ? sweep.viewer->to : viewer0;
-    const Vec3 lightNow = light0 + t * (light1 - light0);
-    const Vec3 viewerNow = viewer0 + t * (viewer1 - viewer0);
+    const Vec3 light0 = g.light0 = sweep.light ? sweep.light->from : probe.lights.front().position;
+    const Vec3 light1 = g.light1 = sweep.light ? sweep.light->to : light0;
+    const Vec3 viewer0 = g.viewer0 = sweep.viewer ? sweep.viewer->from : probe.viewer.position;
+    const Vec3 viewer1 = g.viewer1 = sweep.viewer ? sweep.viewer->to : viewer0;
+    g.lightNow = light0 + t * (light1 - light0);
+    g.viewerNow = viewer0 + t * (viewer1 - viewer0);
 
     // The side view: right along the light's travel (else the viewer's, else any direction
     // across the normal), projected onto the surface.
-    SideView view;
+    SideView& view = g.view;
     view.up = normal;
     Vec3 along = light1 - light0;
     if (glm::length(along) == 0.0) along = viewer1 - viewer0;
@@ -88,11 +92,26 @@ Drawing exerciseFigure(const Probe& probe, const SweepResult& result, double t) 
         y1 = std::max(y1, glm::dot(q, view.up));
     }
     const double spanX = std::max(x1 - x0, 1e-9), spanY = std::max(y1 - y0, 1e-9);
+    g.x0 = x0;
+    g.x1 = x1;
+    g.spanX = spanX;
+    g.spanY = spanY;
     const double areaW = kPanelW - 140, areaH = kFigureH - 230;
     view.scale = std::min(areaW / spanX, areaH / spanY);
     view.cx = 40 + 70 + (areaW - view.scale * spanX) / 2 - view.scale * x0;
     view.cy = 110 + areaH - (areaH - view.scale * spanY) / 2 + view.scale * y0;
 
+    return g;
+}
+
+// The left panel: the titles, the surface and its material, the paths of the light and the
+// viewer, the points with N and L at t, and the light and the viewer at t.
+void drawSideView(Drawing& d, const Probe& probe, const ExerciseGeometry& g, double t) {
+    const Sweep& sweep = *probe.sweep;
+    const SideView& view = g.view;
+    const Vec3 &light0 = g.light0, &light1 = g.light1, &viewer0 = g.viewer0, &viewer1 = g.viewer1;
+    const Vec3 &lightNow = g.lightNow, &viewerNow = g.viewerNow;
+    const double x0 = g.x0, x1 = g.x1, spanX = g.spanX, spanY = g.spanY;
     const double text = 22, small = 19;
     d.items.emplace_back(
         label(kFigureW / 2.0, 38, figureWord("exercise.title"), 24, TextAnchor::middle));
@@ -193,6 +212,11 @@ Drawing exerciseFigure(const Probe& probe, const SweepResult& result, double t) 
     d.items.emplace_back(DrawCircle{lnx, lny, 12, {255, 210, 40}, true, kLightColour, 2.5});
     d.items.emplace_back(DrawCircle{vnx, vny, 10, {255, 255, 255}, true, kViewerColour, 2.5});
     d.items.emplace_back(DrawCircle{vnx, vny, 4, kViewerColour, true, {}, 0.0});
+}
+
+// The right panel: I(t) at each point, its maximum, and its value at t.
+void drawPlot(Drawing& d, const Probe& probe, const SweepResult& result, double t) {
+    const double text = 22, small = 19;
     // The plot of I(t) at each point, in the right panel.
     const double left = kPanelW + 120, right = kFigureW - 90, top = 110, bottom = kFigureH - 90;
     double iMin = 1e300, iMax = -1e300;
@@ -251,7 +275,16 @@ Drawing exerciseFigure(const Probe& probe, const SweepResult& result, double t) 
         d.items.emplace_back(
             DrawCircle{px(t), py(now), 8, {255, 255, 255}, false, seriesColour(i), 3.0});
     }
-    return d;
 }
 
+}  // namespace
+
+Drawing exerciseFigure(const Probe& probe, const SweepResult& result, double t) {
+    Drawing d;
+    d.width = kFigureW;
+    d.height = kFigureH;
+    drawSideView(d, probe, exerciseGeometry(probe, t), t);
+    drawPlot(d, probe, result, t);
+    return d;
+}
 }  // namespace illum
