@@ -32,6 +32,9 @@
 
 namespace illum {
 
+template <typename Real>
+struct SumsT;  // shading/terms_core.h
+
 /// What a material's maps make of the terms at a hit: factors on ka·Od, kd·Od and ks·Os
 /// (1 without maps) and the opacity d (the material's, times map_d).
 struct SurfaceFactors {
@@ -172,6 +175,12 @@ class ShadingContext {
     LanesResult<Real> shadeLanes(const V3<Real>& o, const V3<Real>& dir, Real t,
                                  const LanesGeometry<Real>& g, int material, int active, bool aovs,
                                  std::uint64_t& shadowRays) const;
+
+    /// shadeLanes' local terms by the model: shadows, then shadeT (shade_lanes.h).
+    template <typename Real>
+    SumsT<Real> directSums(const V3<Real>& p, const V3<Real>& n, const V3<Real>& v,
+                           const Material& m, const LanesGeometry<Real>& g, int active, Real& nDotL,
+                           std::uint64_t& shadowRays) const;
 
     /// Room for `count` visibilities, the calling thread's own (grows, never shrinks).
     static Rgb* visibilityBuffer(std::size_t count);

@@ -472,35 +472,7 @@ template <typename Real>
             r.nDotL = first.nDotL;
         }
     } else {
-        // Shadow rays, lane by lane; per (lane, light) visibility in a buffer of the thread's.
-        const std::size_t lightCount = d.lights.size();
-        Rgb* visibility = nullptr;
-        if (d.shadows) {
-            visibility = visibilityBuffer(static_cast<std::size_t>(kW) * lightCount);
-            for (int k = 0; k < kW; ++k) {
-                Vec3 position(p.x[k], p.y[k], p.z[k]);
-                const Vec3 normal(n.x[k], n.y[k], n.z[k]);
-                if (g.lanes[k] && k < active)
-                    position = shadowOrigin(*g.lanes[k], position, normal);
-                for (std::size_t j = 0; j < lightCount; ++j)
-                    visibility[k * lightCount + j] =
-                        k < active ? lightVisibility(position, normal, d.lights[j], shadowRays)
-                                   : Rgb(1.0);
-            }
-        }
-        const auto visibilityOf = [&](std::size_t light) {
-            if (!d.shadows) return broadcast3<Real>(Rgb(1.0));
-            V3<Real> f{};
-            for (int k = 0; k < kW; ++k) {
-                const Rgb& c = visibility[k * lightCount + light];
-                setLane(f, k, c);
-            }
-            return f;
-        };
-        sums = shadeT<Real>(p, n, v, m, d.ambient, d.lights, d.model, visibilityOf, Detail::sums,
-                            [&r](std::size_t i, const LightTermsT<Real>& terms) {
-                                if (i == 0) r.nDotL = terms.nDotL;
-                            });
+        sums = directSums<Real>(p, n, v, m, g, active, r.nDotL, shadowRays);
     }
     Real opacity = broadcast<Real>(m.opacity);
     if (g.textured) {
@@ -578,6 +550,45 @@ template <typename Real>
                              d.depthCue ? &*d.depthCue : nullptr, r.s0)
                   .color;
     return r;
+}
+
+// The model's local terms at kW hits (shadeLanes, but for Gouraud meshes): the shadow rays lane
+// by lane, each (lane, light) visibility in a buffer of the thread's, then shadeT; the first
+// light's N·L into nDotL.
+template <typename Real>
+SumsT<Real> ShadingContext::directSums(const V3<Real>& p, const V3<Real>& n, const V3<Real>& v,
+                                       const Material& m, const LanesGeometry<Real>& g, int active,
+                                       Real& nDotL, std::uint64_t& shadowRays) const {
+    constexpr int kW = kLaneCount<Real>;
+    const SceneDescription& d = data_.description;
+    // Shadow rays, lane by lane; per (lane, light) visibility in a buffer of the thread's.
+    const std::size_t lightCount = d.lights.size();
+    Rgb* visibility = nullptr;
+    if (d.shadows) {
+        visibility = visibilityBuffer(static_cast<std::size_t>(kW) * lightCount);
+        for (int k = 0; k < kW; ++k) {
+            Vec3 position(p.x[k], p.y[k], p.z[k]);
+            const Vec3 normal(n.x[k], n.y[k], n.z[k]);
+            if (g.lanes[k] && k < active) position = shadowOrigin(*g.lanes[k], position, normal);
+            for (std::size_t j = 0; j < lightCount; ++j)
+                visibility[k * lightCount + j] =
+                    k < active ? lightVisibility(position, normal, d.lights[j], shadowRays)
+                               : Rgb(1.0);
+        }
+    }
+    const auto visibilityOf = [&](std::size_t light) {
+        if (!d.shadows) return broadcast3<Real>(Rgb(1.0));
+        V3<Real> f{};
+        for (int k = 0; k < kW; ++k) {
+            const Rgb& c = visibility[k * lightCount + light];
+            setLane(f, k, c);
+        }
+        return f;
+    };
+    return shadeT<Real>(p, n, v, m, d.ambient, d.lights, d.model, visibilityOf, Detail::sums,
+                        [&nDotL](std::size_t i, const LightTermsT<Real>& terms) {
+                            if (i == 0) nDotL = terms.nDotL;
+                        });
 }
 
 }  // namespace illum
