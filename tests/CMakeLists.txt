@@ -117,6 +117,11 @@ if(ILLUM_PERL AND ILLUM_LINT_TESTS)
     add_test(NAME lint.comments
         COMMAND ${PROJECT_SOURCE_DIR}/tests/comment_figures.sh ${PROJECT_SOURCE_DIR})
 endif()
+# SIMD spelled through math/lanes.h outside math/ and the per-instruction-set files.
+if(ILLUM_LINT_TESTS)
+    add_test(NAME lint.intrinsics
+        COMMAND ${PROJECT_SOURCE_DIR}/tests/intrinsics.sh ${PROJECT_SOURCE_DIR})
+endif()
 
 # The guided tour (docs/make-tour), in English and in Portuguese (docs/pt/tour.md, the same
 # slides), run into a scratch folder.
