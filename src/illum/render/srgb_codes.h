@@ -3,7 +3,7 @@
 // (math/isa.h): each lane's index into a table of the codes of `steps` steps of the linear
 // value (its value × steps, NaN and negatives 0, clamped to steps), then the table's byte
 // there, gathered. The same indices and bytes as the baseline's SrgbCodes::ofLanes
-// (render/renderer.cpp) lane by lane.
+// (render/first_pass_planes.cpp) lane by lane.
 #pragma once
 
 #include <cstdint>
