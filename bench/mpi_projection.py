@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: Apache-2.0
-"""A projection of illum-mpi (src/illum/mpi/mpi_render.cpp) to R ranks of T threads each.
+"""A projection of illum-mpi (src/illum/mpi/) to R ranks of T threads each.
 
 A discrete-event simulation of one frame of `illum-mpi render --units tiles`, as the code does
-it (renderFrameRoot, renderFrameWorker, Poller):
+it (tile_unit.cpp's renderFrameRoot and renderFrameWorker, request_loop.cpp's Poller):
 
 - rank 0's T threads take single tiles from the frame's counter. Its communication thread
   loops: MPI_Test on every result in flight, then MPI_Iprobe; a request is answered with a

@@ -189,7 +189,18 @@ target_link_libraries(illum_cli PRIVATE illum_app illum_warnings)
 # `illum-mpi render`: the same rendering across the ranks of an MPI job (docs/distributed.md),
 # built where MPI is installed; `illum` itself never links MPI.
 if(MPI_CXX_FOUND)
-    add_executable(illum_mpi illum/mpi/mpi_render.cpp ${ILLUM_PROGRAM_SOURCES})
+    add_executable(illum_mpi
+        illum/mpi/main.cpp
+        illum/mpi/render_job.cpp
+        illum/mpi/grid.cpp
+        illum/mpi/agreement.cpp
+        illum/mpi/frame_unit.cpp
+        illum/mpi/tile_unit.cpp
+        illum/mpi/tile_transfer.cpp
+        illum/mpi/request_loop.cpp
+        illum/mpi/job_abort.cpp
+        illum/mpi/protocol.cpp
+        ${ILLUM_PROGRAM_SOURCES})
     set_target_properties(illum_mpi PROPERTIES OUTPUT_NAME illum-mpi
         RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
     target_link_libraries(illum_mpi PRIVATE illum_app MPI::MPI_CXX illum_warnings)
