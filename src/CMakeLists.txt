@@ -92,6 +92,12 @@ illum_layer(image LINKS illum_layer_math illum_layer_util SOURCES
 illum_layer(scene LINKS illum_layer_shading illum_layer_image SOURCES
     illum/scene/camera.cpp
     illum/scene/scene.cpp
+    illum/scene/scene_reuse.cpp
+    illum/scene/shape_arrays.cpp
+    illum/scene/embree_device.cpp
+    illum/scene/geometry_attach.cpp
+    illum/scene/geometry_build.cpp
+    illum/scene/two_level_build.cpp
     illum/scene/analytic_shapes.cpp
     illum/scene/sphere_lanes_avx2.cpp
     illum/scene/sphere_lanes_avx512.cpp

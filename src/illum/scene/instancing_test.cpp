@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Dynamic objects as Embree instances (scene.cpp's two-level build): an animation frame that
+// Dynamic objects as Embree instances (scene/two_level_build.cpp): an animation frame that
 // changes only a mesh's transform, built with the previous frame to reuse, renders the same
 // bits as a fresh build of that frame while sharing the mesh's object-space BVH and the static
 // objects' BVH; the two-level build renders what the one-level build renders, but for the float

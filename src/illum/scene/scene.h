@@ -10,6 +10,7 @@
 #include <memory>
 #include <utility>
 
+#include "illum/math/vec.h"
 #include "illum/scene/scene_description.h"
 
 namespace illum {
@@ -20,18 +21,25 @@ struct SceneData;
 
 /// How many renders a scene's acceleration structure is built for. It decides the quality of
 /// Embree's build for big meshes (over 200,000 triangles in all), and nothing else: the image
-/// is the same. One frame: Embree's Morton builder (LOW), about a third of MEDIUM's build time
-/// for S2's 10⁶ triangles; many frames (a viewer, a document edited and rendered again, a long
-/// animation whose frames share the geometry): MEDIUM, whose BVH traces S2's rays about 10 %
-/// faster and is smaller (bench/README.md, "Embree build quality").
+/// is the same. One frame: Embree's Morton builder (LOW), far faster to build; many frames (a
+/// viewer, a document edited and rendered again, a long animation whose frames share the
+/// geometry): MEDIUM, whose BVH traces faster and is smaller (measured in bench/).
 enum class SceneUse { oneFrame, manyFrames };
 
 /// The use of a scene whose geometry `renders` renders share (the frames of an animation whose
-/// objects stay put): many frames from 32 on, where the slower build pays (S2 at 1920×1080:
-/// about 110 ms more to build, about 4 ms less a frame).
+/// objects stay put): many frames from 32 on, where the slower build pays for itself.
 constexpr SceneUse sceneUseFor(std::size_t renders) {
     return renders >= 32 ? SceneUse::manyFrames : SceneUse::oneFrame;
 }
+
+/// The box around a scene's objects: spheres, boxes and meshes whole (points and lines with
+/// their radius), a plane by its point.
+struct SceneBounds {
+    Vec3 lo;
+    Vec3 hi;
+    /// No object: lo > hi.
+    bool empty() const { return !(lo.x <= hi.x); }
+};
 
 class Scene {
   public:
@@ -53,6 +61,8 @@ class Scene {
     Scene& operator=(const Scene&) = delete;
 
     const SceneDescription& description() const;
+    /// Where the objects are.
+    SceneBounds bounds() const;
     /// True when this scene and `other` share one built geometry (for tests and benchmarks).
     bool sharesGeometryWith(const Scene& other) const;
     /// True when both are two-level builds (some object is dynamic) sharing one static child:
