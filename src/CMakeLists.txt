@@ -166,6 +166,9 @@ add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/generated/web_assets.cpp
     COMMENT "Embedding the viewer's page (web/)" VERBATIM)
 add_library(illum_serve STATIC
     illum/serve/viewer_api.cpp
+    illum/serve/api_request.cpp
+    illum/serve/scene_json.cpp
+    illum/serve/render_slot.cpp
     illum/serve/server.cpp
     ${PROJECT_BINARY_DIR}/generated/web_assets.cpp)
 target_link_libraries(illum_serve PUBLIC illum_internal PkgConfig::HTTPLIB PRIVATE illum_warnings)

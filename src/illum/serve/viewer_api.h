@@ -8,10 +8,7 @@
 // one can overtake the others.
 
 #include <atomic>
-#include <condition_variable>
-#include <cstddef>
 #include <cstdint>
-#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -20,10 +17,14 @@
 #include <vector>
 
 #include "illum/illum.h"
-#include "illum/image/image.h"
 #include "illum/io/load_limits.h"
+#include "illum/serve/render_slot.h"
 
 namespace illum {
+
+namespace serve {
+struct ApiRequest;
+}
 
 struct ViewerLimits {
     int maxSide = 4096;       ///< width and height, each
@@ -75,15 +76,17 @@ class ViewerApi {
     std::uint64_t rendersCancelled() const { return rendersCancelled_.load(); }
 
   private:
-    struct Request;
-    Request parse(const std::string& body, bool image, bool pixel, bool timed) const;
-    SceneDocument documentFor(const Request& request);
+    SceneDocument documentFor(const serve::ApiRequest& request);
     /// `doc`'s scene at the request's time (the built one when none is given).
     std::shared_ptr<const Scene> frameOf(const SceneDocument& doc,
                                          const std::optional<double>& time) const;
     /// The load limits of a request's scene: the files it may open (ViewerLimits::files).
     LoadLimits requestLimits() const;
-    ApiReply renderRequest(const Request& request);
+    ApiReply renderRequest(const serve::ApiRequest& request);
+    /// The image of `frame` the request asks for, rendered (holding the slot) and encoded.
+    ApiReply renderReply(const serve::ApiRequest& request, const Scene& frame, int width,
+                         int height, const std::atomic<bool>& cancel, double sceneMs);
+    ApiReply superseded();
 
     SceneDocument base_;
     ViewerLimits limits_;
@@ -93,22 +96,8 @@ class ViewerApi {
     std::mutex cacheMutex_;
     SceneDocument last_;  ///< the latest document built, whose geometry the next one may share
 
-    struct Channel {
-        std::uint64_t latest = 0;  ///< the newest request's seq
-        std::shared_ptr<std::atomic<bool>> cancel;
-    };
-    std::mutex channelMutex_;
-    std::map<std::string, Channel> channels_;
-
-    std::mutex slotMutex_;
-    std::condition_variable slotFree_;
-    bool rendering_ = false;
-    int waiting_ = 0;
-    /// The image the render holding the slot renders into, kept for the next one up to
-    /// kKeptPixels: frame after frame of one size, no fresh pages to fault in and clear.
-    Image scratch_;
-    static constexpr std::size_t kKeptPixels = std::size_t{1920} * 1080;
-
+    serve::RenderChannels channels_;
+    serve::RenderSlot slot_;
     std::atomic<std::uint64_t> rendersCancelled_{0};
 };
 
