@@ -3,7 +3,7 @@
 # (bench/run-s1.sh) described in bench/README.md.
 find_package(benchmark REQUIRED)
 add_executable(illum_bench render_bench.cpp)
-target_link_libraries(illum_bench PRIVATE illum_internal benchmark::benchmark illum_warnings)
+target_link_libraries(illum_bench PRIVATE illum_io illum_output benchmark::benchmark illum_warnings)
 # Scene S2's files (bench/run-s2.sh).
 add_executable(make_s2 make_s2.cpp)
 target_link_libraries(make_s2 PRIVATE glm::glm fmt::fmt illum_options illum_warnings)
@@ -22,4 +22,4 @@ if(OSMESA_LIBRARY AND OSMESA_INCLUDE)
 endif()
 # Adaptive anti-aliasing's RMSE and time against uniform sampling (bench/run-adaptive.sh).
 add_executable(adaptive_bench adaptive_bench.cpp)
-target_link_libraries(adaptive_bench PRIVATE illum_internal fmt::fmt illum_warnings)
+target_link_libraries(adaptive_bench PRIVATE illum_io illum_render fmt::fmt illum_warnings)

@@ -6,32 +6,61 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${ILLUM_DEFAULT_S
 file(READ ${ILLUM_DEFAULT_SCENE_FILE} ILLUM_DEFAULT_SCENE)
 configure_file(illum/io/default_scene.cpp.in ${PROJECT_BINARY_DIR}/generated/default_scene.cpp @ONLY)
 
-# The library is made of layers, one CMake target per folder of src/illum/, each linking only
+# The project is made of layers, one CMake target per folder of src/illum/, each linking only
 # the layers below it (CONTRIBUTING.md, "Layers"). A layer sees the headers of the layers it
 # links and no others: its include root in the build tree, layers/NAME/illum/NAME, links to
-# src/illum/NAME, and src/ itself is on no layer's include path. So an include of a higher
+# src/illum/NAME, and src/ itself is on no target's include path. So an include of a higher
 # layer (or of one not linked) does not build.
+#
+# illum_layer(NAME [ARCHIVE | PROGRAM] SOURCES... LINKS...) makes illum_layer_NAME, the
+# layer's objects and include root, and, for what is not a layer (a program, a test, a
+# benchmark), illum_NAME, what to link to include the layer's headers (and those of the
+# layers it links) and to get their objects:
+# - by default the layer is part of the library: its objects go into libillum, and illum_NAME
+#   is an interface target of its headers and libillum;
+# - ARCHIVE: its objects stay out of libillum (serve, app, testing), and illum_NAME is a
+#   static library of them, which links the illum_NAME of the layers it links;
+# - PROGRAM: its objects are linked only by the program that links illum_layer_NAME (mpi).
 set(ILLUM_PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp fmt::fmt embree TBB::tbb
     PkgConfig::SPNG PkgConfig::WEBP PkgConfig::STB OpenEXR::OpenEXR tinyobjloader::tinyobjloader
     $<BUILD_INTERFACE:FastFloat::fast_float> assimp::assimp)
 set(ILLUM_LAYERS)
 function(illum_layer name)
-    cmake_parse_arguments(L "" "" "SOURCES;LINKS" ${ARGN})
+    cmake_parse_arguments(L "ARCHIVE;PROGRAM" "" "SOURCES;LINKS" ${ARGN})
     set(root ${PROJECT_BINARY_DIR}/layers/${name})
     file(MAKE_DIRECTORY ${root}/illum)
     file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/illum/${name} ${root}/illum/${name} SYMBOLIC)
     set(target illum_layer_${name})
     if(L_SOURCES)
         add_library(${target} OBJECT ${L_SOURCES})
-        set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
         target_include_directories(${target} PUBLIC ${root})
         target_link_libraries(${target} PUBLIC glm::glm illum_options ${L_LINKS}
             PRIVATE ${ILLUM_PRIVATE_DEPS} illum_warnings)
-        set(ILLUM_LAYERS ${ILLUM_LAYERS} ${target} PARENT_SCOPE)
     else()
         add_library(${target} INTERFACE)
         target_include_directories(${target} INTERFACE ${root})
         target_link_libraries(${target} INTERFACE glm::glm illum_options ${L_LINKS})
+    endif()
+    if(L_ARCHIVE)
+        # The layer's objects (linked directly), then the libraries of the layers it links.
+        set(uses)
+        foreach(link ${L_LINKS})
+            if(link MATCHES "^illum_layer_(.+)$")
+                list(APPEND uses illum_${CMAKE_MATCH_1})
+            endif()
+        endforeach()
+        add_library(illum_${name} STATIC)
+        target_link_libraries(illum_${name} PUBLIC ${target} ${uses})
+    elseif(NOT L_PROGRAM)
+        if(L_SOURCES)
+            # libillum is a shared library too.
+            set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+            set(ILLUM_LAYERS ${ILLUM_LAYERS} ${target} PARENT_SCOPE)
+        endif()
+        # Linked by what is not a layer, an object library counts only for its headers (and
+        # its links): the objects come from libillum.
+        add_library(illum_${name} INTERFACE)
+        target_link_libraries(illum_${name} INTERFACE ${target} illum)
     endif()
 endfunction()
 
@@ -134,7 +163,10 @@ add_library(illum_shared SHARED ${ILLUM_LAYER_OBJECTS})
 foreach(lib illum illum_shared)
     target_include_directories(${lib} PUBLIC
         $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-        $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+        # What include/illum/illum.h includes (installed beside it).
+        $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/layers/util>
+        $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/layers/math>
+        $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/layers/shading>
         $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
     target_compile_features(${lib} PUBLIC cxx_std_20)
@@ -145,13 +177,6 @@ set_target_properties(illum_shared PROPERTIES OUTPUT_NAME illum EXPORT_NAME illu
     VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 add_library(illum::illum ALIAS illum_shared)
 add_library(illum::illum_static ALIAS illum)
-
-# In the tree: the static library with every layer's headers and what they include (the
-# command line and the viewer, on top of every layer; the tests, the benchmarks).
-add_library(illum_internal INTERFACE)
-target_include_directories(illum_internal INTERFACE
-    ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(illum_internal INTERFACE illum illum_options ${ILLUM_PRIVATE_DEPS})
 
 # The viewer (`illum serve`): the JSON API and its HTTP server, with the page of web/ built in.
 # Kept out of libillum so that the library does not depend on cpp-httplib.
@@ -164,17 +189,16 @@ add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/generated/web_assets.cpp
             "-DFILES=${ILLUM_WEB_FILES}" -P ${PROJECT_SOURCE_DIR}/cmake/embed_web.cmake
     DEPENDS ${ILLUM_WEB_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_web.cmake
     COMMENT "Embedding the viewer's page (web/)" VERBATIM)
-add_library(illum_serve STATIC
+illum_layer(serve ARCHIVE LINKS illum_layer_api PkgConfig::HTTPLIB SOURCES
     illum/serve/viewer_api.cpp
     illum/serve/api_request.cpp
     illum/serve/scene_json.cpp
     illum/serve/render_slot.cpp
     illum/serve/server.cpp
     ${PROJECT_BINARY_DIR}/generated/web_assets.cpp)
-target_link_libraries(illum_serve PUBLIC illum_internal PkgConfig::HTTPLIB PRIVATE illum_warnings)
 
 # The commands (everything of the command line but main), shared by `illum` and `illum-mpi`.
-add_library(illum_app STATIC
+illum_layer(app ARCHIVE LINKS illum_layer_serve CLI11::CLI11 SOURCES
     illum/app/serve_command.cpp
     illum/app/cli.cpp
     illum/app/eval_command.cpp
@@ -185,9 +209,7 @@ add_library(illum_app STATIC
     illum/app/scene_loading.cpp
     illum/app/render_parts.cpp
     illum/app/render_frames.cpp
-    illum/app/frame_sequence.cpp
-)
-target_link_libraries(illum_app PUBLIC illum_internal illum_serve CLI11::CLI11 PRIVATE illum_warnings)
+    illum/app/frame_sequence.cpp)
 # The programs' big allocations on huge pages (illum/app/big_allocations.cpp): in the programs,
 # not in the libraries.
 set(ILLUM_PROGRAM_SOURCES ${PROJECT_SOURCE_DIR}/src/illum/app/big_allocations.cpp)
@@ -198,8 +220,19 @@ target_link_libraries(illum_cli PRIVATE illum_app illum_warnings)
 # `illum-mpi render`: the same rendering across the ranks of an MPI job (docs/distributed.md),
 # built where MPI is installed; `illum` itself never links MPI.
 if(MPI_CXX_FOUND)
-    add_executable(illum_mpi illum/mpi/mpi_render.cpp ${ILLUM_PROGRAM_SOURCES})
+    illum_layer(mpi PROGRAM LINKS illum_layer_app MPI::MPI_CXX SOURCES
+        illum/mpi/mpi_render.cpp)
+    add_executable(illum_mpi ${ILLUM_PROGRAM_SOURCES})
     set_target_properties(illum_mpi PROPERTIES OUTPUT_NAME illum-mpi
         RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-    target_link_libraries(illum_mpi PRIVATE illum_app MPI::MPI_CXX illum_warnings)
+    target_link_libraries(illum_mpi PRIVATE illum_layer_mpi illum_app illum_warnings)
 endif()
+
+# The tests' helpers (running the command line, reading PNGs, the memory maps), built for the
+# tests that link them.
+illum_layer(testing ARCHIVE LINKS illum_layer_output SOURCES
+    illum/testing/run_command.cpp
+    illum/testing/png.cpp
+    illum/testing/memory_maps.cpp)
+set_target_properties(illum_layer_testing illum_testing PROPERTIES EXCLUDE_FROM_ALL ON)
+target_compile_definitions(illum_layer_testing PRIVATE ILLUM_CLI_PATH="$<TARGET_FILE:illum_cli>")

@@ -19,7 +19,6 @@ add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/output/image_io_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/render_cli_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/animation_cli_test.cpp
-    ${PROJECT_SOURCE_DIR}/src/illum/app/frame_sequence.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/explain_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/aov_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/adaptive_test.cpp
@@ -44,12 +43,10 @@ add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/app/i18n_cli_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/i18n/catalog_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/serve/viewer_api_test.cpp
-    ${PROJECT_SOURCE_DIR}/src/illum/testing/run_command.cpp
-    ${PROJECT_SOURCE_DIR}/src/illum/testing/png.cpp
-    ${PROJECT_SOURCE_DIR}/src/illum/testing/memory_maps.cpp
 )
-target_link_libraries(illum_tests PRIVATE illum_internal illum_serve GTest::gtest_main PkgConfig::SPNG PkgConfig::WEBP OpenEXR::OpenEXR
-    illum_warnings)
+# The tests see every layer: those below app through it, and the tests' helpers.
+target_link_libraries(illum_tests PRIVATE illum_app illum_testing GTest::gtest_main PkgConfig::SPNG
+    PkgConfig::WEBP OpenEXR::OpenEXR illum_warnings)
 target_compile_definitions(illum_tests PRIVATE
     ILLUM_CLI_PATH="$<TARGET_FILE:illum_cli>"
     ILLUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -80,7 +77,10 @@ if(NOT ILLUM_SANITIZE AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
         ${PROJECT_SOURCE_DIR}/src/illum/testing/memory_maps.cpp
         ${PROJECT_SOURCE_DIR}/src/illum/util/huge_pages.cpp
         ${PROJECT_SOURCE_DIR}/src/illum/util/error.cpp)
-    target_include_directories(illum_big_allocations_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
+    # Only these objects, not libillum's: the include roots of their layers, without linking them.
+    target_include_directories(illum_big_allocations_test PRIVATE
+        ${PROJECT_BINARY_DIR}/layers/app ${PROJECT_BINARY_DIR}/layers/testing
+        ${PROJECT_BINARY_DIR}/layers/util)
     target_link_libraries(illum_big_allocations_test PRIVATE GTest::gtest_main TBB::tbb
         fmt::fmt illum_options illum_warnings)
     add_test(NAME alloc.big-blocks COMMAND illum_big_allocations_test)
@@ -187,7 +187,7 @@ endif()
 # not link, a probe that includes the other's header with the first one's include paths must
 # not build, and one that includes a header of a layer it links must. The probes are
 # EXCLUDE_FROM_ALL targets that tests/layers.sh builds.
-set(ILLUM_LAYER_ORDER util i18n math shading image scene io render output api)
+set(ILLUM_LAYER_ORDER util i18n math shading image scene io render output api serve app testing)
 set(ILLUM_LAYER_HEADER_util illum/util/error.h)
 set(ILLUM_LAYER_HEADER_i18n illum/i18n/catalog.h)
 set(ILLUM_LAYER_HEADER_math illum/math/vec.h)
@@ -198,6 +198,9 @@ set(ILLUM_LAYER_HEADER_io illum/io/scene_yaml.h)
 set(ILLUM_LAYER_HEADER_render illum/render/renderer.h)
 set(ILLUM_LAYER_HEADER_output illum/output/image_io.h)
 set(ILLUM_LAYER_HEADER_api illum/illum.h)
+set(ILLUM_LAYER_HEADER_serve illum/serve/viewer_api.h)
+set(ILLUM_LAYER_HEADER_app illum/app/cli.h)
+set(ILLUM_LAYER_HEADER_testing illum/testing/png.h)
 # What each layer may see: itself and the layers it links, directly or through others.
 set(ILLUM_LAYER_SEES_util util)
 set(ILLUM_LAYER_SEES_i18n i18n util)
@@ -209,9 +212,20 @@ set(ILLUM_LAYER_SEES_io io scene shading image math util)
 set(ILLUM_LAYER_SEES_render render scene shading image math util)
 set(ILLUM_LAYER_SEES_output output i18n render scene shading image math util)
 set(ILLUM_LAYER_SEES_api api io output i18n render scene shading image math util)
+set(ILLUM_LAYER_SEES_serve serve api io output i18n render scene shading image math util)
+set(ILLUM_LAYER_SEES_app app serve api io output i18n render scene shading image math util)
+set(ILLUM_LAYER_SEES_testing testing output i18n render scene shading image math util)
+if(TARGET illum_layer_mpi)
+    list(APPEND ILLUM_LAYER_ORDER mpi)
+    set(ILLUM_LAYER_SEES_mpi mpi app serve api io output i18n render scene shading image math util)
+endif()
 set(ILLUM_LAYER_PROBES)
 foreach(from ${ILLUM_LAYER_ORDER})
     foreach(to ${ILLUM_LAYER_ORDER})
+        # A layer with no header (mpi, a program's sources) is probed only as the includer.
+        if(NOT ILLUM_LAYER_HEADER_${to})
+            continue()
+        endif()
         list(FIND ILLUM_LAYER_SEES_${from} ${to} seen)
         if(seen GREATER -1)
             set(verdict builds)
