@@ -10,6 +10,7 @@
 #include <memory>
 #include <utility>
 
+#include "illum/math/vec.h"
 #include "illum/scene/scene_description.h"
 
 namespace illum {
@@ -33,6 +34,15 @@ constexpr SceneUse sceneUseFor(std::size_t renders) {
     return renders >= 32 ? SceneUse::manyFrames : SceneUse::oneFrame;
 }
 
+/// The box around a scene's objects: spheres, boxes and meshes whole (points and lines with
+/// their radius), a plane by its point.
+struct SceneBounds {
+    Vec3 lo;
+    Vec3 hi;
+    /// No object: lo > hi.
+    bool empty() const { return !(lo.x <= hi.x); }
+};
+
 class Scene {
   public:
     /// Builds `description`; throws Error (with the object's position) for what only building
@@ -53,6 +63,8 @@ class Scene {
     Scene& operator=(const Scene&) = delete;
 
     const SceneDescription& description() const;
+    /// Where the objects are.
+    SceneBounds bounds() const;
     /// True when this scene and `other` share one built geometry (for tests and benchmarks).
     bool sharesGeometryWith(const Scene& other) const;
     /// True when both are two-level builds (some object is dynamic) sharing one static child:
