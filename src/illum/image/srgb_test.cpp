@@ -14,7 +14,11 @@ namespace {
 TEST(Srgb, ToBytesIsToByteValueByValue) {
     // Below 0, above 1, NaN, infinities, the code boundaries' neighbourhoods; 53 values, so that
     // the last 5 take the scalar tail.
-    std::vector<float> values = {-1.0f, -0.0f, 0.0f, 1.0f, 2.0f,
+    std::vector<float> values = {-1.0f,
+                                 -0.0f,
+                                 0.0f,
+                                 1.0f,
+                                 2.0f,
                                  std::numeric_limits<float>::quiet_NaN(),
                                  std::numeric_limits<float>::infinity(),
                                  -std::numeric_limits<float>::infinity()};
