@@ -18,14 +18,18 @@
 
 namespace illum::app {
 
+void addProgramFlags(CLI::App& app) {
+    app.set_version_flag("--version", std::string(kVersion));
+    app.require_subcommand(1);
+}
+
 namespace {
 
 int runCommand(int argc, char** argv) {
     CLI::App app{
         "illum: classic local illumination (ambient, Lambert, Phong, Blinn-Phong, "
         "attenuation, depth cueing, refraction)"};
-    app.set_version_flag("--version", std::string(kVersion));
-    app.require_subcommand(1);
+    addProgramFlags(app);
 
     EvalFlags evalFlags;
     CLI::App* eval = addEvalCommand(app, evalFlags);

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include "illum/app/cli.h"
 #include "illum/app/exit_codes.h"
 #include "illum/app/grid_command.h"
 #include "illum/app/render_command.h"
@@ -43,8 +44,7 @@ int run(int argc, char** argv) {
     CLI::App app{
         "illum-mpi: `illum render` and `illum grid` across the ranks of an MPI job (mpirun -np "
         "N)"};
-    app.set_version_flag("--version", std::string(kVersion));
-    app.require_subcommand(1);
+    addProgramFlags(app);
     RenderFlags flags;
     CLI::App* render = addRenderCommand(app, flags);
     GridFlags gridFlags;

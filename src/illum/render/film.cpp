@@ -36,10 +36,7 @@ int aovChannel(Aov aov, bool& scalar) {
 
 void Film::writeAovs(int x, int y, const float* values, int stride, int index, float scale,
                      int count) const {
-    for (std::size_t a = 0; a < aovs_.size(); ++a) {
-        bool scalar = false;
-        const int channel = aovChannel(aovs_[a], scalar);
-        float* q = (*aovImages_)[a].at(x, y);
+    forEachAov(x, y, [&](int channel, bool scalar, float* q) {
         for (int c = 0; c < 3; ++c) {
             if (channel == kSamplesChannel)
                 q[c] = static_cast<float>(count);
@@ -47,20 +44,17 @@ void Film::writeAovs(int x, int y, const float* values, int stride, int index, f
                 q[c] = channel < 0 ? 0.0f
                                    : values[(channel + (scalar ? 0 : c)) * stride + index] * scale;
         }
-    }
+    });
 }
 
 void Film::addPixel(int x, int y, float* sums, int stride, int index) const {
     const float* p = image_.at(x, y);
     for (int c = 0; c < 3; ++c) sums[(PacketOutput::kColor + c) * stride + index] += p[c];
     if (!withAovs_) return;
-    for (std::size_t a = 0; a < aovs_.size(); ++a) {
-        bool scalar = false;
-        const int channel = aovChannel(aovs_[a], scalar);
-        if (channel < 0) continue;
-        const float* q = (*aovImages_)[a].at(x, y);
+    forEachAov(x, y, [&](int channel, bool scalar, const float* q) {
+        if (channel < 0) return;
         for (int c = 0; c < (scalar ? 1 : 3); ++c) sums[(channel + c) * stride + index] += q[c];
-    }
+    });
 }
 
 }  // namespace illum

@@ -94,6 +94,15 @@ class Film {
   private:
     void writeAovs(int x, int y, const float* values, int stride, int index, float scale,
                    int count) const;
+    /// f(channel, scalar, pixel) for each AOV image's pixel (x, y), in order (aovChannel).
+    template <typename F>
+    void forEachAov(int x, int y, const F& f) const {
+        for (std::size_t a = 0; a < aovs_.size(); ++a) {
+            bool scalar = false;
+            const int channel = aovChannel(aovs_[a], scalar);
+            f(channel, scalar, (*aovImages_)[a].at(x, y));
+        }
+    }
 
     Image& image_;
     std::vector<Image>* aovImages_;
