@@ -73,7 +73,8 @@ illum_layer(util SOURCES
     illum/util/error.cpp
     illum/util/atomic_file.cpp
     illum/util/file_text.cpp
-    illum/util/huge_pages.cpp)
+    illum/util/huge_pages.cpp
+    illum/util/child_process.cpp)
 target_include_directories(illum_layer_util PUBLIC ${PROJECT_BINARY_DIR}/generated)
 illum_layer(i18n LINKS illum_layer_util SOURCES
     illum/i18n/catalog.cpp
