@@ -112,7 +112,9 @@ illum_layer(output LINKS illum_layer_render illum_layer_i18n SOURCES
     illum/output/drawing.cpp
     illum/output/figure_words.cpp
     illum/output/exercise_figure.cpp
-    illum/output/video_writer.cpp)
+    illum/output/video_writer.cpp
+    illum/output/webp_writer.cpp
+    illum/output/ffmpeg_writer.cpp)
 illum_layer(api LINKS illum_layer_io illum_layer_output SOURCES
     illum/api/document.cpp)
 target_include_directories(illum_layer_api PUBLIC ${PROJECT_SOURCE_DIR}/include)
