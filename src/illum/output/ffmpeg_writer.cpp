@@ -162,9 +162,9 @@ class FfmpegVideoWriter final : public VideoWriter {
     // waited for (reaped already, where SIGCHLD is ignored) reads as a clean exit: the file it
     // wrote then decides.
     int waitForFfmpeg() {
-        const int status = waitForExit(pid_);
+        const int status = waitForExit(pid_).value_or(0);
         pid_ = -1;
-        return std::max(status, 0);
+        return status;
     }
 
     // "ffmpeg failed (exit status 1): its last lines", or `what` when it exited 0.

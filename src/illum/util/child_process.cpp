@@ -46,10 +46,10 @@ bool writeAll(int fd, const void* data, std::size_t size) {
     return true;
 }
 
-int waitForExit(pid_t pid) {
+std::optional<int> waitForExit(pid_t pid) {
     int status = 0;
     while (::waitpid(pid, &status, 0) < 0)
-        if (errno != EINTR) return -1;
+        if (errno != EINTR) return std::nullopt;
     return status;
 }
 

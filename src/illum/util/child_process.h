@@ -57,9 +57,10 @@ std::optional<Pipe> makePipe();
 /// says which: EPIPE when the reader is gone) or a write that wrote nothing.
 bool writeAll(int fd, const void* data, std::size_t size);
 
-/// The status of the child `pid` once it has ended (waitpid's, again after EINTR); -1 when it
-/// cannot be waited for (errno says why), and the child is then not ours or gone.
-int waitForExit(pid_t pid);
+/// The status of the child `pid` once it has ended (waitpid's, again after EINTR); nullopt when
+/// it cannot be waited for (errno says why: not a child of this process, or reaped already,
+/// where SIGCHLD is ignored).
+std::optional<int> waitForExit(pid_t pid);
 
 /// Why readToEnd stopped.
 enum class ReadEnd {

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -131,15 +132,16 @@ TEST(ChildProcess, WaitForExitGoesOnAfterASignal) {
             std::this_thread::sleep_for(milliseconds(20));
         }
     });
-    const int status = waitForExit(pid);
+    const std::optional<int> status = waitForExit(pid);
     done = true;
     interrupter.join();
     ::sigaction(SIGUSR1, &previous, nullptr);
     EXPECT_GT(interruptions.load(), 1);
-    ASSERT_TRUE(WIFEXITED(status)) << status;
-    EXPECT_EQ(WEXITSTATUS(status), 7);
-    // Not a child (any more): -1, at once.
-    EXPECT_EQ(waitForExit(pid), -1);
+    ASSERT_TRUE(status);
+    ASSERT_TRUE(WIFEXITED(*status)) << *status;
+    EXPECT_EQ(WEXITSTATUS(*status), 7);
+    // Not a child (any more): none, at once.
+    EXPECT_EQ(waitForExit(pid), std::nullopt);
     EXPECT_EQ(errno, ECHILD);
 }
 
@@ -247,7 +249,7 @@ TEST(ChildProcess, StartedProgramHasItsStreamsAndAFreshSignalState) {
     std::string printed;
     EXPECT_EQ(readToEnd(out->read.get(), printed, Clock::now() + std::chrono::minutes(1), nullptr),
               ReadEnd::ended);
-    const int status = waitForExit(pid);
+    const int status = waitForExit(pid).value_or(-1);
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
     EXPECT_EQ(printed.rfind("from the pipe\n", 0), 0u) << printed;
     const std::uint64_t pipeBit = std::uint64_t{1} << (SIGPIPE - 1);
