@@ -8,7 +8,6 @@
 #include <assimp/scene.h>
 
 #include <fcntl.h>
-#include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -40,6 +39,7 @@
 #include "illum/io/load_limits.h"
 #include "illum/io/model_reader.h"
 #include "illum/io/model_transfer.h"
+#include "illum/util/child_process.h"
 #include "illum/util/file_text.h"
 #include "illum/util/huge_pages.h"
 
@@ -63,14 +63,13 @@ std::string modelExtension(const std::string& path) {
 // to the vertices (world-space meshes), unless it places each mesh once as it is. Then, only for
 // meshes whose every face corner is a vertex of its own (STL, and assimp's Collada, FBX and 3DS
 // readers, write them so, which would make every edge a crease), identical vertices joined: the
-// step takes seconds on a million triangles, for nothing where the file shares its vertices (glTF,
-// PLY, OFF; bench/README.md, "S2 as binary PLY and glTF").
+// step is costly on big meshes, and for nothing where the file shares its vertices (glTF, PLY,
+// OFF; measured in bench/).
 constexpr unsigned kImportFlags =
     aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_FindInvalidData;
 
 // Whether the (validated) scene's nodes place every mesh once, untransformed: then
-// aiProcess_PreTransformVertices, run after the others, would only copy the vertices (a
-// tenth of a second on a million triangles).
+// aiProcess_PreTransformVertices, run after the others, would only copy the vertices.
 bool placedAsTheyAre(const aiScene& scene) {
     std::vector<int> uses(scene.mNumMeshes, 0);
     bool identity = true;
@@ -634,8 +633,8 @@ void configure(Assimp::Importer& importer) {
 // input; a child that dies, or sends something else, is "assimp's reader crashed on it". The
 // wait also stops on Ctrl-C (the limits' cancel flag), which assimp itself never checks, and
 // after 5 s and 1 s a MiB of the file (a Collada file found by the fuzzer kept assimp's XML
-// reader busy for minutes; S2's 10⁶ triangles import in about a second). Where no child can
-// be had (fork or pipe failing), the model is read here.
+// reader busy for minutes; far more than a sound file's import needs). Where no child can be
+// had (fork or pipe failing), the model is read here.
 constexpr int kChildSent = 0;
 constexpr int kChildFailed = 86;
 // The child's heap, grown at once (address space: only what assimp touches is memory).
@@ -659,87 +658,65 @@ void quietChild() {
     }
 }
 
-bool writeAll(int fd, const std::string& bytes) {
-    std::size_t at = 0;
-    while (at < bytes.size()) {
-        const ssize_t n = ::write(fd, bytes.data() + at, bytes.size() - at);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) return false;
-        at += static_cast<std::size_t>(n);
+// In the child: the import, its model or its error sent through `out`, and the end of the
+// process.
+[[noreturn]] void importAndSend(const std::function<ObjModel()>& read, const std::string& name,
+                                int out) {
+    quietChild();
+    std::string message;
+    try {
+        // assimp's many small blocks from a heap on huge pages, where fresh ones pay
+        // (util/huge_pages.h); elsewhere none asked for, the child's memory being fresh.
+        if (freshHugePagesPay())
+            growHeapOnHugePages(kChildHeap);
+        else
+            stopAskingForHugePages();
+        message = packModel(read());
+    } catch (const Error& e) {
+        message = packError(e);
+    } catch (const std::bad_alloc&) {
+        message =
+            packError(Error(SourceLocation{name, 0, 0}, "cannot import the model: out of memory"));
+    } catch (...) {
+        ::_exit(kChildFailed);
     }
-    return true;
+    ::_exit(writeAll(out, message.data(), message.size()) ? kChildSent : kChildFailed);
 }
 
 ObjModel importInChild(const std::function<ObjModel()>& read, const std::string& name,
                        std::uint64_t bytes) {
-    int fds[2];
-    if (::pipe2(fds, O_CLOEXEC) != 0) return read();
+    std::optional<Pipe> pipe = makePipe();
+    if (!pipe) return read();
     std::fflush(nullptr);
     const pid_t pid = ::fork();
     if (pid < 0) {
-        ::close(fds[0]);
-        ::close(fds[1]);
+        pipe.reset();
         return read();
     }
     if (pid == 0) {
-        ::close(fds[0]);
-        quietChild();
-        std::string out;
-        try {
-            // assimp's many small blocks from a heap on huge pages, where fresh ones pay
-            // (util/huge_pages.h); elsewhere none asked for, the child's memory being fresh.
-            if (freshHugePagesPay())
-                growHeapOnHugePages(kChildHeap);
-            else
-                stopAskingForHugePages();
-            out = packModel(read());
-        } catch (const Error& e) {
-            out = packError(e);
-        } catch (const std::bad_alloc&) {
-            out = packError(
-                Error(SourceLocation{name, 0, 0}, "cannot import the model: out of memory"));
-        } catch (...) {
-            ::_exit(kChildFailed);
-        }
-        ::_exit(writeAll(fds[1], out) ? kChildSent : kChildFailed);
+        pipe->read.reset();
+        importAndSend(read, name, pipe->write.get());
     }
-    ::close(fds[1]);
-    const LoadLimits& limits = loadLimits();
+    pipe->write.reset();
     const double seconds = 5.0 + static_cast<double>(bytes) / (1024.0 * 1024.0);
     const auto deadline = std::chrono::steady_clock::now() +
                           std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                               std::chrono::duration<double>(seconds));
     std::string received;
-    std::vector<char> chunk(1 << 16);
-    bool ended = false;
-    for (;;) {
-        pollfd in{fds[0], POLLIN, 0};
-        const int ready = ended ? 0 : ::poll(&in, 1, 2);
-        if (ready > 0) {
-            const ssize_t n = ::read(fds[0], chunk.data(), chunk.size());
-            if (n > 0) {
-                received.append(chunk.data(), static_cast<std::size_t>(n));
-                continue;
-            }
-            if (n == 0) ended = true;  // the child closed its end: it is exiting
-        }
-        if (ended) break;
-        const bool cancelled = limits.cancel && limits.cancel->load();
-        if (cancelled || std::chrono::steady_clock::now() > deadline) {
-            ::kill(pid, SIGKILL);
-            ::waitpid(pid, nullptr, 0);
-            ::close(fds[0]);
-            if (cancelled) throw LoadInterrupted(name);
-            throw Error(SourceLocation{name, 0, 0},
-                        fmt::format("cannot import the model: assimp's reader took more than "
-                                    "{:.0f} s on it (stopped)",
-                                    seconds));
-        }
+    const ReadEnd end = readToEnd(pipe->read.get(), received, deadline, loadLimits().cancel);
+    if (end != ReadEnd::ended) {
+        ::kill(pid, SIGKILL);
+        waitForExit(pid);
+        if (end == ReadEnd::cancelled) throw LoadInterrupted(name);
+        throw Error(SourceLocation{name, 0, 0},
+                    fmt::format("cannot import the model: assimp's reader took more than "
+                                "{:.0f} s on it (stopped)",
+                                seconds));
     }
-    ::close(fds[0]);
-    int status = 0;
-    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
+    pipe.reset();
+    // A child that cannot be waited for (reaped already, where SIGCHLD is ignored) is taken at
+    // its message, which unpackModel checks.
+    const int status = waitForExit(pid).value_or(0);
     // Anything but the child's own end with the whole message is a crash: a signal, or a
     // sanitizer's exit (ASan exits 1 on a report unless told to abort). The signal is left out
     // of the message: a sanitizer's build dies of SIGABRT where a release dies of SIGSEGV.
