@@ -3,7 +3,7 @@
 
 // A model read in one process and handed to another as bytes (an internal header of the io
 // layer): the assimp reader runs assimp only in a child process that is thrown away
-// (assimp_reader.cpp, importInChild), which sends back the ObjModel it made, or its error.
+// (assimp_sandbox.cpp, importInChild), which sends back the ObjModel it made, or its error.
 // What comes back is checked as untrusted input (a reader that corrupted the child's memory
 // may send anything): sizes, indices, groups, textures and materials, before it is used.
 

@@ -20,5 +20,9 @@ set(ILLUM_IO_SOURCES
     illum/io/texture_cache.cpp
     illum/io/obj_scene.cpp
     illum/io/assimp_reader.cpp
+    illum/io/assimp_header_checks.cpp
+    illum/io/assimp_sandbox.cpp
+    illum/io/assimp_model.cpp
+    illum/io/assimp_materials.cpp
     illum/io/model_transfer.cpp
     illum/io/pfm_reader.cpp)
