@@ -25,6 +25,7 @@
 
 #include "illum/image/srgb.h"
 #include "illum/testing/env_setting.h"
+#include "illum/testing/scratch_folder.h"
 #include "illum/util/error.h"
 
 namespace illum {
@@ -33,32 +34,8 @@ namespace {
 namespace vfs = std::filesystem;
 
 // A fresh folder for one test, removed with its contents.
-class VideoScratch {
-  public:
-    VideoScratch() {
-        std::string name = ::testing::TempDir() + "illum-video-XXXXXX";
-        if (!::mkdtemp(name.data())) throw std::runtime_error("mkdtemp failed");
-        path_ = name;
-    }
-    ~VideoScratch() {
-        std::error_code ignored;
-        vfs::remove_all(path_, ignored);
-    }
-    VideoScratch(const VideoScratch&) = delete;
-    VideoScratch& operator=(const VideoScratch&) = delete;
-
-    std::string file(const std::string& name) const { return (path_ / name).string(); }
-    const vfs::path& path() const { return path_; }
-    /// The names in the folder, hidden ones (temporary files) included.
-    std::vector<std::string> names() const {
-        std::vector<std::string> result;
-        for (const auto& entry : vfs::directory_iterator(path_))
-            result.push_back(entry.path().filename().string());
-        return result;
-    }
-
-  private:
-    vfs::path path_;
+struct VideoScratch : testing::ScratchFolder {
+    VideoScratch() : ScratchFolder("illum-video-") {}
 };
 
 // PATH set to `value` for the test's duration.

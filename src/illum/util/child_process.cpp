@@ -3,7 +3,6 @@
 
 #include <fcntl.h>
 #include <poll.h>
-#include <pthread.h>
 #include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -11,7 +10,6 @@
 
 #include <cerrno>
 #include <cstdlib>
-#include <ctime>
 #include <utility>
 
 namespace illum {
@@ -148,25 +146,6 @@ int startProgram(const std::string& program, const std::vector<std::string>& arg
     posix_spawnattr_destroy(&attributes);
     posix_spawn_file_actions_destroy(&actions);
     return spawned;
-}
-
-SigpipeBlocked::SigpipeBlocked() {
-    sigemptyset(&pipe_);
-    sigaddset(&pipe_, SIGPIPE);
-    pthread_sigmask(SIG_BLOCK, &pipe_, &previous_);
-    sigset_t pending;
-    sigemptyset(&pending);
-    sigpending(&pending);
-    wasPending_ = sigismember(&pending, SIGPIPE) == 1;
-}
-
-SigpipeBlocked::~SigpipeBlocked() {
-    if (!wasPending_) {
-        const timespec now{};
-        while (sigtimedwait(&pipe_, nullptr, &now) == SIGPIPE) {
-        }
-    }
-    pthread_sigmask(SIG_SETMASK, &previous_, nullptr);
 }
 
 }  // namespace illum

@@ -8,12 +8,14 @@
 // finds it and started with the signal state a fresh program expects, and SIGPIPE held back
 // while writing to a reader that may be gone.
 
+#include <pthread.h>
 #include <sys/types.h>
 
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstddef>
+#include <ctime>
 #include <optional>
 #include <string>
 #include <vector>
@@ -107,8 +109,23 @@ int startProgram(const std::string& program, const std::vector<std::string>& arg
 /// dispositions stay as the program set them.
 class SigpipeBlocked {
   public:
-    SigpipeBlocked();
-    ~SigpipeBlocked();
+    SigpipeBlocked() {
+        sigemptyset(&pipe_);
+        sigaddset(&pipe_, SIGPIPE);
+        pthread_sigmask(SIG_BLOCK, &pipe_, &previous_);
+        sigset_t pending;
+        sigemptyset(&pending);
+        sigpending(&pending);
+        wasPending_ = sigismember(&pending, SIGPIPE) == 1;
+    }
+    ~SigpipeBlocked() {
+        if (!wasPending_) {
+            const timespec now{};
+            while (sigtimedwait(&pipe_, nullptr, &now) == SIGPIPE) {
+            }
+        }
+        pthread_sigmask(SIG_SETMASK, &previous_, nullptr);
+    }
     SigpipeBlocked(const SigpipeBlocked&) = delete;
     SigpipeBlocked& operator=(const SigpipeBlocked&) = delete;
 

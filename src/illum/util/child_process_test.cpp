@@ -24,6 +24,7 @@
 #include <gtest/gtest.h>
 
 #include "illum/testing/env_setting.h"
+#include "illum/testing/scratch_folder.h"
 
 namespace illum {
 namespace {
@@ -36,33 +37,14 @@ bool isOpen(int fd) { return ::fcntl(fd, F_GETFD) != -1; }
 
 bool closesOnExec(int fd) { return (::fcntl(fd, F_GETFD) & FD_CLOEXEC) != 0; }
 
-// A fresh folder for one test, removed with its contents.
-class ScratchFolder {
-  public:
-    ScratchFolder() {
-        std::string name = ::testing::TempDir() + "illum-child-XXXXXX";
-        if (!::mkdtemp(name.data())) throw std::runtime_error("mkdtemp failed");
-        path_ = name;
-    }
-    ~ScratchFolder() {
-        std::error_code ignored;
-        fs::remove_all(path_, ignored);
-    }
-    ScratchFolder(const ScratchFolder&) = delete;
-    ScratchFolder& operator=(const ScratchFolder&) = delete;
-
-    // A file `name` in the folder (a script that exits 0), with permissions `perms`.
-    std::string file(const std::string& name, fs::perms perms) const {
-        const std::string path = (path_ / name).string();
-        std::ofstream(path) << "#!/bin/sh\nexit 0\n";
-        fs::permissions(path, perms);
-        return path;
-    }
-    std::string path() const { return path_.string(); }
-
-  private:
-    fs::path path_;
-};
+// A file `name` in `folder` (a script that exits 0), with permissions `perms`.
+std::string scriptIn(const testing::ScratchFolder& folder, const std::string& name,
+                     fs::perms perms) {
+    const std::string path = folder.file(name);
+    std::ofstream(path) << "#!/bin/sh\nexit 0\n";
+    fs::permissions(path, perms);
+    return path;
+}
 
 TEST(ChildProcess, FileDescriptorClosesWhatItOwns) {
     auto pipe = makePipe();
@@ -196,20 +178,20 @@ TEST(ChildProcess, SearchPathIsExecvpsOrder) {
 }
 
 TEST(ChildProcess, FindProgramTakesTheFirstExecutableFile) {
-    const ScratchFolder first;
-    const ScratchFolder second;
-    first.file("plain", fs::perms::owner_read | fs::perms::owner_write);
-    fs::create_directory(first.path() + "/folder");
-    first.file("tool", fs::perms::owner_all);
-    second.file("tool", fs::perms::owner_all);
-    const std::string other = second.file("other", fs::perms::owner_all);
-    second.file("plain", fs::perms::owner_all);
-    const testing::EnvSetting path("PATH",
-                                   ("/nowhere:" + first.path() + ":" + second.path()).c_str());
-    EXPECT_EQ(findProgram("tool"), first.path() + "/tool");
+    const testing::ScratchFolder first("illum-child-");
+    const testing::ScratchFolder second("illum-child-");
+    scriptIn(first, "plain", fs::perms::owner_read | fs::perms::owner_write);
+    fs::create_directory(first.file("folder"));
+    scriptIn(first, "tool", fs::perms::owner_all);
+    scriptIn(second, "tool", fs::perms::owner_all);
+    const std::string other = scriptIn(second, "other", fs::perms::owner_all);
+    scriptIn(second, "plain", fs::perms::owner_all);
+    const testing::EnvSetting path(
+        "PATH", ("/nowhere:" + first.path().string() + ":" + second.path().string()).c_str());
+    EXPECT_EQ(findProgram("tool"), first.file("tool"));
     EXPECT_EQ(findProgram("other"), other);
     // Not executable, or a folder: the search goes on.
-    EXPECT_EQ(findProgram("plain"), second.path() + "/plain");
+    EXPECT_EQ(findProgram("plain"), second.file("plain"));
     EXPECT_EQ(findProgram("folder"), std::nullopt);
     EXPECT_EQ(findProgram("missing"), std::nullopt);
 }
