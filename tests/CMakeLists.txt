@@ -37,6 +37,7 @@ add_executable(illum_tests
     ${PROJECT_SOURCE_DIR}/src/illum/util/huge_pages_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/util/child_process_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/io/assimp_reader_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/illum/io/assimp_textures_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/io/model_transfer_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/render/points_lines_test.cpp
     ${PROJECT_SOURCE_DIR}/src/illum/app/explain_cli_test.cpp

@@ -23,6 +23,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "illum/io/assimp_test_models.h"
 #include "illum/io/load_limits.h"
 #include "illum/io/model_reader.h"
 #include "illum/io/obj_scene.h"
@@ -32,37 +33,7 @@
 namespace illum {
 namespace {
 
-constexpr double kModelTol = 1e-6;
-
-void expectModelRgb(const Rgb& got, const Rgb& want, const char* what) {
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[c], kModelTol) << what << " channel " << c;
-}
-
-ObjModel read(const std::string& bytes, const std::string& extension) {
-    return readAssimpMemory(bytes.data(), bytes.size(), extension, "m." + extension);
-}
-
-std::string importErrorOf(const std::string& bytes, const std::string& extension) {
-    try {
-        read(bytes, extension);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "(no error)";
-}
-
-template <typename T>
-void put(std::string& out, T value) {
-    char raw[sizeof(T)];
-    std::memcpy(raw, &value, sizeof(T));
-    out.append(raw, sizeof(T));
-}
-
-const ObjMaterial* materialNamed(const ObjModel& m, const std::string& name) {
-    for (const ObjMaterial& om : m.materials)
-        if (om.name == name) return &om;
-    return nullptr;
-}
+using namespace assimp_test;  // NOLINT(google-build-using-namespace): the tests' own helpers
 
 TEST(AssimpReader, ExtensionsPickTheReader) {
     for (const char* p :
@@ -198,65 +169,6 @@ TEST(AssimpReader, OffQuadIsTwoTriangles) {
     EXPECT_EQ(m.mesh.vertexCount(), 4u);
 }
 
-std::string base64(const std::string& in) {
-    static const char* kDigits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    for (std::size_t i = 0; i < in.size(); i += 3) {
-        const auto byte = [&](std::size_t k) {
-            return k < in.size() ? static_cast<std::uint32_t>(static_cast<unsigned char>(in[k]))
-                                 : 0u;
-        };
-        const std::uint32_t n = (byte(i) << 16) | (byte(i + 1) << 8) | byte(i + 2);
-        out += kDigits[(n >> 18) & 63];
-        out += kDigits[(n >> 12) & 63];
-        out += i + 1 < in.size() ? kDigits[(n >> 6) & 63] : '=';
-        out += i + 2 < in.size() ? kDigits[n & 63] : '=';
-    }
-    return out;
-}
-
-// One triangle's three float positions.
-std::string triangleBuffer() {
-    std::string b;
-    for (float x : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f}) put(b, x);
-    return b;
-}
-
-// glTF's JSON for one triangle with material `material` ("" for none); `uri` names the
-// buffer ("" for a .glb's own).
-std::string gltfJson(const std::string& uri, const std::string& material) {
-    const std::string buffer = uri.empty()
-                                   ? R"({"byteLength": 36})"
-                                   : fmt::format(R"({{"byteLength": 36, "uri": "{}"}})", uri);
-    return fmt::format(
-        R"({{"asset": {{"version": "2.0"}}, "scene": 0, "scenes": [{{"nodes": [0]}}],
-"nodes": [{{"mesh": 0}}],
-"meshes": [{{"primitives": [{{"attributes": {{"POSITION": 0}}{}}}]}}],
-"materials": [{}],
-"buffers": [{}],
-"bufferViews": [{{"buffer": 0, "byteLength": 36}}],
-"accessors": [{{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
-  "min": [0, 0, 0], "max": [1, 1, 0]}}]}})",
-        material.empty() ? "" : R"(, "material": 0)", material, buffer);
-}
-
-// A binary glTF: the 12-byte header, the JSON chunk (padded with spaces to 4 bytes) and the
-// BIN chunk (`bin`, its length a multiple of 4).
-std::string glbOf(std::string json, const std::string& bin) {
-    while (json.size() % 4 != 0) json += ' ';
-    std::string glb;
-    put(glb, std::uint32_t{0x46546C67});  // "glTF"
-    put(glb, std::uint32_t{2});
-    put(glb, static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
-    put(glb, static_cast<std::uint32_t>(json.size()));
-    put(glb, std::uint32_t{0x4E4F534A});  // "JSON"
-    glb += json;
-    put(glb, static_cast<std::uint32_t>(bin.size()));
-    put(glb, std::uint32_t{0x004E4942});  // "BIN"
-    glb += bin;
-    return glb;
-}
-
 // base colour b = (0.8, 0.4, 0.2), metallic m = 0.25, roughness r = 0.5.
 const char* kMetal =
     R"({"name": "metal", "pbrMetallicRoughness": {"baseColorFactor": [0.8, 0.4, 0.2, 1],
@@ -380,62 +292,6 @@ TEST(AssimpReader, ColladaPhongFollowsTheTable) {
     expectModelRgb(x.emission, Rgb(0.0, 0.0, 0.5), "Ke");
 }
 
-// A one-triangle scene with one material (diffuse (0.5, 0.25, 0.125), ambient (0.25, 0.125,
-// 0.0625), specular 0.5, shininess 8), exported by assimp as `format`; with `image` (a PNG's
-// bytes), the material's diffuse texture is that image, embedded.
-std::string exportedByAssimp(const char* format, const std::string& image = {}) {
-    aiScene scene;
-    scene.mRootNode = new aiNode();
-    scene.mRootNode->mNumMeshes = 1;
-    scene.mRootNode->mMeshes = new unsigned[1]{0};
-    scene.mNumMeshes = 1;
-    scene.mMeshes = new aiMesh*[1];
-    auto* mesh = new aiMesh();
-    scene.mMeshes[0] = mesh;
-    mesh->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
-    mesh->mNumVertices = 3;
-    mesh->mVertices = new aiVector3D[3]{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-    mesh->mNormals = new aiVector3D[3]{{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
-    mesh->mNumFaces = 1;
-    mesh->mFaces = new aiFace[1];
-    mesh->mFaces[0].mNumIndices = 3;
-    mesh->mFaces[0].mIndices = new unsigned[3]{0, 1, 2};
-    mesh->mMaterialIndex = 0;
-    scene.mNumMaterials = 1;
-    scene.mMaterials = new aiMaterial*[1];
-    auto* material = new aiMaterial();
-    scene.mMaterials[0] = material;
-    const aiString name("brick");
-    material->AddProperty(&name, AI_MATKEY_NAME);
-    const aiColor3D kd(0.5f, 0.25f, 0.125f), ks(0.5f, 0.5f, 0.5f), ka(0.25f, 0.125f, 0.0625f);
-    material->AddProperty(&kd, 1, AI_MATKEY_COLOR_DIFFUSE);
-    material->AddProperty(&ka, 1, AI_MATKEY_COLOR_AMBIENT);
-    material->AddProperty(&ks, 1, AI_MATKEY_COLOR_SPECULAR);
-    const float n = 8.0f;
-    material->AddProperty(&n, 1, AI_MATKEY_SHININESS);
-    if (!image.empty()) {
-        mesh->mTextureCoords[0] = new aiVector3D[3]{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-        mesh->mNumUVComponents[0] = 2;
-        scene.mNumTextures = 1;
-        scene.mTextures = new aiTexture*[1];
-        auto* texture = new aiTexture();
-        scene.mTextures[0] = texture;
-        texture->mWidth = static_cast<unsigned>(image.size());
-        texture->mHeight = 0;
-        std::strcpy(texture->achFormatHint, "png");
-        texture->mFilename = aiString("red-blue.png");
-        texture->pcData = new aiTexel[(image.size() + sizeof(aiTexel) - 1) / sizeof(aiTexel)];
-        std::memcpy(texture->pcData, image.data(), image.size());
-        const aiString path("*0");
-        material->AddProperty(&path, AI_MATKEY_TEXTURE_DIFFUSE(0));
-    }
-    Assimp::Exporter exporter;
-    const aiExportDataBlob* blob = exporter.ExportToBlob(&scene, format);
-    EXPECT_NE(blob, nullptr) << exporter.GetErrorString();
-    if (!blob) return {};
-    return std::string(static_cast<const char*>(blob->data), blob->size);
-}
-
 // `name`: the material's name as the format wrote it back.
 void expectBrick(const ObjModel& m, const char* name) {
     ASSERT_EQ(m.mesh.triangleCount(), 1u);
@@ -513,186 +369,6 @@ TEST(AssimpReader, MissingFileIsAnError) {
     } catch (const Error& e) {
         EXPECT_STREQ(e.what(), "/nonexistent/model.ply: error: cannot open the model file");
     }
-}
-
-// Images a model holds itself (docs/formats.md, "Textures").
-
-// A 2×1 PNG: red, then blue.
-const std::vector<std::uint8_t> kImageRgb = {255, 0, 0, 0, 0, 255};
-
-std::string redBluePng() { return png8Bytes(kImageRgb, 2, 1, true); }
-
-// One triangle with UVs, whose material "painted" takes its base colour from image 0;
-// `image`: that image's glTF JSON, `bin`: the buffer's bytes (positions, UVs, then any image
-// bytes), `uri`: the buffer's ("" for a .glb's own).
-std::string texturedGltfJson(const std::string& image, std::size_t binBytes,
-                             const std::string& uri) {
-    return fmt::format(
-        R"({{"asset": {{"version": "2.0"}}, "scene": 0, "scenes": [{{"nodes": [0]}}],
-"nodes": [{{"mesh": 0}}],
-"meshes": [{{"primitives": [{{"attributes": {{"POSITION": 0, "TEXCOORD_0": 1}}, "material": 0}}]}}],
-"materials": [{{"name": "painted", "pbrMetallicRoughness": {{"baseColorTexture": {{"index": 0}},
-  "metallicFactor": 0}}}}],
-"textures": [{{"source": 0}}],
-"images": [{}],
-"buffers": [{{"byteLength": {}{}}}],
-"bufferViews": [{{"buffer": 0, "byteLength": 36}}, {{"buffer": 0, "byteOffset": 36, "byteLength": 24}},
-  {{"buffer": 0, "byteOffset": 60, "byteLength": {}}}],
-"accessors": [{{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
-  "min": [0, 0, 0], "max": [1, 1, 0]}},
-  {{"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC2"}}]}})",
-        image, binBytes, uri.empty() ? "" : fmt::format(R"(, "uri": "{}")", uri),
-        binBytes > 60 ? binBytes - 60 : 1);
-}
-
-std::string texturedBuffer() {
-    std::string b = triangleBuffer();
-    for (float x : {0.f, 0.f, 1.f, 0.f, 0.f, 1.f}) put(b, x);
-    return b;
-}
-
-void expectRedBlue(const ObjModel& m, const std::string& name) {
-    const ObjMaterial* painted = materialNamed(m, "painted");
-    ASSERT_NE(painted, nullptr);
-    const std::shared_ptr<const Texture>& t = painted->maps.diffuse.texture;
-    ASSERT_NE(t, nullptr);
-    EXPECT_EQ(t->width, 2);
-    EXPECT_EQ(t->height, 1);
-    EXPECT_FALSE(t->hasAlpha);
-    EXPECT_EQ(t->texels, (std::vector<std::uint8_t>{255, 0, 0, 255, 0, 0, 255, 255}));
-    EXPECT_EQ(painted->mapPaths[1], name + "#0");
-    EXPECT_EQ(t->path, name + "#0");
-    ASSERT_EQ(m.embeddedTextures.size(), 1u);
-    EXPECT_EQ(m.embeddedTextures[0], t);
-}
-
-TEST(AssimpReader, GltfDataImageIsTheBaseColourTexture) {
-    const std::string image =
-        fmt::format(R"({{"uri": "data:image/png;base64,{}"}})", base64(redBluePng()));
-    const std::string bin = texturedBuffer();
-    const ObjModel m = read(
-        texturedGltfJson(image, bin.size(), "data:application/octet-stream;base64," + base64(bin)),
-        "gltf");
-    EXPECT_TRUE(m.warnings.empty());
-    expectRedBlue(m, "m.gltf");
-}
-
-std::string texturedGlb() {
-    std::string bin = texturedBuffer() + redBluePng();
-    while (bin.size() % 4 != 0) bin += '\0';
-    return glbOf(texturedGltfJson(R"({"bufferView": 2, "mimeType": "image/png"})", bin.size(), ""),
-                 bin);
-}
-
-TEST(AssimpReader, GlbImageIsTheBaseColourTexture) {
-    const ObjModel m = read(texturedGlb(), "glb");
-    EXPECT_TRUE(m.warnings.empty());
-    expectRedBlue(m, "m.glb");
-}
-
-TEST(AssimpReader, ImageThatCannotBeDecodedIsAWarning) {
-    const std::string image =
-        fmt::format(R"({{"uri": "data:image/png;base64,{}"}})", base64("\x89PNG not really"));
-    const std::string bin = texturedBuffer();
-    const ObjModel m = read(
-        texturedGltfJson(image, bin.size(), "data:application/octet-stream;base64," + base64(bin)),
-        "gltf");
-    ASSERT_EQ(m.warnings.size(), 1u);
-    EXPECT_EQ(m.warnings[0].message.rfind("image 0 of the file cannot be read (", 0), 0u)
-        << m.warnings[0].message;
-    const ObjMaterial* painted = materialNamed(m, "painted");
-    ASSERT_NE(painted, nullptr);
-    EXPECT_EQ(painted->maps.diffuse.texture, nullptr);
-}
-
-TEST(AssimpReader, ImageLargerThanTheMemoryLimitIsAWarningBeforeDecoding) {
-    // A 4096×4096 PNG: 8 bytes a texel while decoding = 128 MiB, over a 64 MiB limit.
-    const std::string big =
-        png8Bytes(std::vector<std::uint8_t>(4096 * 4096 * 3, 0), 4096, 4096, true);
-    const std::string image = fmt::format(R"({{"uri": "data:image/png;base64,{}"}})", base64(big));
-    const std::string bin = texturedBuffer();
-    const ScopedLoadLimits limits({64u << 20, "of --max-memory", nullptr});
-    const ObjModel m = read(
-        texturedGltfJson(image, bin.size(), "data:application/octet-stream;base64," + base64(bin)),
-        "gltf");
-    ASSERT_EQ(m.warnings.size(), 1u);
-    EXPECT_NE(m.warnings[0].message.find(
-                  "reading it needs about 128.0 MiB, more than the 64.0 MiB of --max-memory"),
-              std::string::npos)
-        << m.warnings[0].message;
-    EXPECT_EQ(m.embeddedTextures.at(0), nullptr);
-}
-
-struct EmbeddedFiles : ::testing::Test {
-    void SetUp() override {
-        folder = std::filesystem::path(::testing::TempDir()) /
-                 fmt::format("illum-embedded-{}",
-                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        std::filesystem::remove_all(folder);
-        std::filesystem::create_directories(folder);
-    }
-    void TearDown() override { std::filesystem::remove_all(folder); }
-    std::string write(const std::string& name, const std::string& bytes) const {
-        const std::string path = (folder / name).string();
-        std::ofstream(path, std::ios::binary) << bytes;
-        return path;
-    }
-    std::filesystem::path folder;
-};
-
-TEST(AssimpReader, FbxEmbeddedImageIsTheDiffuseTexture) {
-    const ObjModel m = read(exportedByAssimp("fbxa", redBluePng()), "fbx");
-    const ObjMaterial* brick = materialNamed(m, "brick");
-    ASSERT_NE(brick, nullptr);
-    ASSERT_NE(brick->maps.diffuse.texture, nullptr);
-    EXPECT_EQ(brick->maps.diffuse.texture->texels,
-              (std::vector<std::uint8_t>{255, 0, 0, 255, 0, 0, 255, 255}));
-}
-
-TEST_F(EmbeddedFiles, GltfImageFileBesideTheModel) {
-    write("red-blue.png", redBluePng());
-    const std::string bin = texturedBuffer();
-    const std::string path =
-        write("m.gltf", texturedGltfJson(R"({"uri": "red-blue.png"})", bin.size(),
-                                         "data:application/octet-stream;base64," + base64(bin)));
-    const ObjModel m = readAssimpFile(path);
-    const ObjMaterial* painted = materialNamed(m, "painted");
-    ASSERT_NE(painted, nullptr);
-    ASSERT_NE(painted->maps.diffuse.texture, nullptr);
-    EXPECT_EQ(painted->maps.diffuse.texture->texels,
-              (std::vector<std::uint8_t>{255, 0, 0, 255, 0, 0, 255, 255}));
-    EXPECT_EQ(painted->mapPaths[1], (folder / "red-blue.png").string());
-}
-
-TEST_F(EmbeddedFiles, ModelHashIndexNamesItsImage) {
-    const std::string path = write("m.glb", texturedGlb());
-    const std::shared_ptr<const ObjModel> held = loadModelCached(path);
-    const std::shared_ptr<const Texture> t = loadTexture(path + "#0");
-    EXPECT_EQ(t, held->embeddedTextures[0]);
-    try {
-        loadTexture(path + "#1");
-        FAIL() << "no error";
-    } catch (const Error& e) {
-        EXPECT_EQ(std::string(e.what()),
-                  path +
-                      "#1: error: the model has no image 1 that a material's colour map uses "
-                      "(1 images in all)");
-    }
-}
-
-TEST_F(EmbeddedFiles, TheGeneratedSceneUsesTheImage) {
-    // `illum render m.glb`: the generated scene names the image as m.glb#0.
-    const std::string path = write("m.glb", texturedGlb());
-    const SceneDescription d = loadObjScene(path, "", {});
-    bool found = false;
-    for (std::size_t i = 0; i < d.materialNames.size(); ++i) {
-        if (d.materialNames[i] != "painted") continue;
-        found = true;
-        const TextureMap& map = d.materialMaps[i].diffuse;
-        ASSERT_TRUE(map);
-        EXPECT_EQ(map.texture->texels, (std::vector<std::uint8_t>{255, 0, 0, 255, 0, 0, 255, 255}));
-    }
-    EXPECT_TRUE(found);
 }
 
 }  // namespace
