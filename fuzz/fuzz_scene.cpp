@@ -1,19 +1,20 @@
 // SPDX-License-Identifier: Apache-2.0
-// libFuzzer target: any bytes as a scene file, built and rendered at 8×6 (so that shading
-// sees whatever the loader accepted); no output pixel may be NaN.
+// libFuzzer target: any bytes as a scene file, read as `illum render` reads it (keys and all,
+// AnimatedScene), built and rendered at 8×6 at time 0 (so that shading sees whatever the
+// loader accepted); no output pixel may be NaN.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
 
-#include "illum/io/scene_yaml.h"
+#include "illum/io/animated_scene.h"
 #include "illum/render/renderer.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);
     try {
-        illum::SceneDescription d = illum::loadSceneString(text, "fuzz.yaml");
+        illum::SceneDescription d = illum::AnimatedScene::fromString(text, "fuzz.yaml").at(0.0);
         d.output.samples = 1;
         d.maxDepth = std::min(d.maxDepth, 3);
         const illum::Scene scene(std::move(d));

@@ -21,7 +21,7 @@ while IFS=$'\t' read -r file code message; do
         *) args=(render "$file" -q -o "$out/out.png") ;;
     esac
     rm -f "$out/out.png"
-    err=$(timeout 20 "$cli" "${args[@]}" 2>&1 >/dev/null)
+    err=$(timeout -k 5 20 "$cli" "${args[@]}" 2>&1 >/dev/null)
     got=$?
     first=$(head -n 1 <<<"$err")
     first=${first//$PWD\//}

@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "illum/io/load_limits.h"
 #include "illum/io/model_yaml.h"
 #include "illum/io/scene_yaml_parts.h"
 #include "illum/util/file_text.h"
@@ -262,6 +263,9 @@ Track readTrack(const YAML::Node& keyed, const std::vector<std::string>& path, c
 // Every keyed value under `node`, whose path is `path`.
 void findTracks(const YAML::Node& node, std::vector<std::string>& path, const Source& file,
                 const std::optional<AnimationSettings>& animation, std::vector<Track>& tracks) {
+    // The walk sees aliases expanded (bounded when parsed, yaml_reader.cpp): Ctrl-C and
+    // SIGTERM stop it all the same.
+    checkCancelled(loadLimits(), file.file);
     const auto visit = [&](const YAML::Node& holder, const YAML::Node& child, bool inList,
                            const std::string& key, std::size_t index) {
         path.push_back(inList ? std::to_string(index) : key);

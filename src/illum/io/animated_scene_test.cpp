@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "illum/io/scene_yaml.h"
+#include "illum/render/renderer.h"
 #include "illum/scene/scene.h"
 
 namespace illum {
@@ -217,6 +218,63 @@ TEST(AnimatedScene, FramesShareTheGeometryWhereTheObjectsStay) {
     const Scene start(moving.at(0.0));
     const Scene later(moving.at(0.25), &start);
     EXPECT_FALSE(later.sharesGeometryWith(start));
+}
+
+// Ten levels of ten aliases, 10^9 nodes expanded: refused as soon as it is parsed, before any
+// walk over the tree (which would see every alias expanded).
+TEST(AnimatedScene, NestedAliasesAreRefused) {
+    std::string text = "a0: &a0 [lol, lol, lol, lol, lol, lol, lol, lol, lol, lol]\n";
+    for (int level = 1; level < 10; ++level) {
+        text += "a" + std::to_string(level) + ": &a" + std::to_string(level) + " [";
+        for (int i = 0; i < 10; ++i) text += (i ? ", *a" : "*a") + std::to_string(level - 1);
+        text += "]\n";
+    }
+    EXPECT_EQ(keyedDiagnostic(text),
+              "anim.yaml:5:45: error: aliases expand to more than 100000 nodes");
+    // An override is its own document, refused the same way.
+    std::string flow = "[&a0 [lol, lol, lol, lol, lol, lol, lol, lol, lol, lol]";
+    for (int level = 1; level < 10; ++level) {
+        flow += ", &a" + std::to_string(level) + " [";
+        for (int i = 0; i < 10; ++i) flow += (i ? ", *a" : "*a") + std::to_string(level - 1);
+        flow += "]";
+    }
+    flow += "]";
+    EXPECT_NE(keyedDiagnostic("camera: {eye: [0, 0, 5], look_at: [0, 0, 0]}\n", {"lights=" + flow})
+                  .find(": error: aliases expand to more than 100000 nodes"),
+              std::string::npos);
+}
+
+// A scene's few aliases (a colour, a material) load and render as the same scene spelled out.
+TEST(AnimatedScene, AFewAliasesLoadAsSpelledOut) {
+    const char* aliased = R"(camera: {eye: [0, 0, 6], look_at: [0, 0, 0]}
+lights: [{type: point, position: [2, 3, 4], intensity: &bright 0.9}]
+materials:
+  red: &red {kd: &warm [0.8, 0.2, 0.1], ks: 0.3, n: 20}
+  copy: *red
+  tinted: {kd: *warm, ks: 0.1, n: 5}
+objects:
+  - {type: sphere, center: [-1, 0, 0], radius: 1, material: copy}
+  - {type: sphere, center: [1, 0, 0], radius: *bright, material: tinted}
+)";
+    const char* spelled = R"(camera: {eye: [0, 0, 6], look_at: [0, 0, 0]}
+lights: [{type: point, position: [2, 3, 4], intensity: 0.9}]
+materials:
+  red: {kd: [0.8, 0.2, 0.1], ks: 0.3, n: 20}
+  copy: {kd: [0.8, 0.2, 0.1], ks: 0.3, n: 20}
+  tinted: {kd: [0.8, 0.2, 0.1], ks: 0.1, n: 5}
+objects:
+  - {type: sphere, center: [-1, 0, 0], radius: 1, material: copy}
+  - {type: sphere, center: [1, 0, 0], radius: 0.9, material: tinted}
+)";
+    RenderOptions options;
+    options.width = 16;
+    options.height = 12;
+    options.threads = 1;
+    const Image a = render(Scene(AnimatedScene::fromString(aliased, "a.yaml").at(0.0)), options);
+    const Image b = render(Scene(AnimatedScene::fromString(spelled, "b.yaml").at(0.0)), options);
+    EXPECT_EQ(a.pixels, b.pixels);
+    EXPECT_NE(a.pixels, Image(16, 12).pixels);  // something was lit
+    EXPECT_EQ(loadSceneString(aliased, "a.yaml").materials.size(), 3u);
 }
 
 }  // namespace

@@ -5,11 +5,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
+#include <unordered_map>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <yaml-cpp/eventhandler.h>
 
 namespace illum::yaml {
 
@@ -106,10 +109,88 @@ void checkNesting(const std::string& text, const Source& source) {
     }
 }
 
+// A document whose aliases repeat more nodes than this is refused as soon as it is parsed
+// (a "billion laughs": ten levels of ten aliases stand for 10^9 nodes), before any walk over
+// the tree, which sees every alias expanded. A scene's few aliases (a material, a colour)
+// stay far below it.
+constexpr std::uint64_t kMaxAliasedNodes = 100000;
+
+// Counts, from the parser's events, the nodes that each alias stands for (an anchor's size
+// includes the aliases within it) without expanding any.
+class AliasCounter : public YAML::EventHandler {
+  public:
+    explicit AliasCounter(const Source& source) : source_(source) {}
+
+    void OnDocumentStart(const YAML::Mark&) override {}
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark&, YAML::anchor_t anchor) override { leaf(anchor); }
+    void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t anchor,
+                  const std::string&) override {
+        leaf(anchor);
+    }
+    void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+        const auto found = sizes_.find(anchor);
+        const std::uint64_t size = found == sizes_.end() ? 1 : found->second;
+        aliased_ += size;
+        if (aliased_ > kMaxAliasedNodes)
+            throw Error(fromMark(mark, source_),
+                        fmt::format("aliases expand to more than {} nodes", kMaxAliasedNodes));
+        add(size);
+    }
+    void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t anchor,
+                         YAML::EmitterStyle::value) override {
+        open_.push_back({anchor, 1});
+    }
+    void OnSequenceEnd() override { close(); }
+    void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t anchor,
+                    YAML::EmitterStyle::value) override {
+        open_.push_back({anchor, 1});
+    }
+    void OnMapEnd() override { close(); }
+
+  private:
+    struct Open {
+        YAML::anchor_t anchor;
+        std::uint64_t size;
+    };
+
+    void add(std::uint64_t size) {
+        if (!open_.empty()) open_.back().size += size;
+    }
+    void leaf(YAML::anchor_t anchor) {
+        if (anchor != YAML::NullAnchor) sizes_[anchor] = 1;
+        add(1);
+    }
+    void close() {
+        const Open done = open_.back();
+        open_.pop_back();
+        if (done.anchor != YAML::NullAnchor) sizes_[done.anchor] = done.size;
+        add(done.size);
+    }
+
+    const Source& source_;
+    std::unordered_map<YAML::anchor_t, std::uint64_t> sizes_;
+    std::vector<Open> open_;
+    std::uint64_t aliased_ = 0;
+};
+
+void checkAliases(const std::string& text, const Source& source) {
+    if (text.find('*') == std::string::npos) return;  // no alias: nothing to count
+    std::istringstream stream(text);
+    YAML::Parser parser(stream);
+    AliasCounter counter(source);
+    try {
+        parser.HandleNextDocument(counter);  // the first document, the one YAML::Load reads
+    } catch (const YAML::Exception&) {
+        // a syntax error: YAML::Load reports it with its position
+    }
+}
+
 }  // namespace
 
 YAML::Node loadString(const std::string& text, const std::string& name) {
     checkNesting(text, Source(name));
+    checkAliases(text, Source(name));
     try {
         return YAML::Load(text);
     } catch (const YAML::Exception& e) {
@@ -120,6 +201,7 @@ YAML::Node loadString(const std::string& text, const std::string& name) {
 YAML::Node loadOverride(const std::string& value, const Source& source, int index) {
     const std::string text = std::string(source.lineCount + index, '\n') + value;
     checkNesting(text, source);
+    checkAliases(text, source);
     try {
         return YAML::Load(text);
     } catch (const YAML::Exception& e) {
