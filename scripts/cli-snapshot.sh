@@ -59,6 +59,6 @@ for f in *; do
         probe-*) args=(eval "$f") ;;
         *) args=(render "$f" -q -o "$scratch/out.png") ;;
     esac
-    timeout 20 "$bin" "${args[@]}" >"$out/bad-$f.txt" 2>&1
+    timeout -k 5 20 "$bin" "${args[@]}" >"$out/bad-$f.txt" 2>&1
     echo "exit $?" >>"$out/bad-$f.txt"
 done
