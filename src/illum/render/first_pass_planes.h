@@ -8,6 +8,7 @@
 // plane is one 16-byte store. Each block also has a summary (summarise). The region is the
 // whole image's blocks, or a tile's and one block around it. Internal to render.
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
